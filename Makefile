@@ -1,0 +1,26 @@
+# The two commands of the README: `make demo` and `make test`. Both install what is missing first.
+JOBS ?= $(shell nproc)
+CLI := build/bin/swarm-inspect
+
+.PHONY: demo test build deps clean asan
+
+deps:
+	@bash scripts/install-deps.sh
+
+build: deps
+	@cmake --preset release > /dev/null
+	@cmake --build --preset release -j $(JOBS)
+
+demo: build
+	@$(CLI) scenario info --scenario towers
+
+test: build
+	@ctest --preset release -j $(JOBS)
+
+asan: deps
+	@cmake --preset asan > /dev/null
+	@cmake --build --preset asan -j $(JOBS)
+	@ctest --preset asan -j $(JOBS)
+
+clean:
+	@rm -rf build build-dev build-asan

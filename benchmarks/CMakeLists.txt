@@ -1,0 +1,2 @@
+add_executable(ray_caster_bench ray_caster_bench.cpp)
+target_link_libraries(ray_caster_bench PRIVATE si::scenario benchmark::benchmark TBB::tbb si_options)

@@ -1,0 +1,38 @@
+# One library per module; each lists its sources explicitly. Include paths are rooted at src/, so
+# code includes "core/error.h", "world/ray_caster.h", ...
+
+add_library(si_core
+  core/file.cpp
+  core/math.cpp
+  core/parse.cpp)
+add_library(si::core ALIAS si_core)
+target_include_directories(si_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(si_core PUBLIC Eigen3::Eigen PRIVATE si_options)
+
+add_library(si_world
+  world/interest_point.cpp
+  world/mesh.cpp
+  world/mesh_io.cpp
+  world/oriented_box.cpp
+  world/ray_caster.cpp
+  world/triangle_geometry.cpp)
+add_library(si::world ALIAS si_world)
+target_link_libraries(si_world PUBLIC si::core PRIVATE embree TBB::tbb si_options)
+
+add_library(si_scenario
+  scenario/scenario.cpp
+  scenario/pcd.cpp
+  scenario/scenario_yaml.cpp
+  scenario/export.cpp
+  scenario/load.cpp
+  scenario/caric/box_description.cpp
+  scenario/caric/launch_file.cpp
+  scenario/caric/world_file.cpp
+  scenario/caric/caric_scenario.cpp
+  scenario/builtin/builtin.cpp
+  scenario/builtin/solids.cpp
+  scenario/builtin/towers.cpp
+  scenario/builtin/cranes.cpp
+  scenario/builtin/hangar.cpp)
+add_library(si::scenario ALIAS si_scenario)
+target_link_libraries(si_scenario PUBLIC si::world PRIVATE yaml-cpp tinyxml2::tinyxml2 si_options)

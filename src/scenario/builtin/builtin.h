@@ -1,0 +1,22 @@
+#pragma once
+// The built-in scenarios, generated procedurally in code (deterministic, no data files):
+// `towers` (the default, Marina Bay Sands-like), `cranes`, `hangar`.
+
+#include <string>
+#include <vector>
+
+#include "core/error.h"
+#include "scenario/scenario.h"
+
+namespace si {
+
+struct BuiltinOptions {
+  // Spacing of the interest-point grid on the surfaces; 0 uses the scenario's own default.
+  double point_spacing_m = 0.0;
+};
+
+const std::vector<std::string>& BuiltinScenarioNames();  // towers first: it is the default
+bool IsBuiltinScenario(const std::string& name);
+Expected<ScenarioSpec> MakeBuiltinScenario(const std::string& name, const BuiltinOptions& options = {});
+
+}  // namespace si

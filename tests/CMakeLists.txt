@@ -1,0 +1,38 @@
+# One test executable per module, each registered with CTest. Tests write their small input files
+# themselves (tests/test_util.h gives each test a temporary folder).
+
+function(si_add_test name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE si::scenario GTest::gtest_main si_options)
+  add_test(NAME ${name} COMMAND ${name})
+endfunction()
+
+si_add_test(core_tests
+  core/file_test.cpp
+  core/math_test.cpp
+  core/parse_test.cpp)
+
+si_add_test(world_tests
+  world/mesh_io_test.cpp
+  world/oriented_box_test.cpp
+  world/ray_caster_test.cpp
+  world/body_overlap_test.cpp)
+
+si_add_test(scenario_tests
+  scenario/scenario_test.cpp
+  scenario/pcd_test.cpp
+  scenario/caric_import_test.cpp
+  scenario/scenario_yaml_test.cpp
+  scenario/export_test.cpp
+  scenario/load_test.cpp)
+
+# The built-in generators and their sanity checks take a few seconds: a test target of their own so
+# that CTest runs it beside the others.
+si_add_test(builtin_tests
+  scenario/builtin_test.cpp)
+
+si_add_test(cli_tests
+  cli/cli_test.cpp)
+target_compile_definitions(cli_tests PRIVATE SI_CLI_PATH="$<TARGET_FILE:swarm-inspect>")
+add_dependencies(cli_tests swarm-inspect)
