@@ -35,4 +35,4 @@ add_library(si_scenario
   scenario/builtin/cranes.cpp
   scenario/builtin/hangar.cpp)
 add_library(si::scenario ALIAS si_scenario)
-target_link_libraries(si_scenario PUBLIC si::world PRIVATE yaml-cpp tinyxml2::tinyxml2 si_options)
+target_link_libraries(si_scenario PUBLIC si::world PRIVATE yaml-cpp tinyxml2::tinyxml2 fmt::fmt si_options)

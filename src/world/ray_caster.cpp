@@ -1,1 +1,281 @@
-// placeholder: being written
+#include "world/ray_caster.h"
+
+#include <embree3/rtcore.h>
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+#include <string>
+
+#include "core/check.h"
+#include "world/triangle_geometry.h"
+
+namespace si {
+
+namespace {
+
+constexpr float kInfinity = std::numeric_limits<float>::infinity();
+
+// Rays per TBB task in FirstHitsParallel: large enough to amortise scheduling, small enough to
+// balance 7,040-ray lidar scans over a few cores.
+constexpr std::size_t kParallelGrain = 256;
+
+// The largest float <= x (Embree's ranges are float; a double limit must never be exceeded).
+float FloatAtMost(double x) {
+  if (x >= static_cast<double>(std::numeric_limits<float>::max())) return kInfinity;
+  const auto f = static_cast<float>(x);
+  return static_cast<double>(f) > x ? std::nextafter(f, -kInfinity) : f;
+}
+
+// The smallest float >= x (point-query radii must never cut off a candidate).
+float FloatAtLeast(double x) {
+  if (x >= static_cast<double>(std::numeric_limits<float>::max())) return kInfinity;
+  const auto f = static_cast<float>(x);
+  return static_cast<double>(f) < x ? std::nextafter(f, kInfinity) : f;
+}
+
+// Embree rounds a query centre to float: widen point-query radii by more than that rounding (metres).
+double FloatRoundingPad(const Vec3& p) { return 1e-6 * (1.0 + p.cwiseAbs().maxCoeff()); }
+
+struct DeviceDeleter {
+  void operator()(RTCDevice device) const { rtcReleaseDevice(device); }
+};
+struct SceneDeleter {
+  void operator()(RTCScene scene) const { rtcReleaseScene(scene); }
+};
+using DevicePtr = std::unique_ptr<RTCDeviceTy, DeviceDeleter>;
+using ScenePtr = std::unique_ptr<RTCSceneTy, SceneDeleter>;
+
+// Device error callback during construction: keeps the first message for the exception.
+void RecordError(void* user_ptr, RTCError code, const char* message) {
+  auto* first_error = static_cast<std::string*>(user_ptr);
+  if (first_error->empty()) {
+    *first_error = "Embree error " + std::to_string(static_cast<int>(code)) + ": " + (message ? message : "");
+  }
+}
+
+// One triangle geometry (geometry id 0) holding a copy of the mesh's vertices and indices.
+void AttachTriangles(RTCDevice device, RTCScene scene, const TriangleMesh& mesh) {
+  RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  if (geometry == nullptr) return;  // the error callback has the reason
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.vertices_m.size()));
+  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+      geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.triangles.size()));
+  if (vertices != nullptr && indices != nullptr) {
+    for (const Vec3f& v : mesh.vertices_m) vertices = std::copy(v.data(), v.data() + 3, vertices);
+    for (const auto& t : mesh.triangles) indices = std::copy(t.begin(), t.end(), indices);
+    rtcCommitGeometry(geometry);
+    rtcAttachGeometryByID(scene, geometry, 0);
+  }
+  rtcReleaseGeometry(geometry);
+}
+
+// A ray from `origin` along the unit `direction`, over [0, max_distance_m].
+RTCRay MakeRay(const Vec3& origin, const Vec3& direction, double max_distance_m) {
+  RTCRay ray{};
+  ray.org_x = static_cast<float>(origin.x());
+  ray.org_y = static_cast<float>(origin.y());
+  ray.org_z = static_cast<float>(origin.z());
+  ray.tnear = 0.0f;
+  ray.dir_x = static_cast<float>(direction.x());
+  ray.dir_y = static_cast<float>(direction.y());
+  ray.dir_z = static_cast<float>(direction.z());
+  ray.time = 0.0f;
+  ray.tfar = FloatAtMost(max_distance_m);
+  ray.mask = std::numeric_limits<unsigned>::max();
+  ray.id = 0;
+  ray.flags = 0;
+  return ray;
+}
+
+// A triangle's unit geometric normal, in double from the mesh, turned to face against `direction`.
+Vec3 FacingNormal(const TriangleMesh& mesh, std::uint32_t triangle, const Vec3& direction) {
+  const Vec3 a = mesh.Vertex(triangle, 0);
+  const Vec3 n = (mesh.Vertex(triangle, 1) - a).cross(mesh.Vertex(triangle, 2) - a).normalized();
+  return n.dot(direction) > 0.0 ? Vec3(-n) : n;
+}
+
+bool IsGround(const TriangleMesh& mesh, std::uint32_t triangle, double tolerance_m) {
+  if (tolerance_m < 0.0) return false;
+  for (int corner = 0; corner < 3; ++corner) {
+    if (std::abs(mesh.Vertex(triangle, corner).z()) > tolerance_m) return false;
+  }
+  return true;
+}
+
+struct OverlapQuery {
+  const TriangleMesh* mesh;
+  VerticalCylinder body;
+  double ground_tolerance_m;
+  bool found = false;
+};
+
+// Point-query callback for Overlaps: the exact test on each candidate, stopping at the first touch.
+bool OverlapCallback(RTCPointQueryFunctionArguments* args) {
+  auto* query = static_cast<OverlapQuery*>(args->userPtr);
+  if (query->found || IsGround(*query->mesh, args->primID, query->ground_tolerance_m)) return false;
+  const TriangleMesh& mesh = *query->mesh;
+  const std::uint32_t t = args->primID;
+  if (!TriangleTouchesVerticalCylinder(mesh.Vertex(t, 0), mesh.Vertex(t, 1), mesh.Vertex(t, 2),
+                                       query->body.center_m, query->body.radius_m, query->body.half_height_m)) {
+    return false;
+  }
+  query->found = true;
+  args->query->radius = 0.0f;  // prunes the rest of the traversal
+  return true;
+}
+
+struct ClosestQuery {
+  const TriangleMesh* mesh;
+  Vec3 point_m;
+  double best_m = std::numeric_limits<double>::infinity();
+};
+
+// Point-query callback for ClosestDistance: exact distance in double, then shrink the search sphere.
+bool ClosestCallback(RTCPointQueryFunctionArguments* args) {
+  auto* query = static_cast<ClosestQuery*>(args->userPtr);
+  const TriangleMesh& mesh = *query->mesh;
+  const std::uint32_t t = args->primID;
+  const Vec3 closest = ClosestPointOnTriangle(query->point_m, mesh.Vertex(t, 0), mesh.Vertex(t, 1), mesh.Vertex(t, 2));
+  const double distance = (closest - query->point_m).norm();
+  if (!(distance < query->best_m)) return false;
+  query->best_m = distance;
+  args->query->radius = std::min(args->query->radius, FloatAtLeast(distance + FloatRoundingPad(query->point_m)));
+  return true;
+}
+
+RTCPointQuery MakePointQuery(const Vec3& center, double radius_m) {
+  RTCPointQuery query{};
+  query.x = static_cast<float>(center.x());
+  query.y = static_cast<float>(center.y());
+  query.z = static_cast<float>(center.z());
+  query.time = 0.0f;
+  query.radius = FloatAtLeast(radius_m + FloatRoundingPad(center));
+  return query;
+}
+
+}  // namespace
+
+struct RayCaster::Impl {
+  explicit Impl(const TriangleMesh& source) : mesh(source) {}
+
+  TriangleMesh mesh;  // the callbacks' exact geometry and the source of normals
+  DevicePtr device;
+  ScenePtr scene;
+
+  // Builds the scene; returns the first device error ("" if none).
+  std::string Build() {
+    device.reset(rtcNewDevice(nullptr));
+    if (!device) return "Embree: cannot create a device (error " + std::to_string(rtcGetDeviceError(nullptr)) + ")";
+    std::string first_error;
+    rtcSetDeviceErrorFunction(device.get(), RecordError, &first_error);
+    scene.reset(rtcNewScene(device.get()));
+    if (scene) {
+      rtcSetSceneFlags(scene.get(), RTC_SCENE_FLAG_ROBUST);
+      rtcSetSceneBuildQuality(scene.get(), RTC_BUILD_QUALITY_HIGH);
+      if (!mesh.triangles.empty()) AttachTriangles(device.get(), scene.get(), mesh);
+      rtcCommitScene(scene.get());
+    }
+    // Queries never report errors through the callback: unhook it before `first_error` goes away.
+    rtcSetDeviceErrorFunction(device.get(), nullptr, nullptr);
+    return first_error;
+  }
+
+  // A miss for a zero or non-finite direction, like for a ray that meets nothing.
+  [[nodiscard]] RayHit Trace(const Ray& ray) const {
+    const double length = ray.direction.norm();
+    if (!(length > 0.0) || !std::isfinite(length)) return {};
+    const Vec3 direction = ray.direction / length;
+    RTCRayHit ray_hit{};
+    ray_hit.ray = MakeRay(ray.origin_m, direction, ray.max_distance_m);
+    ray_hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+    ray_hit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    rtcIntersect1(scene.get(), &context, &ray_hit);
+    if (ray_hit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {};
+    return RayHit{.hit = true,
+                  .distance_m = static_cast<double>(ray_hit.ray.tfar),
+                  .triangle = ray_hit.hit.primID,
+                  .normal_W = FacingNormal(mesh, ray_hit.hit.primID, direction)};
+  }
+
+  [[nodiscard]] bool Blocked(const Segment& segment, double end_margin_m) const {
+    const Vec3 delta = segment.to_m - segment.from_m;
+    const double length = delta.norm();
+    const double reach = length - end_margin_m;
+    if (!(reach > 0.0)) return false;
+    RTCRay ray = MakeRay(segment.from_m, delta / length, reach);
+    RTCIntersectContext context;
+    rtcInitIntersectContext(&context);
+    rtcOccluded1(scene.get(), &context, &ray);
+    return ray.tfar == -kInfinity;  // Embree's mark for an occluded ray
+  }
+};
+
+RayCaster::RayCaster(const TriangleMesh& mesh) {
+  const Status valid = mesh.Validate("ray caster mesh");
+  SI_CHECK(valid.ok(), valid.ok() ? "" : valid.error().message);
+  impl_ = std::make_unique<Impl>(mesh);
+  const std::string error = impl_->Build();
+  if (!error.empty()) throw std::runtime_error(error);
+}
+
+RayCaster::~RayCaster() = default;
+RayCaster::RayCaster(RayCaster&&) noexcept = default;
+RayCaster& RayCaster::operator=(RayCaster&&) noexcept = default;
+
+const TriangleMesh& RayCaster::mesh() const { return impl_->mesh; }
+
+RayHit RayCaster::FirstHit(const Ray& ray) const { return impl_->Trace(ray); }
+
+bool RayCaster::Occluded(const Segment& segment, double end_margin_m) const {
+  return impl_->Blocked(segment, end_margin_m);
+}
+
+void RayCaster::FirstHits(std::span<const Ray> rays, std::span<RayHit> hits) const {
+  SI_CHECK(rays.size() == hits.size(), "one hit per ray");
+  for (std::size_t i = 0; i < rays.size(); ++i) hits[i] = impl_->Trace(rays[i]);
+}
+
+void RayCaster::Occluded(std::span<const Segment> segments, std::span<std::uint8_t> occluded,
+                         double end_margin_m) const {
+  SI_CHECK(segments.size() == occluded.size(), "one answer per segment");
+  for (std::size_t i = 0; i < segments.size(); ++i) occluded[i] = impl_->Blocked(segments[i], end_margin_m) ? 1 : 0;
+}
+
+void RayCaster::FirstHitsParallel(std::span<const Ray> rays, std::span<RayHit> hits) const {
+  SI_CHECK(rays.size() == hits.size(), "one hit per ray");
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.size(), kParallelGrain),
+                    [&](const tbb::blocked_range<std::size_t>& chunk) {
+                      FirstHits(rays.subspan(chunk.begin(), chunk.size()), hits.subspan(chunk.begin(), chunk.size()));
+                    });
+}
+
+bool RayCaster::Overlaps(const VerticalCylinder& body, const OverlapOptions& options) const {
+  SI_CHECK(body.radius_m >= 0.0 && body.half_height_m >= 0.0, "a cylinder has non-negative sizes");
+  OverlapQuery query{.mesh = &impl_->mesh, .body = body, .ground_tolerance_m = options.ground_tolerance_m};
+  // The sphere around the centre through the rims contains the whole cylinder.
+  RTCPointQuery sphere = MakePointQuery(body.center_m, std::hypot(body.radius_m, body.half_height_m));
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(impl_->scene.get(), &sphere, &context, OverlapCallback, &query);
+  return query.found;
+}
+
+std::optional<double> RayCaster::ClosestDistance(const Vec3& p_W, double max_distance_m) const {
+  if (!(max_distance_m >= 0.0)) return std::nullopt;
+  ClosestQuery query{.mesh = &impl_->mesh, .point_m = p_W};
+  RTCPointQuery sphere = MakePointQuery(p_W, max_distance_m);
+  RTCPointQueryContext context;
+  rtcInitPointQueryContext(&context);
+  rtcPointQuery(impl_->scene.get(), &sphere, &context, ClosestCallback, &query);
+  if (query.best_m > max_distance_m) return std::nullopt;
+  return query.best_m;
+}
+
+}  // namespace si
