@@ -36,3 +36,4 @@ si_add_test(cli_tests
   cli/cli_test.cpp)
 target_compile_definitions(cli_tests PRIVATE SI_CLI_PATH="$<TARGET_FILE:swarm-inspect>")
 add_dependencies(cli_tests swarm-inspect)
+target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
