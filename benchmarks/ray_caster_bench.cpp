@@ -1,2 +1,131 @@
+// Lidar-like ray batches on the `towers` built-in mesh (caric-benchmark.md section 3): one VLP-16
+// scan is 16 beams over +-15 deg elevation x 440 azimuths = 7,040 rays of at most 50 m, cast from a
+// sensor about 15 m from the facade at mid-height. The scan plane is tilted about the sensor's x axis
+// as by the explorer's servo, so successive iterations sweep different parts of the building.
+
 #include <benchmark/benchmark.h>
+
+#include <cstdint>
+#include <stdexcept>
+#include <vector>
+
+#include "scenario/builtin/builtin.h"
+#include "world/ray_caster.h"
+
+namespace si {
+namespace {
+
+constexpr int kBeams = 16;
+constexpr int kAzimuths = 440;
+constexpr double kHalfFovDeg = 15.0;
+constexpr double kMaxRange_m = 50.0;
+constexpr double kStandOff_m = 15.0;
+// Servo tilts sampled over its -90..+90 deg sweep: one scan per tilt.
+constexpr int kTilts = 13;
+
+const TriangleMesh& TowersMesh() {
+  static const TriangleMesh mesh = [] {
+    auto spec = MakeBuiltinScenario("towers");
+    if (!spec) throw std::runtime_error(spec.error().message);
+    return spec->mesh;
+  }();
+  return mesh;
+}
+
+const RayCaster& Caster() {
+  static const RayCaster caster(TowersMesh());
+  return caster;
+}
+
+// 15 m in front of the facade that a ray from far out along -y meets, at mid-height.
+Vec3 SensorOrigin() {
+  const Aabb bounds = TowersMesh().Bounds();
+  const Vec3 center = 0.5 * (bounds.min_m + bounds.max_m);
+  const Vec3 far(center.x(), bounds.min_m.y() - 100.0, center.z());
+  const RayHit facade = Caster().FirstHit({.origin_m = far, .direction = Vec3::UnitY()});
+  if (!facade.hit) throw std::runtime_error("towers: no facade in front of the sensor");
+  return far + (facade.distance_m - kStandOff_m) * Vec3::UnitY();
+}
+
+// One scan per servo tilt: the VLP-16 pattern rotated about x by the tilt.
+std::vector<std::vector<Ray>> LidarScans() {
+  const Vec3 origin = SensorOrigin();
+  std::vector<std::vector<Ray>> scans;
+  for (int k = 0; k < kTilts; ++k) {
+    const double tilt = DegToRad(-90.0 + 180.0 * k / (kTilts - 1));
+    const Mat3 R = Eigen::AngleAxisd(tilt, Vec3::UnitX()).toRotationMatrix();
+    std::vector<Ray>& scan = scans.emplace_back();
+    for (int beam = 0; beam < kBeams; ++beam) {
+      const double elevation = DegToRad(-kHalfFovDeg + 2.0 * kHalfFovDeg * beam / (kBeams - 1));
+      for (int a = 0; a < kAzimuths; ++a) {
+        const double azimuth = 2.0 * kPi * a / kAzimuths;
+        const Vec3 d(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
+                     std::sin(elevation));
+        scan.push_back({.origin_m = origin, .direction = R * d, .max_distance_m = kMaxRange_m});
+      }
+    }
+  }
+  return scans;
+}
+
+// Line-of-sight segments from the sensor: to each lidar return (checked with the scoring's 2.5 cm
+// margin, so they are clear) or, for rays that miss, to the 50 m end of the beam.
+std::vector<std::vector<Segment>> SightLines(const std::vector<std::vector<Ray>>& scans) {
+  std::vector<std::vector<Segment>> lines;
+  for (const auto& scan : scans) {
+    std::vector<Segment>& out = lines.emplace_back();
+    for (const Ray& ray : scan) {
+      const RayHit hit = Caster().FirstHit(ray);
+      const double reach = hit.hit ? hit.distance_m : kMaxRange_m;
+      out.push_back({.from_m = ray.origin_m, .to_m = ray.origin_m + reach * ray.direction.normalized()});
+    }
+  }
+  return lines;
+}
+
+void SetRate(benchmark::State& state, std::size_t rays_per_iteration) {
+  const double rays = static_cast<double>(state.iterations()) * static_cast<double>(rays_per_iteration);
+  state.counters["rays_per_s"] = benchmark::Counter(rays, benchmark::Counter::kIsRate);
+}
+
+void BM_FirstHits(benchmark::State& state) {
+  const auto scans = LidarScans();
+  std::vector<RayHit> hits(scans.front().size());
+  std::size_t k = 0;
+  for (auto _ : state) {
+    Caster().FirstHits(scans[k++ % scans.size()], hits);
+    benchmark::DoNotOptimize(hits.data());
+  }
+  SetRate(state, hits.size());
+}
+
+void BM_FirstHitsParallel(benchmark::State& state) {
+  const auto scans = LidarScans();
+  std::vector<RayHit> hits(scans.front().size());
+  std::size_t k = 0;
+  for (auto _ : state) {
+    Caster().FirstHitsParallel(scans[k++ % scans.size()], hits);
+    benchmark::DoNotOptimize(hits.data());
+  }
+  SetRate(state, hits.size());
+}
+
+void BM_Occluded(benchmark::State& state) {
+  const auto lines = SightLines(LidarScans());
+  std::vector<std::uint8_t> occluded(lines.front().size());
+  std::size_t k = 0;
+  for (auto _ : state) {
+    Caster().Occluded(lines[k++ % lines.size()], occluded, 0.025);
+    benchmark::DoNotOptimize(occluded.data());
+  }
+  SetRate(state, occluded.size());
+}
+
+BENCHMARK(BM_FirstHits)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FirstHitsParallel)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Occluded)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace si
+
 BENCHMARK_MAIN();

@@ -66,12 +66,11 @@ class PcdParser {
     std::size_t offset = 0;
     std::size_t line_number = 0;
     while (offset < bytes_.size()) {
-      const std::size_t end = bytes_.find('\n', offset);
-      const std::size_t next = end == std::string_view::npos ? bytes_.size() : end + 1;
-      std::string_view line = bytes_.substr(offset, (end == std::string_view::npos ? bytes_.size() : end) - offset);
+      const std::size_t end = std::min(bytes_.find('\n', offset), bytes_.size());
+      std::string_view line = bytes_.substr(offset, end - offset);
       if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
       ++line_number;
-      offset = next;
+      offset = std::min(end + 1, bytes_.size());
       if (line.empty() || line.front() == '#') continue;
       const auto words = SplitWords(line);
       if (words.empty()) continue;
@@ -128,6 +127,11 @@ class PcdParser {
     if (!seen_.contains(key)) Fail(std::string("header has no ") + key + " line");
   }
 
+  // SIZE x COUNT == 4, without overflowing on absurd values.
+  static bool FourBytes(long long size, long long count) {
+    return size > 0 && size <= 4 && 4 % size == 0 && count == 4 / size;
+  }
+
   // The fields must be exactly CARIC's: six float32 values and 4 padding bytes, kRecordBytes a record.
   void CheckLayout() const {
     for (const char* key : {"VERSION", "FIELDS", "SIZE", "TYPE", "WIDTH", "HEIGHT", "POINTS"}) Require(key);
@@ -143,7 +147,8 @@ class PcdParser {
     }
     const auto check_count = [&](std::size_t got, const char* key) {
       if (got != kFields.size()) {
-        Fail(std::string(key) + " has " + std::to_string(got) + " entries, FIELDS has " + std::to_string(kFields.size()));
+        Fail(std::string(key) + " has " + std::to_string(got) + " entries, FIELDS has " +
+             std::to_string(kFields.size()));
       }
     };
     check_count(header_.sizes.size(), "SIZE");
@@ -157,7 +162,7 @@ class PcdParser {
           Fail("field " + field + " must be SIZE 4, TYPE F, COUNT 1 (float32), got SIZE " +
                std::to_string(header_.sizes[i]) + ", TYPE " + header_.types[i] + ", COUNT " + std::to_string(count));
         }
-      } else if ((header_.types[i] != "U" && header_.types[i] != "F") || header_.sizes[i] * count != 4) {
+      } else if ((header_.types[i] != "U" && header_.types[i] != "F") || !FourBytes(header_.sizes[i], count)) {
         Fail("padding field _ must be 4 bytes of TYPE U or F (SIZE x COUNT = 4), got SIZE " +
              std::to_string(header_.sizes[i]) + ", TYPE " + header_.types[i] + ", COUNT " + std::to_string(count));
       }
@@ -205,8 +210,9 @@ class PcdParser {
     const std::size_t available = bytes_.size() - begin;
     if (n > available / kRecordBytes) {
       Fail("data is " + std::to_string(available) + " bytes from offset " + std::to_string(begin) + ", but POINTS " +
-           std::to_string(n) + " needs " + std::to_string(n * kRecordBytes) + " (28 a point): the data ends at offset " +
-           std::to_string(bytes_.size()) + " inside point " + std::to_string(available / kRecordBytes));
+           std::to_string(n) + " needs " + std::to_string(n * kRecordBytes) +
+           " (28 a point): the data ends at offset " + std::to_string(bytes_.size()) + " inside point " +
+           std::to_string(available / kRecordBytes));
     }
     std::vector<InterestPoint> points(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -244,7 +250,8 @@ class PcdParser {
       offset = end + 1;
       ++line_number;
       if (line.empty()) continue;
-      const std::string where = "line " + std::to_string(line_number) + " (point " + std::to_string(points.size()) + ")";
+      const std::string where =
+          "line " + std::to_string(line_number) + " (point " + std::to_string(points.size()) + ")";
       if (points.size() == n) Fail(where + ": more point lines than POINTS " + std::to_string(n));
       const auto words = SplitWords(line);
       if (words.size() != per_line) {
@@ -253,7 +260,9 @@ class PcdParser {
       std::array<double, kFloatFields> v{};
       for (std::size_t k = 0; k < kFloatFields; ++k) {
         const auto value = ParseFiniteDouble(words[k]);
-        if (!value) Fail(where + ": field " + kFields[k] + " is '" + std::string(words[k]) + "', expected a finite number");
+        if (!value) {
+          Fail(where + ": field " + kFields[k] + " is '" + std::string(words[k]) + "', expected a finite number");
+        }
         // TYPE F: the value is a float32, as it would be in a binary file.
         v[k] = static_cast<double>(static_cast<float>(*value));
       }
@@ -304,10 +313,14 @@ std::string EncodeInterestPointsPcd(const std::vector<InterestPoint>& points) {
       "SIZE 4 4 4 4 4 4 4\n"
       "TYPE F F F F F F U\n"
       "COUNT 1 1 1 1 1 1 1\n"
-      "WIDTH " + n + "\n"
+      "WIDTH " +
+      n +
+      "\n"
       "HEIGHT 1\n"
       "VIEWPOINT 0 0 0 1 0 0 0\n"
-      "POINTS " + n + "\n"
+      "POINTS " +
+      n +
+      "\n"
       "DATA binary\n";
   out.reserve(out.size() + points.size() * kRecordBytes);
   const auto put = [&out](double value) {

@@ -5,6 +5,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
@@ -19,9 +20,12 @@ namespace {
 
 constexpr float kInfinity = std::numeric_limits<float>::infinity();
 
-// Rays per TBB task in FirstHitsParallel: large enough to amortise scheduling, small enough to
-// balance 7,040-ray lidar scans over a few cores.
-constexpr std::size_t kParallelGrain = 256;
+// Rays per Embree stream call (rtcIntersect1M / rtcOccluded1M), which packs them into SIMD packets.
+// Which of several triangles at the same distance a ray reports (a ray through a shared edge or
+// vertex) depends on its packet, so the batched and the parallel queries cut their input at the same
+// multiples of this: they hand Embree the same streams and give identical answers. A single FirstHit
+// may report another of the tied triangles.
+constexpr std::size_t kStreamSize = 256;
 
 // The largest float <= x (Embree's ranges are float; a double limit must never be exceeded).
 float FloatAtMost(double x) {
@@ -92,11 +96,68 @@ RTCRay MakeRay(const Vec3& origin, const Vec3& direction, double max_distance_m)
   return ray;
 }
 
+// A ray Embree skips (tnear > tfar): it neither hits nor is occluded.
+RTCRay InactiveRay() { return MakeRay(Vec3::Zero(), Vec3::UnitX(), -1.0); }
+bool IsInactive(const RTCRay& ray) { return ray.tnear > ray.tfar; }
+
+// The ray with its direction normalised (distances in metres); inactive for a zero or non-finite
+// direction or a negative range.
+RTCRayHit ToEmbree(const Ray& ray) {
+  const double length = ray.direction.norm();
+  const bool valid = length > 0.0 && std::isfinite(length) && ray.max_distance_m >= 0.0;
+  RTCRayHit ray_hit{};
+  ray_hit.ray = valid ? MakeRay(ray.origin_m, ray.direction / length, ray.max_distance_m) : InactiveRay();
+  ray_hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
+  ray_hit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
+  return ray_hit;
+}
+
+// The segment shortened by end_margin_m at its `to` end; inactive if nothing is left of it.
+RTCRay ToEmbree(const Segment& segment, double end_margin_m) {
+  const Vec3 delta = segment.to_m - segment.from_m;
+  const double length = delta.norm();
+  const double reach = length - end_margin_m;
+  return length > 0.0 && reach > 0.0 ? MakeRay(segment.from_m, delta / length, reach) : InactiveRay();
+}
+
+bool IsOccluded(const RTCRay& ray) { return ray.tfar == -kInfinity; }  // Embree's mark for a hit
+
 // A triangle's unit geometric normal, in double from the mesh, turned to face against `direction`.
 Vec3 FacingNormal(const TriangleMesh& mesh, std::uint32_t triangle, const Vec3& direction) {
   const Vec3 a = mesh.Vertex(triangle, 0);
   const Vec3 n = (mesh.Vertex(triangle, 1) - a).cross(mesh.Vertex(triangle, 2) - a).normalized();
   return n.dot(direction) > 0.0 ? Vec3(-n) : n;
+}
+
+RayHit FromEmbree(const RTCRayHit& ray_hit, const Ray& ray, const TriangleMesh& mesh) {
+  if (ray_hit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {};
+  return RayHit{.hit = true,
+                .distance_m = static_cast<double>(ray_hit.ray.tfar),
+                .triangle = ray_hit.hit.primID,
+                .normal_W = FacingNormal(mesh, ray_hit.hit.primID, ray.direction)};
+}
+
+// An intersection context for one query (contexts are per call: queries run concurrently).
+RTCIntersectContext MakeContext(RTCIntersectContextFlags flags) {
+  RTCIntersectContext context;
+  rtcInitIntersectContext(&context);
+  context.flags = flags;
+  return context;
+}
+
+// Calls kernel(first, count) on consecutive streams of at most kStreamSize items, in order or in
+// parallel over the TBB workers.
+template <class Kernel>
+void ForEachStream(std::size_t n, bool parallel, const Kernel& kernel) {
+  const std::size_t streams = (n + kStreamSize - 1) / kStreamSize;
+  const auto run = [&](std::size_t s) { kernel(s * kStreamSize, std::min(kStreamSize, n - s * kStreamSize)); };
+  if (!parallel) {
+    for (std::size_t s = 0; s < streams; ++s) run(s);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, streams), [&](const tbb::blocked_range<std::size_t>& range) {
+    for (std::size_t s = range.begin(); s != range.end(); ++s) run(s);
+  });
 }
 
 bool IsGround(const TriangleMesh& mesh, std::uint32_t triangle, double tolerance_m) {
@@ -185,35 +246,40 @@ struct RayCaster::Impl {
     return first_error;
   }
 
-  // A miss for a zero or non-finite direction, like for a ray that meets nothing.
   [[nodiscard]] RayHit Trace(const Ray& ray) const {
-    const double length = ray.direction.norm();
-    if (!(length > 0.0) || !std::isfinite(length)) return {};
-    const Vec3 direction = ray.direction / length;
-    RTCRayHit ray_hit{};
-    ray_hit.ray = MakeRay(ray.origin_m, direction, ray.max_distance_m);
-    ray_hit.hit.geomID = RTC_INVALID_GEOMETRY_ID;
-    ray_hit.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
+    RTCRayHit ray_hit = ToEmbree(ray);
+    if (IsInactive(ray_hit.ray)) return {};
+    RTCIntersectContext context = MakeContext(RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT);
     rtcIntersect1(scene.get(), &context, &ray_hit);
-    if (ray_hit.hit.geomID == RTC_INVALID_GEOMETRY_ID) return {};
-    return RayHit{.hit = true,
-                  .distance_m = static_cast<double>(ray_hit.ray.tfar),
-                  .triangle = ray_hit.hit.primID,
-                  .normal_W = FacingNormal(mesh, ray_hit.hit.primID, direction)};
+    return FromEmbree(ray_hit, ray, mesh);
   }
 
   [[nodiscard]] bool Blocked(const Segment& segment, double end_margin_m) const {
-    const Vec3 delta = segment.to_m - segment.from_m;
-    const double length = delta.norm();
-    const double reach = length - end_margin_m;
-    if (!(reach > 0.0)) return false;
-    RTCRay ray = MakeRay(segment.from_m, delta / length, reach);
-    RTCIntersectContext context;
-    rtcInitIntersectContext(&context);
+    RTCRay ray = ToEmbree(segment, end_margin_m);
+    if (IsInactive(ray)) return false;
+    RTCIntersectContext context = MakeContext(RTC_INTERSECT_CONTEXT_FLAG_INCOHERENT);
     rtcOccluded1(scene.get(), &context, &ray);
-    return ray.tfar == -kInfinity;  // Embree's mark for an occluded ray
+    return IsOccluded(ray);
+  }
+
+  // At most kStreamSize rays. Batches come from one sensor origin (lidar scans, camera lines of
+  // sight), hence Embree's coherent stream mode: on lidar scans of `towers` it runs about twice as
+  // fast as a loop of rtcIntersect1 (benchmarks/ray_caster_bench.cpp); on rays of scattered origins
+  // and directions it is slower.
+  void TraceStream(std::span<const Ray> rays, std::span<RayHit> hits) const {
+    std::array<RTCRayHit, kStreamSize> stream;
+    for (std::size_t i = 0; i < rays.size(); ++i) stream[i] = ToEmbree(rays[i]);
+    RTCIntersectContext context = MakeContext(RTC_INTERSECT_CONTEXT_FLAG_COHERENT);
+    rtcIntersect1M(scene.get(), &context, stream.data(), static_cast<unsigned>(rays.size()), sizeof(RTCRayHit));
+    for (std::size_t i = 0; i < rays.size(); ++i) hits[i] = FromEmbree(stream[i], rays[i], mesh);
+  }
+
+  void BlockedStream(std::span<const Segment> segments, std::span<std::uint8_t> occluded, double end_margin_m) const {
+    std::array<RTCRay, kStreamSize> stream;
+    for (std::size_t i = 0; i < segments.size(); ++i) stream[i] = ToEmbree(segments[i], end_margin_m);
+    RTCIntersectContext context = MakeContext(RTC_INTERSECT_CONTEXT_FLAG_COHERENT);
+    rtcOccluded1M(scene.get(), &context, stream.data(), static_cast<unsigned>(segments.size()), sizeof(RTCRay));
+    for (std::size_t i = 0; i < segments.size(); ++i) occluded[i] = IsOccluded(stream[i]) ? 1 : 0;
   }
 };
 
@@ -239,21 +305,24 @@ bool RayCaster::Occluded(const Segment& segment, double end_margin_m) const {
 
 void RayCaster::FirstHits(std::span<const Ray> rays, std::span<RayHit> hits) const {
   SI_CHECK(rays.size() == hits.size(), "one hit per ray");
-  for (std::size_t i = 0; i < rays.size(); ++i) hits[i] = impl_->Trace(rays[i]);
+  ForEachStream(rays.size(), false, [&](std::size_t first, std::size_t count) {
+    impl_->TraceStream(rays.subspan(first, count), hits.subspan(first, count));
+  });
 }
 
 void RayCaster::Occluded(std::span<const Segment> segments, std::span<std::uint8_t> occluded,
                          double end_margin_m) const {
   SI_CHECK(segments.size() == occluded.size(), "one answer per segment");
-  for (std::size_t i = 0; i < segments.size(); ++i) occluded[i] = impl_->Blocked(segments[i], end_margin_m) ? 1 : 0;
+  ForEachStream(segments.size(), false, [&](std::size_t first, std::size_t count) {
+    impl_->BlockedStream(segments.subspan(first, count), occluded.subspan(first, count), end_margin_m);
+  });
 }
 
 void RayCaster::FirstHitsParallel(std::span<const Ray> rays, std::span<RayHit> hits) const {
   SI_CHECK(rays.size() == hits.size(), "one hit per ray");
-  tbb::parallel_for(tbb::blocked_range<std::size_t>(0, rays.size(), kParallelGrain),
-                    [&](const tbb::blocked_range<std::size_t>& chunk) {
-                      FirstHits(rays.subspan(chunk.begin(), chunk.size()), hits.subspan(chunk.begin(), chunk.size()));
-                    });
+  ForEachStream(rays.size(), true, [&](std::size_t first, std::size_t count) {
+    impl_->TraceStream(rays.subspan(first, count), hits.subspan(first, count));
+  });
 }
 
 bool RayCaster::Overlaps(const VerticalCylinder& body, const OverlapOptions& options) const {
@@ -274,7 +343,7 @@ std::optional<double> RayCaster::ClosestDistance(const Vec3& p_W, double max_dis
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);
   rtcPointQuery(impl_->scene.get(), &sphere, &context, ClosestCallback, &query);
-  if (query.best_m > max_distance_m) return std::nullopt;
+  if (!std::isfinite(query.best_m) || query.best_m > max_distance_m) return std::nullopt;
   return query.best_m;
 }
 

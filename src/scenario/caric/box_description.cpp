@@ -38,9 +38,9 @@ class BoxParser {
     try {
       return ParseRoot(YAML::Load(std::string(text_)));
     } catch (const YAML::Exception& e) {
-      Fail((e.mark.is_null() ? std::string()
-                             : "line " + std::to_string(e.mark.line + 1) + ", column " +
-                                   std::to_string(e.mark.column + 1) + ": ") +
+      Fail((e.mark.is_null()
+                ? std::string()
+                : "line " + std::to_string(e.mark.line + 1) + ", column " + std::to_string(e.mark.column + 1) + ": ") +
            "malformed YAML: " + e.msg);
     }
   }
@@ -57,7 +57,9 @@ class BoxParser {
       const std::string key = key_node.Scalar();
       const auto index = BoxIndex(key);
       if (!index) Fail(LineOf(key_node) + "unknown top-level key '" + key + "', expected boxK (K a number)");
-      if (boxes.contains(*index)) Fail(LineOf(key_node) + "box '" + key + "': box index " + std::to_string(*index) + " appears twice");
+      if (boxes.contains(*index)) {
+        Fail(LineOf(key_node) + "box '" + key + "': box index " + std::to_string(*index) + " appears twice");
+      }
       boxes.emplace(*index, ParseBox(key, entry.second));
     }
     if (boxes.empty()) Fail("no boxK entries");

@@ -104,8 +104,8 @@ class LaunchParser {
     return args;
   }
 
-  std::string Text(const XMLElement* include, const std::map<std::string, std::string>& args,
-                   const std::string& key, const std::string& what) const {
+  std::string Text(const XMLElement* include, const std::map<std::string, std::string>& args, const std::string& key,
+                   const std::string& what) const {
     const auto it = args.find(key);
     if (it == args.end()) Fail(include->GetLineNum(), what + ": missing <arg name=\"" + key + "\" value=\"...\"/>");
     return std::string(Trim(it->second));
@@ -131,10 +131,11 @@ class LaunchParser {
     } else if (role == "photographer") {
       spawn.role = Role::kPhotographer;
     } else {
-      Fail(include->GetLineNum(), what + " '" + spawn.name + "': unknown role '" + role +
-                                      "', expected explorer or photographer");
+      Fail(include->GetLineNum(),
+           what + " '" + spawn.name + "': unknown role '" + role + "', expected explorer or photographer");
     }
-    spawn.position_m = Vec3(Number(include, args, "start_x", what), Number(include, args, "start_y", what), kUavSpawnZ_m);
+    spawn.position_m =
+        Vec3(Number(include, args, "start_x", what), Number(include, args, "start_y", what), kUavSpawnZ_m);
     spawn.yaw_rad = 0.0;
     if (!names_.insert(spawn.name).second) {
       Fail(include->GetLineNum(), what + ": namespace '" + spawn.name + "' is spawned twice");
@@ -155,8 +156,8 @@ class LaunchParser {
 
   void AddDuration(const XMLElement* param) {
     if (duration_line_) {
-      Fail(param->GetLineNum(), "a second mission_duration param (the first is at line " +
-                                    std::to_string(*duration_line_) + ")");
+      Fail(param->GetLineNum(),
+           "a second mission_duration param (the first is at line " + std::to_string(*duration_line_) + ")");
     }
     const char* text = param->Attribute("value");
     if (text == nullptr) Fail(param->GetLineNum(), "param mission_duration has no value attribute");

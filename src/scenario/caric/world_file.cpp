@@ -104,7 +104,8 @@ class WorldParser {
     for (const char* frame : {"frame", "relative_to"}) {
       const char* value = e->Attribute(frame);
       if (value != nullptr && *value != '\0') {
-        Fail(e->GetLineNum(), what + ": <pose " + frame + "=\"" + value + "\">: only poses relative to the parent are supported");
+        Fail(e->GetLineNum(),
+             what + ": <pose " + frame + "=\"" + value + "\">: only poses relative to the parent are supported");
       }
     }
     const std::string text = TextOf(e);
@@ -138,7 +139,8 @@ class WorldParser {
         const XMLElement* shape = geometry == nullptr ? nullptr : geometry->FirstChildElement();
         if (shape == nullptr) Fail(collision->GetLineNum(), what + ": a <collision> has no <geometry>");
         if (std::string_view(shape->Name()) != "mesh") {
-          Fail(shape->GetLineNum(), what + ": collision geometry <" + shape->Name() + "> is not supported, expected <mesh>");
+          Fail(shape->GetLineNum(),
+               what + ": collision geometry <" + shape->Name() + "> is not supported, expected <mesh>");
         }
         if (++meshes > 1) Fail(collision->GetLineNum(), what + ": a second collision mesh; one a model is supported");
         ReadMesh(shape, what, out);
@@ -210,7 +212,8 @@ Expected<TriangleMesh> LoadCaricWorldMesh(const std::filesystem::path& world_fil
     if (!mesh) return Error{what + ": " + mesh.error().message};
     const Vec3& rpy = model.roll_pitch_yaw_rad;
     // p_world = R(roll, pitch, yaw) * (scale .* p) + position.
-    merged.Append(mesh->Transformed(RotationFromYawPitchRoll(rpy.z(), rpy.y(), rpy.x()), model.position_m, model.scale));
+    merged.Append(
+        mesh->Transformed(RotationFromYawPitchRoll(rpy.z(), rpy.y(), rpy.x()), model.position_m, model.scale));
   }
   return merged;
 }
