@@ -65,10 +65,10 @@ void RecordError(void* user_ptr, RTCError code, const char* message) {
 void AttachTriangles(RTCDevice device, RTCScene scene, const TriangleMesh& mesh) {
   RTCGeometry geometry = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
   if (geometry == nullptr) return;  // the error callback has the reason
-  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.vertices_m.size()));
-  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
-      geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.triangles.size()));
+  auto* vertices = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                               3 * sizeof(float), mesh.vertices_m.size()));
+  auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
+                                                                 3 * sizeof(unsigned), mesh.triangles.size()));
   if (vertices != nullptr && indices != nullptr) {
     for (const Vec3f& v : mesh.vertices_m) vertices = std::copy(v.data(), v.data() + 3, vertices);
     for (const auto& t : mesh.triangles) indices = std::copy(t.begin(), t.end(), indices);
@@ -181,8 +181,8 @@ bool OverlapCallback(RTCPointQueryFunctionArguments* args) {
   if (query->found || IsGround(*query->mesh, args->primID, query->ground_tolerance_m)) return false;
   const TriangleMesh& mesh = *query->mesh;
   const std::uint32_t t = args->primID;
-  if (!TriangleTouchesVerticalCylinder(mesh.Vertex(t, 0), mesh.Vertex(t, 1), mesh.Vertex(t, 2),
-                                       query->body.center_m, query->body.radius_m, query->body.half_height_m)) {
+  if (!TriangleTouchesVerticalCylinder(mesh.Vertex(t, 0), mesh.Vertex(t, 1), mesh.Vertex(t, 2), query->body.center_m,
+                                       query->body.radius_m, query->body.half_height_m)) {
     return false;
   }
   query->found = true;

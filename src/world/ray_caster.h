@@ -60,7 +60,10 @@ class RayCaster {
   // True if the segment, shortened by `end_margin_m` at its `to` end, hits the mesh (any hit).
   [[nodiscard]] bool Occluded(const Segment& segment, double end_margin_m = 0.0) const;
 
-  // Batched versions: out[i] answers in[i]. Single thread (the calling one).
+  // Batched versions: out[i] answers in[i]. Single thread (the calling one). They use Embree's
+  // coherent stream API (about twice the speed of single calls on lidar scans). Hit/miss and distance
+  // always agree with the single calls; where a ray passes exactly through an edge shared by two
+  // triangles, which of them is reported may differ. Results are deterministic for the same input.
   void FirstHits(std::span<const Ray> rays, std::span<RayHit> hits) const;
   void Occluded(std::span<const Segment> segments, std::span<std::uint8_t> occluded,
                 double end_margin_m = 0.0) const;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace si {
 
@@ -90,8 +91,8 @@ Vec3 ClosestPointOnDegenerateTriangle(const Vec3& p, const Vec3& a, const Vec3& 
 
 }  // namespace
 
-std::optional<double> IntersectRayTriangle(const Vec3& origin, const Vec3& direction, const Vec3& a,
-                                           const Vec3& b, const Vec3& c) {
+std::optional<double> IntersectRayTriangle(const Vec3& origin, const Vec3& direction, const Vec3& a, const Vec3& b,
+                                           const Vec3& c) {
   const Vec3 e1 = b - a;
   const Vec3 e2 = c - a;
   const Vec3 p = direction.cross(e2);
@@ -146,14 +147,14 @@ Vec3 ClosestPointOnTriangle(const Vec3& p, const Vec3& a, const Vec3& b, const V
 
 // The part of the triangle inside the slab |z - center.z| <= half_height is a convex polygon (maybe a
 // point or a segment); it touches the cylinder iff its xy projection comes within `radius` of the axis.
-bool TriangleTouchesVerticalCylinder(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& center,
-                                     double radius, double half_height) {
+bool TriangleTouchesVerticalCylinder(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& center, double radius,
+                                     double half_height) {
   Polygon3 triangle;
   triangle.Add(a);
   triangle.Add(b);
   triangle.Add(c);
-  const Polygon3 slab = ClipToHalfSpace(ClipToHalfSpace(triangle, center.z() - half_height, 1.0),
-                                        center.z() + half_height, -1.0);
+  const Polygon3 slab =
+      ClipToHalfSpace(ClipToHalfSpace(triangle, center.z() - half_height, 1.0), center.z() + half_height, -1.0);
   if (slab.size == 0) return false;
 
   // The xy projection, relative to the axis point.

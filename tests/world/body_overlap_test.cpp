@@ -184,7 +184,8 @@ TEST(BodyOverlapTest, ExactTestAgreesWithDenseSampling) {
     double min_sampled = std::numeric_limits<double>::infinity();
     for (int i = 0; i <= kSubdivisions; ++i) {
       for (int j = 0; i + j <= kSubdivisions; ++j) {
-        const Vec3 p = a + (static_cast<double>(i) / kSubdivisions) * (b - a) + (static_cast<double>(j) / kSubdivisions) * (c - a);
+        const Vec3 p =
+            a + (static_cast<double>(i) / kSubdivisions) * (b - a) + (static_cast<double>(j) / kSubdivisions) * (c - a);
         min_sampled = std::min(min_sampled, DistanceToCylinder(p, center, radius, half_height));
       }
     }

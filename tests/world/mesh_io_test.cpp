@@ -70,10 +70,10 @@ TEST(StlTest, TooShortIsAnError) {
 TEST(StlTest, NanVertexInBinaryNamesOffset) {
   std::string bytes = EncodeBinaryStl(TwoTriangles());
   const float nan = std::numeric_limits<float>::quiet_NaN();
-  std::memcpy(bytes.data() + 84 + 50 + 12 + 12 + 4, &nan, 4);  // triangle 1, corner 1, y
+  std::memcpy(bytes.data() + 84 + 50 + 12 + 12 + 4, &nan, 4);  // triangle 1, corner 1 (starts at 158), y
   auto loaded = ParseStl(bytes, "nan.stl");
   ASSERT_FALSE(loaded.ok());
-  EXPECT_NE(loaded.error().message.find("byte offset 162"), std::string::npos) << loaded.error().message;
+  EXPECT_NE(loaded.error().message.find("byte offset 158"), std::string::npos) << loaded.error().message;
   EXPECT_NE(loaded.error().message.find("triangle 1"), std::string::npos);
 }
 
@@ -111,7 +111,8 @@ TEST(StlTest, AsciiErrorsNameTheLine) {
   ASSERT_FALSE(loaded.ok());
   EXPECT_NE(loaded.error().message.find("bad.stl: line 5"), std::string::npos) << loaded.error().message;
 
-  auto truncated = ParseStl(std::string(kAsciiStl).substr(0, 80), "cut.stl");
+  const std::string whole = kAsciiStl;
+  auto truncated = ParseStl(whole.substr(0, whole.find("    endloop")), "cut.stl");
   ASSERT_FALSE(truncated.ok());
   EXPECT_NE(truncated.error().message.find("end of the file"), std::string::npos) << truncated.error().message;
 }

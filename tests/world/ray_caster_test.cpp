@@ -36,7 +36,8 @@ OracleHit BruteForceFirstHit(const TriangleMesh& mesh, const Vec3& origin, const
                              double max_distance_m) {
   OracleHit best;
   for (std::uint32_t t = 0; t < mesh.TriangleCount(); ++t) {
-    const auto d = IntersectRayTriangle(origin, unit_direction, mesh.Vertex(t, 0), mesh.Vertex(t, 1), mesh.Vertex(t, 2));
+    const auto d =
+        IntersectRayTriangle(origin, unit_direction, mesh.Vertex(t, 0), mesh.Vertex(t, 1), mesh.Vertex(t, 2));
     if (!d || *d > max_distance_m) continue;
     if (*d < best.distance_m) {
       best.second_distance_m = best.distance_m;
@@ -51,7 +52,8 @@ OracleHit BruteForceFirstHit(const TriangleMesh& mesh, const Vec3& origin, const
 double BruteForceClosestDistance(const TriangleMesh& mesh, const Vec3& p) {
   double best = kInf;
   for (std::uint32_t t = 0; t < mesh.TriangleCount(); ++t) {
-    best = std::min(best, (ClosestPointOnTriangle(p, mesh.Vertex(t, 0), mesh.Vertex(t, 1), mesh.Vertex(t, 2)) - p).norm());
+    best =
+        std::min(best, (ClosestPointOnTriangle(p, mesh.Vertex(t, 0), mesh.Vertex(t, 1), mesh.Vertex(t, 2)) - p).norm());
   }
   return best;
 }
@@ -200,12 +202,12 @@ TEST(TriangleGeometryTest, RayTriangleByHand) {
 TEST(TriangleGeometryTest, ClosestPointByRegion) {
   const Vec3 a(0, 0, 0), b(2, 0, 0), c(0, 2, 0);
   EXPECT_TRUE(ClosestPointOnTriangle(Vec3(0.5, 0.5, 3), a, b, c).isApprox(Vec3(0.5, 0.5, 0)));  // face
-  EXPECT_TRUE(ClosestPointOnTriangle(Vec3(-1, -1, 1), a, b, c).isApprox(a));                     // vertex a
-  EXPECT_TRUE(ClosestPointOnTriangle(Vec3(3, -1, 0), a, b, c).isApprox(b));                      // vertex b
-  EXPECT_TRUE(ClosestPointOnTriangle(Vec3(-1, 5, 0), a, b, c).isApprox(c));                      // vertex c
-  EXPECT_TRUE(ClosestPointOnTriangle(Vec3(1, -3, 2), a, b, c).isApprox(Vec3(1, 0, 0)));          // edge ab
-  EXPECT_TRUE(ClosestPointOnTriangle(Vec3(-2, 1, 0), a, b, c).isApprox(Vec3(0, 1, 0)));          // edge ac
-  EXPECT_TRUE(ClosestPointOnTriangle(Vec3(2, 2, 0), a, b, c).isApprox(Vec3(1, 1, 0)));           // edge bc
+  EXPECT_TRUE(ClosestPointOnTriangle(Vec3(-1, -1, 1), a, b, c).isApprox(a));                    // vertex a
+  EXPECT_TRUE(ClosestPointOnTriangle(Vec3(3, -1, 0), a, b, c).isApprox(b));                     // vertex b
+  EXPECT_TRUE(ClosestPointOnTriangle(Vec3(-1, 5, 0), a, b, c).isApprox(c));                     // vertex c
+  EXPECT_TRUE(ClosestPointOnTriangle(Vec3(1, -3, 2), a, b, c).isApprox(Vec3(1, 0, 0)));         // edge ab
+  EXPECT_TRUE(ClosestPointOnTriangle(Vec3(-2, 1, 0), a, b, c).isApprox(Vec3(0, 1, 0)));         // edge ac
+  EXPECT_TRUE(ClosestPointOnTriangle(Vec3(2, 2, 0), a, b, c).isApprox(Vec3(1, 1, 0)));          // edge bc
   // A degenerate (collinear) triangle behaves as its longest edge.
   EXPECT_TRUE(ClosestPointOnTriangle(Vec3(1, 1, 0), a, b, Vec3(1, 0, 0)).isApprox(Vec3(1, 0, 0)));
 }
@@ -235,8 +237,10 @@ TEST(RayCasterTest, UnitSquareByHand) {
   EXPECT_FALSE(caster.FirstHit({.origin_m = Vec3(1.5, 0.25, 5), .direction = Vec3(0, 0, -1)}).hit);
   EXPECT_FALSE(caster.FirstHit({.origin_m = Vec3(0.25, 0.25, 5), .direction = Vec3::Zero()}).hit);
   // max_distance_m: 5 m away is out of reach of a 4.9 m ray.
-  EXPECT_FALSE(caster.FirstHit({.origin_m = Vec3(0.25, 0.25, 5), .direction = Vec3(0, 0, -1), .max_distance_m = 4.9}).hit);
-  EXPECT_TRUE(caster.FirstHit({.origin_m = Vec3(0.25, 0.25, 5), .direction = Vec3(0, 0, -1), .max_distance_m = 5.1}).hit);
+  EXPECT_FALSE(
+      caster.FirstHit({.origin_m = Vec3(0.25, 0.25, 5), .direction = Vec3(0, 0, -1), .max_distance_m = 4.9}).hit);
+  EXPECT_TRUE(
+      caster.FirstHit({.origin_m = Vec3(0.25, 0.25, 5), .direction = Vec3(0, 0, -1), .max_distance_m = 5.1}).hit);
 }
 
 TEST(RayCasterTest, OcclusionByHand) {
@@ -310,10 +314,10 @@ TEST(RayCasterTest, FirstHitMatchesBruteForce) {
       EXPECT_NEAR(got.normal_W.norm(), 1.0, 1e-12);
       EXPECT_LE(got.normal_W.dot(dir), 0.0);
     }
-    const bool agree = got.hit == want.hit &&
-                       (!got.hit || (std::abs(got.distance_m - want.distance_m) <= kDistanceTolerance_m &&
-                                     (got.triangle == want.triangle ||
-                                      want.second_distance_m - want.distance_m <= kDistanceTolerance_m)));
+    const bool agree =
+        got.hit == want.hit && (!got.hit || (std::abs(got.distance_m - want.distance_m) <= kDistanceTolerance_m &&
+                                             (got.triangle == want.triangle ||
+                                              want.second_distance_m - want.distance_m <= kDistanceTolerance_m)));
     if (agree) continue;
     ++exempt;
     EXPECT_TRUE(Ambiguous(scene.mesh, ray.origin_m, dir, ray.max_distance_m))

@@ -14,9 +14,10 @@
 namespace si::builtin {
 namespace {
 
-// A straight square lattice girder: four chords at the corners of its section and one diagonal
-// brace per panel on each side face, alternating in direction (a Warren pattern). Braces end on the
-// chord axes, inside the chords.
+// A straight rectangular lattice girder: four chords at the corners of its section and one diagonal
+// brace per panel on each side face, all parallel within a face (single lacing). Braces end on the
+// chord axes, inside the chords, and no two braces share a node: braces of one face lie in one
+// plane, and braces meeting at a node would overlap with coinciding faces.
 struct LatticeSection {
   double width_m;  // between chord axes, across the girder
   double depth_m;  // between chord axes, along the girder's "up"
@@ -114,11 +115,8 @@ void AddLattice(std::vector<Part>& parts, const Vec3& start, const Vec3& along, 
   const double panel = length_m / static_cast<double>(panels);
   for (const auto& face : faces) {
     for (int j = 0; j < panels; ++j) {
-      const Vec3 near = static_cast<double>(j) * panel * along;
-      const Vec3 far = near + panel * along;
-      const bool rising = j % 2 == 0;
-      const Vec3 from = (rising ? face.a : face.b) + near;
-      const Vec3 to = (rising ? face.b : face.a) + far;
+      const Vec3 from = face.a + static_cast<double>(j) * panel * along;
+      const Vec3 to = face.b + static_cast<double>(j + 1) * panel * along;
       parts.push_back({Frustum::Beam(from, to, section.brace_m, section.brace_m, face.normal)});
     }
   }
