@@ -36,3 +36,11 @@ add_library(si_scenario
   scenario/builtin/hangar.cpp)
 add_library(si::scenario ALIAS si_scenario)
 target_link_libraries(si_scenario PUBLIC si::world PRIVATE yaml-cpp tinyxml2::tinyxml2 fmt::fmt si_options)
+
+add_library(si_sim
+  sim/gimbal.cpp
+  sim/lidar.cpp
+  sim/scoring.cpp
+  sim/vehicle.cpp)
+add_library(si::sim ALIAS si_sim)
+target_link_libraries(si_sim PUBLIC si::scenario PRIVATE TBB::tbb si_options)

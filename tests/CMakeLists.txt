@@ -37,3 +37,10 @@ si_add_test(cli_tests
 target_compile_definitions(cli_tests PRIVATE SI_CLI_PATH="$<TARGET_FILE:swarm-inspect>")
 add_dependencies(cli_tests swarm-inspect)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
+
+si_add_test(sim_tests
+  sim/gimbal_test.cpp
+  sim/lidar_test.cpp
+  sim/scoring_test.cpp
+  sim/vehicle_test.cpp)
+target_link_libraries(sim_tests PRIVATE si::sim)

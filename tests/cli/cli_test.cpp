@@ -13,14 +13,14 @@
 namespace si {
 namespace {
 
-struct Run {
+struct CliRun {
   int exit_code = -1;
   std::string out;  // stdout and stderr together
 };
 
-Run RunCli(const std::string& arguments) {
+CliRun RunCli(const std::string& arguments) {
   const std::string command = std::string(SI_CLI_PATH) + " " + arguments + " 2>&1";
-  Run run;
+  CliRun run;
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return run;
   std::array<char, 4096> buffer{};
@@ -38,7 +38,7 @@ int CountLines(const std::string& text) {
 }
 
 TEST(CliTest, ScenarioListNamesBuiltinsAndCaric) {
-  const Run run = RunCli("scenario list");
+  const CliRun run = RunCli("scenario list");
   EXPECT_EQ(run.exit_code, 0) << run.out;
   for (const char* name : {"towers", "cranes", "hangar", "mbs", "crane"}) {
     EXPECT_NE(run.out.find(name), std::string::npos) << name;
@@ -46,7 +46,7 @@ TEST(CliTest, ScenarioListNamesBuiltinsAndCaric) {
 }
 
 TEST(CliTest, InfoJsonHasTheDocumentedKeys) {
-  const Run run = RunCli("scenario info --scenario hangar --json");
+  const CliRun run = RunCli("scenario info --scenario hangar --json");
   ASSERT_EQ(run.exit_code, 0) << run.out;
   const auto json = nlohmann::json::parse(run.out);
   for (const char* key : {"triangles", "boxes", "interest_points", "vehicles", "time_limit_s", "r_des_mm_per_px"}) {
@@ -58,7 +58,7 @@ TEST(CliTest, InfoJsonHasTheDocumentedKeys) {
 }
 
 TEST(CliTest, DefaultScenarioIsTowers) {
-  const Run run = RunCli("scenario info");
+  const CliRun run = RunCli("scenario info");
   ASSERT_EQ(run.exit_code, 0) << run.out;
   EXPECT_NE(run.out.find("scenario towers"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("interest points"), std::string::npos);
@@ -68,7 +68,7 @@ TEST(CliTest, BadInputIsOneLineAndExitCode2) {
   for (const char* args : {"scenario info --scenario castle", "scenario info --scenario mbs",
                            "scenario info --caric /nonexistent/folder --scenario mbs", "scenario info --bogus",
                            "scenario frobnicate", "launch", "scenario export towers"}) {
-    const Run run = RunCli(args);
+    const CliRun run = RunCli(args);
     EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.out;
     EXPECT_EQ(CountLines(run.out), 1) << args << "\n" << run.out;
   }
@@ -77,7 +77,7 @@ TEST(CliTest, BadInputIsOneLineAndExitCode2) {
 TEST(CliTest, BadScenarioFileNamesTheFile) {
   testing::TempDir dir;
   const auto path = dir.Write("broken.yaml", "format_version: 1\nname: x\n");
-  const Run run = RunCli("scenario info --scenario " + path.string());
+  const CliRun run = RunCli("scenario info --scenario " + path.string());
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.out.find("broken.yaml"), std::string::npos) << run.out;
   EXPECT_NE(run.out.find("missing required key 'meshes'"), std::string::npos) << run.out;
@@ -85,11 +85,11 @@ TEST(CliTest, BadScenarioFileNamesTheFile) {
 
 TEST(CliTest, ExportWritesFilesThatInfoReads) {
   testing::TempDir dir;
-  const Run exported = RunCli("scenario export hangar --out " + (dir / "out").string());
+  const CliRun exported = RunCli("scenario export hangar --out " + (dir / "out").string());
   ASSERT_EQ(exported.exit_code, 0) << exported.out;
-  const Run info = RunCli("scenario info --json --scenario " + (dir / "out" / "hangar.yaml").string());
+  const CliRun info = RunCli("scenario info --json --scenario " + (dir / "out" / "hangar.yaml").string());
   ASSERT_EQ(info.exit_code, 0) << info.out;
-  const Run builtin = RunCli("scenario info --json --scenario hangar");
+  const CliRun builtin = RunCli("scenario info --json --scenario hangar");
   auto a = nlohmann::json::parse(info.out);
   auto b = nlohmann::json::parse(builtin.out);
   a.erase("source");

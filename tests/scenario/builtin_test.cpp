@@ -6,12 +6,18 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
+#include <memory>
+#include <ostream>
 #include <set>
+#include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "world/ray_caster.h"
+#include "world/triangle_geometry.h"
 
 namespace si {
 namespace {
@@ -25,15 +31,19 @@ struct Expectation {
   std::size_t photographers;
   double time_limit_s;
   double r_des_mm_per_px;
+  double max_blocked_fraction;  // of points whose normal ray meets the mesh within 0.5 m
 };
 
 // CARIC's published sizes (caric-benchmark.md section 7) are mbs 3,973 points / 4 boxes, crane
 // 4,935 / 15, hangar 1,615 / 4.
 const Expectation kExpectations[] = {
-    {"towers", 3700, 4300, 4, 2, 3, 1800.0, 2.0},
-    {"cranes", 4500, 5500, 15, 2, 3, 180.0, 1.5},
-    {"hangar", 1400, 1800, 4, 1, 2, 180.0, 1.0},
+    {"towers", 3700, 4300, 4, 2, 3, 1800.0, 2.0, 0.01},
+    {"cranes", 4500, 5500, 15, 2, 3, 180.0, 1.5, 0.2},
+    {"hangar", 1400, 1800, 4, 1, 2, 180.0, 1.0, 0.01},
 };
+
+// gtest prints a parameter that fails by this.
+void PrintTo(const Expectation& e, std::ostream* os) { *os << e.name; }
 
 std::shared_ptr<const Scenario> BuildOrDie(const std::string& name, const BuiltinOptions& options = {}) {
   auto spec = MakeBuiltinScenario(name, options);
@@ -45,23 +55,19 @@ std::shared_ptr<const Scenario> BuildOrDie(const std::string& name, const Builti
 
 // The winding number of the mesh around q, counted along a ray: +1 for each face crossed from its
 // back (leaving a solid), -1 for each crossed from its front. The solids are closed and wound outward,
-// so this is the number of solids holding q. The ray rises, so it never meets the ground at z = 0.
-int WindingNumber(const RayCaster& caster, const Vec3& q) {
+// so this is the number of solids holding q. Every triangle is tested (no first-hit stepping, which
+// would skip a second face crossed a hair later where two solids' faces meet). The ray rises, so it
+// never meets the ground at z = 0.
+int WindingNumber(const TriangleMesh& mesh, const Vec3& q) {
   const Vec3 direction = Vec3(0.2113, 0.3347, 0.9181).normalized();  // off every axis and face
-  constexpr double kStep_m = 1e-4;                                    // past the face just crossed
-  constexpr int kMaxCrossings = 10000;
-  const TriangleMesh& mesh = caster.mesh();
   int winding = 0;
-  Vec3 origin = q;
-  for (int i = 0; i < kMaxCrossings; ++i) {
-    const RayHit hit = caster.FirstHit(Ray{origin, direction});
-    if (!hit.hit) return winding;
-    const Vec3 a = mesh.Vertex(hit.triangle, 0);
-    const Vec3 wound_normal = (mesh.Vertex(hit.triangle, 1) - a).cross(mesh.Vertex(hit.triangle, 2) - a);
-    winding += wound_normal.dot(direction) > 0.0 ? 1 : -1;
-    origin += (hit.distance_m + kStep_m) * direction;
+  for (std::uint32_t t = 0; t < mesh.TriangleCount(); ++t) {
+    const Vec3 a = mesh.Vertex(t, 0);
+    const Vec3 b = mesh.Vertex(t, 1);
+    const Vec3 c = mesh.Vertex(t, 2);
+    if (!IntersectRayTriangle(q, direction, a, b, c)) continue;
+    winding += (b - a).cross(c - a).dot(direction) > 0.0 ? 1 : -1;
   }
-  ADD_FAILURE() << "ray from " << q.transpose() << " crosses more than " << kMaxCrossings << " faces";
   return winding;
 }
 
@@ -119,26 +125,95 @@ TEST_P(BuiltinScenarioTest, PointsAreExactInFloat) {
 // trailing edge) at the 5 cm that points keep from their face's edges.
 TEST_P(BuiltinScenarioTest, NormalsAreUnitAndPointOutward) {
   constexpr double kProbe_m = 0.005;
-  const RayCaster caster(scenario_->mesh());
   for (const auto& p : scenario_->interest_points()) {
     ASSERT_NEAR(p.normal_W.norm(), 1.0, 1e-6) << "point " << p.id;
-    ASSERT_GE(WindingNumber(caster, p.position_m - kProbe_m * p.normal_W), 1)
+    ASSERT_GE(WindingNumber(scenario_->mesh(), p.position_m - kProbe_m * p.normal_W), 1)
         << "behind point " << p.id << " at " << p.position_m.transpose() << " n " << p.normal_W.transpose();
-    ASSERT_EQ(WindingNumber(caster, p.position_m + kProbe_m * p.normal_W), 0)
+    ASSERT_EQ(WindingNumber(scenario_->mesh(), p.position_m + kProbe_m * p.normal_W), 0)
         << "in front of point " << p.id << " at " << p.position_m.transpose() << " n " << p.normal_W.transpose();
   }
 }
 
-// Points face open space: a camera can look at them along their normal. Lattice braces leave their
-// chords at an angle and overhang the chord faces next to the joints, so a few rays meet a brace
-// within half a metre.
+// Points face open space: a camera can look at them along their normal. In the cranes' lattices the
+// chord faces look along the lattice faces, across braces, and braces overhang the chords next to
+// their joints, so many rays meet a brace within half a metre; elsewhere almost none do.
 TEST_P(BuiltinScenarioTest, PointsFaceOpenSpace) {
   const RayCaster caster(scenario_->mesh());
   std::size_t blocked = 0;
   for (const auto& p : scenario_->interest_points()) {
     if (caster.FirstHit(Ray{p.position_m + 0.02 * p.normal_W, p.normal_W, 0.5}).hit) ++blocked;
   }
-  EXPECT_LE(static_cast<double>(blocked), 0.05 * static_cast<double>(scenario_->interest_points().size()));
+  EXPECT_LE(static_cast<double>(blocked),
+            GetParam().max_blocked_fraction * static_cast<double>(scenario_->interest_points().size()));
+}
+
+// The overlap area of two coplanar triangles with unit normal n: triangle b clipped by each edge of a
+// (Sutherland-Hodgman) in a 2-D frame of their plane.
+double CoplanarOverlapArea(const std::array<Vec3, 3>& a, const std::array<Vec3, 3>& b, const Vec3& n) {
+  const Vec3 u = n.unitOrthogonal();
+  const Vec3 v = n.cross(u);
+  using Point = Eigen::Vector2d;
+  const auto flat = [&](const std::array<Vec3, 3>& t) {
+    std::vector<Point> out;
+    for (const auto& p : t) out.emplace_back(p.dot(u), p.dot(v));
+    return out;
+  };
+  const auto cross = [](const Point& p, const Point& q) { return p.x() * q.y() - p.y() * q.x(); };
+  const auto area = [&](const std::vector<Point>& polygon) {
+    double twice = 0.0;
+    for (std::size_t i = 0; i < polygon.size(); ++i) twice += cross(polygon[i], polygon[(i + 1) % polygon.size()]);
+    return 0.5 * twice;
+  };
+  std::vector<Point> clip = flat(a);
+  if (area(clip) < 0.0) std::reverse(clip.begin(), clip.end());
+  std::vector<Point> polygon = flat(b);
+  for (std::size_t i = 0; i < clip.size() && !polygon.empty(); ++i) {
+    const Point e0 = clip[i];
+    const Point edge = clip[(i + 1) % clip.size()] - e0;
+    const auto side = [&](const Point& p) { return cross(edge, p - e0); };  // > 0: inside (left)
+    std::vector<Point> kept;
+    for (std::size_t j = 0; j < polygon.size(); ++j) {
+      const Point& p = polygon[j];
+      const Point& q = polygon[(j + 1) % polygon.size()];
+      if (side(p) >= 0.0) kept.push_back(p);
+      if ((side(p) >= 0.0) != (side(q) >= 0.0)) kept.push_back(p + (q - p) * (side(p) / (side(p) - side(q))));
+    }
+    polygon = std::move(kept);
+  }
+  return polygon.size() < 3 ? 0.0 : std::abs(area(polygon));
+}
+
+// Solids overlap at joints but no two faces coincide: coinciding faces make which one a ray reports
+// arbitrary. The ground is left out: the towers' slabs stand on the ground quad.
+TEST_P(BuiltinScenarioTest, NoTwoFacesCoincide) {
+  const TriangleMesh& mesh = scenario_->mesh();
+  struct Flat {
+    std::array<Vec3, 3> corners;
+    Vec3 normal;
+    Aabb bounds;
+  };
+  std::vector<Flat> triangles;
+  for (std::uint32_t t = 0; t < mesh.TriangleCount(); ++t) {
+    Flat f{{mesh.Vertex(t, 0), mesh.Vertex(t, 1), mesh.Vertex(t, 2)}, Vec3::Zero(), Aabb{}};
+    if (std::all_of(f.corners.begin(), f.corners.end(), [](const Vec3& p) { return std::abs(p.z()) < 0.05; })) continue;
+    f.normal = (f.corners[1] - f.corners[0]).cross(f.corners[2] - f.corners[0]).normalized();
+    for (const auto& p : f.corners) f.bounds.Extend(p);
+    triangles.push_back(f);
+  }
+  for (std::size_t i = 0; i < triangles.size(); ++i) {
+    const Flat& a = triangles[i];
+    for (std::size_t j = i + 1; j < triangles.size(); ++j) {
+      const Flat& b = triangles[j];
+      if (std::abs(a.normal.dot(b.normal)) < 1.0 - 1e-6) continue;
+      if (std::abs(a.normal.dot(b.corners[0] - a.corners[0])) > 1e-3) continue;
+      if ((a.bounds.max_m.array() < b.bounds.min_m.array()).any() ||
+          (b.bounds.max_m.array() < a.bounds.min_m.array()).any()) {
+        continue;
+      }
+      EXPECT_LT(CoplanarOverlapArea(a.corners, b.corners, a.normal), 1e-4)
+          << "triangles at " << a.corners[0].transpose() << " and " << b.corners[0].transpose();
+    }
+  }
 }
 
 TEST_P(BuiltinScenarioTest, SpawnsAreClearAndSeeTheGcs) {

@@ -36,8 +36,9 @@ struct TowerCraneLayout {
   double mast_height_m;
   double jib_length_m;
 };
-// Both stand north of the spawns (spawns lie within x -2..58, y -13..25); crane B's jib slews over
-// crane A's jib tip 20 m higher, clear of it in plan.
+// Both stand north and east of the spawns (spawns lie within x -2..58, y -13..25; the gantry crane
+// south of them; every spawn is 20 m or more from the structures). Crane B's jib passes 4.5 m
+// beyond crane A's jib tip in plan, 20 m higher.
 constexpr TowerCraneLayout kCraneA{20.0, 50.0, 0.0, 60.0, 45.0};
 constexpr TowerCraneLayout kCraneB{95.0, 25.0, 135.0, 80.0, 50.0};
 
@@ -53,15 +54,17 @@ constexpr double kCounterJibLength_m = 15.0;
 constexpr double kHeadBase_m = 2.0;  // tower head: a tapered square post above the slewing unit
 constexpr double kHeadHeight_m = 7.0;
 constexpr double kHeadTopScale = 0.25;
-constexpr double kHeadEmbed_m = 0.3;
+constexpr double kHeadEmbed_m = 0.4;  // into the slewing unit, below the jib's top chords
 constexpr double kTieSection_m = 0.12;     // pendant ties from the head to the jibs
+constexpr double kTieEmbed_m = 0.3;        // into the head's top
 constexpr double kTieJibFraction = 2.0 / 3.0;  // where along the jib the ties hold it
 constexpr double kTieEndInset_m = 1.0;         // counter-jib ties end this far from its end
 constexpr double kCabLength_m = 2.2;           // along the jib
 constexpr double kCabWidth_m = 2.0;
 constexpr double kCabHeight_m = 2.2;
 constexpr double kCabEmbed_m = 0.2;  // into the slewing unit's side
-constexpr double kCabCentreX_m = 1.0;  // on the jib's side of the axis, clear of the jib (which is inboard)
+// The cab hangs on the slewing unit's +y side beside the jib root (the jib spans |y| < 0.9 m).
+constexpr double kCabCentreX_m = 1.0;
 constexpr double kCabCentreAboveTop_m = 0.9;
 constexpr double kCounterweightLength_m = 2.4;
 constexpr double kCounterweightWidth_m = 2.4;
@@ -127,54 +130,51 @@ std::span<const Part> PartsFrom(const std::vector<Part>& parts, std::size_t firs
   return std::span(parts).subspan(first);
 }
 
-// The corners of a box whose axes are R, in the frame (origin, R).
-std::pair<Vec3, Vec3> LocalExtent(const OrientedBox& box, const Vec3& origin, const Mat3& R) {
-  const Vec3 centre = R.transpose() * (box.center_m - origin);
-  return {centre - 0.5 * box.size_m, centre + 0.5 * box.size_m};
+// A tower crane's frame: origin at the mast foot, x along the jib, z up.
+struct CraneFrame {
+  Vec3 origin;
+  Mat3 R;
+  [[nodiscard]] Vec3 At(double x, double y, double z) const { return origin + R * Vec3(x, y, z); }
+  // The corners of a box whose axes are R, in this frame.
+  [[nodiscard]] std::pair<Vec3, Vec3> Extent(const OrientedBox& box) const {
+    const Vec3 centre = R.transpose() * (box.center_m - origin);
+    return {centre - 0.5 * box.size_m, centre + 0.5 * box.size_m};
+  }
+  // The box with corners lo and hi in this frame.
+  [[nodiscard]] OrientedBox Box(const Vec3& lo, const Vec3& hi) const {
+    OrientedBox box;
+    box.R_world_box = R;
+    box.center_m = At(0.5 * (lo.x() + hi.x()), 0.5 * (lo.y() + hi.y()), 0.5 * (lo.z() + hi.z()));
+    box.size_m = hi - lo;
+    return box;
+  }
+};
+
+double HeadBottom(double mast_top_m) {
+  return mast_top_m - kSlewingBelowTop_m + kSlewingHeight_m - kHeadEmbed_m;
 }
 
-// A box in a crane's frame from its local corner extents.
-OrientedBox FrameBox(const Vec3& origin, const Mat3& R, const Vec3& local_min, const Vec3& local_max) {
-  OrientedBox box;
-  box.R_world_box = R;
-  box.center_m = origin + R * (0.5 * (local_min + local_max));
-  box.size_m = local_max - local_min;
-  return box;
-}
-
-void AddTowerCrane(const TowerCraneLayout& layout, std::vector<Part>& parts, std::vector<OrientedBox>& boxes) {
-  const Mat3 R = RotationZ(DegToRad(layout.yaw_deg));
-  const Vec3 origin(layout.x_m, layout.y_m, 0.0);
-  const auto at = [&](double x, double y, double z) { return Vec3(origin + R * Vec3(x, y, z)); };
-  const Vec3 x_axis = R.col(0);
-  const Vec3 y_axis = R.col(1);
-  const double top = layout.mast_height_m;
-
-  // Foundation (not inspected) and mast.
-  parts.push_back({Frustum::Cuboid(at(0, 0, 0.5 * FoundationSize().z()), FoundationSize(), R), false});
+// Foundation (not inspected), mast, slewing unit, cab and tower head, with the mast boxes: 20 m
+// segments around the mast, the top one also holding the slewing unit, cab and head.
+void AddMastAndTop(const CraneFrame& frame, double top, std::vector<Part>& parts, std::vector<OrientedBox>& boxes) {
+  const Vec3 x_axis = frame.R.col(0);
+  parts.push_back({Frustum::Cuboid(frame.At(0, 0, 0.5 * FoundationSize().z()), FoundationSize(), frame.R), false});
   const std::size_t mast_first = parts.size();
-  AddLattice(parts, at(0, 0, kMastFoot_m), Vec3::UnitZ(), x_axis, top - kMastFoot_m, kMastSection);
-  const OrientedBox mast_box = EnclosingBox(PartsFrom(parts, mast_first), R, kBoxMargin_m);
+  AddLattice(parts, frame.At(0, 0, kMastFoot_m), Vec3::UnitZ(), x_axis, top - kMastFoot_m, kMastSection);
+  const auto [mast_lo, mast_hi] = frame.Extent(EnclosingBox(PartsFrom(parts, mast_first), frame.R, kBoxMargin_m));
 
-  // Slewing unit, cab on its side, tower head on top.
   const std::size_t top_first = parts.size();
   const double slewing_bottom = top - kSlewingBelowTop_m;
-  const double slewing_top = slewing_bottom + kSlewingHeight_m;
-  parts.push_back({Frustum::Cuboid(at(0, 0, 0.5 * (slewing_bottom + slewing_top)),
-                                   Vec3(kSlewingSide_m, kSlewingSide_m, kSlewingHeight_m), R)});
-  parts.push_back({Frustum::Cuboid(at(kCabCentreX_m, 0.5 * (kSlewingSide_m + kCabWidth_m) - kCabEmbed_m,
-                                      top + kCabCentreAboveTop_m),
-                                   Vec3(kCabLength_m, kCabWidth_m, kCabHeight_m), R)});
-  const double head_bottom = slewing_top - kHeadEmbed_m;
-  const Vec3 head_top = at(0, 0, head_bottom + kHeadHeight_m);
-  parts.push_back({Frustum(RegularPolygon(at(0, 0, head_bottom), Vec3::UnitZ(), x_axis,
+  parts.push_back({Frustum::Cuboid(frame.At(0, 0, slewing_bottom + 0.5 * kSlewingHeight_m),
+                                   Vec3(kSlewingSide_m, kSlewingSide_m, kSlewingHeight_m), frame.R)});
+  parts.push_back({Frustum::Cuboid(frame.At(kCabCentreX_m, 0.5 * (kSlewingSide_m + kCabWidth_m) - kCabEmbed_m,
+                                            top + kCabCentreAboveTop_m),
+                                   Vec3(kCabLength_m, kCabWidth_m, kCabHeight_m), frame.R)});
+  parts.push_back({Frustum(RegularPolygon(frame.At(0, 0, HeadBottom(top)), Vec3::UnitZ(), x_axis,
                                           kHeadBase_m * std::numbers::sqrt2 / 2.0, 4),
                            Vec3(0, 0, kHeadHeight_m), kHeadTopScale)});
-  const OrientedBox top_box = EnclosingBox(PartsFrom(parts, top_first), R, kBoxMargin_m);
+  const auto [top_lo, top_hi] = frame.Extent(EnclosingBox(PartsFrom(parts, top_first), frame.R, kBoxMargin_m));
 
-  // Mast boxes: 20 m segments around the mast; the top one also holds the slewing unit, cab and head.
-  const auto [mast_lo, mast_hi] = LocalExtent(mast_box, origin, R);
-  const auto [top_lo, top_hi] = LocalExtent(top_box, origin, R);
   const int segments = static_cast<int>(std::lround(top / kMastBoxSegment_m));
   for (int k = 0; k < segments; ++k) {
     const bool last = k == segments - 1;
@@ -182,40 +182,53 @@ void AddTowerCrane(const TowerCraneLayout& layout, std::vector<Part>& parts, std
     Vec3 hi = last ? mast_hi.cwiseMax(top_hi) : mast_hi;
     lo.z() = static_cast<double>(k) * kMastBoxSegment_m;
     if (!last) hi.z() = lo.z() + kMastBoxSegment_m;
-    boxes.push_back(FrameBox(origin, R, lo, hi));
+    boxes.push_back(frame.Box(lo, hi));
   }
+}
 
-  // Jib along +x, ties from the head to its top chords.
+// Jib along +x and counter-jib along -x with the counterweight under its end, each with its box, and
+// the pendant ties from the head to their top chords.
+void AddJibs(const CraneFrame& frame, const TowerCraneLayout& layout, std::vector<Part>& parts,
+             std::vector<OrientedBox>& boxes) {
+  const Vec3 x_axis = frame.R.col(0);
+  const Vec3 y_axis = frame.R.col(1);
+  const double top = layout.mast_height_m;
+  // Ties run from inside the head's top. Their sections are set up by the vertical: ties sharing
+  // the head end and lying in one plane would otherwise have coinciding faces.
+  const Vec3 tie_start = frame.At(0, 0, HeadBottom(top) + kHeadHeight_m - kTieEmbed_m);
+  const auto add_tie = [&](const Vec3& chord_point) {
+    parts.push_back({Frustum::Beam(tie_start, chord_point, kTieSection_m, kTieSection_m, Vec3::UnitZ())});
+  };
+
   const double jib_centre_z = top + kJibBottomAboveTop_m + 0.5 * kJibSection.depth_m;
   const std::size_t jib_first = parts.size();
-  AddLattice(parts, at(kJibRoot_m, 0, jib_centre_z), x_axis, y_axis, layout.jib_length_m, kJibSection);
-  boxes.push_back(EnclosingBox(PartsFrom(parts, jib_first), R, kBoxMargin_m));
+  AddLattice(parts, frame.At(kJibRoot_m, 0, jib_centre_z), x_axis, y_axis, layout.jib_length_m, kJibSection);
+  boxes.push_back(EnclosingBox(PartsFrom(parts, jib_first), frame.R, kBoxMargin_m));
   const double jib_top_z = jib_centre_z + 0.5 * kJibSection.depth_m;
   const double tie_x = kJibRoot_m + kTieJibFraction * layout.jib_length_m;
-  for (double side : {-1.0, 1.0}) {
-    parts.push_back({Frustum::Beam(head_top - Vec3(0, 0, kHeadEmbed_m),
-                                   at(tie_x, side * 0.5 * kJibSection.width_m, jib_top_z), kTieSection_m,
-                                   kTieSection_m, y_axis)});
-  }
+  for (double side : {-1.0, 1.0}) add_tie(frame.At(tie_x, side * 0.5 * kJibSection.width_m, jib_top_z));
 
-  // Counter-jib along -x with the counterweight under its end, and its ties.
   const double counter_centre_z = top + kJibBottomAboveTop_m + 0.5 * kCounterJibSection.depth_m;
   const std::size_t counter_first = parts.size();
-  AddLattice(parts, at(-kJibRoot_m, 0, counter_centre_z), -x_axis, -y_axis, kCounterJibLength_m,
+  AddLattice(parts, frame.At(-kJibRoot_m, 0, counter_centre_z), -x_axis, -y_axis, kCounterJibLength_m,
              kCounterJibSection);
   const double counter_end = kJibRoot_m + kCounterJibLength_m;
   const double weight_top = top + kJibBottomAboveTop_m + kCounterweightAboveChord_m;
-  parts.push_back({Frustum::Cuboid(at(-(counter_end - kCounterweightInset_m - 0.5 * kCounterweightLength_m), 0,
-                                      weight_top - 0.5 * kCounterweightHeight_m),
-                                   Vec3(kCounterweightLength_m, kCounterweightWidth_m, kCounterweightHeight_m), R)});
-  boxes.push_back(EnclosingBox(PartsFrom(parts, counter_first), R, kBoxMargin_m));
+  parts.push_back({Frustum::Cuboid(frame.At(-(counter_end - kCounterweightInset_m - 0.5 * kCounterweightLength_m), 0,
+                                            weight_top - 0.5 * kCounterweightHeight_m),
+                                   Vec3(kCounterweightLength_m, kCounterweightWidth_m, kCounterweightHeight_m),
+                                   frame.R)});
+  boxes.push_back(EnclosingBox(PartsFrom(parts, counter_first), frame.R, kBoxMargin_m));
   const double counter_top_z = counter_centre_z + 0.5 * kCounterJibSection.depth_m;
   for (double side : {-1.0, 1.0}) {
-    parts.push_back({Frustum::Beam(head_top - Vec3(0, 0, kHeadEmbed_m),
-                                   at(-(counter_end - kTieEndInset_m), side * 0.5 * kCounterJibSection.width_m,
-                                      counter_top_z),
-                                   kTieSection_m, kTieSection_m, y_axis)});
+    add_tie(frame.At(-(counter_end - kTieEndInset_m), side * 0.5 * kCounterJibSection.width_m, counter_top_z));
   }
+}
+
+void AddTowerCrane(const TowerCraneLayout& layout, std::vector<Part>& parts, std::vector<OrientedBox>& boxes) {
+  const CraneFrame frame{Vec3(layout.x_m, layout.y_m, 0.0), RotationZ(DegToRad(layout.yaw_deg))};
+  AddMastAndTop(frame, layout.mast_height_m, parts, boxes);
+  AddJibs(frame, layout, parts, boxes);
 }
 
 void AddGantryCrane(std::vector<Part>& parts, std::vector<OrientedBox>& boxes) {

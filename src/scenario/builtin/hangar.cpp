@@ -11,7 +11,7 @@ namespace si::builtin {
 namespace {
 
 // The aircraft points its nose to -x along the line y = kAxisY, north of the spawns (spawns lie
-// within x -17..16, y -35..11; the nearer wing tip is ~25 m from them).
+// within x -17..16, y -35..11; the nose, the nearest part, is 37 m from the nearest spawn).
 constexpr double kAxisY_m = 45.0;
 constexpr double kAxisZ_m = 5.0;  // fuselage axis height: belly 2 m above the ground
 constexpr double kFuselageRadius_m = 3.0;
@@ -28,22 +28,23 @@ constexpr double kTailTipX_m = 75.0;
 constexpr double kTailRiseZ_m = 1.5;  // the tail cone sweeps up towards the fin
 constexpr double kTailTipScale = 0.2;
 
-// A tapered lifting surface: a hexagonal aerofoil at the root (inside the fuselage) moved by `reach`
-// to a tip scaled by tip_scale.
+// A tapered lifting surface: a hexagonal aerofoil at the root (inside the fuselage) and its copy
+// scaled by tip_scale and moved by the tip offset. Lateral values are for the +y side; the -y side
+// mirrors them.
 struct SurfaceLayout {
-  double root_leading_edge_x_m;
-  double root_offset_m;  // root plane from the fuselage axis (y for wings, z for the fin)
-  double root_height_m;  // z of the root chord line (wings), unused by the fin
+  double leading_edge_x_m;
+  double root_y_m;  // root plane from the fuselage axis
+  double root_z_m;
   double chord_m;
   double thickness_m;
-  double sweep_m;     // tip centre behind the root centre, along x
-  double span_m;      // root plane to tip plane
-  double dihedral_m;  // tip rise (wings)
+  double tip_dx_m;  // sweep
+  double tip_dy_m;  // span
+  double tip_dz_m;  // dihedral (wings, stabilisers) or height (fin)
   double tip_scale;
 };
 constexpr SurfaceLayout kWing{28.0, 0.5, 3.5, 12.0, 1.2, 12.0, 29.5, 2.0, 0.3};
 constexpr SurfaceLayout kStabiliser{64.5, 0.3, 6.0, 6.0, 0.5, 5.0, 10.5, 1.0, 0.4};
-constexpr SurfaceLayout kFin{61.5, 6.8, 0.0, 10.0, 0.8, 7.0, 13.2, 0.0, 0.45};
+constexpr SurfaceLayout kFin{61.5, 0.0, 6.8, 10.0, 0.8, 7.0, 0.0, 13.2, 0.45};  // top at 20 m
 
 // Engines hang under the wings on pylons; spanwise position from the fuselage axis.
 constexpr double kEngineY_m = 10.0;
@@ -76,7 +77,8 @@ constexpr double kHangarBackY_m = 150.0;
 constexpr double kHangarHeight_m = 25.0;
 constexpr double kWallThickness_m = 0.5;
 constexpr double kRoofOverhang_m = 0.3;  // the roof overlaps the walls' tops; no faces coincide
-constexpr double kBackWallInset_m = 0.2;
+constexpr double kBackWallInset_m = 0.2;  // into the side walls, in from the back
+constexpr double kBackWallDrop_m = 0.1;   // its top below the side walls' tops
 
 constexpr double kBoxMargin_m = 1.5;
 // Spacing of the interest-point grid: ~1,600 points over the aircraft's ~2,400 m² inside the boxes.
@@ -95,17 +97,11 @@ std::vector<Vec3> Aerofoil(const Vec3& leading_edge, double chord_m, double thic
           leading_edge + 0.15 * chord_m * x - t};
 }
 
-// A wing or stabiliser on one side (side = +1: +y).
-Part LiftingSurface(const SurfaceLayout& s, double side) {
-  const Vec3 root(s.root_leading_edge_x_m, kAxisY_m + side * s.root_offset_m, s.root_height_m);
-  return {Frustum(Aerofoil(root, s.chord_m, s.thickness_m, Vec3::UnitZ()),
-                  Vec3(s.sweep_m, side * s.span_m, s.dihedral_m), s.tip_scale)};
-}
-
-Part Fin() {
-  const Vec3 root(kFin.root_leading_edge_x_m, kAxisY_m, kFin.root_offset_m);
-  return {Frustum(Aerofoil(root, kFin.chord_m, kFin.thickness_m, Vec3::UnitY()), Vec3(kFin.sweep_m, 0, kFin.span_m),
-                  kFin.tip_scale)};
+// A lifting surface on one side (side = +1: +y), its aerofoil thickness along thickness_axis.
+Part LiftingSurface(const SurfaceLayout& s, double side, const Vec3& thickness_axis) {
+  const Vec3 root(s.leading_edge_x_m, kAxisY_m + side * s.root_y_m, s.root_z_m);
+  return {Frustum(Aerofoil(root, s.chord_m, s.thickness_m, thickness_axis),
+                  Vec3(s.tip_dx_m, side * s.tip_dy_m, s.tip_dz_m), s.tip_scale)};
 }
 
 // Nose cone, barrel, tail cone.
@@ -140,7 +136,10 @@ void AddGearLeg(std::vector<Part>& parts, double x, double y, double head_z, con
 
 // Side walls, back wall (between the side walls) and roof (over all of them).
 void AddHangar(std::vector<Part>& parts) {
-  const double wall_height = kHangarHeight_m - 0.5 * kWallThickness_m;  // tops inside the roof slab
+  // Wall tops end inside the roof slab, the back wall's lower than the side walls' so that the tops
+  // do not coincide where the walls overlap.
+  const double wall_height = kHangarHeight_m - 0.5 * kWallThickness_m;
+  const double back_wall_height = wall_height - kBackWallDrop_m;
   const double depth = kHangarBackY_m - kHangarFrontY_m;
   const double mid_y = 0.5 * (kHangarFrontY_m + kHangarBackY_m);
   for (double x : {kHangarMinX_m + 0.5 * kWallThickness_m, kHangarMaxX_m - 0.5 * kWallThickness_m}) {
@@ -149,8 +148,9 @@ void AddHangar(std::vector<Part>& parts) {
   }
   const double inner_width = kHangarMaxX_m - kHangarMinX_m - 2.0 * (kWallThickness_m - kBackWallInset_m);
   parts.push_back({Frustum::Cuboid(Vec3(0.5 * (kHangarMinX_m + kHangarMaxX_m),
-                                        kHangarBackY_m - kBackWallInset_m - 0.5 * kWallThickness_m, 0.5 * wall_height),
-                                   Vec3(inner_width, kWallThickness_m, wall_height)),
+                                        kHangarBackY_m - kBackWallInset_m - 0.5 * kWallThickness_m,
+                                        0.5 * back_wall_height),
+                                   Vec3(inner_width, kWallThickness_m, back_wall_height)),
                    false});
   parts.push_back({Frustum::Cuboid(Vec3(0.5 * (kHangarMinX_m + kHangarMaxX_m), mid_y,
                                         kHangarHeight_m - 0.5 * kWallThickness_m),
@@ -171,13 +171,13 @@ ScenarioSpec MakeHangarScenario(double point_spacing_m) {
   boxes.push_back(EnclosingBox(parts, I, kBoxMargin_m));
   for (double side : {-1.0, 1.0}) {
     const std::size_t first = parts.size();
-    parts.push_back(LiftingSurface(kWing, side));
+    parts.push_back(LiftingSurface(kWing, side, Vec3::UnitZ()));
     AddEngine(parts, side);
     boxes.push_back(EnclosingBox(std::span(parts).subspan(first), I, kBoxMargin_m));
   }
   const std::size_t tail_first = parts.size();
-  parts.push_back(Fin());
-  for (double side : {-1.0, 1.0}) parts.push_back(LiftingSurface(kStabiliser, side));
+  parts.push_back(LiftingSurface(kFin, 1.0, Vec3::UnitY()));
+  for (double side : {-1.0, 1.0}) parts.push_back(LiftingSurface(kStabiliser, side, Vec3::UnitZ()));
   boxes.push_back(EnclosingBox(std::span(parts).subspan(tail_first), I, kBoxMargin_m));
 
   AddGearLeg(parts, kNoseGearX_m, kAxisY_m, kNoseStrutHeadZ_m, NoseWheelsSize());

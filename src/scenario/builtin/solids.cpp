@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <limits>
+#include <utility>
 
 #include "core/check.h"
 
@@ -155,8 +158,8 @@ Frustum Frustum::Cuboid(const Vec3& center_m, const Vec3& size_m, const Mat3& R_
 Frustum Frustum::Beam(const Vec3& from_m, const Vec3& to_m, double width_m, double depth_m, const Vec3& width_axis) {
   const Vec3 along = (to_m - from_m).normalized();
   const Vec3 across = (width_axis - width_axis.dot(along) * along).normalized();
-  const Vec3 third = along.cross(across);
   SI_CHECK(across.allFinite(), "the width axis must not be parallel to the beam");
+  const Vec3 third = along.cross(across);
   std::vector<Vec3> base;
   for (const auto& [sw, sd] : {std::pair{-1.0, -1.0}, {1.0, -1.0}, {1.0, 1.0}, {-1.0, 1.0}}) {
     base.push_back(from_m + 0.5 * sw * width_m * across + 0.5 * sd * depth_m * third);

@@ -14,7 +14,7 @@ namespace si::builtin {
 namespace {
 
 // Building placement: north-east of the spawn area (spawns lie within x -2..58, y -13..25), so the
-// closest spawn is ~10 m from the nearest wall and every spawn sees the GCS across open ground.
+// nearest spawn is 38 m from the building and every spawn sees the GCS across open ground.
 constexpr double kCentreX_m = 75.0;
 constexpr double kCentreY_m = 50.0;
 constexpr double kTowerPitchX_m = 28.0;                        // between tower centres

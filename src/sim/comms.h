@@ -1,0 +1,45 @@
+#pragma once
+// Line-of-sight communication (caric-benchmark.md section 6): six antenna points per node at ±a along
+// the world axes (a = 0.2 m explorers, 0.1 m others; the −z point kept at z ≥ 0.1); two alive nodes are
+// linked if any of the 36 segments between their antenna points is clear of the mesh and of the other
+// vehicles' bodies. Recomputed at 50 Hz by the simulator.
+
+#include <array>
+#include <span>
+#include <vector>
+
+#include "world/ray_caster.h"
+
+namespace si::sim {
+
+struct CommNode {
+  Vec3 position_m = Vec3::Zero();
+  double antenna_offset_m = 0.1;
+  bool alive = true;
+  VerticalCylinder body;  // blocks other nodes' links; radius 0 for none
+};
+
+std::array<Vec3, 6> AntennaPoints(const Vec3& position_m, double antenna_offset_m);
+
+// True if the segment passes through the closed cylinder.
+bool SegmentTouchesCylinder(const Segment& segment, const VerticalCylinder& body);
+
+class Topology {
+ public:
+  // Recomputes every pair. With `unlimited`, every pair of alive nodes is linked.
+  void Update(const RayCaster& caster, std::span<const CommNode> nodes, bool unlimited);
+
+  [[nodiscard]] bool Linked(std::size_t a, std::size_t b) const { return links_[a * count_ + b] != 0; }
+  [[nodiscard]] std::size_t size() const { return count_; }
+  // Linked pairs (a < b), in increasing order.
+  [[nodiscard]] std::vector<std::pair<std::uint16_t, std::uint16_t>> Pairs() const;
+  // Rays cast by the last Update (for the time profile).
+  [[nodiscard]] std::size_t last_ray_count() const { return last_rays_; }
+
+ private:
+  std::size_t count_ = 0;
+  std::vector<std::uint8_t> links_;
+  std::size_t last_rays_ = 0;
+};
+
+}  // namespace si::sim

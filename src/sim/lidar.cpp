@@ -1,0 +1,74 @@
+#include "sim/lidar.h"
+
+#include <cmath>
+
+#include "core/check.h"
+
+namespace si::sim {
+
+Lidar::Lidar(const LidarConfig& config) : config_(config) {
+  SI_CHECK(config_.beams >= 1 && config_.azimuth_samples >= 1, "lidar needs at least one beam and one azimuth");
+  SI_CHECK(config_.tilt_amplitude_deg > 0.0 && config_.tilt_rate_dps > 0.0, "lidar servo amplitude and rate > 0");
+  // Azimuth-major order (all beams of one azimuth together, as the VLP-16 fires them): neighbouring
+  // rays are close in direction, which the caster's coherent stream API prefers.
+  const int beams = config_.beams;
+  beam_directions_S_.reserve(static_cast<std::size_t>(RaysPerScan()));
+  for (int a = 0; a < config_.azimuth_samples; ++a) {
+    const double azimuth = 2.0 * kPi * a / config_.azimuth_samples;
+    for (int b = 0; b < beams; ++b) {
+      // Evenly spaced from −half to +half range: −15°, −13°, …, +15° for the VLP-16.
+      const double elevation =
+          beams == 1 ? 0.0
+                     : DegToRad(config_.elevation_half_range_deg * (2.0 * b / (beams - 1) - 1.0));
+      beam_directions_S_.emplace_back(std::cos(elevation) * std::cos(azimuth),
+                                      std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
+    }
+  }
+}
+
+double Lidar::TiltAt(double time_s) const {
+  // Triangle wave of amplitude A at the servo rate: 0 → +A → 0 → −A → 0, period 4A/rate (8 s).
+  const double amplitude = config_.tilt_amplitude_deg;
+  double phase = std::fmod(time_s * config_.tilt_rate_dps, 4.0 * amplitude);  // degrees travelled, [0, 4A)
+  if (phase < 0.0) phase += 4.0 * amplitude;
+  double tilt_deg = phase;
+  if (phase > 3.0 * amplitude) {
+    tilt_deg = phase - 4.0 * amplitude;
+  } else if (phase > amplitude) {
+    tilt_deg = 2.0 * amplitude - phase;
+  }
+  return DegToRad(tilt_deg);
+}
+
+void Lidar::BuildRays(const Mat3& R_world_body, const Vec3& p_world_body, double time_s,
+                      std::vector<Ray>& rays) const {
+  // The servo turns the sensor about the body x axis; the sensor sits at mount_B in the body frame.
+  const Mat3 R_world_sensor = R_world_body * Eigen::AngleAxisd(TiltAt(time_s), Vec3::UnitX()).toRotationMatrix();
+  const Vec3 origin_W = p_world_body + R_world_body * config_.mount_B_m;
+  rays.resize(beam_directions_S_.size());
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    rays[i] = {.origin_m = origin_W,
+               .direction = R_world_sensor * beam_directions_S_[i],
+               .max_distance_m = config_.max_range_m};
+  }
+}
+
+void Lidar::Scan(const RayCaster& caster, const Mat3& R_world_body, const Vec3& p_world_body, double time_s,
+                 LidarScan& scan) const {
+  std::vector<Ray> rays;
+  BuildRays(R_world_body, p_world_body, time_s, rays);
+  std::vector<RayHit> hits(rays.size());
+  caster.FirstHits(rays, hits);
+
+  scan.time_s = time_s;
+  scan.origin_W_m = p_world_body + R_world_body * config_.mount_B_m;
+  scan.points_W_m.clear();
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    const RayHit& hit = hits[i];
+    if (!hit.hit || !(hit.distance_m > config_.min_range_m && hit.distance_m < config_.max_range_m)) continue;
+    // The directions are unit vectors (rotated unit beams), so the distance is along them directly.
+    scan.points_W_m.push_back(rays[i].origin_m + hit.distance_m * rays[i].direction);
+  }
+}
+
+}  // namespace si::sim

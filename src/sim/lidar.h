@@ -1,0 +1,54 @@
+#pragma once
+// The explorers' rotating VLP-16 (caric-benchmark.md section 3): 16 beams over ±15° elevation, 440
+// azimuths, 10 Hz, returns kept for 0.9 m < r < 50 m, on a servo 0.2 m above the body centre tilting
+// about the body x axis in a triangle wave between −90° and +90° at 45°/s (8 s period).
+
+#include <span>
+#include <vector>
+
+#include "core/math.h"
+#include "world/ray_caster.h"
+
+namespace si::sim {
+
+struct LidarConfig {
+  int beams = 16;
+  double elevation_half_range_deg = 15.0;
+  int azimuth_samples = 440;
+  double min_range_m = 0.9;
+  double max_range_m = 50.0;
+  Vec3 mount_B_m = Vec3(0.0, 0.0, 0.2);
+  double tilt_amplitude_deg = 90.0;
+  double tilt_rate_dps = 45.0;
+};
+
+// A scan as delivered to the explorer's planner: world-frame points and the exact sensor origin.
+struct LidarScan {
+  double time_s = 0.0;
+  Vec3 origin_W_m = Vec3::Zero();
+  std::vector<Vec3> points_W_m;
+};
+
+class Lidar {
+ public:
+  explicit Lidar(const LidarConfig& config = {});
+
+  // Servo tilt at time t (triangle wave starting at 0 and rising).
+  [[nodiscard]] double TiltAt(double time_s) const;
+
+  // The beam rays of one scan from a body pose (R_world_body, p_world_body) at time t.
+  void BuildRays(const Mat3& R_world_body, const Vec3& p_world_body, double time_s, std::vector<Ray>& rays) const;
+
+  // Casts one scan (single thread) and keeps returns in (min_range, max_range).
+  void Scan(const RayCaster& caster, const Mat3& R_world_body, const Vec3& p_world_body, double time_s,
+            LidarScan& scan) const;
+
+  [[nodiscard]] const LidarConfig& config() const { return config_; }
+  [[nodiscard]] int RaysPerScan() const { return config_.beams * config_.azimuth_samples; }
+
+ private:
+  LidarConfig config_;
+  std::vector<Vec3> beam_directions_S_;  // unit vectors in the sensor frame before the servo tilt
+};
+
+}  // namespace si::sim

@@ -1,0 +1,56 @@
+#pragma once
+// The planner contract. Every vehicle and the GCS runs one Planner object. Each planner tick it gets an
+// Observation — only what that node senses and hears — and returns a PlannerOutput. A planner never
+// sees the mesh, the interest points or the other vehicles' true states; time comes in the observation.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/gimbal.h"
+#include "sim/lidar.h"
+#include "sim/messages.h"
+#include "sim/vehicle.h"
+#include "world/oriented_box.h"
+
+namespace si::sim {
+
+enum class NodeRole { kGcs, kExplorer, kPhotographer };
+const char* NodeRoleName(NodeRole role);
+
+struct RosterEntry {
+  std::string name;
+  NodeRole role = NodeRole::kExplorer;
+};
+
+struct Observation {
+  double time_s = 0.0;          // simulated time since the simulation started
+  double mission_time_s = 0.0;  // since the mission clock started (0 before)
+  double time_limit_s = 0.0;
+  std::string name;
+  NodeRole role = NodeRole::kExplorer;
+  bool alive = true;
+  VehicleState state;  // own state (the GCS: its position only)
+  GimbalState gimbal;
+  std::vector<LidarScan> scans;  // new scans since the last tick (explorers)
+  std::vector<Message> inbox;    // messages delivered since the last tick
+  const std::vector<OrientedBox>* boxes = nullptr;    // the inspection boxes, known to all from the start
+  const std::vector<RosterEntry>* roster = nullptr;   // every node of the mission, GCS first
+};
+
+struct PlannerOutput {
+  std::optional<Setpoint> setpoint;      // none: keep the last one (it times out after 0.1 s)
+  std::optional<GimbalCommand> gimbal;   // none: keep the last one (it times out after 0.1 s)
+  std::vector<Message> outbox;           // `from` is filled in by the simulator
+};
+
+class Planner {
+ public:
+  virtual ~Planner() = default;
+  // How often Tick is called; a multiple of the 2.5 ms physics step is used (rounded).
+  [[nodiscard]] virtual double TickPeriod_s() const { return 0.1; }
+  virtual PlannerOutput Tick(const Observation& observation) = 0;
+};
+
+}  // namespace si::sim

@@ -1,0 +1,68 @@
+#pragma once
+// What a mission produces. Everything but the wall-time fields is deterministic for the same inputs.
+
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/math.h"
+
+namespace si::sim {
+
+struct CollisionEvent {
+  double time_s = 0.0;
+  std::string vehicle;
+  std::string other;  // "structure", "gcs" or another vehicle's name
+  Vec3 position_m = Vec3::Zero();
+};
+
+struct VehicleResult {
+  std::string name;
+  std::string role;
+  bool alive = true;
+  double distance_m = 0.0;
+  std::size_t comm_bytes_sent = 0;
+  std::size_t messages_sent = 0;
+  std::size_t rejected_setpoints = 0;  // NaN/Inf setpoints ignored (the vehicle held)
+  std::string planner_error;           // what the planner threw, if it did (it was then stopped)
+  Vec3 final_position_m = Vec3::Zero();
+  double best_record_sum = 0.0;        // Σ of this vehicle's own best captures (uploaded or not)
+};
+
+// Wall-clock seconds per part of the step loop.
+struct TimeProfile {
+  double lidar_s = 0.0;
+  double capture_s = 0.0;
+  double topology_s = 0.0;
+  double collision_s = 0.0;
+  double planner_s = 0.0;
+  double rest_s = 0.0;
+  std::size_t lidar_rays = 0;
+  std::size_t capture_rays = 0;
+  std::size_t topology_rays = 0;
+};
+
+struct MissionResult {
+  std::string scenario;
+  std::string strategy;
+  std::string fleet;
+  std::uint64_t seed = 0;
+  std::string comm_mode;
+  double time_limit_s = 0.0;
+  double mission_start_s = 0.0;  // simulated time at which the mission clock started
+  double score = 0.0;            // Σ of the GCS record, frozen at the time limit
+  double max_score = 0.0;        // number of interest points
+  std::size_t points_detected = 0;
+  std::vector<CollisionEvent> collisions;
+  std::size_t vehicles_alive = 0;
+  std::size_t comm_bytes = 0;
+  std::vector<std::pair<double, double>> timeline;  // (mission time s, score), 1 Hz
+  std::vector<VehicleResult> vehicles;
+  std::vector<std::string> warnings;
+  // Not deterministic:
+  double wall_time_s = 0.0;
+  double real_time_factor = 0.0;
+  TimeProfile profile;
+};
+
+}  // namespace si::sim
