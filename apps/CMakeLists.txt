@@ -1,4 +1,5 @@
 add_executable(swarm-inspect
   cli/main.cpp
+  cli/run_command.cpp
   cli/scenario_commands.cpp)
-target_link_libraries(swarm-inspect PRIVATE si::scenario CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt si_options)
+target_link_libraries(swarm-inspect PRIVATE si::planners CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt si_options)

@@ -25,6 +25,7 @@ add_library(si_scenario
   scenario/scenario_yaml.cpp
   scenario/export.cpp
   scenario/load.cpp
+  scenario/strict_yaml.cpp
   scenario/caric/box_description.cpp
   scenario/caric/launch_file.cpp
   scenario/caric/world_file.cpp
@@ -38,9 +39,23 @@ add_library(si::scenario ALIAS si_scenario)
 target_link_libraries(si_scenario PUBLIC si::world PRIVATE yaml-cpp tinyxml2::tinyxml2 fmt::fmt si_options)
 
 add_library(si_sim
+  sim/comms.cpp
+  sim/fleet.cpp
   sim/gimbal.cpp
   sim/lidar.cpp
+  sim/messages.cpp
+  sim/mission.cpp
+  sim/planner.cpp
+  sim/replay.cpp
+  sim/result_json.cpp
   sim/scoring.cpp
   sim/vehicle.cpp)
 add_library(si::sim ALIAS si_sim)
-target_link_libraries(si_sim PUBLIC si::scenario PRIVATE TBB::tbb si_options)
+target_link_libraries(si_sim PUBLIC si::scenario PRIVATE TBB::tbb nlohmann_json::nlohmann_json si_options)
+
+add_library(si_planners
+  planners/hover.cpp
+  planners/registry.cpp
+  planners/waypoints.cpp)
+add_library(si::planners ALIAS si_planners)
+target_link_libraries(si_planners PUBLIC si::sim PRIVATE yaml-cpp si_options)

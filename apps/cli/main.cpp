@@ -9,6 +9,7 @@
 #include <iostream>
 
 #include "exit_codes.h"
+#include "run_command.h"
 #include "scenario_commands.h"
 
 int main(int argc, char** argv) {
@@ -18,6 +19,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "swarm-inspect 0.1.0");
   std::function<int()> action;
+  AddRunCommand(app, action);
   AddScenarioCommands(app, action);
 
   try {

@@ -9,98 +9,13 @@
 #include "core/file.h"
 #include "scenario/builtin/builtin.h"
 #include "scenario/pcd.h"
+#include "scenario/strict_yaml.h"
 #include "world/mesh_io.h"
 
 namespace si {
 namespace {
 
-// A YAML mapping read strictly: every key must be consumed, so leftovers are unknown keys.
-class Map {
- public:
-  Map(YAML::Node node, std::string file, std::string path) : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {
-    if (!node_.IsMap()) throw Fail(node_, "expected a mapping of keys");
-  }
-
-  [[nodiscard]] bool Has(const std::string& key) const { return static_cast<bool>(node_[key]); }
-
-  YAML::Node Required(const std::string& key) {
-    YAML::Node value = node_[key];
-    if (!value) throw Fail(node_, "missing required key '" + Join(key) + "'");
-    used_.insert(key);
-    return value;
-  }
-  YAML::Node Optional(const std::string& key) {
-    used_.insert(key);
-    return node_[key];
-  }
-
-  double Number(const std::string& key, bool required, double fallback) {
-    YAML::Node value = required ? Required(key) : Optional(key);
-    if (!value) return fallback;
-    return ToNumber(value, Join(key));
-  }
-  Vec3 Vector(const std::string& key, bool required, const Vec3& fallback) {
-    YAML::Node value = required ? Required(key) : Optional(key);
-    if (!value) return fallback;
-    const auto numbers = Numbers(value, Join(key), 3);
-    return Vec3(numbers[0], numbers[1], numbers[2]);
-  }
-  std::string String(const std::string& key, bool required, const std::string& fallback) {
-    YAML::Node value = required ? Required(key) : Optional(key);
-    if (!value) return fallback;
-    if (!value.IsScalar()) throw Fail(value, "key '" + Join(key) + "': expected a text value");
-    return value.Scalar();
-  }
-
-  std::vector<double> Numbers(const YAML::Node& value, const std::string& what, std::size_t count) const {
-    if (!value.IsSequence() || value.size() != count) {
-      throw Fail(value, "key '" + what + "': expected a list of " + std::to_string(count) + " numbers");
-    }
-    std::vector<double> numbers;
-    for (std::size_t i = 0; i < count; ++i) numbers.push_back(ToNumber(value[i], what));
-    return numbers;
-  }
-  double ToNumber(const YAML::Node& value, const std::string& what) const {
-    double number = 0.0;
-    if (!value.IsScalar() || !YAML::convert<double>::decode(value, number) || !std::isfinite(number)) {
-      throw Fail(value, "key '" + what + "': expected a finite number");
-    }
-    return number;
-  }
-
-  // Throws for the first key that nothing consumed.
-  void Finish() const {
-    for (const auto& entry : node_) {
-      const std::string key = entry.first.Scalar();
-      if (!used_.count(key)) throw Fail(entry.first, "unknown key '" + Join(key) + "'");
-    }
-  }
-
-  [[nodiscard]] InputError Fail(const YAML::Node& at, const std::string& what) const {
-    const auto mark = at.Mark();
-    std::string where = file_;
-    if (!mark.is_null()) where += ": line " + std::to_string(mark.line + 1);
-    return InputError(where + ": " + what);
-  }
-  [[nodiscard]] std::string Join(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
-  [[nodiscard]] const std::string& file() const { return file_; }
-
- private:
-  YAML::Node node_;
-  std::string file_;
-  std::string path_;
-  std::set<std::string> used_;
-};
-
-template <class Fn>
-void ForEachItem(Map& parent, const YAML::Node& list, const std::string& key, Fn&& fn) {
-  if (!list.IsSequence()) throw parent.Fail(list, "key '" + parent.Join(key) + "': expected a list");
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    Map item(list[i], parent.file(), parent.Join(key) + "[" + std::to_string(i) + "]");
-    fn(item, i);
-    item.Finish();
-  }
-}
+using Map = StrictYamlMap;
 
 void ReadCamera(Map& m, CameraConfig& c) {
   c.hfov_deg = m.Number("hfov_deg", false, c.hfov_deg);
@@ -131,13 +46,7 @@ void ReadVehicleModel(Map& m, VehicleModel& v) {
   v.k_integral = m.Vector("k_integral", false, v.k_integral);
   v.max_tilt_deg = m.Number("max_tilt_deg", false, v.max_tilt_deg);
   v.antenna_offset_m = m.Number("antenna_offset_m", false, v.antenna_offset_m);
-  if (YAML::Node lidar = m.Optional("has_lidar")) {
-    bool value = false;
-    if (!lidar.IsScalar() || !YAML::convert<bool>::decode(lidar, value)) {
-      throw m.Fail(lidar, "key '" + m.Join("has_lidar") + "': expected true or false");
-    }
-    v.has_lidar = value;
-  }
+  v.has_lidar = m.Bool("has_lidar", v.has_lidar);
 }
 
 template <class Fn>
@@ -172,7 +81,7 @@ Role ReadRole(Map& vehicle) {
 
 TriangleMesh ReadMeshes(Map& top, const std::filesystem::path& folder) {
   TriangleMesh merged;
-  ForEachItem(top, top.Required("meshes"), "meshes", [&](Map& item, std::size_t) {
+  ForEachYamlItem(top, top.Required("meshes"), "meshes", [&](Map& item, std::size_t) {
     const std::filesystem::path file = folder / item.String("file", true, "");
     const Vec3 position = item.Vector("position_m", false, Vec3::Zero());
     const Vec3 rpy = item.Vector("rpy_deg", false, Vec3::Zero());
@@ -186,16 +95,8 @@ TriangleMesh ReadMeshes(Map& top, const std::filesystem::path& folder) {
 }
 
 ScenarioSpec ReadScenario(const std::filesystem::path& path) {
-  auto text = ReadFile(path, std::size_t{64} << 20);
-  if (!text) throw InputError(text.error().message);
   const std::string file = path.string();
-  YAML::Node root;
-  try {
-    root = YAML::Load(*text);
-  } catch (const YAML::Exception& e) {
-    throw InputError(file + ": line " + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
-  }
-  if (!root || root.IsNull()) throw InputError(file + ": the file is empty");
+  YAML::Node root = LoadYamlFile(file);
   Map top(root, file, "");
 
   const YAML::Node version = top.Required("format_version");
@@ -226,12 +127,12 @@ ScenarioSpec ReadScenario(const std::filesystem::path& path) {
     auto points = LoadInterestPointsPcd(folder / top.String("interest_points", true, ""));
     if (!points) throw InputError(points.error().message);
     spec.interest_points = std::move(*points);
-    ForEachItem(top, top.Required("boxes"), "boxes", [&](Map& item, std::size_t) {
+    ForEachYamlItem(top, top.Required("boxes"), "boxes", [&](Map& item, std::size_t) {
       OrientedBox box;
       box.center_m = item.Vector("center_m", true, Vec3::Zero());
       box.size_m = item.Vector("size_m", true, Vec3::Ones());
       box.R_world_box = ReadBoxRotation(item);
-      if (auto status = box.Validate(item.Join("")); !status) throw item.Fail(item.Required("size_m"), status.error().message);
+      if (auto status = box.Validate(item.path()); !status) throw item.Fail(item.Required("size_m"), status.error().message);
       spec.boxes.push_back(box);
     });
   }
@@ -242,7 +143,7 @@ ScenarioSpec ReadScenario(const std::filesystem::path& path) {
   spec.r_des_mm_per_px = top.Number("r_des_mm_per_px", !generated, spec.r_des_mm_per_px);
   if (YAML::Node vehicles = generated ? top.Optional("vehicles") : top.Required("vehicles")) {
     spec.vehicles.clear();
-    ForEachItem(top, vehicles, "vehicles", [&](Map& item, std::size_t) {
+    ForEachYamlItem(top, vehicles, "vehicles", [&](Map& item, std::size_t) {
       VehicleSpawn v;
       v.name = item.String("name", true, "");
       v.role = ReadRole(item);

@@ -18,10 +18,9 @@ Lidar::Lidar(const LidarConfig& config) : config_(config) {
     for (int b = 0; b < beams; ++b) {
       // Evenly spaced from −half to +half range: −15°, −13°, …, +15° for the VLP-16.
       const double elevation =
-          beams == 1 ? 0.0
-                     : DegToRad(config_.elevation_half_range_deg * (2.0 * b / (beams - 1) - 1.0));
-      beam_directions_S_.emplace_back(std::cos(elevation) * std::cos(azimuth),
-                                      std::cos(elevation) * std::sin(azimuth), std::sin(elevation));
+          beams == 1 ? 0.0 : DegToRad(config_.elevation_half_range_deg * (2.0 * b / (beams - 1) - 1.0));
+      beam_directions_S_.emplace_back(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
+                                      std::sin(elevation));
     }
   }
 }
@@ -40,8 +39,7 @@ double Lidar::TiltAt(double time_s) const {
   return DegToRad(tilt_deg);
 }
 
-void Lidar::BuildRays(const Mat3& R_world_body, const Vec3& p_world_body, double time_s,
-                      std::vector<Ray>& rays) const {
+void Lidar::BuildRays(const Mat3& R_world_body, const Vec3& p_world_body, double time_s, std::vector<Ray>& rays) const {
   // The servo turns the sensor about the body x axis; the sensor sits at mount_B in the body frame.
   const Mat3 R_world_sensor = R_world_body * Eigen::AngleAxisd(TiltAt(time_s), Vec3::UnitX()).toRotationMatrix();
   const Vec3 origin_W = p_world_body + R_world_body * config_.mount_B_m;

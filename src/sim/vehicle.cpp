@@ -61,10 +61,9 @@ void VehicleDynamics::Control(const Setpoint* setpoint, const VehicleState& stat
   if (position_on) {
     const Vec3 position_error = p_ref - state.position_m;
     // Summed once per controller tick (not multiplied by the period), as CARIC describes it.
-    controller.position_error_integral =
-        (controller.position_error_integral + position_error)
-            .cwiseMax(Vec3::Constant(-kPositionIntegralLimit_m))
-            .cwiseMin(Vec3::Constant(kPositionIntegralLimit_m));
+    controller.position_error_integral = (controller.position_error_integral + position_error)
+                                             .cwiseMax(Vec3::Constant(-kPositionIntegralLimit_m))
+                                             .cwiseMin(Vec3::Constant(kPositionIntegralLimit_m));
     a_cmd += omega.cwiseProduct(omega).cwiseProduct(position_error) +
              model_.k_integral.cwiseProduct(controller.position_error_integral);
   } else {
@@ -99,8 +98,8 @@ void VehicleDynamics::Control(const Setpoint* setpoint, const VehicleState& stat
   controller.yaw_error_integral =
       std::clamp(controller.yaw_error_integral + yaw_error, -kYawIntegralLimit_rad, kYawIntegralLimit_rad);
   controller.commanded_yaw_rate_rps =
-      std::clamp(kYawGain_per_s * yaw_error + kYawIntegralGain_per_s * controller.yaw_error_integral,
-                 -kMaxYawRate_rps, kMaxYawRate_rps);
+      std::clamp(kYawGain_per_s * yaw_error + kYawIntegralGain_per_s * controller.yaw_error_integral, -kMaxYawRate_rps,
+                 kMaxYawRate_rps);
 }
 
 void VehicleDynamics::Step(double dt_s, bool alive, const ControllerState& controller, VehicleState& state) const {
@@ -152,8 +151,7 @@ void VehicleDynamics::Step(double dt_s, bool alive, const ControllerState& contr
   // ω_W = ψ'·e_z + Rz(ψ)·θ'·e_y + Rz(ψ)·Ry(θ)·φ'·e_x.
   const Mat3 R_yaw = RotationZ(state.yaw_rad);
   const Mat3 R_yaw_pitch = R_yaw * Eigen::AngleAxisd(state.pitch_rad, Vec3::UnitY()).toRotationMatrix();
-  state.angular_velocity_W_rps =
-      yaw_rate * Vec3::UnitZ() + pitch_rate * R_yaw.col(1) + roll_rate * R_yaw_pitch.col(0);
+  state.angular_velocity_W_rps = yaw_rate * Vec3::UnitZ() + pitch_rate * R_yaw.col(1) + roll_rate * R_yaw_pitch.col(0);
 }
 
 }  // namespace si::sim

@@ -181,8 +181,14 @@ TEST(ScoringFieldOfViewTest, HorizontalAndVerticalLimitsAndBehind) {
   // Depth 5 from the camera: y = 5·tan(39°) is inside the ±40° HFOV, 5·tan(41°) outside; z likewise
   // for ±30° at 29° / 31°.
   const auto at = [](double deg) { return 5.0 * std::tan(DegToRad(deg)); };
-  const World world(WallSpec({{at(39), 0}, {at(41), 0}, {-at(39), 0}, {-at(41), 0},  //
-                              {0, at(29)}, {0, at(31)}, {0, -at(29)}, {0, -at(31)}}));
+  const World world(WallSpec({{at(39), 0},
+                              {at(41), 0},
+                              {-at(39), 0},
+                              {-at(41), 0},  //
+                              {0, at(29)},
+                              {0, at(31)},
+                              {0, -at(29)},
+                              {0, -at(31)}}));
   const CameraPose pose = LookingAlongX(Vec3(5, 0, 0));
   const auto captured = Capture(world, pose);
   for (const std::uint32_t inside : {0u, 2u, 4u, 6u}) {
@@ -237,7 +243,7 @@ TEST(ScoringLineOfSightTest, TheMarginIsTwoAndAHalfCentimetres) {
 TEST(ScoringBlurTest, LateralSpeedGivingTwoPixelsHalvesTheScore) {
   // Shift = f·(v·τ)/(d·c) px; 2 px at d = 5 needs v = 2·c·d/(f·τ) = 2·4.35e-6·5/(0.016·0.001) = 2.71875 m/s.
   const World world(WallSpec({{0, 0}}));
-  for (const Vec3& direction : {Vec3::UnitY(), Vec3::UnitZ(), Vec3(-Vec3::UnitY())}) {
+  for (const Vec3& direction : {Vec3(0, 1, 0), Vec3(0, 0, 1), Vec3(0, -1, 0)}) {
     CameraPose pose = LookingAlongX(Vec3(5, 0, 0));
     pose.linear_velocity_W_mps = 2.71875 * direction;
     const PointScore s = world.scorer.ScorePointIgnoringOcclusion(pose, 0);
@@ -304,15 +310,26 @@ TEST(ScoringThresholdTest, CapturesBelowZeroPointTwoAreDropped) {
 // -----------------------------------------------------------------------------------------------
 // Spatial grid against brute force
 
-TEST(ScoringGridTest, SameResultsAsBruteForce) {
-  std::mt19937 rng(20240611);
-  std::uniform_real_distribution<double> coordinate(-30.0, 30.0);
+struct GridComparison {
+  std::size_t captured = 0;  // points the 200 captures scored
+  std::size_t hidden = 0;    // points that passed every test but line of sight
+};
+
+// 2000 random points (random unit normals) and `occluders` random triangles of a few metres, all
+// within ±half_extent_m of the origin; 200 random camera poses (some outside the points' bounds) with
+// random velocities. Score() must agree exactly with a loop over every point.
+GridComparison CompareGridWithBruteForce(const Vec3& half_extent_m, int occluders, unsigned seed) {
+  std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
   std::uniform_real_distribution<double> angle(-kPi, kPi);
+  const auto random_point = [&](double scale) {
+    return Vec3(scale * half_extent_m.x() * unit(rng), scale * half_extent_m.y() * unit(rng),
+                scale * half_extent_m.z() * unit(rng));
+  };
 
   ScenarioSpec spec = BaseSpec(2.0);
-  for (int t = 0; t < 40; ++t) {  // scattered occluders of a few metres
-    const Vec3 a(coordinate(rng), coordinate(rng), coordinate(rng));
+  for (int t = 0; t < occluders; ++t) {
+    const Vec3 a = random_point(1.0);
     spec.mesh.AddTriangle(a, a + 4.0 * Vec3(unit(rng), unit(rng), unit(rng)),
                           a + 4.0 * Vec3(unit(rng), unit(rng), unit(rng)));
   }
@@ -320,16 +337,16 @@ TEST(ScoringGridTest, SameResultsAsBruteForce) {
     Vec3 normal;
     do normal = Vec3(unit(rng), unit(rng), unit(rng));
     while (normal.norm() < 0.1);
-    spec.interest_points.push_back({i, Vec3(coordinate(rng), coordinate(rng), coordinate(rng)), normal.normalized()});
+    spec.interest_points.push_back({i, random_point(1.0), normal.normalized()});
   }
   const World world(std::move(spec));
   const auto& points = world.scenario->interest_points();
 
-  std::size_t total = 0;
+  GridComparison result;
   std::vector<PointScore> grid;
   for (int k = 0; k < 200; ++k) {
     CameraPose pose;
-    pose.position_W_m = 1.2 * Vec3(coordinate(rng), coordinate(rng), coordinate(rng));
+    pose.position_W_m = random_point(1.2);
     pose.R_world_cam = RotationFromYawPitchRoll(angle(rng), angle(rng) / 2.0, angle(rng));
     pose.linear_velocity_W_mps = 2.0 * Vec3(unit(rng), unit(rng), unit(rng));
     pose.angular_velocity_W_rps = 0.3 * Vec3(unit(rng), unit(rng), unit(rng));
@@ -337,22 +354,38 @@ TEST(ScoringGridTest, SameResultsAsBruteForce) {
     std::vector<PointScore> brute;
     for (std::uint32_t i = 0; i < points.size(); ++i) {
       const PointScore s = world.scorer.ScorePointIgnoringOcclusion(pose, i);
-      if (s.score >= kMinCaptureScore &&
-          !world.caster.Occluded(Segment{pose.position_W_m, points[i].position_m}, kLineOfSightMargin_m)) {
+      if (s.score < kMinCaptureScore) continue;
+      if (world.caster.Occluded(Segment{pose.position_W_m, points[i].position_m}, kLineOfSightMargin_m)) {
+        ++result.hidden;
+      } else {
         brute.push_back(s);
       }
     }
     world.scorer.Score(pose, grid);
-    ASSERT_EQ(grid.size(), brute.size()) << "pose " << k;
-    for (std::size_t j = 0; j < grid.size(); ++j) {
+    EXPECT_EQ(grid.size(), brute.size()) << "pose " << k;
+    for (std::size_t j = 0; j < std::min(grid.size(), brute.size()); ++j) {
       EXPECT_EQ(grid[j].index, brute[j].index);
       EXPECT_EQ(grid[j].score, brute[j].score);
       EXPECT_EQ(grid[j].q_blur, brute[j].q_blur);
       EXPECT_EQ(grid[j].q_res, brute[j].q_res);
     }
-    total += grid.size();
+    result.captured += grid.size();
   }
-  EXPECT_GT(total, 1000u);  // the comparison covers many captured points
+  return result;
+}
+
+TEST(ScoringGridTest, SameResultsAsBruteForceInADenseCube) {
+  // A 40 m cube: 3 cells of 15.5 m a side per axis; dense enough for many captures.
+  const GridComparison c = CompareGridWithBruteForce(Vec3(20, 20, 20), 40, 20240611);
+  EXPECT_GT(c.captured, 1000u);
+  EXPECT_GT(c.hidden, 50u);
+}
+
+TEST(ScoringGridTest, SameResultsAsBruteForceInAWideSlab) {
+  // 160 m x 160 m x 10 m: 11 x 11 x 1 cells, so a capture visits only a few of them.
+  const GridComparison c = CompareGridWithBruteForce(Vec3(80, 80, 5), 200, 7);
+  EXPECT_GT(c.captured, 300u);
+  EXPECT_GT(c.hidden, 10u);
 }
 
 // -----------------------------------------------------------------------------------------------
@@ -474,8 +507,8 @@ TEST(CameraPoseTest, AngularVelocityMatchesTheDerivativeOfTheCameraRotation) {
   const Mat3 R_dot = (rotation_at(dt) - rotation_at(-dt)) / (2.0 * dt);
   const Mat3 omega_cross = R_dot * pose.R_world_cam.transpose();
   const Vec3 omega(omega_cross(2, 1), omega_cross(0, 2), omega_cross(1, 0));
-  EXPECT_TRUE(omega.isApprox(pose.angular_velocity_W_rps, 1e-7)) << omega.transpose() << " vs "
-                                                                  << pose.angular_velocity_W_rps.transpose();
+  EXPECT_TRUE(omega.isApprox(pose.angular_velocity_W_rps, 1e-7))
+      << omega.transpose() << " vs " << pose.angular_velocity_W_rps.transpose();
   // At yaw ψ + α, the pitch axis is Rz(ψ + α)·y.
   const Vec3 pitch_axis = RotationZ(0.7).col(1);
   EXPECT_TRUE(pose.angular_velocity_W_rps.isApprox(Vec3(0, 0, 0.2 - 0.7) + 1.1 * pitch_axis, 1e-12));

@@ -1,0 +1,194 @@
+#include "run_command.h"
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+
+#include "core/file.h"
+#include "exit_codes.h"
+#include "planners/registry.h"
+#include "scenario/load.h"
+#include "sim/mission.h"
+#include "sim/replay.h"
+#include "sim/result_json.h"
+
+namespace si::cli {
+namespace {
+
+struct RunArgs {
+  std::string scenario = kDefaultScenario;
+  std::string caric_dir;
+  std::string fleet;
+  std::string strategy = "waypoints";
+  std::string strategy_config;
+  double time_limit_s = 0.0;
+  std::uint64_t seed = 0;
+  std::string out_dir;
+  std::string comm = "line-of-sight";
+  int threads = 0;
+  bool json = false;
+  bool quiet = false;
+};
+
+int Fail(const std::string& message) {
+  std::cerr << "swarm-inspect: " << message << "\n";
+  return kExitBadInput;
+}
+
+// Progress on stderr: redrawn in place on a terminal, one line per 10% otherwise (logs stay short).
+class Progress {
+ public:
+  explicit Progress(bool enabled) : enabled_(enabled), tty_(isatty(fileno(stderr)) != 0) {}
+  void operator()(double t_s, double limit_s, double score) {
+    if (!enabled_) return;
+    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    const double rtf = wall > 0 ? t_s / wall : 0.0;
+    const double fraction = limit_s > 0 ? std::min(1.0, t_s / limit_s) : 1.0;
+    const int percent = static_cast<int>(fraction * 100.0);
+    if (!tty_ && percent / 10 == last_decile_) return;
+    last_decile_ = percent / 10;
+    constexpr int kWidth = 30;
+    const int filled = static_cast<int>(fraction * kWidth);
+    std::string bar(static_cast<std::size_t>(filled), '#');
+    bar.resize(kWidth, '.');
+    std::cerr << fmt::format("{}[{}] {:>6.0f}/{:.0f} s  score {:>8.1f}  {:>5.0f}x real time{}", tty_ ? "\r" : "", bar,
+                             t_s, limit_s, score, rtf, tty_ ? "" : "\n");
+    std::cerr.flush();
+  }
+  void Done() const {
+    if (enabled_ && tty_) std::cerr << "\n";
+  }
+
+ private:
+  bool enabled_;
+  bool tty_;
+  int last_decile_ = -1;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+std::string ConfigJson(const RunArgs& args, const Scenario& scenario, const sim::MissionConfig& config) {
+  nlohmann::json j;
+  j["scenario"] = scenario.name();
+  j["scenario_source"] = scenario.spec().source;
+  j["strategy"] = config.strategy;
+  j["strategy_config"] = args.strategy_config;
+  j["fleet"] = args.fleet;
+  j["seed"] = config.seed;
+  j["time_limit_s"] = config.time_limit_s > 0 ? config.time_limit_s : scenario.time_limit_s();
+  j["comm_mode"] = sim::CommModeName(config.comm_mode);
+  j["r_des_mm_per_px"] = scenario.r_des_mm_per_px();
+  j["interest_points"] = scenario.interest_points().size();
+  return j.dump();
+}
+
+void PrintSummary(const sim::MissionResult& r) {
+  std::cout << fmt::format("mission  {} / {} / {}  ({:g} s, comm {})\n", r.scenario, r.fleet, r.strategy, r.time_limit_s,
+                           r.comm_mode);
+  std::cout << fmt::format("score    {:.1f} of {:.0f}  ({:.1f}%), {} points detected\n", r.score, r.max_score,
+                           r.max_score > 0 ? 100.0 * r.score / r.max_score : 0.0, r.points_detected);
+  std::cout << fmt::format("time     {:.1f} s wall, {:.0f}x real time\n", r.wall_time_s, r.real_time_factor);
+  std::cout << fmt::format("  {:<12} {:<12} {:>6} {:>10} {:>10} {:>10}\n", "vehicle", "role", "alive", "flown m",
+                           "own score", "sent kB");
+  for (const auto& v : r.vehicles) {
+    std::cout << fmt::format("  {:<12} {:<12} {:>6} {:>10.0f} {:>10.1f} {:>10.1f}\n", v.name, v.role,
+                             v.alive ? "yes" : "NO", v.distance_m, v.best_record_sum,
+                             static_cast<double>(v.comm_bytes_sent) / 1000.0);
+  }
+  for (const auto& c : r.collisions) {
+    std::cout << fmt::format("  collision at {:.1f} s: {} hit {} at ({:.1f}, {:.1f}, {:.1f})\n", c.time_s, c.vehicle,
+                             c.other, c.position_m.x(), c.position_m.y(), c.position_m.z());
+  }
+  for (const auto& w : r.warnings) std::cout << "  warning: " << w << "\n";
+}
+
+int Run(const RunArgs& args) {
+  std::optional<std::filesystem::path> caric;
+  if (!args.caric_dir.empty()) caric = std::filesystem::path(args.caric_dir);
+  auto scenario = LoadScenario(args.scenario, caric);
+  if (!scenario) return Fail(scenario.error().message);
+
+  sim::MissionConfig config;
+  config.strategy = args.strategy;
+  config.seed = args.seed;
+  config.time_limit_s = args.time_limit_s;
+  config.threads = args.threads;
+  config.comm_mode = args.comm == "unlimited" ? sim::CommMode::kUnlimited : sim::CommMode::kLineOfSight;
+  if (!args.fleet.empty()) {
+    auto fleet = sim::ParseFleet(args.fleet);
+    if (!fleet) return Fail("--fleet: " + fleet.error().message);
+    config.fleet = *fleet;
+  }
+  std::optional<std::filesystem::path> strategy_config;
+  if (!args.strategy_config.empty()) strategy_config = std::filesystem::path(args.strategy_config);
+  auto factory = planners::MakePlannerFactory(args.strategy, strategy_config);
+  if (!factory) return Fail("--strategy: " + factory.error().message);
+
+  const std::string config_json = ConfigJson(args, **scenario, config);
+  std::unique_ptr<sim::ReplayWriter> replay;
+  const std::filesystem::path out(args.out_dir);
+  if (!args.out_dir.empty()) {
+    std::error_code ec;
+    std::filesystem::create_directories(out, ec);
+    if (ec) return Fail("--out " + args.out_dir + ": cannot create the folder: " + ec.message());
+    auto writer = sim::ReplayWriter::Open(out / "mission.replay", config_json, **scenario);
+    if (!writer) return Fail(writer.error().message);
+    replay = std::move(*writer);
+  }
+
+  Progress progress(!args.quiet);
+  auto result = sim::RunMission(
+      **scenario, config, *factory, [&](double t, double limit, double score) { progress(t, limit, score); },
+      replay.get());
+  progress.Done();
+  if (!result) return Fail(result.error().message);
+
+  const std::string json = sim::ResultToJson(*result, config_json);
+  if (replay) {
+    if (auto s = replay->Close(); !s) return Fail(s.error().message);
+    if (auto s = WriteFileAtomic(out / "timeline.csv", sim::TimelineCsv(*result)); !s) return Fail(s.error().message);
+    // result.json last: its presence means the run finished and every other file is complete.
+    if (auto s = WriteFileAtomic(out / "result.json", json + "\n"); !s) return Fail(s.error().message);
+  }
+  if (args.json) {
+    std::cout << json << "\n";
+  } else {
+    PrintSummary(*result);
+    if (!args.out_dir.empty()) std::cout << "wrote " << (out / "result.json").string() << ", timeline.csv, mission.replay\n";
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+void AddRunCommand(CLI::App& app, std::function<int()>& action) {
+  auto args = std::make_shared<RunArgs>();
+  CLI::App* run = app.add_subcommand("run", "fly one mission and score it as CARIC does");
+  run->add_option("--scenario", args->scenario, "built-in name, CARIC name with --caric, or a scenario YAML file")
+      ->capture_default_str();
+  run->add_option("--caric", args->caric_dir, "a caric_mission checkout")->check(CLI::ExistingDirectory);
+  run->add_option("--fleet", args->fleet, "aEbP, e.g. 2E3P (default: the scenario's vehicles)");
+  run->add_option("--strategy", args->strategy, "planner strategy")
+      ->check(CLI::IsMember(planners::StrategyNames()))
+      ->capture_default_str();
+  run->add_option("--strategy-config", args->strategy_config, "the strategy's YAML file (waypoints: the waypoint list)")
+      ->check(CLI::ExistingFile);
+  run->add_option("--time-limit", args->time_limit_s, "mission time limit in s (default: the scenario's)")
+      ->check(CLI::Range(1e-3, 1e6));
+  run->add_option("--seed", args->seed, "random seed")->capture_default_str();
+  run->add_option("--out", args->out_dir, "write result.json, timeline.csv and mission.replay here");
+  run->add_option("--comm", args->comm, "communication model")
+      ->check(CLI::IsMember({"line-of-sight", "unlimited"}))
+      ->capture_default_str();
+  run->add_option("--threads", args->threads, "worker threads (0: all cores)")->check(CLI::Range(0, 256));
+  run->add_flag("--json", args->json, "print the result as one JSON object on stdout");
+  run->add_flag("--quiet", args->quiet, "no progress bar");
+  run->callback([&action, args] { action = [args] { return Run(*args); }; });
+}
+
+}  // namespace si::cli

@@ -1,0 +1,31 @@
+#pragma once
+// `hover`: every UAV climbs straight up to a fixed height above its spawn and holds there, camera level.
+// The GCS does nothing. The simplest planner that flies, for tests of the simulator.
+
+#include "sim/planner.h"
+
+namespace si::planners {
+
+struct HoverConfig {
+  double height_above_spawn_m = 3.0;
+};
+
+class HoverPlanner final : public sim::Planner {
+ public:
+  explicit HoverPlanner(const HoverConfig& config = {}) : config_(config) {}
+  sim::PlannerOutput Tick(const sim::Observation& observation) override;
+
+ private:
+  HoverConfig config_;
+  bool has_target_ = false;
+  Vec3 target_m_ = Vec3::Zero();
+  double yaw_rad_ = 0.0;
+};
+
+// A planner that never commands anything (the GCS of strategies that need none).
+class IdlePlanner final : public sim::Planner {
+ public:
+  sim::PlannerOutput Tick(const sim::Observation&) override { return {}; }
+};
+
+}  // namespace si::planners

@@ -1,0 +1,71 @@
+#include "sim/result_json.h"
+
+#include <nlohmann/json.hpp>
+
+#include <sstream>
+
+namespace si::sim {
+namespace {
+
+nlohmann::json Vec(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+
+}  // namespace
+
+std::string ResultToJson(const MissionResult& r, const std::string& config_json, bool include_wall_time) {
+  nlohmann::json j;
+  j["scenario"] = r.scenario;
+  j["strategy"] = r.strategy;
+  j["fleet"] = r.fleet;
+  j["seed"] = r.seed;
+  j["comm_mode"] = r.comm_mode;
+  j["time_limit_s"] = r.time_limit_s;
+  j["mission_start_s"] = r.mission_start_s;
+  j["score"] = r.score;
+  j["max_score"] = r.max_score;
+  j["points_detected"] = r.points_detected;
+  nlohmann::json collisions = nlohmann::json::array();
+  for (const auto& c : r.collisions) {
+    collisions.push_back({{"time_s", c.time_s}, {"vehicle", c.vehicle}, {"other", c.other}, {"position_m", Vec(c.position_m)}});
+  }
+  j["collisions"] = collisions;
+  j["vehicles_alive"] = r.vehicles_alive;
+  j["comm_bytes"] = r.comm_bytes;
+  nlohmann::json vehicles = nlohmann::json::array();
+  for (const auto& v : r.vehicles) {
+    vehicles.push_back({{"name", v.name},
+                        {"role", v.role},
+                        {"alive", v.alive},
+                        {"distance_m", v.distance_m},
+                        {"comm_bytes_sent", v.comm_bytes_sent},
+                        {"messages_sent", v.messages_sent},
+                        {"rejected_setpoints", v.rejected_setpoints},
+                        {"planner_error", v.planner_error},
+                        {"final_position_m", Vec(v.final_position_m)},
+                        {"best_record_sum", v.best_record_sum}});
+  }
+  j["vehicles"] = vehicles;
+  j["warnings"] = r.warnings;
+  nlohmann::json timeline = nlohmann::json::array();
+  for (const auto& [t, s] : r.timeline) timeline.push_back({t, s});
+  j["timeline"] = timeline;
+  if (include_wall_time) {
+    j["wall_time_s"] = r.wall_time_s;
+    j["real_time_factor"] = r.real_time_factor;
+    const auto& p = r.profile;
+    j["profile"] = {{"lidar_s", p.lidar_s},       {"capture_s", p.capture_s},     {"topology_s", p.topology_s},
+                    {"collision_s", p.collision_s}, {"planner_s", p.planner_s},   {"rest_s", p.rest_s},
+                    {"lidar_rays", p.lidar_rays}, {"capture_rays", p.capture_rays}, {"topology_rays", p.topology_rays}};
+  }
+  if (!config_json.empty()) j["config"] = nlohmann::json::parse(config_json);
+  return j.dump(2);
+}
+
+std::string TimelineCsv(const MissionResult& result) {
+  std::ostringstream out;
+  out.precision(17);
+  out << "time_s,score\n";
+  for (const auto& [t, s] : result.timeline) out << t << "," << s << "\n";
+  return out.str();
+}
+
+}  // namespace si::sim
