@@ -2,6 +2,9 @@
 // scan is 16 beams over +-15 deg elevation x 440 azimuths = 7,040 rays of at most 50 m, cast from a
 // sensor about 15 m from the facade at mid-height. The scan plane is tilted about the sensor's x axis
 // as by the explorer's servo, so successive iterations sweep different parts of the building.
+// Each benchmark runs on two meshes: argument 0 is `towers` as generated (86 large triangles), argument
+// 1 the same surface with every triangle split 4 ways five times (88,064 triangles), the size of a real
+// CARIC mesh (mbs: 67,956 triangles), so that BVH depth is representative.
 
 #include <benchmark/benchmark.h>
 
@@ -32,9 +35,30 @@ const TriangleMesh& TowersMesh() {
   return mesh;
 }
 
-const RayCaster& Caster() {
-  static const RayCaster caster(TowersMesh());
-  return caster;
+// Splits every triangle into four at its edge midpoints, `levels` times.
+TriangleMesh Subdivided(const TriangleMesh& mesh, int levels) {
+  TriangleMesh out = mesh;
+  for (int level = 0; level < levels; ++level) {
+    TriangleMesh next;
+    for (std::uint32_t t = 0; t < out.TriangleCount(); ++t) {
+      const Vec3 a = out.Vertex(t, 0), b = out.Vertex(t, 1), c = out.Vertex(t, 2);
+      const Vec3 ab = 0.5 * (a + b), bc = 0.5 * (b + c), ca = 0.5 * (c + a);
+      next.AddTriangle(a, ab, ca);
+      next.AddTriangle(ab, b, bc);
+      next.AddTriangle(ca, bc, c);
+      next.AddTriangle(ab, bc, ca);
+    }
+    out = std::move(next);
+  }
+  return out;
+}
+
+constexpr int kDenseLevels = 5;
+
+const RayCaster& Caster(std::int64_t dense = 0) {
+  static const RayCaster coarse(TowersMesh());
+  static const RayCaster fine(Subdivided(TowersMesh(), kDenseLevels));
+  return dense != 0 ? fine : coarse;
 }
 
 // 15 m in front of the facade that a ray from far out along -y meets, at mid-height.
@@ -93,7 +117,7 @@ void BM_FirstHits(benchmark::State& state) {
   std::vector<RayHit> hits(scans.front().size());
   std::size_t k = 0;
   for (auto _ : state) {
-    Caster().FirstHits(scans[k++ % scans.size()], hits);
+    Caster(state.range(0)).FirstHits(scans[k++ % scans.size()], hits);
     benchmark::DoNotOptimize(hits.data());
   }
   SetRate(state, hits.size());
@@ -104,7 +128,7 @@ void BM_FirstHitsParallel(benchmark::State& state) {
   std::vector<RayHit> hits(scans.front().size());
   std::size_t k = 0;
   for (auto _ : state) {
-    Caster().FirstHitsParallel(scans[k++ % scans.size()], hits);
+    Caster(state.range(0)).FirstHitsParallel(scans[k++ % scans.size()], hits);
     benchmark::DoNotOptimize(hits.data());
   }
   SetRate(state, hits.size());
@@ -115,15 +139,15 @@ void BM_Occluded(benchmark::State& state) {
   std::vector<std::uint8_t> occluded(lines.front().size());
   std::size_t k = 0;
   for (auto _ : state) {
-    Caster().Occluded(lines[k++ % lines.size()], occluded, 0.025);
+    Caster(state.range(0)).Occluded(lines[k++ % lines.size()], occluded, 0.025);
     benchmark::DoNotOptimize(occluded.data());
   }
   SetRate(state, occluded.size());
 }
 
-BENCHMARK(BM_FirstHits)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_FirstHitsParallel)->Unit(benchmark::kMillisecond)->UseRealTime();
-BENCHMARK(BM_Occluded)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FirstHits)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_FirstHitsParallel)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Occluded)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace si

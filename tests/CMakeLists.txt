@@ -44,3 +44,11 @@ si_add_test(sim_tests
   sim/scoring_test.cpp
   sim/vehicle_test.cpp)
 target_link_libraries(sim_tests PRIVATE si::sim)
+
+# Whole missions on tiny worlds: comms, fleets, collisions, faults, determinism, replays.
+si_add_test(mission_tests
+  sim/comms_test.cpp
+  sim/fleet_test.cpp
+  sim/mission_test.cpp
+  sim/replay_test.cpp)
+target_link_libraries(mission_tests PRIVATE si::planners)

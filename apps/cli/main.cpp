@@ -11,6 +11,7 @@
 #include "exit_codes.h"
 #include "run_command.h"
 #include "scenario_commands.h"
+#include "score_view_command.h"
 
 int main(int argc, char** argv) {
   using namespace si::cli;
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
   std::function<int()> action;
   AddRunCommand(app, action);
   AddScenarioCommands(app, action);
+  AddScoreViewCommand(app, action);
 
   try {
     app.parse(argc, argv);

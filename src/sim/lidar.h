@@ -33,7 +33,7 @@ class Lidar {
  public:
   explicit Lidar(const LidarConfig& config = {});
 
-  // Servo tilt at time t (triangle wave starting at 0 and rising).
+  // Servo tilt (rad) at time t (triangle wave starting at 0 and rising).
   [[nodiscard]] double TiltAt(double time_s) const;
 
   // The beam rays of one scan from a body pose (R_world_body, p_world_body) at time t.

@@ -4,6 +4,8 @@
 #include <array>
 #include <cmath>
 #include <numeric>
+#include <utility>
+#include <vector>
 
 #include "core/check.h"
 
@@ -22,7 +24,7 @@ CameraPose ComputeCameraPose(const VehicleState& vehicle, const GimbalState& gim
   pose.linear_velocity_W_mps = vehicle.velocity_mps + vehicle.angular_velocity_W_rps.cross(lever_W_m);
   // ω_cam = ψ̇·z_W + α̇·z_W + β̇·(Rz(ψ+α)·y) (rad/s, W). ψ̇ is taken as the z component of the body's world
   // angular velocity: S follows only the yaw, so roll and pitch rates do not turn the camera. (For
-  // intrinsic Z-Y-X angles ω_z = ψ̇ − φ̇·sin θ: exact whenever the body is level or not rolling.)
+  // intrinsic Z-Y-X angles ω_z = ψ̇ − φ̇·sin θ: exact whenever the pitch θ or the roll rate φ̇ is 0.)
   const double yaw_rate_rps = vehicle.angular_velocity_W_rps.z() + gimbal.yaw_rate_rps;
   pose.angular_velocity_W_rps = yaw_rate_rps * Vec3::UnitZ() + gimbal.pitch_rate_rps * R_world_gimbal_yaw.col(1);
   return pose;
@@ -97,7 +99,8 @@ struct CaptureScorer::Impl {
       const auto a = static_cast<std::size_t>(axis);
       const double offset_m = center_m[axis] - grid_origin_m[axis];
       const double first = std::max(std::floor((offset_m - visibility_radius_m) / cell_m), 0.0);
-      const double last = std::min(std::floor((offset_m + visibility_radius_m) / cell_m), static_cast<double>(dims[a] - 1));
+      const double last =
+          std::min(std::floor((offset_m + visibility_radius_m) / cell_m), static_cast<double>(dims[a] - 1));
       if (first > last) return;
       lo[a] = static_cast<std::int64_t>(first);
       hi[a] = static_cast<std::int64_t>(last);
@@ -184,9 +187,9 @@ struct CaptureScorer::Impl {
   double cell_m = 1.0;
   Vec3 grid_origin_m = Vec3::Zero();
   std::array<std::int64_t, 3> dims{};
-  std::vector<CellKey> cell_keys;          // sorted, occupied cells only
-  std::vector<std::uint32_t> cell_begin;   // cell_keys.size() + 1 offsets into `ordered`
-  std::vector<std::uint32_t> ordered;      // point indices grouped by cell
+  std::vector<CellKey> cell_keys;         // sorted, occupied cells only
+  std::vector<std::uint32_t> cell_begin;  // cell_keys.size() + 1 offsets into `ordered`
+  std::vector<std::uint32_t> ordered;     // point indices grouped by cell
 };
 
 CaptureScorer::CaptureScorer(const Scenario& scenario, const RayCaster& caster)

@@ -50,8 +50,8 @@ class VehicleDynamics {
   void Control(const Setpoint* setpoint, const VehicleState& state, ControllerState& controller) const;
 
   // One physics step of dt_s: first-order tilt response toward the commanded thrust direction, then
-  // integration of position, velocity and yaw. A dead vehicle (alive = false) falls with thrust cut,
-  // and stops on the ground (z = 0).
+  // integration of position, velocity and yaw. A dead vehicle (alive = false) falls with thrust cut.
+  // Nothing goes below the resting height (body origin at z = 0.1, the spawn height): there it stops.
   void Step(double dt_s, bool alive, const ControllerState& controller, VehicleState& state) const;
 
   [[nodiscard]] const VehicleModel& model() const { return model_; }

@@ -161,6 +161,37 @@ TEST(ScoringResolutionTest, ObliqueSurfaceFollowsTheUnnormalisedFormula) {
   }
 }
 
+TEST(ScoringResolutionTest, EdgeOnSurfaceScoresZero) {
+  // Normal along the camera y axis: d_x = (0, 0, 0), so a+ = a− and the vertical denominator is 0.
+  // Normal along the camera z axis: d_x = (−1, 0, 0), a± = (5 ∓ 0.0005, 0, 0) both at image z = 0: again 0.
+  // A zero denominator gives q_res = 0 (and the score 0), while q_blur is still computed.
+  ScenarioSpec spec = BaseSpec(2.0);
+  AddQuadX(spec.mesh, 10.0, 0.0, 0.0, 40.0);
+  spec.interest_points.push_back({0, Vec3(10, 0, 0), Vec3::UnitY()});
+  spec.interest_points.push_back({1, Vec3(10, 0, 0), Vec3::UnitZ()});
+  const World world(std::move(spec));
+  const CameraPose pose = LookingAlongX(Vec3(5, 0, 0));
+  for (std::uint32_t i = 0; i < 2; ++i) {
+    const PointScore s = world.scorer.ScorePointIgnoringOcclusion(pose, i);
+    EXPECT_EQ(s.q_res, 0.0) << i;
+    EXPECT_EQ(s.score, 0.0) << i;
+    EXPECT_DOUBLE_EQ(s.q_blur, 1.0) << i;
+  }
+  EXPECT_TRUE(Capture(world, pose).empty());
+}
+
+TEST(ScoringResolutionTest, ResolutionProbeBehindTheImagePlaneScoresZero) {
+  // A point 0.3 mm in front of the camera with normal (−0.6, 0, 0.8): d_x = (−0.8, 0, −0.6), so
+  // a+.x = 0.0003 − 0.0005·0.8 = −0.0001 < 0: the point is skipped (q_res 0).
+  ScenarioSpec spec = BaseSpec(2.0);
+  AddQuadX(spec.mesh, 10.0, 0.0, 0.0, 40.0);
+  spec.interest_points.push_back({0, Vec3(10, 0, 0), Vec3(-0.6, 0, 0.8)});
+  const World world(std::move(spec));
+  const PointScore s = world.scorer.ScorePointIgnoringOcclusion(LookingAlongX(Vec3(10.0 - 0.0003, 0, 0)), 0);
+  EXPECT_EQ(s.q_res, 0.0);
+  EXPECT_EQ(s.score, 0.0);
+}
+
 TEST(ScoringResolutionTest, NoBackFaceTest) {
   // The same point with its normal flipped away from the camera scores the same (|Δ| is symmetric).
   ScenarioSpec spec = BaseSpec(2.0);

@@ -122,12 +122,13 @@ TEST(VehicleController, ZStepIsOverdampedWithOmega4Zeta1_1) { ExpectMatchesIdeal
 // explorer in x), so it adds up to F = k_I·10 (0.3 m/s² in xy, 0.7 m/s² in z). The PD loop's response
 // is monotone, so that extra push can move x beyond the PD response by at most F/ω²: 0.075 m (explorer
 // xy), 0.048 m (photographer xy), 0.044 m (z). With no disturbance the sum must come back to 0, so
-// the overshoot is real (about 6.5, 4.3 and 4.0 cm) and it decays with the loop's slow pole
-// (s³ + 2ζωs² + ω²s + k_I/0.05 = 0: about −0.18/s in explorer xy): within 2 cm only after ~12 s.
+// the overshoot is real (about 6.5, 4.3 and 4.0 cm) and it decays with the loop's slow pole, the root
+// of s³ + 2ζωs² + ω²s + k_I/0.05 = 0 nearest 0: −0.18 /s (explorer xy), −0.10 /s (photographer xy),
+// −0.09 /s (z). The explorer is back within 2 cm after ~12 s; all are within 1 cm after 30 s.
 void ExpectIntegralOvershootBounded(const VehicleModel& model, int axis) {
   const double omega = axis == 2 ? model.omega_z : model.omega_xy;
   const double bound = model.k_integral[axis] * 10.0 / (omega * omega);
-  const StepResult r = FlyStep(model, axis, 20.0);
+  const StepResult r = FlyStep(model, axis, 30.0);
   EXPECT_GT(r.min_deviation, -0.05);
   EXPECT_LT(r.max_deviation, 0.05 + bound);
   EXPECT_GT(r.peak, 1.0 + 0.3 * bound);  // the integral does overshoot
@@ -292,7 +293,7 @@ TEST(VehicleHold, AllZeroSetpointHoldsPositionAndTracksYaw) {
   Flight flight(ExplorerModel(), Vec3(1, 1, 4));
   Setpoint setpoint;
   setpoint.yaw_rad = 1.0;
-  flight.Run(&setpoint, 15.0);
+  flight.Run(&setpoint, 20.0);
   EXPECT_TRUE(flight.controller.holding);
   EXPECT_EQ(flight.controller.hold_position_m, Vec3(1, 1, 4));
   EXPECT_LT((flight.state.position_m - Vec3(1, 1, 4)).norm(), 1e-9);
@@ -344,7 +345,7 @@ TEST(VehicleYaw, TurnsTheShortWay) {
   const Setpoint setpoint = PositionSetpoint(Vec3(0, 0, 10), DegToRad(-170.0));
   flight.Run(&setpoint, kPhysicsStep_s);
   EXPECT_NEAR(flight.controller.commanded_yaw_rate_rps, 2.0 * DegToRad(20.0) + 0.02 * DegToRad(20.0), 1e-12);
-  flight.Run(&setpoint, 10.0);
+  flight.Run(&setpoint, 20.0);
   EXPECT_NEAR(WrapAngle(flight.state.yaw_rad - DegToRad(-170.0)), 0.0, 0.01);
 }
 
@@ -390,11 +391,15 @@ TEST(VehicleGround, NeverGoesBelowTheRestingHeight) {
   EXPECT_EQ(flight.state.velocity_mps, Vec3::Zero());
 }
 
+// Up 2.9 m from the ground: the z integral saturates, so the climb overshoots by at most
+// k_I,z·10/ω_z² = 0.7/16 = 0.044 m (see VerticalIntegralOvershootIsBounded) and settles slowly.
 TEST(VehicleGround, TakesOffFromTheGround) {
   Flight flight(ExplorerModel(), Vec3(0, 5, 0.1));
   const Setpoint setpoint = PositionSetpoint(Vec3(0, 5, 3));
-  flight.Run(&setpoint, 15.0);
-  EXPECT_NEAR(flight.state.position_m.z(), 3.0, 0.02);
+  double highest = 0.0;
+  flight.Run(&setpoint, 30.0, [&](double) { highest = std::max(highest, flight.state.position_m.z()); });
+  EXPECT_LT(highest, 3.0 + 0.044 + 0.005);
+  EXPECT_NEAR(flight.state.position_m.z(), 3.0, 0.01);
 }
 
 // Thrust cut at 10 m: free fall. Semi-implicit Euler gives z_n = z_0 − g·dt²·n(n+1)/2, so after 1 s
