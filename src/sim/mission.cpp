@@ -43,7 +43,9 @@ struct VehicleSlot {
   bool alive = true;
   VehicleResult result;
   LidarScan scan;                      // scratch for the current lidar tick
+  DepthImage depth;                    // scratch for the current depth-camera tick
   std::vector<PointScore> captured;    // scratch for the current capture tick
+  std::size_t capture_rays = 0;
 
   VehicleSlot(const VehicleSpawn& s, const Scenario& scenario)
       : spawn(s),
@@ -69,6 +71,7 @@ struct NodeSlot {
   Tick next_tick = 0;
   std::vector<Message> inbox;
   std::vector<LidarScan> scans;
+  std::vector<DepthImage> depth_images;
 };
 
 bool Finite(const Setpoint& s) {
@@ -89,6 +92,7 @@ class MissionRun {
       roster_.push_back({v.spawn.name, v.spawn.role == Role::kExplorer ? NodeRole::kExplorer : NodeRole::kPhotographer});
     }
     time_limit_s_ = config.time_limit_s > 0 ? config.time_limit_s : scenario.time_limit_s();
+    depth_period_ticks_ = std::max<Tick>(1, SecondsToTicks(1.0 / config.depth_camera.rate_hz));
     last_frame_record_.assign(scenario.interest_points().size(), 0.0);
   }
 
@@ -140,6 +144,7 @@ class MissionRun {
       TickPlanners();
       StepVehicles();
       if (tick_ % kLidarPeriodTicks == 0) ScanLidars();
+      if (config_.depth_camera.enabled && tick_ % depth_period_ticks_ == 0) RenderDepthImages();
       if (started() && tick_ % kCapturePeriodTicks == 0) Capture();
 
       if (!started() && (AnyTakeoff() || tick_ >= max_wait_ticks)) start_tick_ = tick_;
@@ -205,8 +210,10 @@ class MissionRun {
         obs.state.position_m = scenario_.gcs_position_m();
       }
       obs.scans = std::move(node.scans);
+      obs.depth_images = std::move(node.depth_images);
       obs.inbox = std::move(node.inbox);
       node.scans.clear();
+      node.depth_images.clear();
       node.inbox.clear();
 
       PlannerOutput out;
@@ -359,6 +366,23 @@ class MissionRun {
     profile_.lidar_s += Seconds(section);
   }
 
+  void RenderDepthImages() {
+    const auto section = Clock::now();
+    const double t = TicksToSeconds(tick_);
+    tbb::parallel_for(std::size_t{0}, vehicles_.size(), [&](std::size_t i) {
+      VehicleSlot& v = vehicles_[i];
+      if (!v.alive) return;
+      const CameraPose pose = ComputeCameraPose(v.state, v.gimbal_state, scenario_.spec().camera);
+      RenderDepth(caster_, config_.depth_camera, pose.position_W_m, pose.R_world_cam, t, v.depth);
+    });
+    for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+      if (!vehicles_[i].alive) continue;
+      profile_.depth_rays += vehicles_[i].depth.depth_m.size();
+      nodes_[i + 1].depth_images.push_back(vehicles_[i].depth);
+    }
+    profile_.depth_s += Seconds(section);
+  }
+
   void AddReplayLidar(const LidarScan& scan) {
     if (scan.points_W_m.empty()) return;
     const std::size_t stride = std::max<std::size_t>(1, scan.points_W_m.size() / kReplayLidarPointsPerScan);
@@ -372,10 +396,14 @@ class MissionRun {
     tbb::parallel_for(std::size_t{0}, vehicles_.size(), [&](std::size_t i) {
       VehicleSlot& v = vehicles_[i];
       v.captured.clear();
+      v.capture_rays = 0;
       if (!v.alive) return;
-      scorer_.Score(ComputeCameraPose(v.state, v.gimbal_state, scenario_.spec().camera), v.captured);
+      v.capture_rays = scorer_.Score(ComputeCameraPose(v.state, v.gimbal_state, scenario_.spec().camera), v.captured);
     });
-    for (std::size_t i = 0; i < vehicles_.size(); ++i) board_.RecordCapture(i, vehicles_[i].captured);
+    for (std::size_t i = 0; i < vehicles_.size(); ++i) {
+      board_.RecordCapture(i, vehicles_[i].captured);
+      profile_.capture_rays += vehicles_[i].capture_rays;
+    }
     profile_.capture_s += Seconds(section);
   }
 
@@ -436,7 +464,6 @@ class MissionRun {
     r.wall_time_s = wall_time_s;
     r.real_time_factor = wall_time_s > 0 ? time_limit_s_ / wall_time_s : 0.0;
     r.profile = profile_;
-    r.profile.capture_rays = 0;
     return r;
   }
 
@@ -461,6 +488,7 @@ class MissionRun {
   double time_limit_s_ = 0.0;
   Tick tick_ = 0;
   Tick start_tick_ = -1;
+  Tick depth_period_ticks_ = 40;
   bool gcs_failed_ = false;
   TimeProfile profile_;
 };
@@ -475,6 +503,9 @@ Expected<MissionResult> RunMission(const Scenario& scenario, const MissionConfig
   const FleetSize fleet = config.fleet.explorers + config.fleet.photographers > 0 ? config.fleet : FleetOf(scenario);
   if (!(config.time_limit_s >= 0.0) || !std::isfinite(config.time_limit_s)) {
     return Error{"time limit must be a finite number of seconds >= 0"};
+  }
+  if (config.depth_camera.enabled && !ValidDepthCamera(config.depth_camera)) {
+    return Error{"depth camera: sizes must be 1..4096 px, FOVs in (0, 180) deg, range and rate > 0"};
   }
   MissionRun run(scenario, config, SelectFleet(scenario, fleet));
   if (auto s = run.CheckSpawns(); !s) return s.error();

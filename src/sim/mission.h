@@ -8,6 +8,7 @@
 
 #include "core/error.h"
 #include "scenario/scenario.h"
+#include "sim/depth_camera.h"
 #include "sim/fleet.h"
 #include "sim/planner.h"
 #include "sim/result.h"
@@ -28,6 +29,7 @@ struct MissionConfig {
   int threads = 0;                     // worker threads for sensors; 0: all cores
   // The mission clock starts when a UAV is airborne (z > 0.1 m, speed > 0.1 m/s), or after this long.
   double max_wait_for_takeoff_s = 60.0;
+  DepthCameraConfig depth_camera;  // off by default; every UAV carries it when enabled
 };
 
 // Makes the planner of one node (the GCS is roster entry 0). An error aborts the mission start.

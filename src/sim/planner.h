@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "sim/depth_camera.h"
 #include "sim/gimbal.h"
 #include "sim/lidar.h"
 #include "sim/messages.h"
@@ -34,6 +35,7 @@ struct Observation {
   VehicleState state;  // own state (the GCS: its position only)
   GimbalState gimbal;
   std::vector<LidarScan> scans;  // new scans since the last tick (explorers)
+  std::vector<DepthImage> depth_images;  // new depth images (only when the mission enables the depth camera)
   std::vector<Message> inbox;    // messages delivered since the last tick
   const std::vector<OrientedBox>* boxes = nullptr;    // the inspection boxes, known to all from the start
   const std::vector<RosterEntry>* roster = nullptr;   // every node of the mission, GCS first

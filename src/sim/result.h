@@ -32,12 +32,14 @@ struct VehicleResult {
 // Wall-clock seconds per part of the step loop.
 struct TimeProfile {
   double lidar_s = 0.0;
+  double depth_s = 0.0;
   double capture_s = 0.0;
   double topology_s = 0.0;
   double collision_s = 0.0;
   double planner_s = 0.0;
   double rest_s = 0.0;
   std::size_t lidar_rays = 0;
+  std::size_t depth_rays = 0;
   std::size_t capture_rays = 0;
   std::size_t topology_rays = 0;
 };

@@ -52,7 +52,7 @@ std::string ResultToJson(const MissionResult& r, const std::string& config_json,
     j["wall_time_s"] = r.wall_time_s;
     j["real_time_factor"] = r.real_time_factor;
     const auto& p = r.profile;
-    j["profile"] = {{"lidar_s", p.lidar_s},       {"capture_s", p.capture_s},     {"topology_s", p.topology_s},
+    j["profile"] = {{"lidar_s", p.lidar_s}, {"depth_s", p.depth_s}, {"depth_rays", p.depth_rays},       {"capture_s", p.capture_s},     {"topology_s", p.topology_s},
                     {"collision_s", p.collision_s}, {"planner_s", p.planner_s},   {"rest_s", p.rest_s},
                     {"lidar_rays", p.lidar_rays}, {"capture_rays", p.capture_rays}, {"topology_rays", p.topology_rays}};
   }

@@ -199,7 +199,7 @@ CaptureScorer::~CaptureScorer() = default;
 
 double CaptureScorer::VisibilityRadius_m() const { return impl_->visibility_radius_m; }
 
-void CaptureScorer::Score(const CameraPose& pose, std::vector<PointScore>& out) const {
+std::size_t CaptureScorer::Score(const CameraPose& pose, std::vector<PointScore>& out) const {
   SI_CHECK(pose.position_W_m.allFinite() && pose.R_world_cam.allFinite(), "a finite camera pose");
   out.clear();
   impl_->ForEachNearbyPoint(pose.position_W_m, [&](std::uint32_t index) {
@@ -214,12 +214,14 @@ void CaptureScorer::Score(const CameraPose& pose, std::vector<PointScore>& out) 
   }
   std::vector<std::uint8_t> occluded(out.size());
   impl_->caster.Occluded(segments, occluded, kLineOfSightMargin_m);
+  const std::size_t rays = segments.size();
   std::size_t kept = 0;
   for (std::size_t i = 0; i < out.size(); ++i) {
     if (occluded[i] == 0) out[kept++] = out[i];
   }
   out.resize(kept);
   std::sort(out.begin(), out.end(), [](const PointScore& a, const PointScore& b) { return a.index < b.index; });
+  return rays;
 }
 
 PointScore CaptureScorer::ScorePointIgnoringOcclusion(const CameraPose& pose, std::uint32_t index) const {

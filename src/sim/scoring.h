@@ -44,8 +44,9 @@ class CaptureScorer {
   // R_vis = sqrt((l/cos(HFOV/2))² + (l·tan(VFOV/2))²) + 5 with l = (f/c)·0.001·r_des.
   [[nodiscard]] double VisibilityRadius_m() const;
 
-  // Every point the capture scores at all (score ≥ 0.2), in increasing index order.
-  void Score(const CameraPose& pose, std::vector<PointScore>& out) const;
+  // Every point the capture scores at all (score ≥ 0.2), in increasing index order. Returns the number
+  // of line-of-sight rays it cast (for the time profile).
+  std::size_t Score(const CameraPose& pose, std::vector<PointScore>& out) const;
 
   // All terms for one point, ignoring the 0.2 threshold and line of sight (for tests and score-view).
   [[nodiscard]] PointScore ScorePointIgnoringOcclusion(const CameraPose& pose, std::uint32_t index) const;

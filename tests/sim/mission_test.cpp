@@ -89,28 +89,27 @@ TEST(MissionTest, FacingTheWallScoresAndGcsGetsItOverLineOfSight) {
   EXPECT_GE(result->score + 1e-9, own);
 }
 
-TEST(MissionTest, CapturesBehindTheWallReachTheGcsOnlyWhenBackInSight) {
-  auto scenario = Wall();
-  // The photographer flies round the wall to its far side (x = 15), stays 10 s, then comes back; the far
-  // face has no points, but on the way it sees the near face. Simplest check: a vehicle whose captures
-  // happen while the GCS cannot see it uploads them later. Here: park behind the wall facing the near
-  // face is impossible, so instead the GCS is hidden by a second vehicle? Keep it direct: hover facing
-  // the wall for 8 s, then fly behind the wall (x = 15) and stay: the GCS record keeps what was
-  // uploaded while in sight, and the vehicle's own record is at least as large.
+TEST(MissionTest, CapturesReachTheGcsOnlyOverLineOfSight) {
+  // The GCS stands behind the wall (x = 20), so vehicles photographing the near face cannot upload.
+  auto spec = testing::WallSpec();
+  spec.gcs_position_m = Vec3(20, 0, 0.1);
+  auto scenario = Scenario::Build(spec);
+  ASSERT_TRUE(scenario.ok());
+  // jurong stays on the ground. changi photographs the near face for 12 s, then climbs to 30 m, from
+  // where it sees the GCS over the wall.
   auto factory = Factory([](const std::string& name) -> ScriptedPlanner::Fn {
-    if (name != "changi") return [](const Observation& o) { return GoTo(o.state.position_m); };
-    return [](const Observation& o) {
-      if (o.mission_time_s < 8.0) return GoTo(Vec3(6, 0, 5));
-      if (o.mission_time_s < 14.0) return GoTo(Vec3(6, 14, 5));
-      return GoTo(Vec3(15, 14, 5));
-    };
+    if (name != "changi") return [](const Observation&) { return PlannerOutput{}; };
+    return [](const Observation& o) { return GoTo(o.mission_time_s < 12.0 ? Vec3(6, 0, 5) : Vec3(6, 0, 30)); };
   });
-  MissionConfig config;
-  auto result = RunMission(*scenario, config, factory);
+  auto result = RunMission(**scenario, MissionConfig{}, factory);
   ASSERT_TRUE(result.ok()) << result.error().message;
   EXPECT_TRUE(result->collisions.empty());
-  EXPECT_GT(result->score, 0.0);
-  EXPECT_GE(result->vehicles[1].best_record_sum + 1e-9, result->score);
+  const auto& timeline = result->timeline;
+  ASSERT_EQ(timeline.size(), 21u);
+  EXPECT_EQ(timeline[10].second, 0.0);     // captured plenty by then, uploaded nothing
+  EXPECT_GT(result->vehicles[1].best_record_sum, 5.0);
+  EXPECT_GT(result->score, 5.0);            // uploaded once over the wall
+  EXPECT_NEAR(result->score, result->vehicles[1].best_record_sum, 1e-9);
 }
 
 TEST(MissionTest, FlyingIntoTheWallKillsAndIsReported) {
