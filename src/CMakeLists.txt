@@ -60,3 +60,23 @@ add_library(si_planners
   planners/waypoints.cpp)
 add_library(si::planners ALIAS si_planners)
 target_link_libraries(si_planners PUBLIC si::sim PRIVATE yaml-cpp si_options)
+
+add_library(si_map
+  map/voxel_map.cpp
+  map/submap.cpp
+  map/map_update.cpp)
+add_library(si::map ALIAS si_map)
+target_link_libraries(si_map PUBLIC si::world PRIVATE si_options)
+
+add_library(si_search
+  search/astar.cpp
+  search/layer_search.cpp
+  search/spiral.cpp)
+add_library(si::search ALIAS si_search)
+target_link_libraries(si_search PUBLIC si::map PRIVATE si_options)
+
+add_library(si_strategy
+  strategy/team_assignment.cpp
+  strategy/task_area.cpp)
+add_library(si::strategy ALIAS si_strategy)
+target_link_libraries(si_strategy PUBLIC si::search si::sim PRIVATE si_options)

@@ -52,3 +52,20 @@ si_add_test(mission_tests
   sim/mission_test.cpp
   sim/replay_test.cpp)
 target_link_libraries(mission_tests PRIVATE si::planners)
+
+si_add_test(map_tests
+  map/voxel_map_test.cpp
+  map/submap_test.cpp
+  map/map_update_test.cpp)
+target_link_libraries(map_tests PRIVATE si::map)
+
+si_add_test(search_tests
+  search/astar_test.cpp
+  search/layer_search_test.cpp
+  search/spiral_test.cpp)
+target_link_libraries(search_tests PRIVATE si::search)
+
+si_add_test(strategy_tests
+  strategy/team_assignment_test.cpp
+  strategy/task_area_test.cpp)
+target_link_libraries(strategy_tests PRIVATE si::strategy)
