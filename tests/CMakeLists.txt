@@ -39,6 +39,7 @@ add_dependencies(cli_tests swarm-inspect)
 target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
 
 si_add_test(sim_tests
+  sim/depth_camera_test.cpp
   sim/gimbal_test.cpp
   sim/lidar_test.cpp
   sim/scoring_test.cpp

@@ -97,5 +97,74 @@ TEST(CliTest, ExportWritesFilesThatInfoReads) {
   EXPECT_EQ(a, b);
 }
 
+TEST(CliTest, RunJsonHasTheDocumentedKeysAndOutWritesFiles) {
+  testing::TempDir dir;
+  const CliRun run =
+      RunCli("run --scenario hangar --strategy hover --time-limit 5 --quiet --json --out " + (dir / "r").string());
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  const auto json = nlohmann::json::parse(run.out);
+  for (const char* key : {"scenario", "strategy", "fleet", "seed", "time_limit_s", "score", "max_score",
+                          "points_detected", "collisions", "vehicles_alive", "comm_bytes", "wall_time_s",
+                          "real_time_factor", "timeline"}) {
+    EXPECT_TRUE(json.contains(key)) << key;
+  }
+  EXPECT_EQ(json["scenario"], "hangar");
+  EXPECT_EQ(json["fleet"], "1E2P");
+  EXPECT_EQ(json["vehicles_alive"], 3);
+  EXPECT_EQ(json["timeline"].size(), 6u);
+  for (const char* file : {"result.json", "timeline.csv", "mission.replay"}) {
+    EXPECT_TRUE(std::filesystem::exists(dir / "r" / file)) << file;
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir / "r" / "mission.replay.tmp"));
+}
+
+TEST(CliTest, RunRejectsBadFlagsWithExitCode2) {
+  for (const char* args : {"run --fleet 2X3P --quiet", "run --strategy teleport --quiet", "run --time-limit -5 --quiet",
+                           "run --time-limit abc --quiet", "run --comm radio --quiet", "run --threads -1 --quiet",
+                           "run --strategy-config /nonexistent.yaml --quiet"}) {
+    const CliRun run = RunCli(args);
+    EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.out;
+    EXPECT_EQ(CountLines(run.out), 1) << args << "\n" << run.out;
+  }
+}
+
+TEST(CliTest, ScoreViewFacingTheTowersScores) {
+  // Look at the first tower from 4 m outside its box.
+  const CliRun info = RunCli("scenario info --scenario towers --json");
+  ASSERT_EQ(info.exit_code, 0);
+  const auto box = nlohmann::json::parse(info.out)["boxes"][0];
+  const double cx = box["center_m"][0], cy = box["center_m"][1];
+  // Stand south of the tower's box (−y), 20 m below its top, looking north (+y, yaw 90°).
+  const double y = cy - box["size_m"][1].get<double>() / 2 - 4.0;
+  const std::string pose = std::to_string(cx) + "," + std::to_string(y) + ",20,90";
+  const CliRun run = RunCli("score-view --scenario towers --json --pose " + pose + " --gimbal 0,0");
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  const auto json = nlohmann::json::parse(run.out);
+  ASSERT_GT(json["points"].size(), 0u) << run.out;
+  double total = 0.0;
+  for (const auto& p : json["points"]) {
+    EXPECT_GE(p["score"].get<double>(), 0.2);
+    EXPECT_NEAR(p["score"].get<double>(), p["q_blur"].get<double>() * p["q_res"].get<double>(), 1e-12);
+    total += p["score"].get<double>();
+  }
+  EXPECT_NEAR(json["total"].get<double>(), total, 1e-9);
+  // Moving fast sideways blurs: the total drops.
+  const CliRun blurred = RunCli("score-view --scenario towers --json --pose " + pose + " --gimbal 0,0 --velocity 8,0,0");
+  ASSERT_EQ(blurred.exit_code, 0);
+  EXPECT_LT(nlohmann::json::parse(blurred.out)["total"].get<double>(), total);
+}
+
+TEST(CliTest, ScoreViewBadListsNameTheFlag) {
+  for (const char* args : {"score-view --pose 1,2,3 --gimbal 0,0", "score-view --pose 1,2,3,x --gimbal 0,0",
+                           "score-view --pose 1,2,3,4 --gimbal 0", "score-view --pose 1,2,3,4 --gimbal 0,0 --velocity nan,0,0",
+                           "score-view --gimbal 0,0"}) {
+    const CliRun run = RunCli(args);
+    EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.out;
+    EXPECT_EQ(CountLines(run.out), 1) << args << "\n" << run.out;
+  }
+  const CliRun run = RunCli("score-view --pose 1,2,3 --gimbal 0,0");
+  EXPECT_NE(run.out.find("--pose"), std::string::npos) << run.out;
+}
+
 }  // namespace
 }  // namespace si
