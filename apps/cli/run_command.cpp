@@ -84,6 +84,10 @@ std::string ConfigJson(const RunArgs& args, const Scenario& scenario, const sim:
   j["comm_mode"] = sim::CommModeName(config.comm_mode);
   j["r_des_mm_per_px"] = scenario.r_des_mm_per_px();
   j["interest_points"] = scenario.interest_points().size();
+  nlohmann::json roster = nlohmann::json::array();
+  const auto fleet = config.fleet.explorers + config.fleet.photographers > 0 ? config.fleet : sim::FleetOf(scenario);
+  for (const auto& v : sim::SelectFleet(scenario, fleet)) roster.push_back({{"name", v.name}, {"role", RoleName(v.role)}});
+  j["vehicles"] = roster;
   return j.dump();
 }
 
