@@ -59,7 +59,7 @@ add_library(si_planners
   planners/registry.cpp
   planners/waypoints.cpp)
 add_library(si::planners ALIAS si_planners)
-target_link_libraries(si_planners PUBLIC si::sim PRIVATE yaml-cpp si_options)
+target_link_libraries(si_planners PUBLIC si::sim si::strategy PRIVATE yaml-cpp si_options)
 
 add_library(si_map
   map/voxel_map.cpp
@@ -77,6 +77,9 @@ target_link_libraries(si_search PUBLIC si::map PRIVATE si_options)
 
 add_library(si_strategy
   strategy/team_assignment.cpp
-  strategy/task_area.cpp)
+  strategy/task_area.cpp
+  strategy/caric_config.cpp
+  strategy/gcs_planner.cpp
+  strategy/caric_vehicle_planner.cpp)
 add_library(si::strategy ALIAS si_strategy)
-target_link_libraries(si_strategy PUBLIC si::search si::sim PRIVATE si_options)
+target_link_libraries(si_strategy PUBLIC si::search si::sim PRIVATE yaml-cpp si_options)

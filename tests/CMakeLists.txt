@@ -70,3 +70,7 @@ si_add_test(strategy_tests
   strategy/team_assignment_test.cpp
   strategy/task_area_test.cpp)
 target_link_libraries(strategy_tests PRIVATE si::strategy)
+
+si_add_test(planners_tests
+  planners/waypoints_test.cpp)
+target_link_libraries(planners_tests PRIVATE si::planners)

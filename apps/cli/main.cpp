@@ -2,7 +2,6 @@
 // bad input to one readable line and exit code 2, and leaves all work to the library.
 
 #include <CLI/CLI.hpp>
-
 #include <cstdio>
 #include <exception>
 #include <functional>

@@ -1,13 +1,13 @@
 #include "run_command.h"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "core/file.h"
@@ -86,14 +86,15 @@ std::string ConfigJson(const RunArgs& args, const Scenario& scenario, const sim:
   j["interest_points"] = scenario.interest_points().size();
   nlohmann::json roster = nlohmann::json::array();
   const auto fleet = config.fleet.explorers + config.fleet.photographers > 0 ? config.fleet : sim::FleetOf(scenario);
-  for (const auto& v : sim::SelectFleet(scenario, fleet)) roster.push_back({{"name", v.name}, {"role", RoleName(v.role)}});
+  for (const auto& v : sim::SelectFleet(scenario, fleet))
+    roster.push_back({{"name", v.name}, {"role", RoleName(v.role)}});
   j["vehicles"] = roster;
   return j.dump();
 }
 
 void PrintSummary(const sim::MissionResult& r) {
-  std::cout << fmt::format("mission  {} / {} / {}  ({:g} s, comm {})\n", r.scenario, r.fleet, r.strategy, r.time_limit_s,
-                           r.comm_mode);
+  std::cout << fmt::format("mission  {} / {} / {}  ({:g} s, comm {})\n", r.scenario, r.fleet, r.strategy,
+                           r.time_limit_s, r.comm_mode);
   std::cout << fmt::format("score    {:.1f} of {:.0f}  ({:.1f}%), {} points detected\n", r.score, r.max_score,
                            r.max_score > 0 ? 100.0 * r.score / r.max_score : 0.0, r.points_detected);
   std::cout << fmt::format("time     {:.1f} s wall, {:.0f}x real time\n", r.wall_time_s, r.real_time_factor);
@@ -163,7 +164,8 @@ int Run(const RunArgs& args) {
     std::cout << json << "\n";
   } else {
     PrintSummary(*result);
-    if (!args.out_dir.empty()) std::cout << "wrote " << (out / "result.json").string() << ", timeline.csv, mission.replay\n";
+    if (!args.out_dir.empty())
+      std::cout << "wrote " << (out / "result.json").string() << ", timeline.csv, mission.replay\n";
   }
   return kExitOk;
 }

@@ -1,10 +1,10 @@
 #include "scenario_commands.h"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 
@@ -70,9 +70,10 @@ std::string Point(const Vec3& v) { return fmt::format("({:.1f}, {:.1f}, {:.1f})"
 void PrintInfo(const Scenario& s) {
   const Aabb bounds = s.mesh().Bounds();
   std::cout << fmt::format("scenario {}  ({})\n", s.name(), s.spec().source);
-  std::cout << fmt::format("  structure        {} triangles, x {:.1f}..{:.1f} m, y {:.1f}..{:.1f} m, z {:.1f}..{:.1f} m\n",
-                           s.mesh().TriangleCount(), bounds.min_m.x(), bounds.max_m.x(), bounds.min_m.y(),
-                           bounds.max_m.y(), bounds.min_m.z(), bounds.max_m.z());
+  std::cout << fmt::format(
+      "  structure        {} triangles, x {:.1f}..{:.1f} m, y {:.1f}..{:.1f} m, z {:.1f}..{:.1f} m\n",
+      s.mesh().TriangleCount(), bounds.min_m.x(), bounds.max_m.x(), bounds.min_m.y(), bounds.max_m.y(),
+      bounds.min_m.z(), bounds.max_m.z());
   std::cout << fmt::format("  boxes            {}\n", s.boxes().size());
   for (std::size_t i = 0; i < s.boxes().size(); ++i) {
     const auto& b = s.boxes()[i];
@@ -91,10 +92,13 @@ void PrintInfo(const Scenario& s) {
 }
 
 void AddScenarioOptions(CLI::App& command, ScenarioArgs& args) {
-  command.add_option("--scenario", args.scenario, "built-in name (" + fmt::format("{}", fmt::join(BuiltinScenarioNames(), ", ")) +
-                                                      "), CARIC name with --caric, or a scenario YAML file")
+  command
+      .add_option("--scenario", args.scenario,
+                  "built-in name (" + fmt::format("{}", fmt::join(BuiltinScenarioNames(), ", ")) +
+                      "), CARIC name with --caric, or a scenario YAML file")
       ->capture_default_str();
-  command.add_option("--caric", args.caric_dir, "a caric_mission checkout; names mbs, hangar, crane then load its files")
+  command
+      .add_option("--caric", args.caric_dir, "a caric_mission checkout; names mbs, hangar, crane then load its files")
       ->check(CLI::ExistingDirectory);
 }
 
@@ -116,7 +120,8 @@ void AddScenarioCommands(CLI::App& app, std::function<int()>& action) {
     };
   });
 
-  CLI::App* info = scenario->add_subcommand("info", "summary of one scenario: triangles, boxes, points, spawns, limits");
+  CLI::App* info =
+      scenario->add_subcommand("info", "summary of one scenario: triangles, boxes, points, spawns, limits");
   AddScenarioOptions(*info, *args);
   info->add_flag("--json", args->json, "print one JSON object instead of text");
   info->callback([&action, args] {
@@ -133,7 +138,8 @@ void AddScenarioCommands(CLI::App& app, std::function<int()>& action) {
   });
 
   CLI::App* exporter = scenario->add_subcommand("export", "write a scenario as STL + PCD + YAML files");
-  exporter->add_option("name", args->scenario, "the scenario to export (built-in name, CARIC name with --caric, or YAML)")
+  exporter
+      ->add_option("name", args->scenario, "the scenario to export (built-in name, CARIC name with --caric, or YAML)")
       ->required();
   exporter->add_option("--caric", args->caric_dir, "a caric_mission checkout")->check(CLI::ExistingDirectory);
   exporter->add_option("--out", args->out_dir, "output folder (created if missing)")->required();

@@ -2,7 +2,6 @@
 // `swarm-inspect scenario list | info | export`.
 
 #include <CLI/CLI.hpp>
-
 #include <functional>
 
 namespace si::cli {

@@ -1,10 +1,10 @@
 #include "score_view_command.h"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <optional>
 
 #include "core/parse.h"
@@ -106,7 +106,8 @@ void AddScoreViewCommand(CLI::App& app, std::function<int()>& action) {
   cmd->add_option("--gimbal", args->gimbal, "pitch_deg,yaw_deg relative to the body (positive pitch looks down)")
       ->required();
   cmd->add_option("--velocity", args->velocity, "vx,vy,vz in m/s (world frame)")->capture_default_str();
-  cmd->add_option("--rates", args->rates, "body angular velocity wx,wy,wz in deg/s (world frame)")->capture_default_str();
+  cmd->add_option("--rates", args->rates, "body angular velocity wx,wy,wz in deg/s (world frame)")
+      ->capture_default_str();
   cmd->add_option("--gimbal-rates", args->gimbal_rates, "gimbal pitch,yaw rates in deg/s")->capture_default_str();
   cmd->add_flag("--json", args->json, "print {\"total\", \"points\": [{id, q_blur, q_res, score}]}");
   cmd->callback([&action, args] { action = [args] { return ScoreView(*args); }; });

@@ -2,7 +2,6 @@
 // `swarm-inspect score-view`: what one capture from a given state would score.
 
 #include <CLI/CLI.hpp>
-
 #include <functional>
 
 namespace si::cli {

@@ -5,10 +5,10 @@
 #include <stdexcept>
 #include <string>
 
-#define SI_CHECK(condition, message)                                                              \
-  do {                                                                                            \
-    if (!(condition)) {                                                                           \
-      throw std::logic_error(std::string(__FILE__) + ":" + std::to_string(__LINE__) +             \
-                             ": check failed: " #condition ": " + std::string(message));          \
-    }                                                                                             \
+#define SI_CHECK(condition, message)                                                     \
+  do {                                                                                   \
+    if (!(condition)) {                                                                  \
+      throw std::logic_error(std::string(__FILE__) + ":" + std::to_string(__LINE__) +    \
+                             ": check failed: " #condition ": " + std::string(message)); \
+    }                                                                                    \
   } while (false)

@@ -1,1 +1,120 @@
-// placeholder: being written
+#include "map/map_update.h"
+
+#include <limits>
+
+#include "core/check.h"
+
+namespace si::map {
+
+MapSet::MapSet(const VoxelMapConfig& config) : config_(config), global_(VoxelMap::Global(config)) {}
+
+std::uint16_t MapSet::AddSubmap(const OrientedBox& box, bool reversed) {
+  SI_CHECK(MapCount() < std::numeric_limits<std::uint16_t>::max(), "too many submaps for a uint16 map id");
+  submaps_.emplace_back(box, reversed, config_);
+  return static_cast<std::uint16_t>(submaps_.size());
+}
+
+const Submap& MapSet::submap(std::uint16_t id) const {
+  SI_CHECK(id >= 1 && id < MapCount(), "no submap with this id");
+  return submaps_[id - 1u];
+}
+
+Submap& MapSet::submap(std::uint16_t id) {
+  SI_CHECK(id >= 1 && id < MapCount(), "no submap with this id");
+  return submaps_[id - 1u];
+}
+
+const VoxelMap& MapSet::map(std::uint16_t id) const { return id == kGlobalMapId ? global_ : submap(id).map(); }
+
+VoxelMap& MapSet::map(std::uint16_t id) { return id == kGlobalMapId ? global_ : submap(id).map(); }
+
+ScanInsertStats MapSet::InsertScan(std::span<const Vec3> points_W, const Vec3& own_position_W,
+                                   std::span<const Vec3> other_vehicles_W, std::vector<MapVoxel>* newly_occupied) {
+  ScanInsertStats stats;
+  for (const Vec3& p : points_W) {
+    if (IsNearVehicle(p, own_position_W, other_vehicles_W, config_)) {
+      ++stats.points_near_vehicles;
+      continue;
+    }
+    bool inside_any = false;
+    const auto insert = [&](std::uint16_t id, VoxelMap& m) {
+      VoxelIndex v;
+      if (!m.Locate(p, &v)) return;
+      inside_any = true;
+      if (!m.MarkOccupied(v)) return;
+      ++stats.newly_occupied;
+      if (newly_occupied != nullptr) newly_occupied->push_back({id, v});
+    };
+    insert(kGlobalMapId, global_);
+    std::uint16_t id = kGlobalMapId;
+    for (Submap& submap : submaps_) insert(++id, submap.map());
+    if (!inside_any) ++stats.points_outside;
+  }
+  return stats;
+}
+
+std::size_t MapUpdate::VoxelCount() const {
+  std::size_t count = 0;
+  for (const auto& section : sections) count += section.voxels.size();
+  return count;
+}
+
+std::size_t MapUpdate::EncodedSizeBytes() const {
+  return kMapUpdateHeaderBytes + sections.size() * kMapUpdateSectionHeaderBytes + VoxelCount() * kMapUpdateVoxelBytes;
+}
+
+bool MapUpdate::Apply(MapSet& maps) const {
+  bool complete = true;
+  for (const auto& section : sections) {
+    if (section.map_id >= maps.MapCount()) {
+      complete = false;
+      continue;
+    }
+    VoxelMap& m = maps.map(section.map_id);
+    for (const VoxelIndex& v : section.voxels) {
+      SI_CHECK(m.Contains(v), "map update voxel outside the follower's map: map configs differ");
+      static_cast<void>(m.MarkOccupied(v));
+    }
+  }
+  return complete;
+}
+
+void MapShareTracker::Record(std::span<const MapVoxel> newly_occupied) {
+  SI_CHECK(log_.size() + newly_occupied.size() <= std::numeric_limits<std::uint32_t>::max(),
+           "map share log longer than a uint32 position");
+  log_.insert(log_.end(), newly_occupied.begin(), newly_occupied.end());
+}
+
+std::uint32_t MapShareTracker::Acknowledged(std::string_view follower) const {
+  const auto it = acknowledged_.find(follower);
+  return it == acknowledged_.end() ? 0 : it->second;
+}
+
+std::optional<MapUpdate> MapShareTracker::MakeUpdate(std::string_view follower) const {
+  const std::uint32_t begin = Acknowledged(follower);
+  if (begin == LogSize()) return std::nullopt;
+  // Group the entries by map id, keeping log order within each map.
+  std::vector<std::vector<VoxelIndex>> by_map;
+  for (std::size_t i = begin; i < log_.size(); ++i) {
+    const MapVoxel& entry = log_[i];
+    if (entry.map_id >= by_map.size()) by_map.resize(entry.map_id + 1u);
+    by_map[entry.map_id].push_back(entry.voxel);
+  }
+  MapUpdate update;
+  update.begin_entry = begin;
+  update.end_entry = LogSize();
+  for (std::size_t id = 0; id < by_map.size(); ++id) {
+    if (by_map[id].empty()) continue;
+    update.sections.push_back({static_cast<std::uint16_t>(id), std::move(by_map[id])});
+  }
+  return update;
+}
+
+void MapShareTracker::Acknowledge(std::string_view follower, std::uint32_t through_entry) {
+  SI_CHECK(through_entry <= LogSize(), "acknowledgement beyond the log");
+  auto it = acknowledged_.find(follower);
+  if (it == acknowledged_.end()) it = acknowledged_.emplace(std::string(follower), 0).first;
+  if (through_entry > it->second) it->second = through_entry;
+}
+
+}  // namespace si::map

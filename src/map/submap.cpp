@@ -1,1 +1,58 @@
-// placeholder: being written
+#include "map/submap.h"
+
+#include <cmath>
+
+#include "core/check.h"
+
+namespace si::map {
+
+std::vector<LayerRange> SplitLayersIntoRegions(int layer_count, int region_count) {
+  SI_CHECK(region_count >= 1, "a team has at least one member");
+  SI_CHECK(layer_count >= 0, "layer_count must be >= 0");
+  const int interval = layer_count / region_count;
+  std::vector<LayerRange> regions;
+  regions.reserve(static_cast<std::size_t>(region_count));
+  for (int i = 0; i < region_count; ++i) {
+    regions.push_back({i * interval, i + 1 == region_count ? layer_count : (i + 1) * interval});
+  }
+  return regions;
+}
+
+GridFrame SubmapGridFrame(const OrientedBox& box, bool reversed, const VoxelMapConfig& config) {
+  const int principal = PrincipalAxis(box);
+  const int next = (principal + 1) % 3;
+  const int last = (principal + 2) % 3;
+  GridFrame frame;
+  frame.R_world_map.col(2) = PrincipalDirection_W(box, reversed);
+  frame.R_world_map.col(0) = box.R_world_box.col(next);
+  frame.R_world_map.col(1) = frame.R_world_map.col(2).cross(frame.R_world_map.col(0));
+  const Vec3 sides_M_m(box.size_m[next], box.size_m[last], box.size_m[principal]);
+  const auto voxels = [&](double side_m) {
+    return static_cast<int>(std::ceil(side_m / config.voxel_size_m - 1e-9)) + 2 * config.submap_padding_voxels;
+  };
+  frame.dims_voxels = {voxels(sides_M_m.x()), voxels(sides_M_m.y()), voxels(sides_M_m.z())};
+  const Vec3 grid_extent_M_m =
+      Vec3(frame.dims_voxels.x, frame.dims_voxels.y, frame.dims_voxels.z) * config.voxel_size_m;
+  frame.p_world_map_m = box.center_m - frame.R_world_map * (0.5 * grid_extent_M_m);
+  return frame;
+}
+
+Submap::Submap(const OrientedBox& box, bool reversed, const VoxelMapConfig& config)
+    : box_(box),
+      reversed_(reversed),
+      entry_exit_(EntryExitPair(box, reversed)),
+      map_(config, SubmapGridFrame(box, reversed, config)) {}
+
+std::vector<VoxelIndex> Submap::VoxelsInLayer(int layer) const {
+  SI_CHECK(layer >= 0 && layer < LayerCount(), "layer outside the submap");
+  std::vector<VoxelIndex> voxels;
+  voxels.reserve(static_cast<std::size_t>(map_.dims().x) * static_cast<std::size_t>(map_.dims().y));
+  for (int y = 0; y < map_.dims().y; ++y) {
+    for (int x = 0; x < map_.dims().x; ++x) voxels.push_back({x, y, layer});
+  }
+  return voxels;
+}
+
+std::vector<LayerRange> Submap::Regions(int team_size) const { return SplitLayersIntoRegions(LayerCount(), team_size); }
+
+}  // namespace si::map

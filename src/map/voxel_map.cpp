@@ -1,1 +1,192 @@
-// placeholder: being written
+#include "map/voxel_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "core/check.h"
+
+namespace si::map {
+namespace {
+
+constexpr double kIndexLimit = 1 << 30;
+
+// floor(v) as an int, clamped so that far or non-finite values never overflow (NaN gives -2^30).
+int FloorToIndex(double v) {
+  if (!(v > -kIndexLimit)) return -static_cast<int>(kIndexLimit);
+  if (!(v < kIndexLimit)) return static_cast<int>(kIndexLimit);
+  return static_cast<int>(std::floor(v));
+}
+
+// Voxels needed to cover `length_m` (a whole number of voxels up to rounding noise is not rounded up).
+int VoxelsToCover(double length_m, double voxel_size_m) {
+  return static_cast<int>(std::ceil(length_m / voxel_size_m - 1e-9));
+}
+
+bool ValidDims(const VoxelIndex& d) {
+  return d.x >= 1 && d.y >= 1 && d.z >= 1 && d.x <= kMaxVoxelsPerAxis && d.y <= kMaxVoxelsPerAxis &&
+         d.z <= kMaxVoxelsPerAxis;
+}
+
+}  // namespace
+
+Status VoxelMapConfig::Validate() const {
+  std::ostringstream s;
+  if (!std::isfinite(voxel_size_m) || voxel_size_m <= 0.0) {
+    s << "voxel_size_m must be > 0, got " << voxel_size_m;
+  } else if (!AllFinite(global_min_W_m) || !AllFinite(global_max_W_m) ||
+             (global_max_W_m.array() <= global_min_W_m.array()).any()) {
+    s << "global_max_W_m must be finite and > global_min_W_m on every axis";
+  } else if (((global_max_W_m - global_min_W_m) / voxel_size_m).maxCoeff() > kMaxVoxelsPerAxis) {
+    s << "the global map is longer than " << kMaxVoxelsPerAxis << " voxels along an axis";
+  } else if (!std::isfinite(ground_clearance_m)) {
+    s << "ground_clearance_m must be finite";
+  } else if (!std::isfinite(drone_filter_half_size_m) || drone_filter_half_size_m < 0.0) {
+    s << "drone_filter_half_size_m must be >= 0, got " << drone_filter_half_size_m;
+  } else if (submap_padding_voxels < 0 || submap_padding_voxels > 8) {
+    s << "submap_padding_voxels must be in [0, 8], got " << submap_padding_voxels;
+  } else {
+    return Ok{};
+  }
+  return Error{"voxel map config: " + s.str()};
+}
+
+GridFrame GlobalGridFrame(const VoxelMapConfig& config) {
+  const Vec3 extent_m = config.global_max_W_m - config.global_min_W_m;
+  GridFrame frame;
+  frame.p_world_map_m = config.global_min_W_m;
+  frame.dims_voxels = {VoxelsToCover(extent_m.x(), config.voxel_size_m),
+                       VoxelsToCover(extent_m.y(), config.voxel_size_m),
+                       VoxelsToCover(extent_m.z(), config.voxel_size_m)};
+  return frame;
+}
+
+bool IsNearVehicle(const Vec3& p_W, const Vec3& own_W, std::span<const Vec3> others_W, const VoxelMapConfig& config) {
+  const double r = config.drone_filter_half_size_m;
+  const auto near = [&](const Vec3& vehicle_W) {
+    const Vec3 d = p_W - vehicle_W;
+    if (config.drone_filter_shape == DroneFilterShape::kCube) return d.cwiseAbs().maxCoeff() <= r;
+    return d.squaredNorm() <= r * r;
+  };
+  return near(own_W) || std::any_of(others_W.begin(), others_W.end(), near);
+}
+
+VoxelMap::VoxelMap(const VoxelMapConfig& config, const GridFrame& frame)
+    : config_(config),
+      frame_(frame),
+      R_map_world_(frame.R_world_map.transpose()),
+      inverse_voxel_size_per_m_(1.0 / config.voxel_size_m) {
+  SI_CHECK(config.Validate().ok(), "invalid VoxelMapConfig");
+  SI_CHECK(ValidDims(frame.dims_voxels), "grid dims must be in [1, kMaxVoxelsPerAxis]");
+  SI_CHECK(IsRotation(frame.R_world_map, 1e-4), "R_world_map must be a rotation");  // OrientedBox::Validate's tolerance
+  flags_.assign(
+      static_cast<std::size_t>(dims().x) * static_cast<std::size_t>(dims().y) * static_cast<std::size_t>(dims().z), 0);
+  MarkGround();
+}
+
+VoxelMap VoxelMap::Global(const VoxelMapConfig& config) { return VoxelMap(config, GlobalGridFrame(config)); }
+
+VoxelIndex VoxelMap::IndexOf(const Vec3& p_W) const {
+  return {FloorToIndex(VoxelCoordinate(p_W, 0)), FloorToIndex(VoxelCoordinate(p_W, 1)),
+          FloorToIndex(VoxelCoordinate(p_W, 2))};
+}
+
+Vec3 VoxelMap::CenterOf(const VoxelIndex& v) const {
+  const Vec3 p_M = (Vec3(v.x, v.y, v.z) + Vec3::Constant(0.5)) * voxel_size_m();
+  return ToWorld(p_M);
+}
+
+std::uint8_t VoxelMap::Flags(const VoxelIndex& v) const {
+  SI_CHECK(Contains(v), "voxel index outside the map");
+  return flags_[Linear(v)];
+}
+
+bool VoxelMap::MarkOccupied(const VoxelIndex& v) {
+  SI_CHECK(Contains(v), "voxel index outside the map");
+  std::uint8_t& flags = flags_[Linear(v)];
+  if ((flags & kOccupied) != 0) return false;
+  flags = static_cast<std::uint8_t>((flags | kOccupied) & ~kInteresting);
+  for (const VoxelIndex& offset : FaceNeighbours()) {
+    const VoxelIndex n = v + offset;
+    if (!Contains(n)) continue;
+    std::uint8_t& neighbour = flags_[Linear(n)];
+    if ((neighbour & (kOccupied | kVisited)) == 0) neighbour |= kInteresting;
+  }
+  return true;
+}
+
+void VoxelMap::MarkVisited(const VoxelIndex& v) {
+  SI_CHECK(Contains(v), "voxel index outside the map");
+  std::uint8_t& flags = flags_[Linear(v)];
+  flags = static_cast<std::uint8_t>((flags | kVisited) & ~kInteresting);
+}
+
+bool VoxelMap::InsertPoint(const Vec3& p_W, std::vector<VoxelIndex>* newly_occupied) {
+  VoxelIndex v;
+  if (!Locate(p_W, &v)) return false;
+  if (MarkOccupied(v) && newly_occupied != nullptr) newly_occupied->push_back(v);
+  return true;
+}
+
+ScanInsertStats VoxelMap::InsertScan(std::span<const Vec3> points_W, const Vec3& own_position_W,
+                                     std::span<const Vec3> other_vehicles_W, std::vector<VoxelIndex>* newly_occupied) {
+  ScanInsertStats stats;
+  for (const Vec3& p : points_W) {
+    if (IsNearVehicle(p, own_position_W, other_vehicles_W, config_)) {
+      ++stats.points_near_vehicles;
+      continue;
+    }
+    VoxelIndex v;
+    if (!Locate(p, &v)) {
+      ++stats.points_outside;
+    } else if (MarkOccupied(v)) {
+      ++stats.newly_occupied;
+      if (newly_occupied != nullptr) newly_occupied->push_back(v);
+    }
+  }
+  return stats;
+}
+
+std::vector<VoxelIndex> VoxelMap::OccupiedVoxels() const { return VoxelsWith(kOccupied); }
+std::vector<VoxelIndex> VoxelMap::InterestingVoxels() const { return VoxelsWith(kInteresting); }
+
+std::vector<VoxelIndex> VoxelMap::VoxelsWith(std::uint8_t flag) const {
+  // The storage order (x fastest, then y, then z) is ascending VoxelIndex order.
+  std::vector<VoxelIndex> out;
+  std::size_t i = 0;
+  for (int z = 0; z < dims().z; ++z) {
+    for (int y = 0; y < dims().y; ++y) {
+      for (int x = 0; x < dims().x; ++x, ++i) {
+        if ((flags_[i] & flag) != 0) out.push_back({x, y, z});
+      }
+    }
+  }
+  return out;
+}
+
+void VoxelMap::MarkGround() {
+  // Ground voxels are occupied without making their neighbours interesting: the ground is not a
+  // structure to inspect. Centre z is affine in the index: z_first + (x, y, z) . z_per_voxel.
+  const Vec3 z_per_voxel = frame_.R_world_map.row(2).transpose() * voxel_size_m();
+  const double z_first = frame_.p_world_map_m.z() + 0.5 * z_per_voxel.sum();
+  const std::size_t layer_size = static_cast<std::size_t>(dims().x) * static_cast<std::size_t>(dims().y);
+  const bool horizontal_layers = z_per_voxel.x() == 0.0 && z_per_voxel.y() == 0.0;  // the global map
+  std::size_t i = 0;
+  for (int z = 0; z < dims().z; ++z) {
+    if (horizontal_layers) {
+      if (z_first + z * z_per_voxel.z() < config_.ground_clearance_m) {
+        std::fill_n(flags_.begin() + static_cast<std::ptrdiff_t>(i), layer_size, kOccupied);
+      }
+      i += layer_size;
+      continue;
+    }
+    for (int y = 0; y < dims().y; ++y) {
+      for (int x = 0; x < dims().x; ++x, ++i) {
+        const double centre_z = z_first + x * z_per_voxel.x() + y * z_per_voxel.y() + z * z_per_voxel.z();
+        if (centre_z < config_.ground_clearance_m) flags_[i] = kOccupied;
+      }
+    }
+  }
+}
+
+}  // namespace si::map

@@ -49,8 +49,8 @@ Footprint FootprintOf(const std::vector<OrientedBox>& boxes, double standoff_m) 
 
 // The rectangle's corners counter-clockwise, starting with the one after `start` along the loop.
 std::vector<Eigen::Vector2d> LoopFrom(const Footprint& f, const Eigen::Vector2d& start) {
-  const std::vector<Eigen::Vector2d> corners = {{f.min.x(), f.min.y()}, {f.max.x(), f.min.y()},
-                                                {f.max.x(), f.max.y()}, {f.min.x(), f.max.y()}};
+  const std::vector<Eigen::Vector2d> corners = {
+      {f.min.x(), f.min.y()}, {f.max.x(), f.min.y()}, {f.max.x(), f.max.y()}, {f.min.x(), f.max.y()}};
   // The side that `start` lies on: the corner that ends it comes first.
   std::size_t side = 0;
   double best = std::numeric_limits<double>::infinity();
@@ -167,9 +167,13 @@ sim::PlannerOutput WaypointsPlanner::Tick(const sim::Observation& obs) {
       }
       plan_ = PlanFromBoxes(*obs.boxes, index, count, p, config_);
     }
-    // Back home at the end: in line of sight of the GCS, so that the captures are uploaded.
-    if (!plan_.empty()) plan_.push_back(Waypoint{Vec3(p.x(), p.y(), plan_.back().position_m.z()), 0.0, 0.0, 0.0, 0.0});
-    plan_.push_back(Waypoint{p + Vec3(0, 0, kHomeHeight_m), obs.state.yaw_rad, 0.0, 0.0, 0.0});
+    if (!scripted_ && !plan_.empty()) {
+      // Back home at the end: in line of sight of the GCS, so that the captures are uploaded.
+      plan_.push_back(Waypoint{Vec3(p.x(), p.y(), plan_.back().position_m.z()), 0.0, 0.0, 0.0, 0.0});
+    }
+    // A script ends where it ends; no plan at all (or the box plan's end) is a hover above the spawn.
+    if (!scripted_ || plan_.empty())
+      plan_.push_back(Waypoint{p + Vec3(0, 0, kHomeHeight_m), obs.state.yaw_rad, 0.0, 0.0, 0.0});
   }
 
   sim::PlannerOutput out;

@@ -37,8 +37,8 @@ struct WaypointPlan {
 
 struct WaypointsConfig {
   double cruise_speed_mps = 2.0;
-  double arrive_radius_m = 0.5;       // a waypoint is reached within this distance
-  double velocity_mode_beyond_m = 2.0; // farther than this: velocity command toward it, else position
+  double arrive_radius_m = 0.5;         // a waypoint is reached within this distance
+  double velocity_mode_beyond_m = 2.0;  // farther than this: velocity command toward it, else position
   // Box-derived plan (no file): stand-off outside the boxes' footprint and the height step.
   double standoff_m = 6.0;
   double layer_step_m = 6.0;

@@ -15,7 +15,8 @@ Expected<ExportedFiles> ExportScenario(const ScenarioSpec& spec, const std::file
   const std::string points_name = spec.name + "_interest_points.pcd";
   ExportedFiles files{folder / (spec.name + ".yaml"), folder / mesh_name, folder / points_name};
   if (auto s = SaveBinaryStl(spec.mesh, files.mesh); !s) return s.error();
-  if (auto s = WriteFileAtomic(files.interest_points, EncodeInterestPointsPcd(spec.interest_points)); !s) return s.error();
+  if (auto s = WriteFileAtomic(files.interest_points, EncodeInterestPointsPcd(spec.interest_points)); !s)
+    return s.error();
   if (auto s = WriteFileAtomic(files.yaml, EncodeScenarioYaml(spec, mesh_name, points_name)); !s) return s.error();
   return files;
 }

@@ -36,7 +36,8 @@ Expected<ScenarioSpec> LoadScenarioSpec(const std::string& name_or_file,
   std::error_code ec;
   if (std::filesystem::exists(name_or_file, ec)) return LoadScenarioYaml(name_or_file);
   if (is_caric_name) {
-    return Error{"scenario '" + name_or_file + "' is a CARIC scenario: give the caric_mission checkout with --caric DIR"};
+    return Error{"scenario '" + name_or_file +
+                 "' is a CARIC scenario: give the caric_mission checkout with --caric DIR"};
   }
   return Error{"scenario '" + name_or_file + "': not a built-in scenario (" + JoinNames(BuiltinScenarioNames()) +
                ") and no such file"};

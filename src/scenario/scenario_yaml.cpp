@@ -61,7 +61,8 @@ void ReadSection(Map& top, const std::string& key, Fn&& fn) {
 Mat3 ReadBoxRotation(Map& box) {
   const bool has_rotation = box.Has("rotation");
   const bool has_yaw = box.Has("yaw_deg");
-  if (has_rotation && has_yaw) throw box.Fail(box.Required("rotation"), "give either 'rotation' or 'yaw_deg', not both");
+  if (has_rotation && has_yaw)
+    throw box.Fail(box.Required("rotation"), "give either 'rotation' or 'yaw_deg', not both");
   if (has_yaw) return RotationZ(DegToRad(box.Number("yaw_deg", true, 0.0)));
   if (!has_rotation) return Mat3::Identity();
   const YAML::Node node = box.Required("rotation");
@@ -76,7 +77,8 @@ Role ReadRole(Map& vehicle) {
   const std::string role = node.IsScalar() ? node.Scalar() : "";
   if (role == "explorer") return Role::kExplorer;
   if (role == "photographer") return Role::kPhotographer;
-  throw vehicle.Fail(node, "key '" + vehicle.Join("role") + "': expected 'explorer' or 'photographer', got '" + role + "'");
+  throw vehicle.Fail(node,
+                     "key '" + vehicle.Join("role") + "': expected 'explorer' or 'photographer', got '" + role + "'");
 }
 
 TriangleMesh ReadMeshes(Map& top, const std::filesystem::path& folder) {
@@ -110,7 +112,8 @@ ScenarioSpec ReadScenario(const std::filesystem::path& path) {
   const bool generated = top.Has("generator");
   if (generated) {
     for (const char* key : {"meshes", "interest_points", "boxes"}) {
-      if (top.Has(key)) throw top.Fail(top.Required(key), std::string("key '") + key + "' cannot be used with 'generator'");
+      if (top.Has(key))
+        throw top.Fail(top.Required(key), std::string("key '") + key + "' cannot be used with 'generator'");
     }
     Map generator(top.Required("generator"), file, "generator");
     const std::string name = generator.String("name", true, "");
@@ -132,7 +135,8 @@ ScenarioSpec ReadScenario(const std::filesystem::path& path) {
       box.center_m = item.Vector("center_m", true, Vec3::Zero());
       box.size_m = item.Vector("size_m", true, Vec3::Ones());
       box.R_world_box = ReadBoxRotation(item);
-      if (auto status = box.Validate(item.path()); !status) throw item.Fail(item.Required("size_m"), status.error().message);
+      if (auto status = box.Validate(item.path()); !status)
+        throw item.Fail(item.Required("size_m"), status.error().message);
       spec.boxes.push_back(box);
     });
   }

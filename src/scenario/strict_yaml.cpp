@@ -8,8 +8,9 @@ namespace si {
 
 StrictYamlMap::StrictYamlMap(YAML::Node node, std::string file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {
-  if (!node_.IsMap()) throw Fail(node_, (path_.empty() ? std::string("the file") : "key '" + path_ + "'") +
-                                            ": expected a mapping of keys");
+  if (!node_.IsMap())
+    throw Fail(node_,
+               (path_.empty() ? std::string("the file") : "key '" + path_ + "'") + ": expected a mapping of keys");
 }
 
 YAML::Node StrictYamlMap::Required(const std::string& key) {

@@ -21,8 +21,8 @@ bool DepthImage::PixelPoint_W(int row, int col, Vec3& point_W_m) const {
 
 bool ValidDepthCamera(const DepthCameraConfig& c) {
   return c.width_px > 0 && c.width_px <= 4096 && c.height_px > 0 && c.height_px <= 4096 && c.hfov_deg > 0 &&
-         c.hfov_deg < 180 && c.vfov_deg > 0 && c.vfov_deg < 180 && c.max_range_m > 0 &&
-         std::isfinite(c.max_range_m) && c.rate_hz > 0 && std::isfinite(c.rate_hz);
+         c.hfov_deg < 180 && c.vfov_deg > 0 && c.vfov_deg < 180 && c.max_range_m > 0 && std::isfinite(c.max_range_m) &&
+         c.rate_hz > 0 && std::isfinite(c.rate_hz);
 }
 
 void RenderDepth(const RayCaster& caster, const DepthCameraConfig& config, const Vec3& origin_W_m,

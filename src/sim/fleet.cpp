@@ -50,8 +50,7 @@ std::vector<VehicleSpawn> SelectFleet(const Scenario& scenario, const FleetSize&
       ++generated;
       VehicleSpawn v;
       v.role = role;
-      v.name = std::string(role == Role::kExplorer ? "explorer" : "photographer") +
-               std::to_string(selected.size() + 1);
+      v.name = std::string(role == Role::kExplorer ? "explorer" : "photographer") + std::to_string(selected.size() + 1);
       // A row behind the GCS (−y side), away from the CARIC spawns which lie at +y and +x of it.
       v.position_m = scenario.gcs_position_m() + Vec3(kGeneratedSpacing_m * generated, -kGeneratedSpacing_m, 0.0);
       v.position_m.z() = 0.1;

@@ -3,12 +3,14 @@
 // bytes, counted per sender so that communication cost can be reported. Strategies add their payload
 // types to `Payload`.
 
+#include <array>
 #include <cstdint>
 #include <string>
 #include <variant>
 #include <vector>
 
 #include "core/math.h"
+#include "world/oriented_box.h"
 
 namespace si::sim {
 
@@ -25,7 +27,62 @@ struct StatusFlag {
   std::int64_t value = 0;
 };
 
-using Payload = std::variant<PositionReport, StatusFlag>;
+// --- The seed strategy's messages (seed-strategy.md) ---
+
+// Vehicle -> GCS at start: who I am and where I started (team assignment input).
+struct RosterReport {
+  std::uint8_t role = 0;  // 1 explorer, 2 photographer
+  Vec3 start_m = Vec3::Zero();
+};
+
+// One box of a team's task area, with where to enter it and where it ends.
+struct BoxTask {
+  OrientedBox box;
+  Vec3 entry_m = Vec3::Zero();
+  Vec3 exit_m = Vec3::Zero();
+};
+
+struct TeamTask {
+  std::string leader;                // the explorer
+  std::vector<std::string> members;  // photographers, in roster order
+  std::vector<BoxTask> boxes;        // in flying order
+};
+
+// GCS -> everyone: the teams and their task areas.
+struct TaskAssignment {
+  std::vector<TeamTask> teams;
+};
+
+// Explorer -> followers: newly occupied voxels of the global travel map since the last update.
+// `sequence` is the end of the explorer's log range [begin_entry, sequence) that these voxels are part
+// of (map/map_update.h); `map_id` names the map (0 global, i >= 1 the team's i-th submap). One message
+// per map section of an update; the follower acknowledges `sequence` (StatusFlag).
+struct OccupiedVoxels {
+  std::uint32_t sequence = 0;
+  std::uint32_t begin_entry = 0;
+  std::uint16_t map_id = 0;
+  std::vector<std::array<std::int16_t, 3>> voxels;
+};
+
+// Every vehicle, 10 Hz: the centres of the voxel it is in and of the one it goes to next (collision
+// avoidance).
+struct MotionIntent {
+  Vec3 current_m = Vec3::Zero();
+  Vec3 next_m = Vec3::Zero();
+};
+
+// Explorer -> a follower (or the whole team): what to do next.
+struct TeamCommand {
+  enum class Kind : std::uint8_t { kFollow, kWaitAtEntry, kInspectRegion, kNextBox, kReturnHome };
+  Kind kind = Kind::kFollow;
+  std::uint32_t box = 0;           // index into the team's boxes
+  std::int32_t layer_begin = 0;    // the region's layers [begin, end) of that box's submap
+  std::int32_t layer_end = 0;
+  Vec3 entry_m = Vec3::Zero();     // where to enter the region
+};
+
+using Payload = std::variant<PositionReport, StatusFlag, RosterReport, TaskAssignment, OccupiedVoxels, MotionIntent,
+                             TeamCommand>;
 
 constexpr const char* kBroadcast = "";  // `to` of a message for every node in direct line of sight
 

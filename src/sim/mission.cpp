@@ -42,16 +42,13 @@ struct VehicleSlot {
   Tick gimbal_command_tick = 0;
   bool alive = true;
   VehicleResult result;
-  LidarScan scan;                      // scratch for the current lidar tick
-  DepthImage depth;                    // scratch for the current depth-camera tick
-  std::vector<PointScore> captured;    // scratch for the current capture tick
+  LidarScan scan;                    // scratch for the current lidar tick
+  DepthImage depth;                  // scratch for the current depth-camera tick
+  std::vector<PointScore> captured;  // scratch for the current capture tick
   std::size_t capture_rays = 0;
 
   VehicleSlot(const VehicleSpawn& s, const Scenario& scenario)
-      : spawn(s),
-        model(scenario.model(s.role)),
-        dynamics(model),
-        gimbal(scenario.spec().gimbal) {
+      : spawn(s), model(scenario.model(s.role)), dynamics(model), gimbal(scenario.spec().gimbal) {
     state.position_m = s.position_m;
     state.yaw_rad = s.yaw_rad;
     result.name = s.name;
@@ -84,12 +81,16 @@ bool Finite(const GimbalCommand& g) { return std::isfinite(g.pitch) && std::isfi
 class MissionRun {
  public:
   MissionRun(const Scenario& scenario, const MissionConfig& config, std::vector<VehicleSpawn> fleet)
-      : scenario_(scenario), config_(config), caster_(scenario.mesh()), scorer_(scenario, caster_),
+      : scenario_(scenario),
+        config_(config),
+        caster_(scenario.mesh()),
+        scorer_(scenario, caster_),
         board_(fleet.size(), scenario.interest_points().size()) {
     for (const auto& spawn : fleet) vehicles_.emplace_back(spawn, scenario);
     roster_.push_back({"gcs", NodeRole::kGcs});
     for (const auto& v : vehicles_) {
-      roster_.push_back({v.spawn.name, v.spawn.role == Role::kExplorer ? NodeRole::kExplorer : NodeRole::kPhotographer});
+      roster_.push_back(
+          {v.spawn.name, v.spawn.role == Role::kExplorer ? NodeRole::kExplorer : NodeRole::kPhotographer});
     }
     time_limit_s_ = config.time_limit_s > 0 ? config.time_limit_s : scenario.time_limit_s();
     depth_period_ticks_ = std::max<Tick>(1, SecondsToTicks(1.0 / config.depth_camera.rate_hz));
@@ -233,8 +234,8 @@ class MissionRun {
   }
 
   void Fail(std::size_t node, VehicleSlot* vehicle, const std::string& what) {
-    const std::string message = "planner of '" + nodes_[node].entry.name + "' threw at t = " +
-                                std::to_string(TicksToSeconds(tick_)) + " s: " + what;
+    const std::string message = "planner of '" + nodes_[node].entry.name +
+                                "' threw at t = " + std::to_string(TicksToSeconds(tick_)) + " s: " + what;
     warnings_.push_back(message);
     if (vehicle != nullptr) {
       vehicle->result.planner_error = what;
@@ -432,12 +433,11 @@ class MissionRun {
     MissionResult r;
     r.scenario = scenario_.name();
     r.strategy = config_.strategy;
-    r.fleet = FleetName(FleetSize{static_cast<int>(std::count_if(vehicles_.begin(), vehicles_.end(), [](const auto& v) {
-                                    return v.spawn.role == Role::kExplorer;
-                                  })),
-                                  static_cast<int>(std::count_if(vehicles_.begin(), vehicles_.end(), [](const auto& v) {
-                                    return v.spawn.role == Role::kPhotographer;
-                                  }))});
+    r.fleet = FleetName(
+        FleetSize{static_cast<int>(std::count_if(vehicles_.begin(), vehicles_.end(),
+                                                 [](const auto& v) { return v.spawn.role == Role::kExplorer; })),
+                  static_cast<int>(std::count_if(vehicles_.begin(), vehicles_.end(),
+                                                 [](const auto& v) { return v.spawn.role == Role::kPhotographer; }))});
     r.seed = config_.seed;
     r.comm_mode = CommModeName(config_.comm_mode);
     r.time_limit_s = time_limit_s_;

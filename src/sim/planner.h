@@ -34,17 +34,17 @@ struct Observation {
   bool alive = true;
   VehicleState state;  // own state (the GCS: its position only)
   GimbalState gimbal;
-  std::vector<LidarScan> scans;  // new scans since the last tick (explorers)
-  std::vector<DepthImage> depth_images;  // new depth images (only when the mission enables the depth camera)
-  std::vector<Message> inbox;    // messages delivered since the last tick
-  const std::vector<OrientedBox>* boxes = nullptr;    // the inspection boxes, known to all from the start
-  const std::vector<RosterEntry>* roster = nullptr;   // every node of the mission, GCS first
+  std::vector<LidarScan> scans;                     // new scans since the last tick (explorers)
+  std::vector<DepthImage> depth_images;             // new depth images (only when the mission enables the depth camera)
+  std::vector<Message> inbox;                       // messages delivered since the last tick
+  const std::vector<OrientedBox>* boxes = nullptr;  // the inspection boxes, known to all from the start
+  const std::vector<RosterEntry>* roster = nullptr;  // every node of the mission, GCS first
 };
 
 struct PlannerOutput {
-  std::optional<Setpoint> setpoint;      // none: keep the last one (it times out after 0.1 s)
-  std::optional<GimbalCommand> gimbal;   // none: keep the last one (it times out after 0.1 s)
-  std::vector<Message> outbox;           // `from` is filled in by the simulator
+  std::optional<Setpoint> setpoint;     // none: keep the last one (it times out after 0.1 s)
+  std::optional<GimbalCommand> gimbal;  // none: keep the last one (it times out after 0.1 s)
+  std::vector<Message> outbox;          // `from` is filled in by the simulator
 };
 
 class Planner {

@@ -168,7 +168,8 @@ Replay Decode(std::string_view bytes, const std::string& source) {
   }
   const auto frame_count = in.Get<std::uint32_t>("the frame count");
   if (frame_count != replay.frames.size()) {
-    in.Fail("end marker says " + std::to_string(frame_count) + " frames, found " + std::to_string(replay.frames.size()));
+    in.Fail("end marker says " + std::to_string(frame_count) + " frames, found " +
+            std::to_string(replay.frames.size()));
   }
   if (!in.AtEnd()) in.Fail("bytes after the end marker");
   return replay;

@@ -34,12 +34,12 @@ struct ReplayDetection {
 };
 
 struct ReplayFrame {
-  double time_s = 0.0;  // mission time
-  double score = 0.0;   // GCS score
-  std::vector<ReplayVehicle> vehicles;                      // roster order without the GCS
-  std::vector<ReplayDetection> detections;                  // GCS records that changed since the last frame
+  double time_s = 0.0;                                         // mission time
+  double score = 0.0;                                          // GCS score
+  std::vector<ReplayVehicle> vehicles;                         // roster order without the GCS
+  std::vector<ReplayDetection> detections;                     // GCS records that changed since the last frame
   std::vector<std::pair<std::uint16_t, std::uint16_t>> links;  // node indices, GCS = 0
-  std::vector<Vec3f> lidar_points;                          // decimated new lidar hits
+  std::vector<Vec3f> lidar_points;                             // decimated new lidar hits
 };
 
 class ReplayWriter {

@@ -26,7 +26,7 @@ struct VehicleResult {
   std::size_t rejected_setpoints = 0;  // NaN/Inf setpoints ignored (the vehicle held)
   std::string planner_error;           // what the planner threw, if it did (it was then stopped)
   Vec3 final_position_m = Vec3::Zero();
-  double best_record_sum = 0.0;        // Σ of this vehicle's own best captures (uploaded or not)
+  double best_record_sum = 0.0;  // Σ of this vehicle's own best captures (uploaded or not)
 };
 
 // Wall-clock seconds per part of the step loop.

@@ -1,7 +1,6 @@
 #include "sim/result_json.h"
 
 #include <nlohmann/json.hpp>
-
 #include <sstream>
 
 namespace si::sim {
@@ -25,7 +24,8 @@ std::string ResultToJson(const MissionResult& r, const std::string& config_json,
   j["points_detected"] = r.points_detected;
   nlohmann::json collisions = nlohmann::json::array();
   for (const auto& c : r.collisions) {
-    collisions.push_back({{"time_s", c.time_s}, {"vehicle", c.vehicle}, {"other", c.other}, {"position_m", Vec(c.position_m)}});
+    collisions.push_back(
+        {{"time_s", c.time_s}, {"vehicle", c.vehicle}, {"other", c.other}, {"position_m", Vec(c.position_m)}});
   }
   j["collisions"] = collisions;
   j["vehicles_alive"] = r.vehicles_alive;
@@ -52,9 +52,17 @@ std::string ResultToJson(const MissionResult& r, const std::string& config_json,
     j["wall_time_s"] = r.wall_time_s;
     j["real_time_factor"] = r.real_time_factor;
     const auto& p = r.profile;
-    j["profile"] = {{"lidar_s", p.lidar_s}, {"depth_s", p.depth_s}, {"depth_rays", p.depth_rays},       {"capture_s", p.capture_s},     {"topology_s", p.topology_s},
-                    {"collision_s", p.collision_s}, {"planner_s", p.planner_s},   {"rest_s", p.rest_s},
-                    {"lidar_rays", p.lidar_rays}, {"capture_rays", p.capture_rays}, {"topology_rays", p.topology_rays}};
+    j["profile"] = {{"lidar_s", p.lidar_s},
+                    {"depth_s", p.depth_s},
+                    {"depth_rays", p.depth_rays},
+                    {"capture_s", p.capture_s},
+                    {"topology_s", p.topology_s},
+                    {"collision_s", p.collision_s},
+                    {"planner_s", p.planner_s},
+                    {"rest_s", p.rest_s},
+                    {"lidar_rays", p.lidar_rays},
+                    {"capture_rays", p.capture_rays},
+                    {"topology_rays", p.topology_rays}};
   }
   if (!config_json.empty()) j["config"] = nlohmann::json::parse(config_json);
   return j.dump(2);

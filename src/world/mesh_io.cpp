@@ -55,8 +55,9 @@ TriangleMesh ParseBinaryStl(std::string_view bytes, const std::string& source) {
       const char* p = record + corner * 12;
       const Vec3f v(ReadFloat(p), ReadFloat(p + 4), ReadFloat(p + 8));
       if (!v.allFinite()) {
-        throw InputError(source + ": byte offset " + std::to_string(offset + 12 + static_cast<std::size_t>(corner) * 12) +
-                         ": triangle " + std::to_string(t) + " has a non-finite vertex coordinate");
+        throw InputError(source + ": byte offset " +
+                         std::to_string(offset + 12 + static_cast<std::size_t>(corner) * 12) + ": triangle " +
+                         std::to_string(t) + " has a non-finite vertex coordinate");
       }
       mesh.vertices_m.push_back(v);
     }
@@ -107,7 +108,8 @@ TriangleMesh ParseAsciiStl(std::string_view text, const std::string& source) {
   auto number = [&](const char* what) {
     const auto token = tokens.Next();
     const auto value = ParseFiniteDouble(token);
-    if (!value) throw fail(std::string("expected a finite number for the ") + what + ", found '" + std::string(token) + "'");
+    if (!value)
+      throw fail(std::string("expected a finite number for the ") + what + ", found '" + std::string(token) + "'");
     return *value;
   };
 
@@ -188,18 +190,22 @@ TriangleMesh ParseObjText(std::string_view text, const std::string& source) {
       for (double& c : xyz) {
         const auto token = tokens.Next();
         const auto value = ParseFiniteDouble(token);
-        if (!value) throw InputError(where + ": expected three finite vertex coordinates, found '" + std::string(token) + "'");
+        if (!value)
+          throw InputError(where + ": expected three finite vertex coordinates, found '" + std::string(token) + "'");
         c = *value;
       }
       mesh.vertices_m.emplace_back(static_cast<float>(xyz[0]), static_cast<float>(xyz[1]), static_cast<float>(xyz[2]));
-      if (!mesh.vertices_m.back().allFinite()) throw InputError(where + ": vertex coordinate out of single-precision range");
+      if (!mesh.vertices_m.back().allFinite())
+        throw InputError(where + ": vertex coordinate out of single-precision range");
     } else if (keyword == "f") {
       std::vector<std::uint32_t> corners;
       for (auto token = tokens.Next(); !token.empty(); token = tokens.Next()) {
         corners.push_back(ParseObjCorner(token, mesh.vertices_m.size(), where));
       }
-      if (corners.size() < 3) throw InputError(where + ": a face needs at least 3 vertices, found " + std::to_string(corners.size()));
-      for (std::size_t i = 1; i + 1 < corners.size(); ++i) mesh.triangles.push_back({corners[0], corners[i], corners[i + 1]});
+      if (corners.size() < 3)
+        throw InputError(where + ": a face needs at least 3 vertices, found " + std::to_string(corners.size()));
+      for (std::size_t i = 1; i + 1 < corners.size(); ++i)
+        mesh.triangles.push_back({corners[0], corners[i], corners[i + 1]});
     } else if (keyword == "vt" || keyword == "vn" || keyword == "vp" || keyword == "g" || keyword == "o" ||
                keyword == "s" || keyword == "usemtl" || keyword == "mtllib" || keyword == "l" || keyword == "p") {
       // Texture, normal and grouping statements carry nothing the structure needs.
@@ -213,7 +219,8 @@ TriangleMesh ParseObjText(std::string_view text, const std::string& source) {
 
 std::string LowerExtension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return ext;
 }
 

@@ -1,12 +1,12 @@
 // Runs the real swarm-inspect binary: exit codes, one-line errors, JSON output.
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
+#include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
+#include <nlohmann/json.hpp>
 #include <string>
-#include <sys/wait.h>
 
 #include "test_util.h"
 
@@ -103,9 +103,9 @@ TEST(CliTest, RunJsonHasTheDocumentedKeysAndOutWritesFiles) {
       RunCli("run --scenario hangar --strategy hover --time-limit 5 --quiet --json --out " + (dir / "r").string());
   ASSERT_EQ(run.exit_code, 0) << run.out;
   const auto json = nlohmann::json::parse(run.out);
-  for (const char* key : {"scenario", "strategy", "fleet", "seed", "time_limit_s", "score", "max_score",
-                          "points_detected", "collisions", "vehicles_alive", "comm_bytes", "wall_time_s",
-                          "real_time_factor", "timeline"}) {
+  for (const char* key :
+       {"scenario", "strategy", "fleet", "seed", "time_limit_s", "score", "max_score", "points_detected", "collisions",
+        "vehicles_alive", "comm_bytes", "wall_time_s", "real_time_factor", "timeline"}) {
     EXPECT_TRUE(json.contains(key)) << key;
   }
   EXPECT_EQ(json["scenario"], "hangar");
@@ -149,15 +149,16 @@ TEST(CliTest, ScoreViewFacingTheTowersScores) {
   }
   EXPECT_NEAR(json["total"].get<double>(), total, 1e-9);
   // Moving fast sideways blurs: the total drops.
-  const CliRun blurred = RunCli("score-view --scenario towers --json --pose " + pose + " --gimbal 0,0 --velocity 8,0,0");
+  const CliRun blurred =
+      RunCli("score-view --scenario towers --json --pose " + pose + " --gimbal 0,0 --velocity 8,0,0");
   ASSERT_EQ(blurred.exit_code, 0);
   EXPECT_LT(nlohmann::json::parse(blurred.out)["total"].get<double>(), total);
 }
 
 TEST(CliTest, ScoreViewBadListsNameTheFlag) {
   for (const char* args : {"score-view --pose 1,2,3 --gimbal 0,0", "score-view --pose 1,2,3,x --gimbal 0,0",
-                           "score-view --pose 1,2,3,4 --gimbal 0", "score-view --pose 1,2,3,4 --gimbal 0,0 --velocity nan,0,0",
-                           "score-view --gimbal 0,0"}) {
+                           "score-view --pose 1,2,3,4 --gimbal 0",
+                           "score-view --pose 1,2,3,4 --gimbal 0,0 --velocity nan,0,0", "score-view --gimbal 0,0"}) {
     const CliRun run = RunCli(args);
     EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.out;
     EXPECT_EQ(CountLines(run.out), 1) << args << "\n" << run.out;

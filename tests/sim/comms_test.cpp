@@ -20,8 +20,8 @@ TEST(CommsTest, SegmentAgainstCylinder) {
   EXPECT_TRUE(SegmentTouchesCylinder({Vec3(-3, 0.49, 5.19), Vec3(3, 0.49, 5.19)}, body));
   EXPECT_FALSE(SegmentTouchesCylinder({Vec3(-3, 0.51, 5), Vec3(3, 0.51, 5)}, body));
   EXPECT_FALSE(SegmentTouchesCylinder({Vec3(-3, 0, 5.21), Vec3(3, 0, 5.21)}, body));
-  EXPECT_TRUE(SegmentTouchesCylinder({Vec3(0, 0, 0), Vec3(0, 0, 10)}, body));     // through the axis
-  EXPECT_FALSE(SegmentTouchesCylinder({Vec3(-3, 0, 5), Vec3(-1, 0, 5)}, body));   // stops short
+  EXPECT_TRUE(SegmentTouchesCylinder({Vec3(0, 0, 0), Vec3(0, 0, 10)}, body));                // through the axis
+  EXPECT_FALSE(SegmentTouchesCylinder({Vec3(-3, 0, 5), Vec3(-1, 0, 5)}, body));              // stops short
   EXPECT_FALSE(SegmentTouchesCylinder({Vec3(0, 0, 5), Vec3(0, 0, 6)}, VerticalCylinder{}));  // radius 0
 }
 

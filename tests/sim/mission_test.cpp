@@ -5,10 +5,10 @@
 #include <functional>
 #include <stdexcept>
 
+#include "core/file.h"
 #include "planners/registry.h"
 #include "sim/replay.h"
 #include "sim/result_json.h"
-#include "core/file.h"
 #include "test_util.h"
 #include "test_worlds.h"
 
@@ -106,9 +106,9 @@ TEST(MissionTest, CapturesReachTheGcsOnlyOverLineOfSight) {
   EXPECT_TRUE(result->collisions.empty());
   const auto& timeline = result->timeline;
   ASSERT_EQ(timeline.size(), 21u);
-  EXPECT_EQ(timeline[10].second, 0.0);     // captured plenty by then, uploaded nothing
+  EXPECT_EQ(timeline[10].second, 0.0);  // captured plenty by then, uploaded nothing
   EXPECT_GT(result->vehicles[1].best_record_sum, 5.0);
-  EXPECT_GT(result->score, 5.0);            // uploaded once over the wall
+  EXPECT_GT(result->score, 5.0);  // uploaded once over the wall
   EXPECT_NEAR(result->score, result->vehicles[1].best_record_sum, 1e-9);
 }
 

@@ -1,0 +1,62 @@
+#pragma once
+// A per-box submap (seed-strategy.md sections 3 and 5): a voxel map in the box's frame rotated so that
+// the principal axis is the local +z from the entry face to the exit face, padded by
+// `submap_padding_voxels` on every side. Layers are the local z slices (layer 0 at the entry side);
+// a team splits them into regions R_1..R_M, one per member.
+
+#include <vector>
+
+#include "map/box_axes.h"
+#include "map/voxel_map.h"
+#include "world/oriented_box.h"
+
+namespace si::map {
+
+// Layers [begin, end) of a submap.
+struct LayerRange {
+  int begin = 0;
+  int end = 0;
+
+  [[nodiscard]] int size() const { return end - begin; }
+  [[nodiscard]] bool Contains(int layer) const { return layer >= begin && layer < end; }
+  friend bool operator==(const LayerRange&, const LayerRange&) = default;
+};
+
+// The reference split: interval = floor(layer_count / region_count); region i is
+// [i * interval, (i + 1) * interval), the last region also takes the remainder. With fewer layers
+// than regions the first regions are empty and the last takes every layer. region_count >= 1 and
+// layer_count >= 0, else SI_CHECK throws.
+[[nodiscard]] std::vector<LayerRange> SplitLayersIntoRegions(int layer_count, int region_count);
+
+// The submap frame of a box. Map axes in the world: z = PrincipalDirection_W(box, reversed), x = the
+// next box axis after the principal one (cyclically: x -> y -> z -> x), y = z cross x. The grid has
+// ceil(side / voxel) + 2 * padding voxels per axis and is centred on the box centre.
+[[nodiscard]] GridFrame SubmapGridFrame(const OrientedBox& box, bool reversed, const VoxelMapConfig& config);
+
+class Submap {
+ public:
+  // `reversed`: the team enters the box through the face on the positive side of its principal axis.
+  Submap(const OrientedBox& box, bool reversed, const VoxelMapConfig& config);
+
+  [[nodiscard]] const OrientedBox& box() const { return box_; }
+  [[nodiscard]] bool reversed() const { return reversed_; }
+  [[nodiscard]] const VoxelMap& map() const { return map_; }
+  [[nodiscard]] VoxelMap& map() { return map_; }
+  // The world centres of the box's entry and exit faces (the p1, p2 of the task-area path).
+  [[nodiscard]] const EntryExit& entry_exit() const { return entry_exit_; }
+
+  [[nodiscard]] int LayerCount() const { return map_.dims().z; }
+  [[nodiscard]] static int LayerOf(const VoxelIndex& v) { return v.z; }
+  // The voxels of a layer in ascending VoxelIndex order (y, then x). 0 <= layer < LayerCount().
+  [[nodiscard]] std::vector<VoxelIndex> VoxelsInLayer(int layer) const;
+  // SplitLayersIntoRegions(LayerCount(), team_size).
+  [[nodiscard]] std::vector<LayerRange> Regions(int team_size) const;
+
+ private:
+  OrientedBox box_;
+  bool reversed_ = false;
+  EntryExit entry_exit_;
+  VoxelMap map_;
+};
+
+}  // namespace si::map

@@ -1,0 +1,162 @@
+#include "strategy/caric_config.h"
+
+#include <cmath>
+#include <sstream>
+
+#include "scenario/strict_yaml.h"
+
+namespace si::strategy {
+namespace {
+
+int ReadInt(StrictYamlMap& m, const std::string& key, int fallback) {
+  const double v = m.Number(key, false, fallback);
+  if (std::floor(v) != v || std::abs(v) > 1e9) throw m.Fail(m.Required(key), "key '" + m.Join(key) + "': expected an integer");
+  return static_cast<int>(v);
+}
+
+std::string ReadChoice(StrictYamlMap& m, const std::string& key, const std::string& fallback,
+                       std::initializer_list<const char*> choices) {
+  const std::string v = m.String(key, false, fallback);
+  std::string all;
+  for (const char* c : choices) {
+    if (v == c) return v;
+    all += (all.empty() ? "" : ", ") + std::string(c);
+  }
+  throw m.Fail(m.Required(key), "key '" + m.Join(key) + "': expected one of " + all + ", got '" + v + "'");
+}
+
+CaricConfig ParseNode(const YAML::Node& root, const std::string& file) {
+  StrictYamlMap top(root, file, "");
+  const std::string preset = ReadChoice(top, "preset", "paper", {"paper", "reference"});
+  CaricConfig c = preset == "reference" ? CaricConfig::Reference() : CaricConfig{};
+
+  if (top.Has("map")) {
+    StrictYamlMap m(top.Required("map"), file, "map");
+    c.map.voxel_size_m = m.Number("voxel_size_m", false, c.map.voxel_size_m);
+    c.map.global_min_W_m = m.Vector("global_min_W_m", false, c.map.global_min_W_m);
+    c.map.global_max_W_m = m.Vector("global_max_W_m", false, c.map.global_max_W_m);
+    c.map.ground_clearance_m = m.Number("ground_clearance_m", false, c.map.ground_clearance_m);
+    c.map.drone_filter_half_size_m = m.Number("drone_filter_half_size_m", false, c.map.drone_filter_half_size_m);
+    const std::string shape = ReadChoice(m, "drone_filter_shape",
+                                         c.map.drone_filter_shape == map::DroneFilterShape::kCube ? "cube" : "sphere",
+                                         {"cube", "sphere"});
+    c.map.drone_filter_shape = shape == "cube" ? map::DroneFilterShape::kCube : map::DroneFilterShape::kSphere;
+    c.map.submap_padding_voxels = ReadInt(m, "submap_padding_voxels", c.map.submap_padding_voxels);
+    m.Finish();
+  }
+  c.roster_timeout_s = top.Number("roster_timeout_s", false, c.roster_timeout_s);
+  c.roster_complete_when_all_reported =
+      top.Bool("roster_complete_when_all_reported", c.roster_complete_when_all_reported);
+  {
+    const std::string start = ReadChoice(
+        top, "path_start", c.task_area.path_start == PathStart::kGcs ? "gcs" : "first_explorer", {"gcs", "first_explorer"});
+    c.task_area.path_start = start == "gcs" ? PathStart::kGcs : PathStart::kFirstExplorer;
+  }
+  c.task_area.split_tolerance_fraction = top.Number("split_tolerance_fraction", false, c.task_area.split_tolerance_fraction);
+  c.assignment_repeat_period_s = top.Number("assignment_repeat_period_s", false, c.assignment_repeat_period_s);
+  if (top.Has("astar")) {
+    StrictYamlMap m(top.Required("astar"), file, "astar");
+    c.astar.face_step_cost = m.Number("face_step_cost", false, c.astar.face_step_cost);
+    c.astar.edge_step_cost = m.Number("edge_step_cost", false, c.astar.edge_step_cost);
+    c.astar.corner_step_cost = m.Number("corner_step_cost", false, c.astar.corner_step_cost);
+    const std::string h = ReadChoice(
+        m, "heuristic", c.astar.heuristic == search::AStarHeuristic::kOctile ? "octile" : "manhattan", {"octile", "manhattan"});
+    c.astar.heuristic = h == "octile" ? search::AStarHeuristic::kOctile : search::AStarHeuristic::kManhattan;
+    c.astar.max_expansions = ReadInt(m, "max_expansions", c.astar.max_expansions);
+    m.Finish();
+  }
+  c.transfer_max_expansions = ReadInt(top, "transfer_max_expansions", c.transfer_max_expansions);
+  c.return_home_max_expansions = ReadInt(top, "return_home_max_expansions", c.return_home_max_expansions);
+  {
+    const std::string metric = ReadChoice(
+        top, "layer_metric", c.layer_search.metric == search::LayerMetric::kEuclidean8 ? "euclidean8" : "unit_face4",
+        {"euclidean8", "unit_face4"});
+    c.layer_search.metric = metric == "euclidean8" ? search::LayerMetric::kEuclidean8 : search::LayerMetric::kUnitFace4;
+    const std::string origin = ReadChoice(
+        top, "entry_origin", c.entry_order.origin == search::EntryOrigin::kNearestVoxel ? "nearest_voxel" : "min_corner",
+        {"nearest_voxel", "min_corner"});
+    c.entry_order.origin = origin == "nearest_voxel" ? search::EntryOrigin::kNearestVoxel : search::EntryOrigin::kMinCorner;
+  }
+  c.entry_order.max_ring = ReadInt(top, "entry_max_ring", c.entry_order.max_ring);
+  c.entry_max_layers = ReadInt(top, "entry_max_layers", c.entry_max_layers);
+  c.layer_stride = ReadInt(top, "layer_stride", c.layer_stride);
+  c.gimbal_aim_tolerance_rad = top.Number("gimbal_aim_tolerance_rad", false, c.gimbal_aim_tolerance_rad);
+  c.gimbal_visit_timeout_s = top.Number("gimbal_visit_timeout_s", false, c.gimbal_visit_timeout_s);
+  c.gimbal_pitch_limit_rad = top.Number("gimbal_pitch_limit_rad", false, c.gimbal_pitch_limit_rad);
+  c.gimbal_yaw_limit_rad = top.Number("gimbal_yaw_limit_rad", false, c.gimbal_yaw_limit_rad);
+  c.cruise_speed_mps = top.Number("cruise_speed_mps", false, c.cruise_speed_mps);
+  c.velocity_mode_beyond_m = top.Number("velocity_mode_beyond_m", false, c.velocity_mode_beyond_m);
+  c.replan_period_s = top.Number("replan_period_s", false, c.replan_period_s);
+  c.intent_period_s = top.Number("intent_period_s", false, c.intent_period_s);
+  c.follow_distance_voxels = ReadInt(top, "follow_distance_voxels", c.follow_distance_voxels);
+  {
+    const std::string rule =
+        ReadChoice(top, "yield_rule", c.yield_rule == YieldRule::kPriority ? "priority" : "block_all", {"priority", "block_all"});
+    c.yield_rule = rule == "priority" ? YieldRule::kPriority : YieldRule::kBlockAll;
+  }
+  c.home_height_m = top.Number("home_height_m", false, c.home_height_m);
+  c.explorer_home_raise_m = top.Number("explorer_home_raise_m", false, c.explorer_home_raise_m);
+  c.photographer_home_raise_m = top.Number("photographer_home_raise_m", false, c.photographer_home_raise_m);
+  c.return_home_margin_s = top.Number("return_home_margin_s", false, c.return_home_margin_s);
+  top.Finish();
+  const Status valid = c.Validate();
+  if (!valid) throw InputError(file + ": " + valid.error().message);
+  return c;
+}
+
+}  // namespace
+
+CaricConfig CaricConfig::Reference() {
+  CaricConfig c;
+  c.roster_complete_when_all_reported = false;
+  c.task_area = TaskAreaConfig::Reference();
+  c.astar = search::AStarConfig::Reference();
+  c.transfer_max_expansions = 1000;
+  c.layer_search = search::LayerSearchConfig::Reference();
+  c.entry_order = search::EntryOrderConfig::Reference();
+  c.layer_stride = 4;
+  c.yield_rule = YieldRule::kBlockAll;
+  return c;
+}
+
+Status CaricConfig::Validate() const {
+  std::ostringstream s;
+  const auto fail = [&](const std::string& what) -> Status { return Error{"caric config: " + what}; };
+  if (const Status m = map.Validate(); !m) return fail(m.error().message);
+  if (const Status t = task_area.Validate(); !t) return fail(t.error().message);
+  if (const Status a = astar.Validate(); !a) return fail(a.error().message);
+  if (!(roster_timeout_s > 0)) return fail("roster_timeout_s must be > 0");
+  if (!(assignment_repeat_period_s > 0)) return fail("assignment_repeat_period_s must be > 0");
+  if (transfer_max_expansions <= 0 || return_home_max_expansions <= 0) return fail("expansion limits must be > 0");
+  if (entry_max_layers < 1) return fail("entry_max_layers must be >= 1");
+  if (layer_stride < 1) return fail("layer_stride must be >= 1");
+  if (!(gimbal_aim_tolerance_rad > 0)) return fail("gimbal_aim_tolerance_rad must be > 0");
+  if (!(gimbal_visit_timeout_s > 0)) return fail("gimbal_visit_timeout_s must be > 0");
+  if (!(gimbal_pitch_limit_rad > 0) || !(gimbal_yaw_limit_rad > 0)) return fail("gimbal limits must be > 0");
+  if (!(cruise_speed_mps > 0)) return fail("cruise_speed_mps must be > 0");
+  if (!(velocity_mode_beyond_m > 0)) return fail("velocity_mode_beyond_m must be > 0");
+  if (!(replan_period_s > 0) || !(intent_period_s > 0)) return fail("periods must be > 0");
+  if (follow_distance_voxels < 1) return fail("follow_distance_voxels must be >= 1");
+  if (!(home_height_m >= 0) || !(explorer_home_raise_m >= 0) || !(photographer_home_raise_m >= 0))
+    return fail("home heights must be >= 0");
+  if (!(return_home_margin_s >= 0)) return fail("return_home_margin_s must be >= 0");
+  return Ok{};
+}
+
+Expected<CaricConfig> LoadCaricConfig(const std::filesystem::path& path) {
+  return Capture([&] { return ParseNode(LoadYamlFile(path.string()), path.string()); });
+}
+
+Expected<CaricConfig> ParseCaricConfig(const std::string& yaml_text, const std::string& file_name) {
+  return Capture([&] {
+    YAML::Node root;
+    try {
+      root = YAML::Load(yaml_text);
+    } catch (const YAML::Exception& e) {
+      throw InputError(file_name + ": " + e.what());
+    }
+    return ParseNode(root, file_name);
+  });
+}
+
+}  // namespace si::strategy

@@ -1,0 +1,15 @@
+#pragma once
+// The StatusFlag codes of the `caric` strategy's protocol (sent with sim::StatusFlag).
+
+#include <cstdint>
+
+namespace si::strategy {
+
+enum CaricFlag : std::uint32_t {
+  kFlagAssignmentAck = 1,  // vehicle -> GCS: I have the TaskAssignment
+  kFlagMapAck = 2,         // follower -> explorer: I applied your map log up to `value`
+  kFlagCommandAck = 3,     // follower -> explorer: got TeamCommand, value = kind * 1000 + box
+  kFlagRegionDone = 4,     // photographer -> explorer: done with my region of box `value`
+};
+
+}  // namespace si::strategy
