@@ -3,3 +3,6 @@ target_link_libraries(ray_caster_bench PRIVATE si::scenario benchmark::benchmark
 
 add_executable(mission_bench mission_bench.cpp)
 target_link_libraries(mission_bench PRIVATE si::planners benchmark::benchmark si_options)
+
+add_executable(map_bench map_bench.cpp)
+target_link_libraries(map_bench PRIVATE si::map si::sim benchmark::benchmark si_options)
