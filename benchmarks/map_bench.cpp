@@ -23,25 +23,13 @@ struct Scans {
   Vec3 position_m;
 };
 
-// The 12 triangles of the axis-aligned box [lo, hi].
-void AddRoom(TriangleMesh& mesh, const Vec3& lo, const Vec3& hi) {
-  const Vec3 c[8] = {{lo.x(), lo.y(), lo.z()}, {hi.x(), lo.y(), lo.z()}, {hi.x(), hi.y(), lo.z()},
-                     {lo.x(), hi.y(), lo.z()}, {lo.x(), lo.y(), hi.z()}, {hi.x(), lo.y(), hi.z()},
-                     {hi.x(), hi.y(), hi.z()}, {lo.x(), hi.y(), hi.z()}};
-  const int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
-  for (const auto& f : faces) {
-    mesh.AddTriangle(c[f[0]], c[f[1]], c[f[2]]);
-    mesh.AddTriangle(c[f[0]], c[f[2]], c[f[3]]);
-  }
-}
-
 Scans MakeScans(bool closed_room) {
   auto scenario = LoadScenario("towers", std::nullopt);
   if (!scenario) throw std::runtime_error(scenario.error().message);
   TriangleMesh mesh = (*scenario)->mesh();
   const OrientedBox& first = (*scenario)->boxes().front();
   const Vec3 sensor = first.center_m - Vec3(0, first.size_m.y() / 2 + 12.0, 0);
-  if (closed_room) AddRoom(mesh, sensor - Vec3::Constant(20.0), sensor + Vec3::Constant(20.0));
+  if (closed_room) mesh.AddAxisAlignedBox(sensor - Vec3::Constant(20.0), sensor + Vec3::Constant(20.0));
   const RayCaster caster(mesh);
   const sim::Lidar lidar;
   Scans out;

@@ -25,6 +25,17 @@ void TriangleMesh::AddTriangle(const Vec3& a, const Vec3& b, const Vec3& c) {
   triangles.push_back({first, first + 1, first + 2});
 }
 
+void TriangleMesh::AddAxisAlignedBox(const Vec3& lo, const Vec3& hi) {
+  const Vec3 c[8] = {{lo.x(), lo.y(), lo.z()}, {hi.x(), lo.y(), lo.z()}, {hi.x(), hi.y(), lo.z()},
+                     {lo.x(), hi.y(), lo.z()}, {lo.x(), lo.y(), hi.z()}, {hi.x(), lo.y(), hi.z()},
+                     {hi.x(), hi.y(), hi.z()}, {lo.x(), hi.y(), hi.z()}};
+  const int faces[6][4] = {{0, 3, 2, 1}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  for (const auto& f : faces) {
+    AddTriangle(c[f[0]], c[f[1]], c[f[2]]);
+    AddTriangle(c[f[0]], c[f[2]], c[f[3]]);
+  }
+}
+
 TriangleMesh TriangleMesh::Transformed(const Mat3& R, const Vec3& t, const Vec3& scale) const {
   TriangleMesh out = *this;
   for (auto& v : out.vertices_m) v = (R * scale.cwiseProduct(v.cast<double>()) + t).cast<float>();

@@ -36,6 +36,8 @@ struct TriangleMesh {
 
   // Adds a triangle from three world points (vertices are not shared).
   void AddTriangle(const Vec3& a, const Vec3& b, const Vec3& c);
+  // Adds the 12 triangles of the axis-aligned box [lo, hi], wound outward.
+  void AddAxisAlignedBox(const Vec3& lo, const Vec3& hi);
 
   // p -> R * (scale .* p) + t, applied to every vertex.
   [[nodiscard]] TriangleMesh Transformed(const Mat3& R, const Vec3& t, const Vec3& scale = Vec3::Ones()) const;

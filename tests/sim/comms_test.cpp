@@ -27,7 +27,7 @@ TEST(CommsTest, SegmentAgainstCylinder) {
 
 TEST(CommsTest, WallBlocksAndGoingAroundRestores) {
   TriangleMesh mesh;
-  testing::AddBox(mesh, Vec3(10, -10, 0), Vec3(11, 10, 10));
+  mesh.AddAxisAlignedBox(Vec3(10, -10, 0), Vec3(11, 10, 10));
   const RayCaster caster(mesh);
   Topology topology;
   std::vector<CommNode> nodes = {{Vec3(0, 0, 5), 0.2, true, {}}, {Vec3(20, 0, 5), 0.1, true, {}}};
