@@ -186,5 +186,22 @@ TEST(MeshTest, AppendShiftsIndicesAndTransformApplies) {
   EXPECT_NE(status.error().message.find("vertex 99"), std::string::npos);
 }
 
+TEST(MeshTest, AxisAlignedBoxIsClosedAndWoundOutward) {
+  TriangleMesh mesh;
+  mesh.AddAxisAlignedBox(Vec3(1, 2, 3), Vec3(4, 6, 8));
+  ASSERT_EQ(mesh.TriangleCount(), 12u);
+  const Vec3 centre(2.5, 4, 5.5);
+  double area = 0.0;
+  for (std::uint32_t t = 0; t < 12; ++t) {
+    const Vec3 a = mesh.Vertex(t, 0), b = mesh.Vertex(t, 1), c = mesh.Vertex(t, 2);
+    const Vec3 n = (b - a).cross(c - a);
+    EXPECT_GT(n.dot((a + b + c) / 3 - centre), 0.0) << "triangle " << t;
+    area += 0.5 * n.norm();
+  }
+  EXPECT_NEAR(area, 2 * (3 * 4 + 3 * 5 + 4 * 5), 1e-9);  // 2(ab + ac + bc) for sides 3, 4, 5
+  EXPECT_EQ(mesh.Bounds().min_m, Vec3(1, 2, 3));
+  EXPECT_EQ(mesh.Bounds().max_m, Vec3(4, 6, 8));
+}
+
 }  // namespace
 }  // namespace si
