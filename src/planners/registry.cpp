@@ -5,11 +5,14 @@
 
 #include "planners/hover.h"
 #include "planners/waypoints.h"
+#include "strategy/caric_config.h"
+#include "strategy/caric_vehicle_planner.h"
+#include "strategy/gcs_planner.h"
 
 namespace si::planners {
 
 const std::vector<std::string>& StrategyNames() {
-  static const std::vector<std::string> names = {"waypoints", "hover"};
+  static const std::vector<std::string> names = {"waypoints", "hover", "caric", "caric-reference"};
   return names;
 }
 
@@ -38,6 +41,21 @@ Expected<sim::PlannerFactory> MakePlannerFactory(const std::string& strategy,
       static const std::vector<Waypoint> kNone;
       return std::unique_ptr<sim::Planner>(
           std::make_unique<WaypointsPlanner>(config, it == plan->vehicles.end() ? &kNone : &it->second));
+    });
+  }
+  if (strategy == "caric" || strategy == "caric-reference") {
+    strategy::CaricConfig config = strategy == "caric" ? strategy::CaricConfig{} : strategy::CaricConfig::Reference();
+    if (config_file) {
+      auto loaded = strategy::LoadCaricConfig(*config_file);
+      if (!loaded) return loaded.error();
+      config = *loaded;
+    }
+    if (const Status valid = config.Validate(); !valid) return valid.error();
+    return sim::PlannerFactory([config](const sim::RosterEntry& node) -> Expected<std::unique_ptr<sim::Planner>> {
+      if (node.role == sim::NodeRole::kGcs) {
+        return std::unique_ptr<sim::Planner>(std::make_unique<strategy::GcsPlanner>(config));
+      }
+      return std::unique_ptr<sim::Planner>(std::make_unique<strategy::CaricVehiclePlanner>(config, node.name, node.role));
     });
   }
   std::string names;

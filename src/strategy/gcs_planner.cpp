@@ -52,8 +52,8 @@ sim::PlannerOutput GcsPlanner::Tick(const sim::Observation& obs) {
     } else {
       for (const auto& [name, r] : reports_) add(name, r);
     }
-    static const std::vector<OrientedBox> kNoBoxes;
-    assignment_ = MakeTaskAssignment(roster, obs.boxes != nullptr ? *obs.boxes : kNoBoxes, obs.state.position_m,
+    const std::vector<OrientedBox> no_boxes;
+    assignment_ = MakeTaskAssignment(roster, obs.boxes != nullptr ? *obs.boxes : no_boxes, obs.state.position_m,
                                      config_.task_area);
   }
   if (acknowledged_.size() < reports_.size() && obs.time_s - last_broadcast_s_ >= config_.assignment_repeat_period_s) {

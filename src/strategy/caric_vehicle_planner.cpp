@@ -1,0 +1,772 @@
+#include "strategy/caric_vehicle_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+
+#include "map/box_axes.h"
+#include "search/astar.h"
+#include "search/layer_search.h"
+#include "search/priority.h"
+#include "search/spiral.h"
+#include "strategy/caric_protocol.h"
+
+namespace si::strategy {
+namespace {
+
+using map::VoxelIndex;
+using map::VoxelMap;
+
+constexpr double kArrive_m = 0.7;         // the goal is reached within this
+constexpr double kPassWaypoint_m = 1.2;   // an intermediate waypoint is passed within this
+constexpr double kHeardRecently_s = 1.0;  // a node heard this recently is taken to be in line of sight
+constexpr double kIntentValid_s = 2.0;    // others' intents older than this are ignored
+constexpr double kDoneRepeat_s = 1.0;
+constexpr double kWaitTeamRetry_s = 30.0;
+
+double WrapAngle(double a) { return std::remainder(a, 2.0 * kPi); }
+
+std::int64_t AckValue(const sim::TeamCommand& c) {
+  return static_cast<std::int64_t>(c.kind) * 1000 + static_cast<std::int64_t>(c.box);
+}
+
+std::vector<int> StrideLayers(int begin, int end, int stride) {
+  std::vector<int> layers;
+  for (int l = begin; l < end; l += stride) layers.push_back(l);
+  return layers;
+}
+
+}  // namespace
+
+GimbalAim AimAt(const Vec3& from_W, const Vec3& target_W, double body_yaw_rad, const CaricConfig& config) {
+  const Vec3 d = target_W - from_W;
+  const double horizontal = std::hypot(d.x(), d.y());
+  GimbalAim aim;
+  aim.world_yaw_rad = horizontal > 1e-6 ? std::atan2(d.y(), d.x()) : body_yaw_rad;
+  aim.gimbal_yaw_rad = std::clamp(WrapAngle(aim.world_yaw_rad - body_yaw_rad), -config.gimbal_yaw_limit_rad,
+                                  config.gimbal_yaw_limit_rad);
+  aim.pitch_rad = std::clamp(std::atan2(-d.z(), horizontal), -config.gimbal_pitch_limit_rad, config.gimbal_pitch_limit_rad);
+  return aim;
+}
+
+bool AimReached(const GimbalAim& aim, double body_yaw_rad, const sim::GimbalState& gimbal, const CaricConfig& config) {
+  const double yaw_error = std::abs(WrapAngle(body_yaw_rad + gimbal.yaw_rad - aim.world_yaw_rad));
+  const double pitch_error = std::abs(gimbal.pitch_rad - aim.pitch_rad);
+  return yaw_error < config.gimbal_aim_tolerance_rad && pitch_error < config.gimbal_aim_tolerance_rad;
+}
+
+CaricVehiclePlanner::CaricVehiclePlanner(const CaricConfig& config, std::string name, sim::NodeRole role)
+    : config_(config), name_(std::move(name)), role_(role) {}
+
+search::GridView CaricVehiclePlanner::View(const VoxelMap& m) const {
+  const VoxelIndex max{m.dims().x - 1, m.dims().y - 1, m.dims().z - 1};
+  return search::GridView{search::IndexBox{VoxelIndex{0, 0, 0}, max},
+                          [&m](const VoxelIndex& v) { return m.IsOccupied(v); }};
+}
+
+std::vector<VoxelIndex> CaricVehiclePlanner::Obstacles(const VoxelMap& m, const std::vector<std::string>& ignore) const {
+  std::vector<VoxelIndex> out;
+  for (const auto& [name, o] : others_) {
+    if (now_s_ - o.heard_s > kIntentValid_s) continue;
+    if (std::find(ignore.begin(), ignore.end(), name) != ignore.end()) continue;
+    out.push_back(m.IndexOf(o.position_m));
+    if (o.has_intent) {
+      out.push_back(m.IndexOf(o.current_m));
+      out.push_back(m.IndexOf(o.next_m));
+    }
+  }
+  return out;
+}
+
+std::vector<Vec3> CaricVehiclePlanner::OtherPositions() const {
+  std::vector<Vec3> out;
+  for (const auto& [name, o] : others_) {
+    if (now_s_ - o.heard_s > 5.0) continue;
+    out.push_back(o.position_m);
+  }
+  return out;
+}
+
+const CaricVehiclePlanner::Other* CaricVehiclePlanner::Leader() const {
+  if (!team_) return nullptr;
+  const auto it = others_.find(team_->leader);
+  return it == others_.end() ? nullptr : &it->second;
+}
+
+void CaricVehiclePlanner::SetPath(const VoxelMap& m, const std::vector<VoxelIndex>& voxels) {
+  path_.clear();
+  path_voxels_.clear();
+  // The first voxel is where the vehicle is.
+  for (std::size_t i = 1; i < voxels.size(); ++i) {
+    path_.push_back(m.CenterOf(voxels[i]));
+    path_voxels_.push_back(voxels[i]);
+  }
+}
+
+bool CaricVehiclePlanner::PlanTo(const Vec3& target_W, std::uint16_t map_id, int max_expansions,
+                                 const std::vector<std::string>& ignore) {
+  last_plan_s_ = now_s_;
+  path_.clear();
+  path_voxels_.clear();
+  mark_path_visited_ = false;
+  search::AStarConfig astar = config_.astar;
+  astar.max_expansions = max_expansions;
+  const auto try_map = [&](std::uint16_t id) -> bool {
+    const VoxelMap& m = maps_->map(id);
+    VoxelIndex start = m.IndexOf(position_m_);
+    const VoxelIndex goal = m.IndexOf(target_W);
+    if (!m.Contains(start) || !m.Contains(goal)) return false;
+    const search::GridView view = View(m);
+    const std::vector<VoxelIndex> obstacles = Obstacles(m, ignore);
+    if (m.IsOccupied(start)) {
+      // Mapped into an occupied voxel (noise near a surface): start from the nearest free neighbour.
+      double best = 1e18;
+      bool found = false;
+      for (const VoxelIndex& d : map::AllNeighbours()) {
+        const VoxelIndex n = start + d;
+        if (!m.IsFree(n)) continue;
+        const double dist = (m.CenterOf(n) - position_m_).norm();
+        if (dist < best) {
+          best = dist;
+          start = n;
+          found = true;
+        }
+      }
+      if (!found) return false;
+    }
+    const search::AStarResult r = search::FindPath(view, start, goal, obstacles, astar);
+    if (r.status != search::SearchStatus::kFound) return false;
+    std::vector<VoxelIndex> voxels = r.path;
+    if (voxels.front() != m.IndexOf(position_m_)) voxels.insert(voxels.begin(), m.IndexOf(position_m_));
+    SetPath(m, voxels);
+    if (path_.empty()) {
+      path_.push_back(m.CenterOf(goal));
+      path_voxels_.push_back(goal);
+    }
+    path_map_ = id;
+    return true;
+  };
+  if (map_id != map::kGlobalMapId && map_id < maps_->MapCount() && try_map(map_id)) return true;
+  return try_map(map::kGlobalMapId);
+}
+
+void CaricVehiclePlanner::StartAiming(const VoxelMap& m, const VoxelIndex& v, double time_s) {
+  aim_targets_.clear();
+  aim_index_ = 0;
+  aim_start_s_ = time_s;
+  aim_position_m_ = position_m_;
+  for (const VoxelIndex& d : map::FaceNeighbours()) {
+    const VoxelIndex n = v + d;
+    if (!m.Contains(n) || !m.IsOccupied(n)) continue;
+    const Vec3 c = m.CenterOf(n);
+    if (c.z() < config_.map.ground_clearance_m) continue;  // the ground
+    aim_targets_.push_back(c);
+  }
+}
+
+bool CaricVehiclePlanner::StepLayerTask(LayerTask& task, const sim::Observation& obs) {
+  map::Submap& sub = maps_->submap(task.map_id);
+  VoxelMap& m = sub.map();
+  const search::GridView view = View(m);
+  while (task.layer_index < task.layers.size()) {
+    const int layer = task.layers[task.layer_index];
+    VoxelIndex v = m.IndexOf(position_m_);
+    if (!path_voxels_.empty() && path_map_ == task.map_id) v = path_voxels_.back();
+    const std::vector<VoxelIndex> obstacles = Obstacles(m);
+    if (!m.Contains(v) || v.z != layer || m.IsOccupied(v)) {
+      // Get into the layer first: the free voxels of the layer ring by ring around our x, y.
+      if (task.enter_attempts >= 3) {
+        ++task.layer_index;
+        task.enter_attempts = 0;
+        continue;
+      }
+      ++task.enter_attempts;
+      const int cx = std::clamp(v.x, 0, m.dims().x - 1);
+      const int cy = std::clamp(v.y, 0, m.dims().y - 1);
+      const std::vector<VoxelIndex> ring = search::RingOrder(view.bounds, layer, cx, cy, -1);
+      int tries = 0;
+      for (const VoxelIndex& c : ring) {
+        if (m.IsOccupied(c)) continue;
+        if (std::find(obstacles.begin(), obstacles.end(), c) != obstacles.end()) continue;
+        if (++tries > 12) break;
+        if (PlanTo(m.CenterOf(c), task.map_id, config_.transfer_max_expansions, {})) return true;
+      }
+      continue;  // count the attempt; the next call tries again or skips the layer
+    }
+    task.enter_attempts = 0;
+    const bool fresh = !m.IsVisited(v);
+    m.MarkVisited(v);
+    if (task.aim && fresh) {
+      StartAiming(m, v, obs.time_s);
+      if (!aim_targets_.empty()) return true;
+    }
+    const auto interesting = [&m](const VoxelIndex& u) { return m.IsInteresting(u) && !m.IsVisited(u); };
+    search::LayerSearchResult r = search::NearestInLayer(view, v, layer, interesting, obstacles, config_.layer_search);
+    if (r.status != search::LayerSearchStatus::kFound && task.boundary_when_empty) {
+      bool any_occupied = false;
+      for (const VoxelIndex& u : sub.VoxelsInLayer(layer)) {
+        if (m.IsOccupied(u) && m.CenterOf(u).z() >= config_.map.ground_clearance_m) {
+          any_occupied = true;
+          break;
+        }
+      }
+      if (!any_occupied) {
+        const auto unvisited = [&m](const VoxelIndex& u) { return !m.IsVisited(u); };
+        r = search::NearestOnLayerBoundary(view, v, layer, unvisited, obstacles, config_.layer_search);
+      }
+    }
+    if (r.status == search::LayerSearchStatus::kFound && r.path.size() >= 2) {
+      SetPath(m, r.path);
+      path_map_ = task.map_id;
+      mark_path_visited_ = !task.aim;
+      last_plan_s_ = now_s_;
+      return true;
+    }
+    ++task.layer_index;
+  }
+  return false;
+}
+
+void CaricVehiclePlanner::OnAssignment(const sim::TaskAssignment& assignment, const sim::Observation& obs) {
+  if (team_) return;
+  for (const sim::TeamTask& t : assignment.teams) {
+    if (t.leader == name_) team_ = t;
+    for (std::size_t i = 0; i < t.members.size(); ++i) {
+      if (t.members[i] == name_) {
+        team_ = t;
+        member_index_ = i;
+      }
+    }
+  }
+  maps_ = std::make_unique<map::MapSet>(config_.map);
+  if (!team_) {
+    StartReturnHome();
+    return;
+  }
+  for (const sim::BoxTask& b : team_->boxes) {
+    const Vec3 axis = b.box.R_world_box.col(map::PrincipalAxis(b.box));
+    const bool reversed = (b.entry_m - b.box.center_m).dot(axis) > 0.0;
+    maps_->AddSubmap(b.box, reversed);
+  }
+  if (team_->boxes.empty()) {
+    StartReturnHome();
+    return;
+  }
+  StartTransfer(0, obs);
+}
+
+void CaricVehiclePlanner::StartTransfer(std::size_t box, const sim::Observation& obs) {
+  box_ = box;
+  phase_ = Phase::kTransfer;
+  phase_since_s_ = obs.time_s;
+  has_entry_ = false;
+  region_ = 0;
+  path_.clear();
+  path_voxels_.clear();
+}
+
+void CaricVehiclePlanner::StartReturnHome() {
+  phase_ = Phase::kReturnHome;
+  phase_since_s_ = now_s_;
+  home_attempts_ = 0;
+  path_.clear();
+  path_voxels_.clear();
+}
+
+void CaricVehiclePlanner::Command(const std::string& member, sim::TeamCommand command) { pending_[member] = command; }
+
+void CaricVehiclePlanner::StartRegionWork(const sim::Observation& obs) {
+  const std::uint16_t id = static_cast<std::uint16_t>(box_ + 1);
+  const map::Submap& sub = maps_->submap(id);
+  const std::size_t team_size = 1 + team_->members.size();
+  const std::vector<map::LayerRange> regions = sub.Regions(static_cast<int>(team_size));
+  phase_since_s_ = obs.time_s;
+  task_ = LayerTask{};
+  task_.map_id = id;
+  if (IsExplorer() && region_ + 1 < team_size) {
+    phase_ = Phase::kExploreRegion;
+    const map::LayerRange r = regions[region_];
+    if (r.size() > 0) task_.layers = {r.begin};
+    task_.aim = false;
+    task_.boundary_when_empty = true;
+    return;
+  }
+  const map::LayerRange r = IsExplorer() ? regions.back() : regions[member_index_];
+  phase_ = Phase::kInspect;
+  task_.layers = StrideLayers(r.begin, r.end, config_.layer_stride);
+  task_.aim = true;
+}
+
+VoxelIndex CaricVehiclePlanner::EntryColumnTarget(std::uint16_t map_id, const Vec3& position) const {
+  const VoxelMap& m = maps_->map(map_id);
+  const VoxelIndex entry = m.IndexOf(entry_m_);
+  const VoxelIndex me = m.IndexOf(position);
+  const int from_z = std::clamp(me.z, 0, m.dims().z - 1);
+  const std::optional<VoxelIndex> v = search::NearestFreeInColumn(View(m), entry.x, entry.y, from_z, Obstacles(m));
+  return v ? *v : entry;
+}
+
+void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Observation& obs, sim::PlannerOutput& out) {
+  if (const auto* a = std::get_if<sim::TaskAssignment>(&msg.payload)) {
+    out.outbox.push_back(sim::Message{"", msg.from, sim::StatusFlag{kFlagAssignmentAck, 0}});
+    OnAssignment(*a, obs);
+    return;
+  }
+  if (const auto* p = std::get_if<sim::PositionReport>(&msg.payload)) {
+    Other& o = others_[msg.from];
+    o.position_m = p->position_m;
+    o.heard_s = obs.time_s;
+    return;
+  }
+  if (const auto* i = std::get_if<sim::MotionIntent>(&msg.payload)) {
+    Other& o = others_[msg.from];
+    o.current_m = i->current_m;
+    o.next_m = i->next_m;
+    o.has_intent = true;
+    o.heard_s = obs.time_s;
+    return;
+  }
+  if (const auto* f = std::get_if<sim::StatusFlag>(&msg.payload)) {
+    if (!IsExplorer()) return;
+    if (f->code == kFlagMapAck) {
+      if (f->value >= 0 && f->value <= share_.LogSize())
+        share_.Acknowledge(msg.from, static_cast<std::uint32_t>(f->value));
+    } else if (f->code == kFlagCommandAck) {
+      const auto it = pending_.find(msg.from);
+      if (it != pending_.end() && AckValue(it->second) == f->value) {
+        acked_.push_back(msg.from + ":" + std::to_string(f->value));
+        pending_.erase(it);
+      }
+    } else if (f->code == kFlagRegionDone) {
+      done_[msg.from] = f->value;
+    }
+    return;
+  }
+  if (const auto* v = std::get_if<sim::OccupiedVoxels>(&msg.payload)) {
+    if (IsExplorer() || !maps_ || !team_ || msg.from != team_->leader) return;
+    if (v->map_id >= maps_->MapCount()) return;
+    VoxelMap& m = maps_->map(v->map_id);
+    for (const auto& a : v->voxels) {
+      const VoxelIndex idx{a[0], a[1], a[2]};
+      if (m.Contains(idx)) m.MarkOccupied(idx);
+    }
+    if (v->begin_entry <= map_acknowledged_ && v->sequence > map_acknowledged_) {
+      map_acknowledged_ = v->sequence;
+    }
+    return;
+  }
+  if (const auto* c = std::get_if<sim::TeamCommand>(&msg.payload)) {
+    if (IsExplorer() || !team_ || msg.from != team_->leader) return;
+    out.outbox.push_back(sim::Message{"", msg.from, sim::StatusFlag{kFlagCommandAck, AckValue(*c)}});
+    if (phase_ == Phase::kReturnHome || phase_ == Phase::kHome) return;
+    switch (c->kind) {
+      case sim::TeamCommand::Kind::kFollow:
+        break;
+      case sim::TeamCommand::Kind::kWaitAtEntry:
+        if (c->box == box_ && phase_ == Phase::kTransfer) {
+          entry_m_ = c->entry_m;
+          has_entry_ = true;
+          phase_ = Phase::kWaitAtEntry;
+          phase_since_s_ = obs.time_s;
+          path_.clear();
+          path_voxels_.clear();
+        }
+        break;
+      case sim::TeamCommand::Kind::kInspectRegion:
+        if (c->box == box_ && (phase_ == Phase::kWaitAtEntry || phase_ == Phase::kTransfer)) {
+          entry_m_ = c->entry_m;
+          has_entry_ = true;
+          path_.clear();
+          path_voxels_.clear();
+          StartRegionWork(obs);
+          if (c->layer_end > c->layer_begin) task_.layers = StrideLayers(c->layer_begin, c->layer_end, config_.layer_stride);
+        }
+        break;
+      case sim::TeamCommand::Kind::kNextBox:
+        if (c->box > box_ && c->box < team_->boxes.size()) StartTransfer(c->box, obs);
+        break;
+      case sim::TeamCommand::Kind::kReturnHome:
+        StartReturnHome();
+        break;
+    }
+  }
+}
+
+void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& out) {
+  if (!team_ || !maps_) return;
+  const bool idle = PathDone() && aim_targets_.empty();
+  const std::uint16_t box_map = static_cast<std::uint16_t>(box_ + 1);
+
+  // Leave for home in time (captures count only once they reach the GCS).
+  if (phase_ != Phase::kReturnHome && phase_ != Phase::kHome && obs.time_limit_s > 0 && obs.mission_time_s > 0) {
+    const double eta_s = 1.5 * (position_m_ - home_m_).norm() / config_.cruise_speed_mps;
+    if (obs.time_limit_s - obs.mission_time_s < eta_s + config_.return_home_margin_s) StartReturnHome();
+  }
+
+  switch (phase_) {
+    case Phase::kWaitAssignment:
+    case Phase::kHome:
+      return;
+    case Phase::kTransfer: {
+      if (IsExplorer()) {
+        const VoxelMap& sm = maps_->map(box_map);
+        if (has_entry_ && (position_m_ - entry_m_).norm() < config_.map.voxel_size_m) {
+          for (const std::string& member : team_->members) {
+            sim::TeamCommand c;
+            c.kind = sim::TeamCommand::Kind::kWaitAtEntry;
+            c.box = static_cast<std::uint32_t>(box_);
+            c.entry_m = entry_m_;
+            Command(member, c);
+          }
+          path_.clear();
+          path_voxels_.clear();
+          StartRegionWork(obs);
+          return;
+        }
+        const bool entry_bad =
+            has_entry_ && (sm.IsOccupied(sm.IndexOf(entry_m_)) || maps_->global().IsOccupied(maps_->global().IndexOf(entry_m_)));
+        if (!idle && !entry_bad && now_s_ - last_plan_s_ < 2.0) return;
+        // (Re)select the entry voxel: spiral candidates, layer by layer, the first reachable one.
+        const search::GridView view = View(sm);
+        const VoxelIndex me = sm.IndexOf(position_m_);
+        int tries = 0;
+        for (int layer = 0; layer < std::min(config_.entry_max_layers, sm.dims().z); ++layer) {
+          for (const VoxelIndex& c : search::EntryCandidates(view.bounds, layer, me, config_.entry_order)) {
+            if (sm.IsOccupied(c)) continue;
+            const Vec3 w = sm.CenterOf(c);
+            if (maps_->global().IsOccupied(maps_->global().IndexOf(w))) continue;
+            if (++tries > 16) break;
+            if (PlanTo(w, map::kGlobalMapId, config_.transfer_max_expansions, {})) {
+              entry_m_ = w;
+              has_entry_ = true;
+              return;
+            }
+          }
+          if (tries > 16) break;
+        }
+        return;
+      }
+      // Photographer: trail the explorer.
+      const Other* leader = Leader();
+      if (leader == nullptr) return;
+      const double gap = (leader->position_m - position_m_).norm();
+      const double follow_m = config_.follow_distance_voxels * config_.map.voxel_size_m;
+      if (gap < follow_m) {
+        path_.clear();
+        path_voxels_.clear();
+        return;
+      }
+      if (!idle && now_s_ - last_plan_s_ < 1.0) return;
+      if (PlanTo(leader->position_m, map::kGlobalMapId, config_.transfer_max_expansions, {team_->leader})) {
+        // Stop short of the leader.
+        const std::size_t keep = path_.size() > static_cast<std::size_t>(config_.follow_distance_voxels)
+                                     ? path_.size() - static_cast<std::size_t>(config_.follow_distance_voxels)
+                                     : 0;
+        path_.resize(keep);
+        path_voxels_.resize(keep);
+      }
+      return;
+    }
+    case Phase::kWaitAtEntry:
+    case Phase::kWaitTeam: {
+      if (!IsExplorer() && phase_ == Phase::kWaitTeam && now_s_ - last_done_sent_s_ >= kDoneRepeat_s) {
+        last_done_sent_s_ = now_s_;
+        out.outbox.push_back(
+            sim::Message{"", team_->leader, sim::StatusFlag{kFlagRegionDone, static_cast<std::int64_t>(box_)}});
+      }
+      if (IsExplorer()) {
+        bool all = pending_.empty();
+        for (const std::string& member : team_->members) {
+          const auto it = done_.find(member);
+          if (it == done_.end() || it->second != static_cast<std::int64_t>(box_)) all = false;
+        }
+        if (all) {
+          const bool last = box_ + 1 >= team_->boxes.size();
+          for (const std::string& member : team_->members) {
+            sim::TeamCommand c;
+            c.kind = last ? sim::TeamCommand::Kind::kReturnHome : sim::TeamCommand::Kind::kNextBox;
+            c.box = static_cast<std::uint32_t>(last ? box_ : box_ + 1);
+            Command(member, c);
+          }
+          if (last) {
+            StartReturnHome();
+          } else {
+            StartTransfer(box_ + 1, obs);
+          }
+          return;
+        }
+        if (idle && now_s_ - phase_since_s_ > kWaitTeamRetry_s) {
+          // Nobody heard: go to the entry voxel, in line of sight of the entry column.
+          phase_since_s_ = now_s_;
+          PlanTo(entry_m_, box_map, config_.transfer_max_expansions, {});
+        }
+        return;
+      }
+      if (idle && has_entry_ && now_s_ - last_plan_s_ > 2.0) {
+        const VoxelMap& sm = maps_->map(box_map);
+        const VoxelIndex target = EntryColumnTarget(box_map, position_m_);
+        if (sm.IndexOf(position_m_) != target) PlanTo(sm.CenterOf(target), box_map, config_.transfer_max_expansions, {});
+        last_plan_s_ = now_s_;
+      }
+      return;
+    }
+    case Phase::kExploreRegion:
+    case Phase::kInspect: {
+      if (!idle) return;
+      if (StepLayerTask(task_, obs)) return;
+      if (!aim_targets_.empty() || !path_.empty()) return;
+      if (phase_ == Phase::kExploreRegion) {
+        sim::TeamCommand c;
+        c.kind = sim::TeamCommand::Kind::kInspectRegion;
+        c.box = static_cast<std::uint32_t>(box_);
+        const std::vector<map::LayerRange> regions =
+            maps_->submap(box_map).Regions(static_cast<int>(1 + team_->members.size()));
+        c.layer_begin = regions[region_].begin;
+        c.layer_end = regions[region_].end;
+        c.entry_m = entry_m_;
+        Command(team_->members[region_], c);
+        phase_ = Phase::kDeliverCommand;
+        phase_since_s_ = obs.time_s;
+        PlanTo(entry_m_, box_map, config_.transfer_max_expansions, {});
+        return;
+      }
+      // Done with the region: wait in the entry column.
+      phase_ = Phase::kWaitTeam;
+      phase_since_s_ = obs.time_s;
+      if (!IsExplorer()) {
+        last_done_sent_s_ = -1e9;
+      }
+      const VoxelIndex target = EntryColumnTarget(box_map, position_m_);
+      PlanTo(maps_->map(box_map).CenterOf(target), box_map, config_.transfer_max_expansions, {});
+      return;
+    }
+    case Phase::kDeliverCommand: {
+      const std::string& member = team_->members[region_];
+      if (pending_.contains(member)) {
+        if (idle && now_s_ - last_plan_s_ > 5.0) {
+          // Not heard yet: closer to the entry column, then around it.
+          const Other* o = nullptr;
+          if (const auto it = others_.find(member); it != others_.end()) o = &it->second;
+          const Vec3 toward = o != nullptr ? o->position_m : entry_m_;
+          if (!PlanTo(toward, box_map, config_.transfer_max_expansions, {member})) {
+            PlanTo(entry_m_, box_map, config_.transfer_max_expansions, {});
+          }
+          if (path_.size() > 2) {
+            path_.resize(path_.size() - 2);
+            path_voxels_.resize(path_voxels_.size() - 2);
+          }
+          last_plan_s_ = now_s_;
+        }
+        return;
+      }
+      ++region_;
+      path_.clear();
+      path_voxels_.clear();
+      StartRegionWork(obs);
+      return;
+    }
+    case Phase::kReturnHome: {
+      if (!idle) return;
+      if ((position_m_ - home_m_).norm() < kArrive_m * 2.0) {
+        phase_ = Phase::kHome;
+        return;
+      }
+      if (now_s_ - last_plan_s_ < 1.0) return;
+      const double raise = IsExplorer() ? config_.explorer_home_raise_m : config_.photographer_home_raise_m;
+      const Vec3 target = home_m_ + Vec3(0, 0, raise * home_attempts_);
+      if (PlanTo(target, map::kGlobalMapId, config_.return_home_max_expansions, {})) {
+        path_.back() = target;
+      } else if (home_attempts_ < 5) {
+        ++home_attempts_;
+      } else {
+        // No path on the map: fly straight (better than never coming back in line of sight).
+        path_ = {target};
+        path_voxels_ = {maps_->global().IndexOf(target)};
+        path_map_ = map::kGlobalMapId;
+      }
+      return;
+    }
+  }
+}
+
+void CaricVehiclePlanner::MoveAndAim(const sim::Observation& obs, sim::PlannerOutput& out) {
+  sim::Setpoint sp;
+  sim::GimbalCommand g;
+  g.mode = sim::GimbalCommand::Mode::kAngle;
+  const double yaw = obs.state.yaw_rad;
+
+  if (!aim_targets_.empty()) {
+    const GimbalAim aim = AimAt(position_m_, aim_targets_[aim_index_], yaw, config_);
+    if (AimReached(aim, yaw, obs.gimbal, config_)) ++aim_index_;
+    if (aim_index_ >= aim_targets_.size() || obs.time_s - aim_start_s_ > config_.gimbal_visit_timeout_s) {
+      aim_targets_.clear();
+      hold_m_ = aim_position_m_;
+      hold_yaw_rad_ = yaw;
+    } else {
+      sp.position_m = aim_position_m_;
+      sp.yaw_rad = aim.world_yaw_rad;
+      g.yaw = aim.gimbal_yaw_rad;
+      g.pitch = aim.pitch_rad;
+      out.setpoint = sp;
+      out.gimbal = g;
+      return;
+    }
+  }
+
+  // Yield: the next waypoint is another vehicle's voxel.
+  blocked_ = false;
+  if (!path_.empty() && maps_) {
+    const VoxelMap& gm = maps_->global();
+    const VoxelIndex next = gm.IndexOf(path_.front());
+    for (const auto& [other, o] : others_) {
+      if (now_s_ - o.heard_s > kIntentValid_s) continue;
+      if (team_ && phase_ == Phase::kTransfer && !IsExplorer() && other == team_->leader && (o.position_m - path_.front()).norm() > 2.0)
+        continue;
+      const bool in_way = gm.IndexOf(o.position_m) == next || (o.has_intent && (gm.IndexOf(o.current_m) == next ||
+                                                                                 gm.IndexOf(o.next_m) == next));
+      if (!in_way) continue;
+      const auto rank_of = [&](const std::string& n) {
+        const auto r = roles_.find(n);
+        const bool explorer = r == roles_.end() || r->second != sim::NodeRole::kPhotographer;
+        return search::VehicleRank{explorer ? search::VehicleRole::kExplorer : search::VehicleRole::kPhotographer, n};
+      };
+      const bool they_rank = config_.yield_rule == YieldRule::kBlockAll || search::HasPriority(rank_of(other), rank_of(name_));
+      if (they_rank || (o.position_m - position_m_).norm() < config_.map.voxel_size_m) blocked_ = true;
+    }
+  }
+  if (blocked_) {
+    // Wait here and replan around them soon.
+    path_.clear();
+    path_voxels_.clear();
+    last_plan_s_ = now_s_ - config_.replan_period_s;
+  }
+
+  while (path_.size() > 1 && (path_.front() - position_m_).norm() < kPassWaypoint_m) {
+    if (mark_path_visited_ && maps_ && path_map_ < maps_->MapCount()) maps_->map(path_map_).MarkVisited(path_voxels_.front());
+    path_.erase(path_.begin());
+    path_voxels_.erase(path_voxels_.begin());
+  }
+  if (path_.size() == 1 && (path_.front() - position_m_).norm() < kArrive_m &&
+      obs.state.velocity_mps.norm() < 0.6) {
+    if (mark_path_visited_ && maps_ && path_map_ < maps_->MapCount()) maps_->map(path_map_).MarkVisited(path_voxels_.front());
+    hold_m_ = path_.front();
+    path_.clear();
+    // path_voxels_ keeps the last voxel: where the vehicle is, for the layer task.
+  }
+
+  if (path_.empty()) {
+    sp.position_m = hold_m_;
+    sp.yaw_rad = hold_yaw_rad_;
+  } else {
+    const Vec3 to = path_.front() - position_m_;
+    const double d = to.norm();
+    if (d > config_.velocity_mode_beyond_m || path_.size() > 1) {
+      sp.velocity_mps = to / std::max(d, 1e-6) * config_.cruise_speed_mps;
+    } else {
+      sp.position_m = path_.front();
+    }
+    if (std::hypot(to.x(), to.y()) > 0.5) hold_yaw_rad_ = std::atan2(to.y(), to.x());
+    sp.yaw_rad = hold_yaw_rad_;
+    hold_m_ = path_.front();
+  }
+  out.setpoint = sp;
+  out.gimbal = g;
+}
+
+sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
+  sim::PlannerOutput out;
+  now_s_ = obs.time_s;
+  position_m_ = obs.state.position_m;
+  yaw_rad_ = obs.state.yaw_rad;
+  if (!started_) {
+    started_ = true;
+    start_m_ = position_m_;
+    home_m_ = start_m_ + Vec3(0, 0, config_.home_height_m);
+    hold_m_ = home_m_;
+    hold_yaw_rad_ = yaw_rad_;
+    if (obs.roster != nullptr) {
+      for (const sim::RosterEntry& e : *obs.roster) roles_[e.name] = e.role;
+    }
+  }
+  if (!obs.alive) return out;
+
+  for (const sim::Message& m : obs.inbox) HandleMessage(m, obs, out);
+
+  if (!team_) {
+    sim::RosterReport report;
+    report.role = IsExplorer() ? 1 : 2;
+    report.start_m = start_m_;
+    out.outbox.push_back(sim::Message{"", sim::kBroadcast, report});
+  }
+
+  // Mapping (explorers) and sharing.
+  if (maps_ && IsExplorer()) {
+    const std::vector<Vec3> others = OtherPositions();
+    std::vector<map::MapVoxel> fresh;
+    for (const sim::LidarScan& scan : obs.scans) {
+      maps_->InsertScan(scan.points_W_m, position_m_, others, &fresh);
+    }
+    share_.Record(fresh);
+    if (team_ && now_s_ - last_share_s_ >= config_.replan_period_s) {
+      last_share_s_ = now_s_;
+      for (const std::string& member : team_->members) {
+        const auto it = others_.find(member);
+        if (it == others_.end() || now_s_ - it->second.heard_s > kHeardRecently_s) continue;
+        const std::optional<map::MapUpdate> update = share_.MakeUpdate(member);
+        if (!update) continue;
+        for (const map::MapUpdateSection& s : update->sections) {
+          sim::OccupiedVoxels v;
+          v.sequence = update->end_entry;
+          v.begin_entry = update->begin_entry;
+          v.map_id = s.map_id;
+          v.voxels.reserve(s.voxels.size());
+          for (const VoxelIndex& x : s.voxels) {
+            v.voxels.push_back({static_cast<std::int16_t>(x.x), static_cast<std::int16_t>(x.y), static_cast<std::int16_t>(x.z)});
+          }
+          out.outbox.push_back(sim::Message{"", member, std::move(v)});
+        }
+      }
+    }
+    // Unacknowledged commands, every tick to the members heard recently.
+    for (const auto& [member, command] : pending_) {
+      const auto it = others_.find(member);
+      if (it == others_.end() || now_s_ - it->second.heard_s > kHeardRecently_s) continue;
+      out.outbox.push_back(sim::Message{"", member, command});
+    }
+  }
+  if (maps_ && !IsExplorer() && team_ && map_acknowledged_ > 0 && now_s_ - last_share_s_ >= config_.replan_period_s) {
+    last_share_s_ = now_s_;
+    out.outbox.push_back(
+        sim::Message{"", team_->leader, sim::StatusFlag{kFlagMapAck, static_cast<std::int64_t>(map_acknowledged_)}});
+  }
+
+  Decide(obs, out);
+  MoveAndAim(obs, out);
+  if (std::getenv("SI_CARIC_DEBUG") != nullptr && std::fmod(obs.time_s + 1e-6, 1.0) < 0.05) {
+    std::fprintf(stderr, "%7.1f %-12s ph=%d box=%zu pos=(%.1f %.1f %.1f) path=%zu goal=(%.1f %.1f %.1f) aim=%zu layer=%zu/%zu occ=%u\n",
+                 obs.time_s, name_.c_str(), static_cast<int>(phase_), box_, position_m_.x(), position_m_.y(), position_m_.z(),
+                 path_.size(), path_.empty() ? 0.0 : path_.back().x(), path_.empty() ? 0.0 : path_.back().y(),
+                 path_.empty() ? 0.0 : path_.back().z(), aim_targets_.size(), task_.layer_index, task_.layers.size(),
+                 share_.LogSize());
+  }
+
+  if (now_s_ - last_intent_s_ >= config_.intent_period_s - 1e-9) {
+    last_intent_s_ = now_s_;
+    sim::PositionReport report;
+    report.position_m = position_m_;
+    report.velocity_mps = obs.state.velocity_mps;
+    report.yaw_rad = yaw_rad_;
+    out.outbox.push_back(sim::Message{"", sim::kBroadcast, report});
+    if (maps_) {
+      const VoxelMap& gm = maps_->global();
+      sim::MotionIntent intent;
+      intent.current_m = gm.CenterOf(gm.IndexOf(position_m_));
+      intent.next_m = path_.empty() ? intent.current_m : gm.CenterOf(gm.IndexOf(path_.front()));
+      out.outbox.push_back(sim::Message{"", sim::kBroadcast, intent});
+    }
+  }
+  return out;
+}
+
+}  // namespace si::strategy
