@@ -1,6 +1,7 @@
 #include "sim/fleet.h"
 
-#include <regex>
+#include <algorithm>
+#include <cctype>
 
 namespace si::sim {
 namespace {
@@ -11,12 +12,20 @@ constexpr double kGeneratedSpacing_m = 3.0;
 }  // namespace
 
 Expected<FleetSize> ParseFleet(const std::string& text) {
-  static const std::regex pattern("^([0-9]{1,2})E([0-9]{1,2})P$");
-  std::smatch match;
-  if (!std::regex_match(text, match, pattern)) {
+  // Exactly: 1-2 digits, 'E', 1-2 digits, 'P'.
+  const auto bad = [&] {
     return Error{"fleet '" + text + "': expected aEbP, e.g. 2E3P (a explorers, b photographers)"};
-  }
-  FleetSize fleet{std::stoi(match[1]), std::stoi(match[2])};
+  };
+  const std::size_t e = text.find('E');
+  if (e == std::string::npos || text.size() < 4 || text.back() != 'P') return bad();
+  const std::string a = text.substr(0, e);
+  const std::string b = text.substr(e + 1, text.size() - e - 2);
+  const auto digits = [](const std::string& s) {
+    return !s.empty() && s.size() <= 2 &&
+           std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
+  };
+  if (!digits(a) || !digits(b)) return bad();
+  FleetSize fleet{std::stoi(a), std::stoi(b)};
   if (fleet.explorers + fleet.photographers == 0) return Error{"fleet '" + text + "': needs at least one vehicle"};
   if (fleet.explorers > kMaxPerRole || fleet.photographers > kMaxPerRole) {
     return Error{"fleet '" + text + "': at most " + std::to_string(kMaxPerRole) + " vehicles of each role"};
