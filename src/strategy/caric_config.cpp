@@ -10,7 +10,8 @@ namespace {
 
 int ReadInt(StrictYamlMap& m, const std::string& key, int fallback) {
   const double v = m.Number(key, false, fallback);
-  if (std::floor(v) != v || std::abs(v) > 1e9) throw m.Fail(m.Required(key), "key '" + m.Join(key) + "': expected an integer");
+  if (std::floor(v) != v || std::abs(v) > 1e9)
+    throw m.Fail(m.Required(key), "key '" + m.Join(key) + "': expected an integer");
   return static_cast<int>(v);
 }
 
@@ -37,9 +38,9 @@ CaricConfig ParseNode(const YAML::Node& root, const std::string& file) {
     c.map.global_max_W_m = m.Vector("global_max_W_m", false, c.map.global_max_W_m);
     c.map.ground_clearance_m = m.Number("ground_clearance_m", false, c.map.ground_clearance_m);
     c.map.drone_filter_half_size_m = m.Number("drone_filter_half_size_m", false, c.map.drone_filter_half_size_m);
-    const std::string shape = ReadChoice(m, "drone_filter_shape",
-                                         c.map.drone_filter_shape == map::DroneFilterShape::kCube ? "cube" : "sphere",
-                                         {"cube", "sphere"});
+    const std::string shape =
+        ReadChoice(m, "drone_filter_shape",
+                   c.map.drone_filter_shape == map::DroneFilterShape::kCube ? "cube" : "sphere", {"cube", "sphere"});
     c.map.drone_filter_shape = shape == "cube" ? map::DroneFilterShape::kCube : map::DroneFilterShape::kSphere;
     c.map.submap_padding_voxels = ReadInt(m, "submap_padding_voxels", c.map.submap_padding_voxels);
     m.Finish();
@@ -48,19 +49,22 @@ CaricConfig ParseNode(const YAML::Node& root, const std::string& file) {
   c.roster_complete_when_all_reported =
       top.Bool("roster_complete_when_all_reported", c.roster_complete_when_all_reported);
   {
-    const std::string start = ReadChoice(
-        top, "path_start", c.task_area.path_start == PathStart::kGcs ? "gcs" : "first_explorer", {"gcs", "first_explorer"});
+    const std::string start =
+        ReadChoice(top, "path_start", c.task_area.path_start == PathStart::kGcs ? "gcs" : "first_explorer",
+                   {"gcs", "first_explorer"});
     c.task_area.path_start = start == "gcs" ? PathStart::kGcs : PathStart::kFirstExplorer;
   }
-  c.task_area.split_tolerance_fraction = top.Number("split_tolerance_fraction", false, c.task_area.split_tolerance_fraction);
+  c.task_area.split_tolerance_fraction =
+      top.Number("split_tolerance_fraction", false, c.task_area.split_tolerance_fraction);
   c.assignment_repeat_period_s = top.Number("assignment_repeat_period_s", false, c.assignment_repeat_period_s);
   if (top.Has("astar")) {
     StrictYamlMap m(top.Required("astar"), file, "astar");
     c.astar.face_step_cost = m.Number("face_step_cost", false, c.astar.face_step_cost);
     c.astar.edge_step_cost = m.Number("edge_step_cost", false, c.astar.edge_step_cost);
     c.astar.corner_step_cost = m.Number("corner_step_cost", false, c.astar.corner_step_cost);
-    const std::string h = ReadChoice(
-        m, "heuristic", c.astar.heuristic == search::AStarHeuristic::kOctile ? "octile" : "manhattan", {"octile", "manhattan"});
+    const std::string h =
+        ReadChoice(m, "heuristic", c.astar.heuristic == search::AStarHeuristic::kOctile ? "octile" : "manhattan",
+                   {"octile", "manhattan"});
     c.astar.heuristic = h == "octile" ? search::AStarHeuristic::kOctile : search::AStarHeuristic::kManhattan;
     c.astar.max_expansions = ReadInt(m, "max_expansions", c.astar.max_expansions);
     m.Finish();
@@ -72,10 +76,12 @@ CaricConfig ParseNode(const YAML::Node& root, const std::string& file) {
         top, "layer_metric", c.layer_search.metric == search::LayerMetric::kEuclidean8 ? "euclidean8" : "unit_face4",
         {"euclidean8", "unit_face4"});
     c.layer_search.metric = metric == "euclidean8" ? search::LayerMetric::kEuclidean8 : search::LayerMetric::kUnitFace4;
-    const std::string origin = ReadChoice(
-        top, "entry_origin", c.entry_order.origin == search::EntryOrigin::kNearestVoxel ? "nearest_voxel" : "min_corner",
-        {"nearest_voxel", "min_corner"});
-    c.entry_order.origin = origin == "nearest_voxel" ? search::EntryOrigin::kNearestVoxel : search::EntryOrigin::kMinCorner;
+    const std::string origin =
+        ReadChoice(top, "entry_origin",
+                   c.entry_order.origin == search::EntryOrigin::kNearestVoxel ? "nearest_voxel" : "min_corner",
+                   {"nearest_voxel", "min_corner"});
+    c.entry_order.origin =
+        origin == "nearest_voxel" ? search::EntryOrigin::kNearestVoxel : search::EntryOrigin::kMinCorner;
   }
   c.entry_order.max_ring = ReadInt(top, "entry_max_ring", c.entry_order.max_ring);
   c.entry_max_layers = ReadInt(top, "entry_max_layers", c.entry_max_layers);
@@ -90,8 +96,8 @@ CaricConfig ParseNode(const YAML::Node& root, const std::string& file) {
   c.intent_period_s = top.Number("intent_period_s", false, c.intent_period_s);
   c.follow_distance_voxels = ReadInt(top, "follow_distance_voxels", c.follow_distance_voxels);
   {
-    const std::string rule =
-        ReadChoice(top, "yield_rule", c.yield_rule == YieldRule::kPriority ? "priority" : "block_all", {"priority", "block_all"});
+    const std::string rule = ReadChoice(
+        top, "yield_rule", c.yield_rule == YieldRule::kPriority ? "priority" : "block_all", {"priority", "block_all"});
     c.yield_rule = rule == "priority" ? YieldRule::kPriority : YieldRule::kBlockAll;
   }
   c.home_height_m = top.Number("home_height_m", false, c.home_height_m);

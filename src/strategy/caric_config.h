@@ -26,23 +26,23 @@ struct CaricConfig {
   map::VoxelMapConfig map;  // 2.5 m voxels, the ±200/±200/±100 m global map, ±2.5 m drone filter
 
   // --- Roster and assignment (sections 1-2) ---
-  double roster_timeout_s = 10.0;           // no new vehicle for this long: the roster is complete
+  double roster_timeout_s = 10.0;                 // no new vehicle for this long: the roster is complete
   bool roster_complete_when_all_reported = true;  // paper: a known roster; reference: timeout only
-  TaskAreaConfig task_area;                 // path start (paper: GCS, reference: first explorer)
-  double assignment_repeat_period_s = 0.5;  // the GCS repeats the assignment until everyone acknowledged
+  TaskAreaConfig task_area;                       // path start (paper: GCS, reference: first explorer)
+  double assignment_repeat_period_s = 0.5;        // the GCS repeats the assignment until everyone acknowledged
 
   // --- Searches (sections 4-6) ---
-  search::AStarConfig astar;              // paper: Euclidean step costs; reference 10/14/17, 10 x Manhattan
-  int transfer_max_expansions = 20000;    // reference 1000
+  search::AStarConfig astar;               // paper: Euclidean step costs; reference 10/14/17, 10 x Manhattan
+  int transfer_max_expansions = 20000;     // reference 1000
   int return_home_max_expansions = 50000;  // both
   search::LayerSearchConfig layer_search;  // paper: 8-connected Euclidean; reference: unit BFS
   search::EntryOrderConfig entry_order;    // paper: from the nearest voxel, all rings; reference: corner, 3
   int entry_max_layers = 4;                // layers of the submap tried for an entry voxel
 
   // --- Inspection (section 5) ---
-  int layer_stride = 3;                      // one layer in every `layer_stride` (reference 4)
-  double gimbal_aim_tolerance_rad = 0.3;     // an aim is done within this of the target angles
-  double gimbal_visit_timeout_s = 3.0;       // a voxel is visited after this long at most
+  int layer_stride = 3;                   // one layer in every `layer_stride` (reference 4)
+  double gimbal_aim_tolerance_rad = 0.3;  // an aim is done within this of the target angles
+  double gimbal_visit_timeout_s = 3.0;    // a voxel is visited after this long at most
   double gimbal_pitch_limit_rad = 80.0 * kPi / 180.0;
   double gimbal_yaw_limit_rad = kPi / 2.0;
 
@@ -57,18 +57,20 @@ struct CaricConfig {
   YieldRule yield_rule = YieldRule::kPriority;
 
   // --- Return home (section 6) ---
-  double home_height_m = 3.0;                 // start + this
-  double explorer_home_raise_m = 2.0;         // raise the home target by this when A* fails
+  double home_height_m = 3.0;          // start + this
+  double explorer_home_raise_m = 2.0;  // raise the home target by this when A* fails
   double photographer_home_raise_m = 1.0;
-  double return_home_margin_s = 60.0;         // leave for home when the remaining time gets this close
+  double return_home_margin_s = 60.0;  // leave for home when the remaining time gets this close
 
   static CaricConfig Reference();
   [[nodiscard]] Status Validate() const;
 };
 
 // Reads a config YAML strictly (unknown keys are errors). A top-level `preset: paper|reference` picks
-// the base values; every other key overrides one field (names as in the struct, nested with dots
-// flattened to maps: `astar: {face_step_cost: ...}`).
+// the base values; every other key overrides one field, named as in the struct; `map:` and `astar:`
+// are nested mappings of their structs' fields; enums are strings (e.g. `yield_rule: block_all`,
+// `path_start: first_explorer`, `layer_metric: unit_face4`, `entry_origin: min_corner`). The result is
+// validated.
 Expected<CaricConfig> LoadCaricConfig(const std::filesystem::path& path);
 Expected<CaricConfig> ParseCaricConfig(const std::string& yaml_text, const std::string& file_name);
 

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <cstdlib>
 
 #include "map/box_axes.h"
 #include "search/astar.h"
@@ -31,7 +29,17 @@ std::int64_t AckValue(const sim::TeamCommand& c) {
   return static_cast<std::int64_t>(c.kind) * 1000 + static_cast<std::int64_t>(c.box);
 }
 
-std::vector<int> StrideLayers(int begin, int end, int stride) {
+// A layer a vehicle can fly: some voxel centre a voxel above the ground voxels.
+bool LayerFlyable(const map::Submap& sub, int layer, const CaricConfig& config) {
+  for (const VoxelIndex& v : sub.VoxelsInLayer(layer)) {
+    if (sub.map().CenterOf(v).z() >= config.map.ground_clearance_m + config.map.voxel_size_m) return true;
+  }
+  return false;
+}
+
+// One layer in every `stride` of [begin, end), starting at the first flyable one.
+std::vector<int> StrideLayers(const map::Submap& sub, int begin, int end, int stride, const CaricConfig& config) {
+  while (begin < end && !LayerFlyable(sub, begin, config)) ++begin;
   std::vector<int> layers;
   for (int l = begin; l < end; l += stride) layers.push_back(l);
   return layers;
@@ -46,7 +54,8 @@ GimbalAim AimAt(const Vec3& from_W, const Vec3& target_W, double body_yaw_rad, c
   aim.world_yaw_rad = horizontal > 1e-6 ? std::atan2(d.y(), d.x()) : body_yaw_rad;
   aim.gimbal_yaw_rad = std::clamp(WrapAngle(aim.world_yaw_rad - body_yaw_rad), -config.gimbal_yaw_limit_rad,
                                   config.gimbal_yaw_limit_rad);
-  aim.pitch_rad = std::clamp(std::atan2(-d.z(), horizontal), -config.gimbal_pitch_limit_rad, config.gimbal_pitch_limit_rad);
+  aim.pitch_rad =
+      std::clamp(std::atan2(-d.z(), horizontal), -config.gimbal_pitch_limit_rad, config.gimbal_pitch_limit_rad);
   return aim;
 }
 
@@ -65,7 +74,8 @@ search::GridView CaricVehiclePlanner::View(const VoxelMap& m) const {
                           [&m](const VoxelIndex& v) { return m.IsOccupied(v); }};
 }
 
-std::vector<VoxelIndex> CaricVehiclePlanner::Obstacles(const VoxelMap& m, const std::vector<std::string>& ignore) const {
+std::vector<VoxelIndex> CaricVehiclePlanner::Obstacles(const VoxelMap& m,
+                                                       const std::vector<std::string>& ignore) const {
   std::vector<VoxelIndex> out;
   for (const auto& [name, o] : others_) {
     if (now_s_ - o.heard_s > kIntentValid_s) continue;
@@ -112,12 +122,25 @@ bool CaricVehiclePlanner::PlanTo(const Vec3& target_W, std::uint16_t map_id, int
   mark_path_visited_ = false;
   search::AStarConfig astar = config_.astar;
   astar.max_expansions = max_expansions;
-  const auto try_map = [&](std::uint16_t id) -> bool {
+  const auto try_map = [&](std::uint16_t id, bool inflate) -> bool {
     const VoxelMap& m = maps_->map(id);
     VoxelIndex start = m.IndexOf(position_m_);
     const VoxelIndex goal = m.IndexOf(target_W);
     if (!m.Contains(start) || !m.Contains(goal)) return false;
-    const search::GridView view = View(m);
+    search::GridView view = View(m);
+    if (inflate) {
+      // Travel between boxes keeps a voxel of clearance from the structure (not at the ends).
+      const VoxelIndex from = start;
+      view.blocked = [&m, goal, from](const VoxelIndex& v) {
+        if (m.IsOccupied(v)) return true;
+        if (v == goal || v == from) return false;
+        for (const VoxelIndex& d : map::FaceNeighbours()) {
+          const VoxelIndex n = v + d;
+          if (m.Contains(n) && m.IsOccupied(n) && m.CenterOf(n).z() > 0.0) return true;
+        }
+        return false;
+      };
+    }
     const std::vector<VoxelIndex> obstacles = Obstacles(m, ignore);
     if (m.IsOccupied(start)) {
       // Mapped into an occupied voxel (noise near a surface): start from the nearest free neighbour.
@@ -147,8 +170,9 @@ bool CaricVehiclePlanner::PlanTo(const Vec3& target_W, std::uint16_t map_id, int
     path_map_ = id;
     return true;
   };
-  if (map_id != map::kGlobalMapId && map_id < maps_->MapCount() && try_map(map_id)) return true;
-  return try_map(map::kGlobalMapId);
+  if (map_id != map::kGlobalMapId && map_id < maps_->MapCount() && try_map(map_id, false)) return true;
+  // Travel between boxes keeps a voxel of clearance when it can.
+  return try_map(map::kGlobalMapId, true) || try_map(map::kGlobalMapId, false);
 }
 
 void CaricVehiclePlanner::StartAiming(const VoxelMap& m, const VoxelIndex& v, double time_s) {
@@ -267,6 +291,19 @@ void CaricVehiclePlanner::StartTransfer(std::size_t box, const sim::Observation&
 }
 
 void CaricVehiclePlanner::StartReturnHome() {
+  // Vehicles that started close together would hover close together: stack their homes, one voxel
+  // per vehicle that comes earlier in the roster and started within a voxel (horizontally).
+  int below = 0;
+  for (const auto& [other, start] : starts_) {
+    const auto rank = [&](const std::string& n) {
+      for (std::size_t i = 0; i < roster_.size(); ++i) {
+        if (roster_[i] == n) return i;
+      }
+      return roster_.size();
+    };
+    if (rank(other) < rank(name_) && (start - start_m_).head<2>().norm() < config_.map.voxel_size_m) ++below;
+  }
+  home_m_ = start_m_ + Vec3(0, 0, config_.home_height_m + config_.map.voxel_size_m * below);
   phase_ = Phase::kReturnHome;
   phase_since_s_ = now_s_;
   home_attempts_ = 0;
@@ -287,14 +324,15 @@ void CaricVehiclePlanner::StartRegionWork(const sim::Observation& obs) {
   if (IsExplorer() && region_ + 1 < team_size) {
     phase_ = Phase::kExploreRegion;
     const map::LayerRange r = regions[region_];
-    if (r.size() > 0) task_.layers = {r.begin};
+    const std::vector<int> layers = StrideLayers(sub, r.begin, r.end, r.size() + 1, config_);
+    if (!layers.empty()) task_.layers = {layers.front()};
     task_.aim = false;
     task_.boundary_when_empty = true;
     return;
   }
   const map::LayerRange r = IsExplorer() ? regions.back() : regions[member_index_];
   phase_ = Phase::kInspect;
-  task_.layers = StrideLayers(r.begin, r.end, config_.layer_stride);
+  task_.layers = StrideLayers(sub, r.begin, r.end, config_.layer_stride, config_);
   task_.aim = true;
 }
 
@@ -311,6 +349,10 @@ void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Obse
   if (const auto* a = std::get_if<sim::TaskAssignment>(&msg.payload)) {
     out.outbox.push_back(sim::Message{"", msg.from, sim::StatusFlag{kFlagAssignmentAck, 0}});
     OnAssignment(*a, obs);
+    return;
+  }
+  if (const auto* rr = std::get_if<sim::RosterReport>(&msg.payload)) {
+    starts_[msg.from] = rr->start_m;
     return;
   }
   if (const auto* p = std::get_if<sim::PositionReport>(&msg.payload)) {
@@ -380,7 +422,10 @@ void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Obse
           path_.clear();
           path_voxels_.clear();
           StartRegionWork(obs);
-          if (c->layer_end > c->layer_begin) task_.layers = StrideLayers(c->layer_begin, c->layer_end, config_.layer_stride);
+          if (c->layer_end > c->layer_begin) {
+            task_.layers =
+                StrideLayers(maps_->submap(task_.map_id), c->layer_begin, c->layer_end, config_.layer_stride, config_);
+          }
         }
         break;
       case sim::TeamCommand::Kind::kNextBox:
@@ -424,26 +469,33 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
           StartRegionWork(obs);
           return;
         }
-        const bool entry_bad =
-            has_entry_ && (sm.IsOccupied(sm.IndexOf(entry_m_)) || maps_->global().IsOccupied(maps_->global().IndexOf(entry_m_)));
+        const bool entry_bad = has_entry_ && (sm.IsOccupied(sm.IndexOf(entry_m_)) ||
+                                              maps_->global().IsOccupied(maps_->global().IndexOf(entry_m_)));
+        if (now_s_ - last_plan_s_ < config_.replan_period_s) return;
         if (!idle && !entry_bad && now_s_ - last_plan_s_ < 2.0) return;
+        last_plan_s_ = now_s_;
         // (Re)select the entry voxel: spiral candidates, layer by layer, the first reachable one.
         const search::GridView view = View(sm);
         const VoxelIndex me = sm.IndexOf(position_m_);
         int tries = 0;
-        for (int layer = 0; layer < std::min(config_.entry_max_layers, sm.dims().z); ++layer) {
+        for (int layer = 0, usable = 0; layer < sm.dims().z && usable < config_.entry_max_layers; ++layer) {
+          bool layer_usable = false;
           for (const VoxelIndex& c : search::EntryCandidates(view.bounds, layer, me, config_.entry_order)) {
             if (sm.IsOccupied(c)) continue;
             const Vec3 w = sm.CenterOf(c);
+            // Not at ground level (a voxel above the ground voxels at least).
+            if (w.z() < config_.map.ground_clearance_m + config_.map.voxel_size_m) continue;
+            layer_usable = true;
             if (maps_->global().IsOccupied(maps_->global().IndexOf(w))) continue;
-            if (++tries > 16) break;
+            if (++tries > 4) break;
             if (PlanTo(w, map::kGlobalMapId, config_.transfer_max_expansions, {})) {
               entry_m_ = w;
               has_entry_ = true;
               return;
             }
           }
-          if (tries > 16) break;
+          if (layer_usable) ++usable;
+          if (tries > 4) break;
         }
         return;
       }
@@ -451,8 +503,11 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
       const Other* leader = Leader();
       if (leader == nullptr) return;
       const double gap = (leader->position_m - position_m_).norm();
-      const double follow_m = config_.follow_distance_voxels * config_.map.voxel_size_m;
-      if (gap < follow_m) {
+      // Each follower one voxel further back than the previous one, so that they do not bunch up.
+      const int follow_voxels = config_.follow_distance_voxels + static_cast<int>(member_index_);
+      const double follow_m = follow_voxels * config_.map.voxel_size_m;
+      if (gap < follow_m || map_acknowledged_ == 0) {
+        if (!path_.empty()) hold_m_ = position_m_;
         path_.clear();
         path_voxels_.clear();
         return;
@@ -460,8 +515,8 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
       if (!idle && now_s_ - last_plan_s_ < 1.0) return;
       if (PlanTo(leader->position_m, map::kGlobalMapId, config_.transfer_max_expansions, {team_->leader})) {
         // Stop short of the leader.
-        const std::size_t keep = path_.size() > static_cast<std::size_t>(config_.follow_distance_voxels)
-                                     ? path_.size() - static_cast<std::size_t>(config_.follow_distance_voxels)
+        const std::size_t keep = path_.size() > static_cast<std::size_t>(follow_voxels)
+                                     ? path_.size() - static_cast<std::size_t>(follow_voxels)
                                      : 0;
         path_.resize(keep);
         path_voxels_.resize(keep);
@@ -506,7 +561,8 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
       if (idle && has_entry_ && now_s_ - last_plan_s_ > 2.0) {
         const VoxelMap& sm = maps_->map(box_map);
         const VoxelIndex target = EntryColumnTarget(box_map, position_m_);
-        if (sm.IndexOf(position_m_) != target) PlanTo(sm.CenterOf(target), box_map, config_.transfer_max_expansions, {});
+        if (sm.IndexOf(position_m_) != target)
+          PlanTo(sm.CenterOf(target), box_map, config_.transfer_max_expansions, {});
         last_plan_s_ = now_s_;
       }
       return;
@@ -580,10 +636,7 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
       } else if (home_attempts_ < 5) {
         ++home_attempts_;
       } else {
-        // No path on the map: fly straight (better than never coming back in line of sight).
-        path_ = {target};
-        path_voxels_ = {maps_->global().IndexOf(target)};
-        path_map_ = map::kGlobalMapId;
+        home_attempts_ = 0;  // no path on the map yet: keep trying (never fly blind)
       }
       return;
     }
@@ -621,35 +674,64 @@ void CaricVehiclePlanner::MoveAndAim(const sim::Observation& obs, sim::PlannerOu
     const VoxelIndex next = gm.IndexOf(path_.front());
     for (const auto& [other, o] : others_) {
       if (now_s_ - o.heard_s > kIntentValid_s) continue;
-      if (team_ && phase_ == Phase::kTransfer && !IsExplorer() && other == team_->leader && (o.position_m - path_.front()).norm() > 2.0)
+      if (team_ && phase_ == Phase::kTransfer && !IsExplorer() && other == team_->leader &&
+          (o.position_m - path_.front()).norm() > 2.0)
         continue;
-      const bool in_way = gm.IndexOf(o.position_m) == next || (o.has_intent && (gm.IndexOf(o.current_m) == next ||
-                                                                                 gm.IndexOf(o.next_m) == next));
+      const bool in_way = gm.IndexOf(o.position_m) == next ||
+                          (o.has_intent && (gm.IndexOf(o.current_m) == next || gm.IndexOf(o.next_m) == next));
       if (!in_way) continue;
       const auto rank_of = [&](const std::string& n) {
         const auto r = roles_.find(n);
         const bool explorer = r == roles_.end() || r->second != sim::NodeRole::kPhotographer;
         return search::VehicleRank{explorer ? search::VehicleRole::kExplorer : search::VehicleRole::kPhotographer, n};
       };
-      const bool they_rank = config_.yield_rule == YieldRule::kBlockAll || search::HasPriority(rank_of(other), rank_of(name_));
+      const bool they_rank =
+          config_.yield_rule == YieldRule::kBlockAll || search::HasPriority(rank_of(other), rank_of(name_));
       if (they_rank || (o.position_m - position_m_).norm() < config_.map.voxel_size_m) blocked_ = true;
+    }
+    // Too close and heading toward a vehicle that ranks higher (role, then name; whatever the yield
+    // rule, so that exactly one of two gives way): stop.
+    for (const auto& [other, o] : others_) {
+      if (now_s_ - o.heard_s > kIntentValid_s) continue;
+      const Vec3 to_other = o.position_m - position_m_;
+      if (to_other.norm() >= config_.map.voxel_size_m) continue;
+      if ((path_.front() - position_m_).dot(to_other) <= 0.0) continue;
+      const auto role_of = [&](const std::string& n) {
+        const auto r = roles_.find(n);
+        return r != roles_.end() && r->second == sim::NodeRole::kPhotographer ? search::VehicleRole::kPhotographer
+                                                                              : search::VehicleRole::kExplorer;
+      };
+      if (search::HasPriority(search::VehicleRank{role_of(other), other}, search::VehicleRank{role_of(name_), name_}))
+        blocked_ = true;
+    }
+  }
+  // The map changed under the path (newly seen structure): stop and replan.
+  if (!path_.empty() && maps_ && path_map_ < maps_->MapCount()) {
+    const VoxelMap& pm = maps_->map(path_map_);
+    for (const VoxelIndex& v : path_voxels_) {
+      if (pm.Contains(v) && pm.IsOccupied(v)) {
+        blocked_ = true;
+        break;
+      }
     }
   }
   if (blocked_) {
-    // Wait here and replan around them soon.
+    // Wait here (where the wait began) and replan around them soon.
+    if (!path_.empty()) hold_m_ = position_m_;
     path_.clear();
     path_voxels_.clear();
     last_plan_s_ = now_s_ - config_.replan_period_s;
   }
 
   while (path_.size() > 1 && (path_.front() - position_m_).norm() < kPassWaypoint_m) {
-    if (mark_path_visited_ && maps_ && path_map_ < maps_->MapCount()) maps_->map(path_map_).MarkVisited(path_voxels_.front());
+    if (mark_path_visited_ && maps_ && path_map_ < maps_->MapCount())
+      maps_->map(path_map_).MarkVisited(path_voxels_.front());
     path_.erase(path_.begin());
     path_voxels_.erase(path_voxels_.begin());
   }
-  if (path_.size() == 1 && (path_.front() - position_m_).norm() < kArrive_m &&
-      obs.state.velocity_mps.norm() < 0.6) {
-    if (mark_path_visited_ && maps_ && path_map_ < maps_->MapCount()) maps_->map(path_map_).MarkVisited(path_voxels_.front());
+  if (path_.size() == 1 && (path_.front() - position_m_).norm() < kArrive_m && obs.state.velocity_mps.norm() < 0.6) {
+    if (mark_path_visited_ && maps_ && path_map_ < maps_->MapCount())
+      maps_->map(path_map_).MarkVisited(path_voxels_.front());
     hold_m_ = path_.front();
     path_.clear();
     // path_voxels_ keeps the last voxel: where the vehicle is, for the layer task.
@@ -661,7 +743,20 @@ void CaricVehiclePlanner::MoveAndAim(const sim::Observation& obs, sim::PlannerOu
   } else {
     const Vec3 to = path_.front() - position_m_;
     const double d = to.norm();
-    if (d > config_.velocity_mode_beyond_m || path_.size() > 1) {
+    // Near the structure: position setpoints, voxel by voxel (no corner cutting at cruise speed).
+    bool near_structure = false;
+    if (maps_) {
+      const VoxelMap& gm = maps_->global();
+      for (const Vec3& p : {position_m_, path_.front()}) {
+        const VoxelIndex v = gm.IndexOf(p);
+        for (const VoxelIndex& dv : map::AllNeighbours()) {
+          const VoxelIndex n = v + dv;
+          if (gm.Contains(n) && gm.IsOccupied(n) && gm.CenterOf(n).z() > config_.map.ground_clearance_m)
+            near_structure = true;
+        }
+      }
+    }
+    if (!near_structure && (d > config_.velocity_mode_beyond_m || path_.size() > 1)) {
       sp.velocity_mps = to / std::max(d, 1e-6) * config_.cruise_speed_mps;
     } else {
       sp.position_m = path_.front();
@@ -686,7 +781,10 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
     hold_m_ = home_m_;
     hold_yaw_rad_ = yaw_rad_;
     if (obs.roster != nullptr) {
-      for (const sim::RosterEntry& e : *obs.roster) roles_[e.name] = e.role;
+      for (const sim::RosterEntry& e : *obs.roster) {
+        roles_[e.name] = e.role;
+        roster_.push_back(e.name);
+      }
     }
   }
   if (!obs.alive) return out;
@@ -722,7 +820,8 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
           v.map_id = s.map_id;
           v.voxels.reserve(s.voxels.size());
           for (const VoxelIndex& x : s.voxels) {
-            v.voxels.push_back({static_cast<std::int16_t>(x.x), static_cast<std::int16_t>(x.y), static_cast<std::int16_t>(x.z)});
+            v.voxels.push_back(
+                {static_cast<std::int16_t>(x.x), static_cast<std::int16_t>(x.y), static_cast<std::int16_t>(x.z)});
           }
           out.outbox.push_back(sim::Message{"", member, std::move(v)});
         }
@@ -743,13 +842,6 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
 
   Decide(obs, out);
   MoveAndAim(obs, out);
-  if (std::getenv("SI_CARIC_DEBUG") != nullptr && std::fmod(obs.time_s + 1e-6, 1.0) < 0.05) {
-    std::fprintf(stderr, "%7.1f %-12s ph=%d box=%zu pos=(%.1f %.1f %.1f) path=%zu goal=(%.1f %.1f %.1f) aim=%zu layer=%zu/%zu occ=%u\n",
-                 obs.time_s, name_.c_str(), static_cast<int>(phase_), box_, position_m_.x(), position_m_.y(), position_m_.z(),
-                 path_.size(), path_.empty() ? 0.0 : path_.back().x(), path_.empty() ? 0.0 : path_.back().y(),
-                 path_.empty() ? 0.0 : path_.back().z(), aim_targets_.size(), task_.layer_index, task_.layers.size(),
-                 share_.LogSize());
-  }
 
   if (now_s_ - last_intent_s_ >= config_.intent_period_s - 1e-9) {
     last_intent_s_ = now_s_;

@@ -69,7 +69,7 @@ class CaricVehiclePlanner final : public sim::Planner {
     std::uint16_t map_id = 1;
     std::vector<int> layers;
     std::size_t layer_index = 0;
-    bool aim = true;                 // aim the camera at each visited voxel's occupied neighbours
+    bool aim = true;                   // aim the camera at each visited voxel's occupied neighbours
     bool boundary_when_empty = false;  // fly the layer's boundary while it has no occupied voxel
     int enter_attempts = 0;
   };
@@ -121,6 +121,8 @@ class CaricVehiclePlanner final : public sim::Planner {
   double last_share_s_ = -1e9;
   std::map<std::string, Other> others_;
   std::map<std::string, sim::NodeRole> roles_;  // from the observation's roster
+  std::vector<std::string> roster_;             // names in roster order
+  std::map<std::string, Vec3> starts_;          // others' start positions, from their RosterReports
 
   std::size_t box_ = 0;
   std::size_t region_ = 0;  // explorer: the photographer region being explored / delivered
@@ -129,7 +131,7 @@ class CaricVehiclePlanner final : public sim::Planner {
   LayerTask task_;
   double phase_since_s_ = 0.0;
   double last_done_sent_s_ = -1e9;
-  std::map<std::string, std::int64_t> done_;  // explorer: photographer -> box it reported done
+  std::map<std::string, std::int64_t> done_;         // explorer: photographer -> box it reported done
   std::map<std::string, sim::TeamCommand> pending_;  // explorer: commands not acknowledged yet
   std::vector<std::string> acked_;
 

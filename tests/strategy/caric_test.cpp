@@ -1,0 +1,183 @@
+// Unit tests of the `caric` strategy's pieces on small inline inputs: the config (defaults, the
+// reference preset, strict YAML), the GCS (an assignment from roster reports, repeated until
+// acknowledged), the gimbal aiming and one explorer decision on a hand-made world.
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "strategy/caric_config.h"
+#include "strategy/caric_protocol.h"
+#include "strategy/caric_vehicle_planner.h"
+#include "strategy/gcs_planner.h"
+
+namespace si::strategy {
+namespace {
+
+TEST(CaricConfig, DefaultsArePaperAndReferenceDiffers) {
+  const CaricConfig paper;
+  EXPECT_TRUE(paper.Validate().ok());
+  EXPECT_EQ(paper.layer_stride, 3);
+  EXPECT_EQ(paper.task_area.path_start, PathStart::kGcs);
+  EXPECT_EQ(paper.yield_rule, YieldRule::kPriority);
+  const CaricConfig ref = CaricConfig::Reference();
+  EXPECT_TRUE(ref.Validate().ok());
+  EXPECT_EQ(ref.layer_stride, 4);
+  EXPECT_EQ(ref.task_area.path_start, PathStart::kFirstExplorer);
+  EXPECT_DOUBLE_EQ(ref.astar.face_step_cost, 10.0);
+  EXPECT_DOUBLE_EQ(ref.astar.edge_step_cost, 14.0);
+  EXPECT_DOUBLE_EQ(ref.astar.corner_step_cost, 17.0);
+  EXPECT_EQ(ref.transfer_max_expansions, 1000);
+  EXPECT_DOUBLE_EQ(ref.roster_timeout_s, 10.0);
+  EXPECT_FALSE(ref.roster_complete_when_all_reported);
+  EXPECT_DOUBLE_EQ(ref.cruise_speed_mps, 2.0);
+  EXPECT_EQ(ref.layer_search.metric, search::LayerMetric::kUnitFace4);
+  EXPECT_EQ(ref.entry_order.origin, search::EntryOrigin::kMinCorner);
+}
+
+TEST(CaricConfig, YamlPresetAndOverrides) {
+  const auto c = ParseCaricConfig("preset: reference\nlayer_stride: 2\nastar: {max_expansions: 77}\n", "t.yaml");
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  EXPECT_EQ(c->layer_stride, 2);
+  EXPECT_EQ(c->astar.max_expansions, 77);
+  EXPECT_DOUBLE_EQ(c->astar.face_step_cost, 10.0);  // from the preset
+}
+
+TEST(CaricConfig, YamlIsStrict) {
+  const auto unknown = ParseCaricConfig("layer_strid: 2\n", "t.yaml");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_NE(unknown.error().message.find("layer_strid"), std::string::npos) << unknown.error().message;
+  EXPECT_FALSE(ParseCaricConfig("layer_stride: 0\n", "t.yaml").ok());     // invalid value
+  EXPECT_FALSE(ParseCaricConfig("layer_stride: 2.5\n", "t.yaml").ok());   // not an integer
+  EXPECT_FALSE(ParseCaricConfig("yield_rule: polite\n", "t.yaml").ok());  // not a choice
+  EXPECT_FALSE(ParseCaricConfig("astar: {colour: 3}\n", "t.yaml").ok());  // nested unknown key
+}
+
+OrientedBox Box(const Vec3& centre, const Vec3& size) {
+  OrientedBox b;
+  b.center_m = centre;
+  b.size_m = size;
+  b.R_world_box = Mat3::Identity();
+  return b;
+}
+
+TEST(GcsPlanner, AssignsWhenEveryRosterEntryReportedAndRepeatsUntilAcknowledged) {
+  const std::vector<sim::RosterEntry> roster = {
+      {"gcs", sim::NodeRole::kGcs}, {"e1", sim::NodeRole::kExplorer}, {"p1", sim::NodeRole::kPhotographer}};
+  const std::vector<OrientedBox> boxes = {Box(Vec3(20, 0, 10), Vec3(10, 10, 20)),
+                                          Box(Vec3(40, 0, 10), Vec3(10, 10, 20))};
+  GcsPlanner gcs{CaricConfig{}};
+  sim::Observation obs;
+  obs.name = "gcs";
+  obs.role = sim::NodeRole::kGcs;
+  obs.roster = &roster;
+  obs.boxes = &boxes;
+  obs.time_s = 0.1;
+  obs.inbox = {sim::Message{"e1", "", sim::RosterReport{1, Vec3(0, 0, 0.1)}}};
+  EXPECT_TRUE(gcs.Tick(obs).outbox.empty());  // p1 has not reported yet
+  EXPECT_FALSE(gcs.assignment().has_value());
+  obs.time_s = 0.2;
+  obs.inbox = {sim::Message{"p1", "", sim::RosterReport{2, Vec3(1, 0, 0.1)}}};
+  const sim::PlannerOutput out = gcs.Tick(obs);
+  ASSERT_TRUE(gcs.assignment().has_value());
+  ASSERT_EQ(out.outbox.size(), 1u);
+  const auto* a = std::get_if<sim::TaskAssignment>(&out.outbox[0].payload);
+  ASSERT_NE(a, nullptr);
+  ASSERT_EQ(a->teams.size(), 1u);
+  EXPECT_EQ(a->teams[0].leader, "e1");
+  EXPECT_EQ(a->teams[0].members, std::vector<std::string>{"p1"});
+  EXPECT_EQ(a->teams[0].boxes.size(), 2u);
+  // Repeated (after the period) until both acknowledged.
+  obs.inbox.clear();
+  obs.time_s = 1.0;
+  EXPECT_EQ(gcs.Tick(obs).outbox.size(), 1u);
+  obs.time_s = 2.0;
+  obs.inbox = {sim::Message{"e1", "gcs", sim::StatusFlag{kFlagAssignmentAck, 0}},
+               sim::Message{"p1", "gcs", sim::StatusFlag{kFlagAssignmentAck, 0}}};
+  EXPECT_TRUE(gcs.Tick(obs).outbox.empty());
+}
+
+TEST(GcsPlanner, RosterTimeoutWithoutKnownRoster) {
+  const std::vector<OrientedBox> boxes = {Box(Vec3(20, 0, 10), Vec3(10, 10, 20))};
+  GcsPlanner gcs{CaricConfig::Reference()};
+  sim::Observation obs;
+  obs.boxes = &boxes;
+  obs.time_s = 1.0;
+  obs.inbox = {sim::Message{"e1", "", sim::RosterReport{1, Vec3(0, 0, 0.1)}}};
+  (void)gcs.Tick(obs);
+  obs.inbox.clear();
+  obs.time_s = 10.9;
+  (void)gcs.Tick(obs);
+  EXPECT_FALSE(gcs.assignment().has_value());
+  obs.time_s = 11.0;
+  EXPECT_EQ(gcs.Tick(obs).outbox.size(), 1u);
+}
+
+TEST(CaricGimbal, AimAtClampsAndReportsReached) {
+  const CaricConfig c;
+  // Straight ahead and level.
+  GimbalAim aim = AimAt(Vec3(0, 0, 10), Vec3(5, 0, 10), 0.0, c);
+  EXPECT_NEAR(aim.world_yaw_rad, 0.0, 1e-12);
+  EXPECT_NEAR(aim.pitch_rad, 0.0, 1e-12);
+  // Below: positive pitch, clamped to 80 degrees straight down.
+  aim = AimAt(Vec3(0, 0, 10), Vec3(0, 0, 5), 0.3, c);
+  EXPECT_NEAR(aim.pitch_rad, c.gimbal_pitch_limit_rad, 1e-12);
+  EXPECT_NEAR(aim.gimbal_yaw_rad, 0.0, 1e-12);
+  // Behind: the gimbal yaw is clamped to +-90 degrees relative to the body.
+  aim = AimAt(Vec3(0, 0, 0), Vec3(-5, 0.1, 0), 0.0, c);
+  EXPECT_NEAR(aim.gimbal_yaw_rad, kPi / 2, 1e-12);
+  sim::GimbalState g;
+  g.yaw_rad = kPi / 2;
+  EXPECT_FALSE(AimReached(aim, 0.0, g, c));     // the body must turn too
+  EXPECT_TRUE(AimReached(aim, kPi / 2, g, c));  // body yaw + gimbal yaw = target yaw
+}
+
+// One explorer on a hand-made world: after the assignment it transfers toward the box's entry voxel
+// and, with one wall point sensed, plans around it.
+TEST(CaricExplorer, TransfersToTheFirstBoxAfterTheAssignment) {
+  const std::vector<sim::RosterEntry> roster = {{"gcs", sim::NodeRole::kGcs}, {"e1", sim::NodeRole::kExplorer}};
+  const std::vector<OrientedBox> boxes = {Box(Vec3(30, 0, 10), Vec3(10, 10, 20))};
+  CaricVehiclePlanner planner(CaricConfig{}, "e1", sim::NodeRole::kExplorer);
+  sim::Observation obs;
+  obs.name = "e1";
+  obs.roster = &roster;
+  obs.boxes = &boxes;
+  obs.state.position_m = Vec3(0, 0, 5);
+  obs.time_s = 0.0;
+  sim::PlannerOutput out = planner.Tick(obs);
+  bool reported = false;
+  for (const auto& m : out.outbox) reported = reported || std::holds_alternative<sim::RosterReport>(m.payload);
+  EXPECT_TRUE(reported);
+  EXPECT_EQ(planner.phase(), CaricVehiclePlanner::Phase::kWaitAssignment);
+
+  const std::vector<RosterVehicle> heard = {{"e1", Role::kExplorer, Vec3(0, 0, 5)}};
+  obs.time_s = 0.1;
+  obs.inbox = {sim::Message{"gcs", "", MakeTaskAssignment(heard, boxes, Vec3(0, 0, 0), TaskAreaConfig{})}};
+  out = planner.Tick(obs);
+  EXPECT_EQ(planner.phase(), CaricVehiclePlanner::Phase::kTransfer);
+  bool acknowledged = false;
+  for (const auto& m : out.outbox) {
+    if (const auto* f = std::get_if<sim::StatusFlag>(&m.payload))
+      acknowledged = acknowledged || f->code == kFlagAssignmentAck;
+  }
+  EXPECT_TRUE(acknowledged);
+  // A wall point between the explorer and the box is mapped; the next command still heads for the box
+  // (a velocity toward +x), and never sets a target inside the wall's voxel.
+  obs.inbox.clear();
+  obs.time_s = 0.6;
+  sim::LidarScan scan;
+  scan.origin_W_m = obs.state.position_m;
+  scan.points_W_m = {Vec3(10.1, 0.1, 5.1)};
+  obs.scans = {scan};
+  out = planner.Tick(obs);
+  ASSERT_TRUE(out.setpoint.has_value());
+  const Vec3 v = out.setpoint->velocity_mps;
+  const Vec3 p = out.setpoint->position_m;
+  const Vec3 heading = p.norm() > 0.01 ? Vec3(p - obs.state.position_m) : v;
+  EXPECT_GT(heading.x(), 0.0);
+  ASSERT_NE(planner.maps(), nullptr);
+  EXPECT_TRUE(planner.maps()->global().IsOccupied(planner.maps()->global().IndexOf(Vec3(10.1, 0.1, 5.1))));
+}
+
+}  // namespace
+}  // namespace si::strategy
