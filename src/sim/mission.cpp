@@ -242,7 +242,6 @@ class MissionRun {
       vehicle->setpoint.reset();  // hold from now on
       vehicle->gimbal_command.reset();
     } else {
-      gcs_failed_ = true;
       nodes_[node].next_tick = std::numeric_limits<Tick>::max();
     }
   }
@@ -489,7 +488,6 @@ class MissionRun {
   Tick tick_ = 0;
   Tick start_tick_ = -1;
   Tick depth_period_ticks_ = 40;
-  bool gcs_failed_ = false;
   TimeProfile profile_;
 };
 
