@@ -41,6 +41,7 @@ target_link_libraries(si_scenario PUBLIC si::world PRIVATE yaml-cpp tinyxml2::ti
 add_library(si_sim
   sim/comms.cpp
   sim/depth_camera.cpp
+  sim/faults.cpp
   sim/fleet.cpp
   sim/gimbal.cpp
   sim/lidar.cpp

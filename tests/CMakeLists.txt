@@ -49,6 +49,7 @@ target_link_libraries(sim_tests PRIVATE si::sim)
 # Whole missions on tiny worlds: comms, fleets, collisions, faults, determinism, replays.
 si_add_test(mission_tests
   sim/comms_test.cpp
+  sim/faults_test.cpp
   sim/fleet_test.cpp
   sim/mission_test.cpp
   sim/replay_test.cpp)

@@ -31,6 +31,8 @@ class Topology {
 
   [[nodiscard]] bool Linked(std::size_t a, std::size_t b) const { return links_[a * count_ + b] != 0; }
   [[nodiscard]] std::size_t size() const { return count_; }
+  // Removes the link between a and b until the next Update (an injected fault).
+  void Cut(std::size_t a, std::size_t b) { links_[a * count_ + b] = links_[b * count_ + a] = 0; }
   // Linked pairs (a < b), in increasing order.
   [[nodiscard]] std::vector<std::pair<std::uint16_t, std::uint16_t>> Pairs() const;
   // Rays cast by the last Update (for the time profile).

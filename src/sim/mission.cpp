@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <optional>
@@ -147,6 +148,8 @@ class MissionRun {
       if (tick_ % kLidarPeriodTicks == 0) ScanLidars();
       if (config_.depth_camera.enabled && tick_ % depth_period_ticks_ == 0) RenderDepthImages();
       if (started() && tick_ % kCapturePeriodTicks == 0) Capture();
+      if (started() && tick_ % kCapturePeriodTicks == 0) TrackBoxes();
+      if (started() && !config_.faults.empty()) ApplyFaults();
 
       if (!started() && (AnyTakeoff() || tick_ >= max_wait_ticks)) start_tick_ = tick_;
       if (started()) {
@@ -172,6 +175,46 @@ class MissionRun {
     return false;
   }
 
+  void TrackBoxes() {
+    const auto& boxes = scenario_.boxes();
+    for (auto& v : vehicles_) {
+      if (!v.alive) continue;
+      for (std::size_t b = 0; b < boxes.size(); ++b) {
+        if (!boxes[b].Contains(v.state.position_m)) continue;
+        auto& entered = v.result.boxes_entered;
+        const int index = static_cast<int>(b);
+        if (std::find(entered.begin(), entered.end(), index) == entered.end()) {
+          entered.insert(std::upper_bound(entered.begin(), entered.end(), index), index);
+        }
+      }
+    }
+  }
+
+  // Kills take effect at their tick; link cuts and lidar outages are applied where links and scans
+  // are made, and reported here when they begin and end.
+  void ApplyFaults() {
+    const Tick now = tick_ - start_tick_;
+    const auto at = [&](double t_s) { return std::isfinite(t_s) && SecondsToTicks(t_s) == now; };
+    for (const VehicleKill& k : config_.faults.kills) {
+      if (!at(k.time_s)) continue;
+      for (auto& v : vehicles_) {
+        if (v.spawn.name != k.vehicle || !v.alive) continue;
+        v.alive = false;
+        v.result.killed_by_fault = true;
+        fault_events_.push_back(FaultEvent{MissionTime(), "kill " + k.vehicle});
+      }
+    }
+    for (const LinkCut& c : config_.faults.link_cuts) {
+      const std::string what = c.b.empty() ? "links of " + c.a : "link " + c.a + " - " + c.b;
+      if (at(c.from_s)) fault_events_.push_back(FaultEvent{MissionTime(), what + " cut"});
+      if (at(c.to_s)) fault_events_.push_back(FaultEvent{MissionTime(), what + " restored"});
+    }
+    for (const LidarOutage& o : config_.faults.lidar_outages) {
+      if (at(o.from_s)) fault_events_.push_back(FaultEvent{MissionTime(), "lidar of " + o.vehicle + " stopped"});
+      if (at(o.to_s)) fault_events_.push_back(FaultEvent{MissionTime(), "lidar of " + o.vehicle + " back"});
+    }
+  }
+
   void UpdateTopology() {
     comm_nodes_.clear();
     comm_nodes_.push_back(CommNode{scenario_.gcs_position_m(), 0.1, true,
@@ -182,6 +225,14 @@ class MissionRun {
     topology_.Update(caster_, comm_nodes_, config_.comm_mode == CommMode::kUnlimited);
     profile_.topology_rays += topology_.last_ray_count();
     if (!started()) return;
+    if (!config_.faults.link_cuts.empty()) {
+      const double t = MissionTime();
+      for (std::size_t a = 0; a < roster_.size(); ++a) {
+        for (std::size_t b = a + 1; b < roster_.size(); ++b) {
+          if (LinkCutAt(config_.faults, roster_[a].name, roster_[b].name, t)) topology_.Cut(a, b);
+        }
+      }
+    }
     for (std::size_t i = 0; i < vehicles_.size(); ++i) {
       if (vehicles_[i].alive && topology_.Linked(0, i + 1)) board_.Upload(i);
     }
@@ -218,8 +269,10 @@ class MissionRun {
       node.inbox.clear();
 
       PlannerOutput out;
+      const auto tick_start = Clock::now();
       try {
         out = node.planner->Tick(obs);
+        tick_ms_.push_back(static_cast<float>(1e3 * Seconds(tick_start)));
       } catch (const std::exception& e) {
         Fail(n, vehicle, e.what());
         continue;
@@ -352,7 +405,11 @@ class MissionRun {
     const double t = TicksToSeconds(tick_);
     lidar_slots_.clear();
     for (std::size_t i = 0; i < vehicles_.size(); ++i) {
-      if (vehicles_[i].alive && vehicles_[i].model.has_lidar) lidar_slots_.push_back(i);
+      if (!vehicles_[i].alive || !vehicles_[i].model.has_lidar) continue;
+      if (started() && !config_.faults.lidar_outages.empty() &&
+          LidarStoppedAt(config_.faults, vehicles_[i].spawn.name, MissionTime()))
+        continue;
+      lidar_slots_.push_back(i);
     }
     tbb::parallel_for(std::size_t{0}, lidar_slots_.size(), [&](std::size_t k) {
       VehicleSlot& v = vehicles_[lidar_slots_[k]];
@@ -445,6 +502,7 @@ class MissionRun {
     r.max_score = static_cast<double>(scenario_.interest_points().size());
     r.points_detected = board_.GcsPointsDetected();
     r.collisions = collisions_;
+    r.faults = fault_events_;
     r.comm_bytes = comm_bytes_;
     r.timeline = timeline_;
     r.warnings = warnings_;
@@ -463,6 +521,17 @@ class MissionRun {
     r.wall_time_s = wall_time_s;
     r.real_time_factor = wall_time_s > 0 ? time_limit_s_ / wall_time_s : 0.0;
     r.profile = profile_;
+    r.profile.planner_ticks = tick_ms_.size();
+    if (!tick_ms_.empty()) {
+      const auto quantile = [&](double q) {
+        const auto k = static_cast<std::size_t>(q * static_cast<double>(tick_ms_.size() - 1));
+        std::nth_element(tick_ms_.begin(), tick_ms_.begin() + static_cast<std::ptrdiff_t>(k), tick_ms_.end());
+        return static_cast<double>(tick_ms_[k]);
+      };
+      r.profile.planner_tick_median_ms = quantile(0.5);
+      r.profile.planner_tick_p99_ms = quantile(0.99);
+      r.profile.planner_tick_max_ms = static_cast<double>(*std::max_element(tick_ms_.begin(), tick_ms_.end()));
+    }
     return r;
   }
 
@@ -481,6 +550,8 @@ class MissionRun {
   std::vector<Vec3f> replay_lidar_;
   std::vector<double> last_frame_record_;
   std::vector<CollisionEvent> collisions_;
+  std::vector<FaultEvent> fault_events_;
+  std::vector<float> tick_ms_;
   std::vector<std::pair<double, double>> timeline_;
   std::vector<std::string> warnings_;
   std::size_t comm_bytes_ = 0;
@@ -506,6 +577,11 @@ Expected<MissionResult> RunMission(const Scenario& scenario, const MissionConfig
     return Error{"depth camera: sizes must be 1..4096 px, FOVs in (0, 180) deg, range and rate > 0"};
   }
   MissionRun run(scenario, config, SelectFleet(scenario, fleet));
+  if (!config.faults.empty()) {
+    std::vector<std::string> nodes{"gcs"};
+    for (const auto& v : SelectFleet(scenario, fleet)) nodes.push_back(v.name);
+    if (auto s = ValidateFaults(config.faults, nodes); !s) return Error{"faults: " + s.error().message};
+  }
   if (auto s = run.CheckSpawns(); !s) return s.error();
   if (auto s = run.MakePlanners(make_planner); !s) return s.error();
   return run.Run(progress, replay);

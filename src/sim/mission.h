@@ -9,6 +9,7 @@
 #include "core/error.h"
 #include "scenario/scenario.h"
 #include "sim/depth_camera.h"
+#include "sim/faults.h"
 #include "sim/fleet.h"
 #include "sim/planner.h"
 #include "sim/result.h"
@@ -30,6 +31,7 @@ struct MissionConfig {
   // The mission clock starts when a UAV is airborne (z > 0.1 m, speed > 0.1 m/s), or after this long.
   double max_wait_for_takeoff_s = 60.0;
   DepthCameraConfig depth_camera;  // off by default; every UAV carries it when enabled
+  FaultSchedule faults;            // none by default; names must be nodes of the mission
 };
 
 // Makes the planner of one node (the GCS is roster entry 0). An error aborts the mission start.

@@ -27,6 +27,14 @@ struct VehicleResult {
   std::string planner_error;           // what the planner threw, if it did (it was then stopped)
   Vec3 final_position_m = Vec3::Zero();
   double best_record_sum = 0.0;  // Σ of this vehicle's own best captures (uploaded or not)
+  std::vector<int> boxes_entered;  // indices of the inspection boxes its true position was inside (10 Hz)
+  bool killed_by_fault = false;
+};
+
+// A fault of the schedule as it took effect.
+struct FaultEvent {
+  double time_s = 0.0;  // mission time
+  std::string what;     // e.g. "kill photographer-1", "links of explorer-1 cut", "lidar of explorer-1 back"
 };
 
 // Wall-clock seconds per part of the step loop.
@@ -42,6 +50,11 @@ struct TimeProfile {
   std::size_t depth_rays = 0;
   std::size_t capture_rays = 0;
   std::size_t topology_rays = 0;
+  // Wall time of single planner ticks (every node, the GCS included), in milliseconds.
+  std::size_t planner_ticks = 0;
+  double planner_tick_median_ms = 0.0;
+  double planner_tick_p99_ms = 0.0;
+  double planner_tick_max_ms = 0.0;
 };
 
 struct MissionResult {
@@ -56,6 +69,7 @@ struct MissionResult {
   double max_score = 0.0;        // number of interest points
   std::size_t points_detected = 0;
   std::vector<CollisionEvent> collisions;
+  std::vector<FaultEvent> faults;
   std::size_t vehicles_alive = 0;
   std::size_t comm_bytes = 0;
   std::vector<std::pair<double, double>> timeline;  // (mission time s, score), 1 Hz

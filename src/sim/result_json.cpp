@@ -28,6 +28,9 @@ std::string ResultToJson(const MissionResult& r, const std::string& config_json,
         {{"time_s", c.time_s}, {"vehicle", c.vehicle}, {"other", c.other}, {"position_m", Vec(c.position_m)}});
   }
   j["collisions"] = collisions;
+  nlohmann::json faults = nlohmann::json::array();
+  for (const auto& f : r.faults) faults.push_back({{"time_s", f.time_s}, {"what", f.what}});
+  j["faults"] = faults;
   j["vehicles_alive"] = r.vehicles_alive;
   j["comm_bytes"] = r.comm_bytes;
   nlohmann::json vehicles = nlohmann::json::array();
@@ -41,7 +44,9 @@ std::string ResultToJson(const MissionResult& r, const std::string& config_json,
                         {"rejected_setpoints", v.rejected_setpoints},
                         {"planner_error", v.planner_error},
                         {"final_position_m", Vec(v.final_position_m)},
-                        {"best_record_sum", v.best_record_sum}});
+                        {"best_record_sum", v.best_record_sum},
+                        {"boxes_entered", v.boxes_entered},
+                        {"killed_by_fault", v.killed_by_fault}});
   }
   j["vehicles"] = vehicles;
   j["warnings"] = r.warnings;
@@ -62,7 +67,11 @@ std::string ResultToJson(const MissionResult& r, const std::string& config_json,
                     {"rest_s", p.rest_s},
                     {"lidar_rays", p.lidar_rays},
                     {"capture_rays", p.capture_rays},
-                    {"topology_rays", p.topology_rays}};
+                    {"topology_rays", p.topology_rays},
+                    {"planner_ticks", p.planner_ticks},
+                    {"planner_tick_median_ms", p.planner_tick_median_ms},
+                    {"planner_tick_p99_ms", p.planner_tick_p99_ms},
+                    {"planner_tick_max_ms", p.planner_tick_max_ms}};
   }
   if (!config_json.empty()) j["config"] = nlohmann::json::parse(config_json);
   return j.dump(2);

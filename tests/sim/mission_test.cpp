@@ -9,6 +9,7 @@
 #include "planners/registry.h"
 #include "sim/replay.h"
 #include "sim/result_json.h"
+#include "scripted_planner.h"
 #include "test_util.h"
 #include "test_worlds.h"
 
@@ -21,37 +22,9 @@ std::shared_ptr<const Scenario> Wall() {
   return *built;
 }
 
-// A planner driven by a function of the observation, for tests.
-class ScriptedPlanner final : public Planner {
- public:
-  using Fn = std::function<PlannerOutput(const Observation&)>;
-  explicit ScriptedPlanner(Fn fn) : fn_(std::move(fn)) {}
-  PlannerOutput Tick(const Observation& obs) override { return fn_(obs); }
-
- private:
-  Fn fn_;
-};
-
-// Each vehicle gets fn(name) as its planner; the GCS gets `gcs` (or an idle one).
-PlannerFactory Factory(std::function<ScriptedPlanner::Fn(const std::string&)> vehicle,
-                       ScriptedPlanner::Fn gcs = nullptr) {
-  return [vehicle, gcs](const RosterEntry& node) -> Expected<std::unique_ptr<Planner>> {
-    if (node.role == NodeRole::kGcs) {
-      return std::unique_ptr<Planner>(
-          std::make_unique<ScriptedPlanner>(gcs ? gcs : [](const Observation&) { return PlannerOutput{}; }));
-    }
-    return std::unique_ptr<Planner>(std::make_unique<ScriptedPlanner>(vehicle(node.name)));
-  };
-}
-
-PlannerOutput GoTo(const Vec3& p, double gimbal_yaw = 0.0) {
-  PlannerOutput out;
-  Setpoint s;
-  s.position_m = p;
-  out.setpoint = s;
-  out.gimbal = GimbalCommand{GimbalCommand::Mode::kAngle, 0.0, gimbal_yaw};
-  return out;
-}
+using testing::Factory;
+using testing::GoTo;
+using testing::ScriptedPlanner;
 
 TEST(MissionTest, HoverMissionEndsWithEveryoneAliveAtHeight) {
   auto scenario = Wall();
