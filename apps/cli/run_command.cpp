@@ -92,23 +92,28 @@ std::string ConfigJson(const RunArgs& args, const Scenario& scenario, const sim:
   return j.dump();
 }
 
-void PrintSummary(const sim::MissionResult& r) {
+// One verdict line per vehicle: alive and home or not, the boxes it flew in, its distance and score.
+void PrintSummary(const sim::MissionResult& r, std::size_t box_count) {
   std::cout << fmt::format("mission  {} / {} / {}  ({:g} s, comm {})\n", r.scenario, r.fleet, r.strategy,
                            r.time_limit_s, r.comm_mode);
   std::cout << fmt::format("score    {:.1f} of {:.0f}  ({:.1f}%), {} points detected\n", r.score, r.max_score,
                            r.max_score > 0 ? 100.0 * r.score / r.max_score : 0.0, r.points_detected);
-  std::cout << fmt::format("time     {:.1f} s wall, {:.0f}x real time\n", r.wall_time_s, r.real_time_factor);
-  std::cout << fmt::format("  {:<12} {:<12} {:>6} {:>10} {:>10} {:>10}\n", "vehicle", "role", "alive", "flown m",
-                           "own score", "sent kB");
+  std::cout << fmt::format("time     {:.1f} s wall, {:.0f}x real time; planner tick median {:.3f} ms, p99 {:.2f} ms\n",
+                           r.wall_time_s, r.real_time_factor, r.profile.planner_tick_median_ms,
+                           r.profile.planner_tick_p99_ms);
+  std::cout << fmt::format("  {:<14} {:<12} {:>6} {:>10} {:>9} {:>10} {:>9}\n", "vehicle", "role", "alive", "boxes in",
+                           "flown m", "own score", "sent kB");
   for (const auto& v : r.vehicles) {
-    std::cout << fmt::format("  {:<12} {:<12} {:>6} {:>10.0f} {:>10.1f} {:>10.1f}\n", v.name, v.role,
-                             v.alive ? "yes" : "NO", v.distance_m, v.best_record_sum,
-                             static_cast<double>(v.comm_bytes_sent) / 1000.0);
+    std::cout << fmt::format("  {:<14} {:<12} {:>6} {:>10} {:>9.0f} {:>10.1f} {:>9.1f}\n", v.name, v.role,
+                             v.alive ? "yes" : (v.killed_by_fault ? "killed" : "NO"),
+                             fmt::format("{}/{}", v.boxes_entered.size(), box_count), v.distance_m,
+                             v.best_record_sum, static_cast<double>(v.comm_bytes_sent) / 1000.0);
   }
   for (const auto& c : r.collisions) {
     std::cout << fmt::format("  collision at {:.1f} s: {} hit {} at ({:.1f}, {:.1f}, {:.1f})\n", c.time_s, c.vehicle,
                              c.other, c.position_m.x(), c.position_m.y(), c.position_m.z());
   }
+  for (const auto& f : r.faults) std::cout << fmt::format("  fault at {:.1f} s: {}\n", f.time_s, f.what);
   for (const auto& w : r.warnings) std::cout << "  warning: " << w << "\n";
 }
 
@@ -163,7 +168,7 @@ int Run(const RunArgs& args) {
   if (args.json) {
     std::cout << json << "\n";
   } else {
-    PrintSummary(*result);
+    PrintSummary(*result, (*scenario)->boxes().size());
     if (!args.out_dir.empty())
       std::cout << "wrote " << (out / "result.json").string() << ", timeline.csv, mission.replay\n";
   }

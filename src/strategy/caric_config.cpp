@@ -71,6 +71,7 @@ CaricConfig ParseNode(const YAML::Node& root, const std::string& file) {
   }
   c.transfer_max_expansions = ReadInt(top, "transfer_max_expansions", c.transfer_max_expansions);
   c.return_home_max_expansions = ReadInt(top, "return_home_max_expansions", c.return_home_max_expansions);
+  c.clearance_search_share = top.Number("clearance_search_share", false, c.clearance_search_share);
   {
     const std::string metric = ReadChoice(
         top, "layer_metric", c.layer_search.metric == search::LayerMetric::kEuclidean8 ? "euclidean8" : "unit_face4",
@@ -134,6 +135,7 @@ Status CaricConfig::Validate() const {
   if (!(roster_timeout_s > 0)) return fail("roster_timeout_s must be > 0");
   if (!(assignment_repeat_period_s > 0)) return fail("assignment_repeat_period_s must be > 0");
   if (transfer_max_expansions <= 0 || return_home_max_expansions <= 0) return fail("expansion limits must be > 0");
+  if (!(clearance_search_share > 0 && clearance_search_share <= 1)) return fail("clearance_search_share must be in (0, 1]");
   if (entry_max_layers < 1) return fail("entry_max_layers must be >= 1");
   if (layer_stride < 1) return fail("layer_stride must be >= 1");
   if (!(gimbal_aim_tolerance_rad > 0)) return fail("gimbal_aim_tolerance_rad must be > 0");

@@ -35,6 +35,9 @@ struct CaricConfig {
   search::AStarConfig astar;               // paper: Euclidean step costs; reference 10/14/17, 10 x Manhattan
   int transfer_max_expansions = 20000;     // reference 1000
   int return_home_max_expansions = 50000;  // both
+  // Flights on the global map first look for a path a voxel clear of the structure with this share of
+  // the expansion budget, then for any path (not in the paper or the reference: a bound on replan cost).
+  double clearance_search_share = 0.25;
   search::LayerSearchConfig layer_search;  // paper: 8-connected Euclidean; reference: unit BFS
   search::EntryOrderConfig entry_order;    // paper: from the nearest voxel, all rings; reference: corner, 3
   int entry_max_layers = 4;                // layers of the submap tried for an entry voxel

@@ -120,9 +120,12 @@ bool CaricVehiclePlanner::PlanTo(const Vec3& target_W, std::uint16_t map_id, int
   path_.clear();
   path_voxels_.clear();
   mark_path_visited_ = false;
-  search::AStarConfig astar = config_.astar;
-  astar.max_expansions = max_expansions;
   const auto try_map = [&](std::uint16_t id, bool inflate) -> bool {
+    search::AStarConfig astar = config_.astar;
+    // A goal that is only reachable close to the structure would make the clearance search expand its
+    // whole budget each replan; it gets a share of it, then the plain search runs.
+    astar.max_expansions =
+        inflate ? std::max(1, static_cast<int>(config_.clearance_search_share * max_expansions)) : max_expansions;
     const VoxelMap& m = maps_->map(id);
     VoxelIndex start = m.IndexOf(position_m_);
     const VoxelIndex goal = m.IndexOf(target_W);
@@ -512,7 +515,9 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
         path_voxels_.clear();
         return;
       }
-      if (!idle && now_s_ - last_plan_s_ < 1.0) return;
+      // At most one plan per replan period, moving or not: a leader just beyond the follow distance
+      // gives a path that the follow distance cuts to nothing, and the follower waits.
+      if (now_s_ - last_plan_s_ < (idle ? config_.replan_period_s : 1.0)) return;
       if (PlanTo(leader->position_m, map::kGlobalMapId, config_.transfer_max_expansions, {team_->leader})) {
         // Stop short of the leader.
         const std::size_t keep = path_.size() > static_cast<std::size_t>(follow_voxels)
