@@ -42,6 +42,7 @@ add_library(si_sim
   sim/comms.cpp
   sim/depth_camera.cpp
   sim/faults.cpp
+  sim/faults_yaml.cpp
   sim/fleet.cpp
   sim/gimbal.cpp
   sim/lidar.cpp
@@ -53,7 +54,7 @@ add_library(si_sim
   sim/scoring.cpp
   sim/vehicle.cpp)
 add_library(si::sim ALIAS si_sim)
-target_link_libraries(si_sim PUBLIC si::scenario PRIVATE TBB::tbb nlohmann_json::nlohmann_json si_options)
+target_link_libraries(si_sim PUBLIC si::scenario PRIVATE TBB::tbb yaml-cpp nlohmann_json::nlohmann_json si_options)
 
 add_library(si_planners
   planners/hover.cpp

@@ -14,6 +14,7 @@
 #include "exit_codes.h"
 #include "planners/registry.h"
 #include "scenario/load.h"
+#include "sim/faults_yaml.h"
 #include "sim/mission.h"
 #include "sim/replay.h"
 #include "sim/result_json.h"
@@ -27,6 +28,7 @@ struct RunArgs {
   std::string fleet;
   std::string strategy = "waypoints";
   std::string strategy_config;
+  std::string faults;
   double time_limit_s = 0.0;
   std::uint64_t seed = 0;
   std::string out_dir;
@@ -78,6 +80,8 @@ std::string ConfigJson(const RunArgs& args, const Scenario& scenario, const sim:
   j["scenario_source"] = scenario.spec().source;
   j["strategy"] = config.strategy;
   j["strategy_config"] = args.strategy_config;
+  j["faults_file"] = args.faults;
+  j["faults"] = nlohmann::json::parse(sim::FaultScheduleJson(config.faults));
   j["fleet"] = args.fleet;
   j["seed"] = config.seed;
   j["time_limit_s"] = config.time_limit_s > 0 ? config.time_limit_s : scenario.time_limit_s();
@@ -134,6 +138,15 @@ int Run(const RunArgs& args) {
     if (!fleet) return Fail("--fleet: " + fleet.error().message);
     config.fleet = *fleet;
   }
+  if (!args.faults.empty()) {
+    auto faults = sim::LoadFaultSchedule(args.faults);
+    if (!faults) return Fail("--faults: " + faults.error().message);
+    config.faults = *faults;
+    std::vector<std::string> nodes{"gcs"};
+    const auto fleet = config.fleet.explorers + config.fleet.photographers > 0 ? config.fleet : sim::FleetOf(**scenario);
+    for (const auto& v : sim::SelectFleet(**scenario, fleet)) nodes.push_back(v.name);
+    if (auto s = sim::ValidateFaults(config.faults, nodes); !s) return Fail("--faults " + args.faults + ": " + s.error().message);
+  }
   std::optional<std::filesystem::path> strategy_config;
   if (!args.strategy_config.empty()) strategy_config = std::filesystem::path(args.strategy_config);
   auto factory = planners::MakePlannerFactory(args.strategy, strategy_config);
@@ -188,6 +201,8 @@ void AddRunCommand(CLI::App& app, std::function<int()>& action) {
       ->check(CLI::IsMember(planners::StrategyNames()))
       ->capture_default_str();
   run->add_option("--strategy-config", args->strategy_config, "the strategy's YAML file (waypoints: the waypoint list)")
+      ->check(CLI::ExistingFile);
+  run->add_option("--faults", args->faults, "a fault schedule YAML (kill, cut_links, stop_lidar)")
       ->check(CLI::ExistingFile);
   run->add_option("--time-limit", args->time_limit_s, "mission time limit in s (default: the scenario's)")
       ->check(CLI::Range(1e-3, 1e6));

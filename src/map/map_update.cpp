@@ -38,12 +38,15 @@ ScanInsertStats MapSet::InsertScan(std::span<const Vec3> points_W, const Vec3& o
     }
     bool inside_any = false;
     const auto insert = [&](std::uint16_t id, VoxelMap& m) {
-      VoxelIndex v;
-      if (!m.Locate(p, &v)) return;
-      inside_any = true;
-      if (!m.MarkOccupied(v)) return;
-      ++stats.newly_occupied;
-      if (newly_occupied != nullptr) newly_occupied->push_back({id, v});
+      std::array<VoxelIndex, 8> hits;
+      const int n = m.HitVoxels(p, hits);
+      if (n > 0) inside_any = true;
+      for (int i = 0; i < n; ++i) {
+        const VoxelIndex& v = hits[static_cast<std::size_t>(i)];
+        if (!m.MarkOccupied(v)) continue;
+        ++stats.newly_occupied;
+        if (newly_occupied != nullptr) newly_occupied->push_back({id, v});
+      }
     };
     insert(kGlobalMapId, global_);
     std::uint16_t id = kGlobalMapId;

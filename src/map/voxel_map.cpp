@@ -43,6 +43,8 @@ Status VoxelMapConfig::Validate() const {
     s << "ground_clearance_m must be finite";
   } else if (!std::isfinite(drone_filter_half_size_m) || drone_filter_half_size_m < 0.0) {
     s << "drone_filter_half_size_m must be >= 0, got " << drone_filter_half_size_m;
+  } else if (!(hit_margin_m >= 0.0 && hit_margin_m < voxel_size_m / 2.0)) {
+    s << "hit_margin_m must be in [0, voxel_size_m / 2), got " << hit_margin_m;
   } else if (submap_padding_voxels < 0 || submap_padding_voxels > 8) {
     s << "submap_padding_voxels must be in [0, 8], got " << submap_padding_voxels;
   } else {
@@ -121,11 +123,50 @@ void VoxelMap::MarkVisited(const VoxelIndex& v) {
   flags = static_cast<std::uint8_t>((flags | kVisited) & ~kInteresting);
 }
 
-bool VoxelMap::InsertPoint(const Vec3& p_W, std::vector<VoxelIndex>* newly_occupied) {
+int VoxelMap::HitVoxels(const Vec3& p_W, std::array<VoxelIndex, 8>& out) const {
   VoxelIndex v;
-  if (!Locate(p_W, &v)) return false;
-  if (MarkOccupied(v) && newly_occupied != nullptr) newly_occupied->push_back(v);
-  return true;
+  if (config_.hit_margin_m <= 0.0) {
+    if (!Locate(p_W, &v)) return 0;
+    out[0] = v;
+    return 1;
+  }
+  // Per axis, the voxel of the point and the neighbour whose face is within the margin (if any). A
+  // point outside the map marks nothing, as with no margin.
+  const double margin = config_.hit_margin_m / config_.voxel_size_m;
+  std::array<std::array<int, 2>, 3> options{};
+  std::array<int, 3> counts{};
+  for (std::size_t axis = 0; axis < 3; ++axis) {
+    const double c = VoxelCoordinate(p_W, static_cast<int>(axis));
+    const int dim = axis == 0 ? dims().x : (axis == 1 ? dims().y : dims().z);
+    if (!(c >= 0.0 && c < dim)) return 0;  // also rejects NaN
+    const int i = static_cast<int>(c);
+    const double frac = c - i;
+    options[axis][0] = i;
+    counts[axis] = 1;
+    const int n = frac < margin ? i - 1 : (frac > 1.0 - margin ? i + 1 : i);
+    if (n != i && n >= 0 && n < dim) options[axis][static_cast<std::size_t>(counts[axis]++)] = n;
+  }
+  int written = 0;
+  for (int a = 0; a < counts[0]; ++a) {
+    for (int b = 0; b < counts[1]; ++b) {
+      for (int c = 0; c < counts[2]; ++c) {
+        out[static_cast<std::size_t>(written++)] = {options[0][static_cast<std::size_t>(a)],
+                                                    options[1][static_cast<std::size_t>(b)],
+                                                    options[2][static_cast<std::size_t>(c)]};
+      }
+    }
+  }
+  return written;
+}
+
+bool VoxelMap::InsertPoint(const Vec3& p_W, std::vector<VoxelIndex>* newly_occupied) {
+  std::array<VoxelIndex, 8> hits;
+  const int n = HitVoxels(p_W, hits);
+  for (int i = 0; i < n; ++i) {
+    if (MarkOccupied(hits[static_cast<std::size_t>(i)]) && newly_occupied != nullptr)
+      newly_occupied->push_back(hits[static_cast<std::size_t>(i)]);
+  }
+  return n > 0;
 }
 
 ScanInsertStats VoxelMap::InsertScan(std::span<const Vec3> points_W, const Vec3& own_position_W,
@@ -136,10 +177,12 @@ ScanInsertStats VoxelMap::InsertScan(std::span<const Vec3> points_W, const Vec3&
       ++stats.points_near_vehicles;
       continue;
     }
-    VoxelIndex v;
-    if (!Locate(p, &v)) {
-      ++stats.points_outside;
-    } else if (MarkOccupied(v)) {
+    std::array<VoxelIndex, 8> hits;
+    const int n = HitVoxels(p, hits);
+    if (n == 0) ++stats.points_outside;
+    for (int i = 0; i < n; ++i) {
+      const VoxelIndex& v = hits[static_cast<std::size_t>(i)];
+      if (!MarkOccupied(v)) continue;
       ++stats.newly_occupied;
       if (newly_occupied != nullptr) newly_occupied->push_back(v);
     }

@@ -7,6 +7,7 @@
 // Invariant kept by every mutation: interesting implies free (not occupied) and not visited, so a search
 // looking for targets only needs IsInteresting().
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -32,6 +33,11 @@ struct VoxelMapConfig {
   // Voxels whose centre has world z strictly below this are occupied from the start (the ground and
   // below). With the reference frame, voxel [0, 2.5) m is centred at exactly 1.25 m and stays free.
   double ground_clearance_m = 1.25;
+  // A lidar point also marks the neighbouring voxels it lies within this distance of (along each map
+  // axis; up to 8 voxels). 0 is the paper's rule (the point's voxel only). A margin keeps structure
+  // that only grazes a voxel from leaving it free, so that a vehicle at the voxel centre, or on its
+  // way through it, keeps this much more clearance. Must be in [0, voxel_size_m / 2).
+  double hit_margin_m = 0.0;
   // Points within this distance of the vehicle itself or of a known neighbour are ignored.
   double drone_filter_half_size_m = 2.5;
   DroneFilterShape drone_filter_shape = DroneFilterShape::kCube;
@@ -102,6 +108,9 @@ class VoxelMap {
     *v = {static_cast<int>(x), static_cast<int>(y), static_cast<int>(z)};  // truncation = floor here
     return true;
   }
+  // The voxels a lidar point marks (its own and, with hit_margin_m, those within the margin), inside the
+  // map only; returns how many were written to `out`. 0 when the point is outside the map.
+  int HitVoxels(const Vec3& p_W, std::array<VoxelIndex, 8>& out) const;
   // The voxel's centre in the world frame (any index, inside or not).
   [[nodiscard]] Vec3 CenterOf(const VoxelIndex& v) const;
 

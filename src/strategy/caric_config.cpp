@@ -43,6 +43,7 @@ CaricConfig ParseNode(const YAML::Node& root, const std::string& file) {
                    c.map.drone_filter_shape == map::DroneFilterShape::kCube ? "cube" : "sphere", {"cube", "sphere"});
     c.map.drone_filter_shape = shape == "cube" ? map::DroneFilterShape::kCube : map::DroneFilterShape::kSphere;
     c.map.submap_padding_voxels = ReadInt(m, "submap_padding_voxels", c.map.submap_padding_voxels);
+    c.map.hit_margin_m = m.Number("hit_margin_m", false, c.map.hit_margin_m);
     m.Finish();
   }
   c.roster_timeout_s = top.Number("roster_timeout_s", false, c.roster_timeout_s);
@@ -72,6 +73,8 @@ CaricConfig ParseNode(const YAML::Node& root, const std::string& file) {
   c.transfer_max_expansions = ReadInt(top, "transfer_max_expansions", c.transfer_max_expansions);
   c.return_home_max_expansions = ReadInt(top, "return_home_max_expansions", c.return_home_max_expansions);
   c.clearance_search_share = top.Number("clearance_search_share", false, c.clearance_search_share);
+  c.command_retry_period_s = top.Number("command_retry_period_s", false, c.command_retry_period_s);
+  c.command_give_up_s = top.Number("command_give_up_s", false, c.command_give_up_s);
   {
     const std::string metric = ReadChoice(
         top, "layer_metric", c.layer_search.metric == search::LayerMetric::kEuclidean8 ? "euclidean8" : "unit_face4",
@@ -136,6 +139,7 @@ Status CaricConfig::Validate() const {
   if (!(assignment_repeat_period_s > 0)) return fail("assignment_repeat_period_s must be > 0");
   if (transfer_max_expansions <= 0 || return_home_max_expansions <= 0) return fail("expansion limits must be > 0");
   if (!(clearance_search_share > 0 && clearance_search_share <= 1)) return fail("clearance_search_share must be in (0, 1]");
+  if (!(command_retry_period_s > 0) || !(command_give_up_s > 0)) return fail("command periods must be > 0");
   if (entry_max_layers < 1) return fail("entry_max_layers must be >= 1");
   if (layer_stride < 1) return fail("layer_stride must be >= 1");
   if (!(gimbal_aim_tolerance_rad > 0)) return fail("gimbal_aim_tolerance_rad must be > 0");

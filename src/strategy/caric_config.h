@@ -21,9 +21,17 @@ enum class YieldRule {
   kBlockAll,  // reference: every vehicle treats every other one as an obstacle and waits when blocked
 };
 
+inline map::VoxelMapConfig WithHitMargin(map::VoxelMapConfig config, double hit_margin_m) {
+  config.hit_margin_m = hit_margin_m;
+  return config;
+}
+
 struct CaricConfig {
   // --- Maps (section 3) ---
-  map::VoxelMapConfig map;  // 2.5 m voxels, the ±200/±200/±100 m global map, ±2.5 m drone filter
+  // 2.5 m voxels, the ±200/±200/±100 m global map, ±2.5 m drone filter. Not in the paper or the
+  // reference: a lidar point also marks the voxels it lies within `hit_margin_m` of (0.5 m here), so
+  // that structure grazing a voxel does not leave it free to fly through.
+  map::VoxelMapConfig map = WithHitMargin(map::VoxelMapConfig{}, 0.5);
 
   // --- Roster and assignment (sections 1-2) ---
   double roster_timeout_s = 10.0;                 // no new vehicle for this long: the roster is complete
@@ -55,6 +63,10 @@ struct CaricConfig {
   double replan_period_s = 0.5;         // 2 Hz
   double intent_period_s = 0.1;         // MotionIntent broadcast, 10 Hz
   int follow_distance_voxels = 3;       // photographers trail their explorer by this much in transfer
+
+  // --- Commands (section 5, communication handling) ---
+  double command_retry_period_s = 3.0;  // an undelivered command: move (column, then neighbours) this often
+  double command_give_up_s = 120.0;     // then go on with the next region; the command stays pending
 
   // --- Collision avoidance (section 7) ---
   YieldRule yield_rule = YieldRule::kPriority;

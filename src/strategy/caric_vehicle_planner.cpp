@@ -22,6 +22,7 @@ constexpr double kHeardRecently_s = 1.0;  // a node heard this recently is taken
 constexpr double kIntentValid_s = 2.0;    // others' intents older than this are ignored
 constexpr double kDoneRepeat_s = 1.0;
 constexpr double kWaitTeamRetry_s = 30.0;
+constexpr int kColumnRetryEvery = 4;  // undelivered command: back to the waiting column every 4th retry
 
 double WrapAngle(double a) { return std::remainder(a, 2.0 * kPi); }
 
@@ -441,6 +442,32 @@ void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Obse
   }
 }
 
+void CaricVehiclePlanner::RetryDelivery(const std::string& member) {
+  // seed-strategy.md section 5: first fly into line of sight of the waiting photographer (the free
+  // voxel of the waiting column nearest to us); if that fails or does not help, step to the adjacent
+  // free voxels in turn, retrying the command from each; every few steps try the column again.
+  const std::uint16_t box_map = static_cast<std::uint16_t>(box_ + 1);
+  const VoxelMap& m = maps_->map(box_map);
+  const int attempt = deliver_attempts_++;
+  last_plan_s_ = now_s_;
+  if (attempt % kColumnRetryEvery == 0) {
+    const VoxelIndex target = EntryColumnTarget(box_map, position_m_);
+    if (m.IndexOf(position_m_) != target &&
+        PlanTo(m.CenterOf(target), box_map, config_.transfer_max_expansions, {member}))
+      return;
+  }
+  const VoxelIndex here = m.IndexOf(position_m_);
+  const std::vector<VoxelIndex> obstacles = Obstacles(m);
+  const auto& neighbours = map::AllNeighbours();
+  for (std::size_t k = 0; k < neighbours.size(); ++k) {
+    // A different neighbour each attempt, in a fixed order.
+    const VoxelIndex n = here + neighbours[(static_cast<std::size_t>(attempt) * 7 + k) % neighbours.size()];
+    if (!m.IsFree(n) || m.CenterOf(n).z() < config_.map.ground_clearance_m + config_.map.voxel_size_m) continue;
+    if (std::find(obstacles.begin(), obstacles.end(), n) != obstacles.end()) continue;
+    if (PlanTo(m.CenterOf(n), box_map, config_.transfer_max_expansions, {})) return;
+  }
+}
+
 void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& out) {
   if (!team_ || !maps_) return;
   const bool idle = PathDone() && aim_targets_.empty();
@@ -589,7 +616,8 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
         Command(team_->members[region_], c);
         phase_ = Phase::kDeliverCommand;
         phase_since_s_ = obs.time_s;
-        PlanTo(entry_m_, box_map, config_.transfer_max_expansions, {});
+        deliver_attempts_ = 0;
+        last_plan_s_ = now_s_;  // first wait a retry period where we are: the photographer may hear us
         return;
       }
       // Done with the region: wait in the entry column.
@@ -604,27 +632,18 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
     }
     case Phase::kDeliverCommand: {
       const std::string& member = team_->members[region_];
-      if (pending_.contains(member)) {
-        if (idle && now_s_ - last_plan_s_ > 5.0) {
-          // Not heard yet: closer to the entry column, then around it.
-          const Other* o = nullptr;
-          if (const auto it = others_.find(member); it != others_.end()) o = &it->second;
-          const Vec3 toward = o != nullptr ? o->position_m : entry_m_;
-          if (!PlanTo(toward, box_map, config_.transfer_max_expansions, {member})) {
-            PlanTo(entry_m_, box_map, config_.transfer_max_expansions, {});
-          }
-          if (path_.size() > 2) {
-            path_.resize(path_.size() - 2);
-            path_voxels_.resize(path_voxels_.size() - 2);
-          }
-          last_plan_s_ = now_s_;
-        }
+      const bool delivered = !pending_.contains(member);
+      // Never wait forever on one command: after the give-up time the explorer goes on with the next
+      // region; the command stays pending and goes out whenever the photographer is heard again.
+      if (delivered || now_s_ - phase_since_s_ > config_.command_give_up_s) {
+        ++region_;
+        path_.clear();
+        path_voxels_.clear();
+        StartRegionWork(obs);
         return;
       }
-      ++region_;
-      path_.clear();
-      path_voxels_.clear();
-      StartRegionWork(obs);
+      if (!idle || now_s_ - last_plan_s_ < config_.command_retry_period_s) return;
+      RetryDelivery(member);
       return;
     }
     case Phase::kReturnHome: {

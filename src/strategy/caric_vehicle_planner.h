@@ -98,6 +98,7 @@ class CaricVehiclePlanner final : public sim::Planner {
   void StartRegionWork(const sim::Observation& obs);
   void StartReturnHome();
   void Command(const std::string& member, sim::TeamCommand command);
+  void RetryDelivery(const std::string& member);
   [[nodiscard]] map::VoxelIndex EntryColumnTarget(std::uint16_t map_id, const Vec3& position) const;
   [[nodiscard]] const Other* Leader() const;
 
@@ -134,6 +135,7 @@ class CaricVehiclePlanner final : public sim::Planner {
   std::map<std::string, std::int64_t> done_;         // explorer: photographer -> box it reported done
   std::map<std::string, sim::TeamCommand> pending_;  // explorer: commands not acknowledged yet
   std::vector<std::string> acked_;
+  int deliver_attempts_ = 0;
 
   // Motion.
   std::vector<Vec3> path_;  // world points still to fly, the last one the goal

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
+#include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <vector>
@@ -51,6 +53,8 @@ TEST(VoxelMapTest, ValidateRejectsBadConfigs) {
   EXPECT_TRUE(rejects([](VoxelMapConfig& c) { c.voxel_size_m = 0.01; }));  // 40,000 voxels along x
   EXPECT_TRUE(rejects([](VoxelMapConfig& c) { c.drone_filter_half_size_m = -1.0; }));
   EXPECT_TRUE(rejects([](VoxelMapConfig& c) { c.submap_padding_voxels = -1; }));
+  EXPECT_TRUE(rejects([](VoxelMapConfig& c) { c.hit_margin_m = -0.1; }));
+  EXPECT_TRUE(rejects([](VoxelMapConfig& c) { c.hit_margin_m = 1.25; }));  // half a 2.5 m voxel
   EXPECT_TRUE(rejects([](VoxelMapConfig& c) { c.ground_clearance_m = std::numeric_limits<double>::infinity(); }));
 }
 
@@ -156,6 +160,45 @@ TEST(VoxelMapTest, OnePointMarksItsVoxelAndItsSixFaceNeighbours) {
   EXPECT_TRUE(map.InsertPoint(Vec3(5.1, 7.4, 15.1), &changed));
   EXPECT_TRUE(changed.empty());
   EXPECT_EQ(map.InterestingVoxels().size(), 6u);
+}
+
+// Hit margin 0.5 m on 2.5 m voxels: a point within 0.5 m of a voxel face also marks the voxel across it.
+// In SmallFrame, voxel (i, j, k) covers x in [2.5 i, 2.5 i + 2.5), y likewise, z in 10 + [2.5 k, ...).
+TEST(VoxelMapTest, HitMarginMarksTheVoxelsAcrossNearFaces) {
+  VoxelMapConfig config;
+  config.hit_margin_m = 0.5;
+  const VoxelMap map(config, SmallFrame());
+  std::array<VoxelIndex, 8> out;
+  const auto hits = [&](const Vec3& p) {
+    const int n = map.HitVoxels(p, out);
+    return Sorted(std::vector<VoxelIndex>(out.begin(), out.begin() + n));
+  };
+  // The centre of (2, 2, 2): 1.25 m from every face, one voxel.
+  EXPECT_EQ(hits(Vec3(6.25, 6.25, 16.25)), (std::vector<VoxelIndex>{{2, 2, 2}}));
+  // 0.4 m past the x = 5 face (inside voxel x = 2): also x = 1.
+  EXPECT_EQ(hits(Vec3(5.4, 6.25, 16.25)), Sorted({{2, 2, 2}, {1, 2, 2}}));
+  // 0.6 m past it: beyond the margin.
+  EXPECT_EQ(hits(Vec3(5.6, 6.25, 16.25)), (std::vector<VoxelIndex>{{2, 2, 2}}));
+  // 0.3 m below the x = 7.5 face and 0.2 m above the y = 5 face: an edge, four voxels.
+  EXPECT_EQ(hits(Vec3(7.2, 5.2, 16.25)), Sorted({{2, 2, 2}, {3, 2, 2}, {2, 1, 2}, {3, 1, 2}}));
+  // Near a corner: eight voxels.
+  EXPECT_EQ(hits(Vec3(7.4, 7.4, 17.4)).size(), 8u);
+  // At the map's edge (x = 0.1): the neighbour outside the map is skipped.
+  EXPECT_EQ(hits(Vec3(0.1, 6.25, 16.25)), (std::vector<VoxelIndex>{{0, 2, 2}}));
+  // Outside the map: nothing, even within the margin of its face.
+  EXPECT_TRUE(hits(Vec3(-0.1, 6.25, 16.25)).empty());
+  EXPECT_TRUE(hits(Vec3(std::nan(""), 6.25, 16.25)).empty());
+
+  // Without a margin, only the point's voxel.
+  const VoxelMap plain(VoxelMapConfig{}, SmallFrame());
+  EXPECT_EQ(plain.HitVoxels(Vec3(7.4, 7.4, 17.4), out), 1);
+  EXPECT_EQ(out[0], (VoxelIndex{2, 2, 2}));
+
+  // Insertion uses the same voxels.
+  VoxelMap m(config, SmallFrame());
+  std::vector<VoxelIndex> changed;
+  EXPECT_TRUE(m.InsertPoint(Vec3(5.4, 6.25, 16.25), &changed));
+  EXPECT_EQ(Sorted(changed), Sorted({{2, 2, 2}, {1, 2, 2}}));
 }
 
 TEST(VoxelMapTest, VisitedAndOccupiedNeighboursDoNotBecomeInteresting) {

@@ -1,5 +1,8 @@
 #include "sim/faults.h"
 
+#include <cmath>
+#include "sim/faults_yaml.h"
+
 #include <gtest/gtest.h>
 
 #include <memory>
@@ -179,6 +182,62 @@ TEST(MissionProfileTest, BoxesEnteredAndPlannerTicksAreReported) {
   EXPECT_GT(result->profile.planner_ticks, 3u * 190u);  // 3 nodes at 10 Hz for about 20 s
   EXPECT_LE(result->profile.planner_tick_median_ms, result->profile.planner_tick_p99_ms);
   EXPECT_LE(result->profile.planner_tick_p99_ms, result->profile.planner_tick_max_ms);
+}
+
+}  // namespace
+}  // namespace si::sim
+
+namespace si::sim {
+namespace {
+
+TEST(FaultsYamlTest, ReadsEveryKind) {
+  auto f = ParseFaultSchedule(R"(format_version: 1
+faults:
+  - {kind: kill, vehicle: changi, time_s: 225}
+  - {kind: cut_links, vehicle: changi, from_s: 20, to_s: 220}
+  - {kind: cut_links, vehicle: changi, other: jurong, from_s: 5.5, to_s: 6}
+  - {kind: stop_lidar, vehicle: jurong, from_s: 100}
+)",
+                              "f.yaml");
+  ASSERT_TRUE(f.ok()) << f.error().message;
+  ASSERT_EQ(f->kills.size(), 1u);
+  EXPECT_EQ(f->kills[0].vehicle, "changi");
+  EXPECT_DOUBLE_EQ(f->kills[0].time_s, 225.0);
+  ASSERT_EQ(f->link_cuts.size(), 2u);
+  EXPECT_EQ(f->link_cuts[0].b, "");
+  EXPECT_DOUBLE_EQ(f->link_cuts[0].to_s, 220.0);
+  EXPECT_EQ(f->link_cuts[1].b, "jurong");
+  EXPECT_DOUBLE_EQ(f->link_cuts[1].from_s, 5.5);
+  ASSERT_EQ(f->lidar_outages.size(), 1u);
+  EXPECT_TRUE(std::isinf(f->lidar_outages[0].to_s));
+  EXPECT_NE(FaultScheduleJson(*f).find("\"to_s\":null"), std::string::npos);
+}
+
+TEST(FaultsYamlTest, BadFilesNameFileLineAndKey) {
+  const auto error = [](const std::string& text) {
+    auto f = ParseFaultSchedule(text, "f.yaml");
+    EXPECT_FALSE(f.ok()) << text;
+    return f.ok() ? std::string() : f.error().message;
+  };
+  std::string e = error("format_version: 1\nfaults:\n  - {kind: explode, vehicle: changi, time_s: 1}\n");
+  EXPECT_NE(e.find("f.yaml"), std::string::npos) << e;
+  EXPECT_NE(e.find("explode"), std::string::npos) << e;
+  e = error("format_version: 1\nfaults:\n  - {kind: kill, vehicle: changi, time_s: 1, when: 3}\n");
+  EXPECT_NE(e.find("when"), std::string::npos) << e;
+  e = error("format_version: 1\nfaults:\n  - {kind: kill, time_s: 1}\n");
+  EXPECT_NE(e.find("vehicle"), std::string::npos) << e;
+  e = error("format_version: 1\nfaults:\n  - {kind: cut_links, vehicle: a, from_s: 5, to_s: 2}\n");
+  EXPECT_NE(e.find("to_s"), std::string::npos) << e;
+  e = error("format_version: 1\nfaults:\n  - {kind: kill, vehicle: a, time_s: -1}\n");
+  EXPECT_NE(e.find("time_s"), std::string::npos) << e;
+  e = error("format_version: 1\nfaults:\n  - {kind: kill, vehicle: a, time_s: .nan}\n");
+  EXPECT_NE(e.find("time_s"), std::string::npos) << e;
+  e = error("format_version: 2\nfaults: []\n");
+  EXPECT_NE(e.find("format_version"), std::string::npos) << e;
+  e = error("format_version: 1\n");
+  EXPECT_NE(e.find("faults"), std::string::npos) << e;
+  e = error("format_version: 1\nfaults: [\n");
+  EXPECT_NE(e.find("f.yaml"), std::string::npos) << e;
 }
 
 }  // namespace

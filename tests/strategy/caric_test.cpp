@@ -133,7 +133,7 @@ TEST(CaricGimbal, AimAtClampsAndReportsReached) {
 }
 
 // One explorer on a hand-made world: after the assignment it transfers toward the box's entry voxel
-// and, with one wall point sensed, plans around it.
+// and, with one wall point sensed, plans around it within a tick.
 TEST(CaricExplorer, TransfersToTheFirstBoxAfterTheAssignment) {
   const std::vector<sim::RosterEntry> roster = {{"gcs", sim::NodeRole::kGcs}, {"e1", sim::NodeRole::kExplorer}};
   const std::vector<OrientedBox> boxes = {Box(Vec3(30, 0, 10), Vec3(10, 10, 20))};
@@ -169,6 +169,11 @@ TEST(CaricExplorer, TransfersToTheFirstBoxAfterTheAssignment) {
   scan.origin_W_m = obs.state.position_m;
   scan.points_W_m = {Vec3(10.1, 0.1, 5.1)};
   obs.scans = {scan};
+  out = planner.Tick(obs);
+  // The point (and, with the 0.5 m hit margin, the voxels it lies within 0.5 m of) may block the
+  // path: the explorer then holds for this tick and replans at the next one.
+  obs.scans.clear();
+  obs.time_s = 0.7;
   out = planner.Tick(obs);
   ASSERT_TRUE(out.setpoint.has_value());
   const Vec3 v = out.setpoint->velocity_mps;
