@@ -11,11 +11,12 @@ build: deps
 	@cmake --preset release > /dev/null
 	@cmake --build --preset release -j $(JOBS)
 
-# The main job on the built-in default scenario: the towers summary, then a 900 s 2E3P mission.
+# The main job on the built-in default scenario: the towers summary, then the seed strategy with two
+# explorers and three photographers for 900 s (score, time and one line per vehicle).
 demo: build
 	@$(CLI) scenario info --scenario towers
 	@echo
-	@$(CLI) run --scenario towers --fleet 2E3P --strategy waypoints --time-limit 900 --out out/demo
+	@$(CLI) run --scenario towers --fleet 2E3P --strategy caric --time-limit 900 --out out/demo
 
 test: build
 	@ctest --preset release -j $(JOBS)

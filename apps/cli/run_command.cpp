@@ -105,11 +105,11 @@ void PrintSummary(const sim::MissionResult& r, std::size_t box_count) {
   std::cout << fmt::format("time     {:.1f} s wall, {:.0f}x real time; planner tick median {:.3f} ms, p99 {:.2f} ms\n",
                            r.wall_time_s, r.real_time_factor, r.profile.planner_tick_median_ms,
                            r.profile.planner_tick_p99_ms);
-  std::cout << fmt::format("  {:<14} {:<12} {:>6} {:>10} {:>9} {:>10} {:>9}\n", "vehicle", "role", "alive", "boxes in",
-                           "flown m", "own score", "sent kB");
+  std::cout << fmt::format("  {:<14} {:<12} {:>7} {:>6} {:>9} {:>9} {:>10} {:>9}\n", "vehicle", "role", "alive",
+                           "home", "boxes in", "flown m", "own score", "sent kB");
   for (const auto& v : r.vehicles) {
-    std::cout << fmt::format("  {:<14} {:<12} {:>6} {:>10} {:>9.0f} {:>10.1f} {:>9.1f}\n", v.name, v.role,
-                             v.alive ? "yes" : (v.killed_by_fault ? "killed" : "NO"),
+    std::cout << fmt::format("  {:<14} {:<12} {:>7} {:>6} {:>9} {:>9.0f} {:>10.1f} {:>9.1f}\n", v.name, v.role,
+                             v.alive ? "yes" : (v.killed_by_fault ? "killed" : "NO"), v.ended_home ? "yes" : "no",
                              fmt::format("{}/{}", v.boxes_entered.size(), box_count), v.distance_m,
                              v.best_record_sum, static_cast<double>(v.comm_bytes_sent) / 1000.0);
   }

@@ -50,6 +50,19 @@ struct FixedCosts {
   AStarHeuristic heuristic;
 };
 
+// True when a diagonal step from `from` passes by a blocked voxel (or one outside the bounds): one
+// reached by changing only some of the step's axes.
+bool CutsACorner(const GridView& grid, const VoxelIndex& from, const VoxelIndex& step) {
+  if (AxesChanged(step) < 2) return false;
+  for (int mask = 1; mask < 7; ++mask) {
+    const VoxelIndex partial{(mask & 1) != 0 ? step.x : 0, (mask & 2) != 0 ? step.y : 0, (mask & 4) != 0 ? step.z : 0};
+    if (partial == step || AxesChanged(partial) == 0) continue;
+    const VoxelIndex v = from + partial;
+    if (!grid.bounds.Contains(v) || grid.blocked(v)) return true;
+  }
+  return false;
+}
+
 struct OpenEntry {
   FixedCost f;
   FixedCost g;
@@ -187,6 +200,7 @@ AStarResult FindPath(const GridView& grid, const VoxelIndex& start, const VoxelI
     for (const VoxelIndex& step : map::AllNeighbours()) {
       const VoxelIndex next = entry.voxel + step;
       if (!grid.bounds.Contains(next) || temporary.Contains(next)) continue;
+      if (!config.allow_corner_cutting && CutsACorner(grid, entry.voxel, step)) continue;
       const FixedCost g = entry.g + costs.Step(step);
       const auto [it, inserted] = nodes.try_emplace(next, NodeRecord{g, entry.voxel, false});
       NodeRecord& record = it->second;

@@ -50,6 +50,11 @@ struct AStarConfig {
   // Voxels taken from the open set and expanded before giving up. The paper gives none; this is the
   // reference's transfer-mode limit, and its return home uses 50,000. It bounds the time of a replan.
   int max_expansions = 1000;
+  // A diagonal step may pass between blocked voxels (the paper and the reference: yes). When false,
+  // an edge or corner step needs every voxel it passes by free too: those reached by changing a
+  // non-empty proper subset of its axes (2 for an edge step, 6 for a corner step). Temporary
+  // obstacles do not count here (they are vehicles, not walls).
+  bool allow_corner_cutting = true;
 
   // The reference implementation: integer costs 10 / 14 / 17, heuristic 10 x Manhattan, 1000 expansions.
   static AStarConfig Reference();

@@ -151,6 +151,11 @@ LayerSearchResult NearestInLayer(const GridView& grid, const VoxelIndex& start, 
       const InLayerStep& step = kInLayerSteps[s];
       const VoxelIndex next{entry.voxel.x + step.dx, entry.voxel.y + step.dy, layer_z};
       if (!grid.bounds.Contains(next) || temporary.Contains(next)) continue;
+      if (step.diagonal && !config.allow_corner_cutting) {
+        const VoxelIndex side_x{entry.voxel.x + step.dx, entry.voxel.y, layer_z};
+        const VoxelIndex side_y{entry.voxel.x, entry.voxel.y + step.dy, layer_z};
+        if (grid.blocked(side_x) || grid.blocked(side_y)) continue;
+      }
       const int next_index = cells.IndexOf(next);
       Cell& next_cell = cells[next_index];
       if (next_cell.state == CellState::kSettled || next_cell.state == CellState::kBlocked) continue;

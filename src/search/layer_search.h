@@ -34,6 +34,9 @@ enum class LayerMetric {
 
 struct LayerSearchConfig {
   LayerMetric metric = LayerMetric::kEuclidean8;
+  // With kEuclidean8: may a diagonal step pass between two blocked cells (paper, reference: yes)? When
+  // false, both cells it passes by must be free.
+  bool allow_corner_cutting = true;
 
   // The reference implementation: unit-cost BFS.
   static LayerSearchConfig Reference();

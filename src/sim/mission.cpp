@@ -510,6 +510,7 @@ class MissionRun {
       VehicleResult vr = vehicles_[i].result;
       vr.alive = vehicles_[i].alive;
       vr.final_position_m = vehicles_[i].state.position_m;
+      vr.ended_home = vr.alive && (vr.final_position_m - vehicles_[i].spawn.position_m).head<2>().norm() < 2.0;
       for (double s : board_.VehicleRecord(i)) vr.best_record_sum += s;
       r.vehicles_alive += vr.alive ? 1 : 0;
       if (vr.rejected_setpoints > 0) {

@@ -44,6 +44,7 @@ std::string ResultToJson(const MissionResult& r, const std::string& config_json,
                         {"rejected_setpoints", v.rejected_setpoints},
                         {"planner_error", v.planner_error},
                         {"final_position_m", Vec(v.final_position_m)},
+                        {"ended_home", v.ended_home},
                         {"best_record_sum", v.best_record_sum},
                         {"boxes_entered", v.boxes_entered},
                         {"killed_by_fault", v.killed_by_fault}});

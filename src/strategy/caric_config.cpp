@@ -68,10 +68,12 @@ CaricConfig ParseNode(const YAML::Node& root, const std::string& file) {
                    {"octile", "manhattan"});
     c.astar.heuristic = h == "octile" ? search::AStarHeuristic::kOctile : search::AStarHeuristic::kManhattan;
     c.astar.max_expansions = ReadInt(m, "max_expansions", c.astar.max_expansions);
+    c.astar.allow_corner_cutting = m.Bool("allow_corner_cutting", c.astar.allow_corner_cutting);
     m.Finish();
   }
   c.transfer_max_expansions = ReadInt(top, "transfer_max_expansions", c.transfer_max_expansions);
   c.return_home_max_expansions = ReadInt(top, "return_home_max_expansions", c.return_home_max_expansions);
+  c.layer_search.allow_corner_cutting = top.Bool("layer_allow_corner_cutting", c.layer_search.allow_corner_cutting);
   c.clearance_search_share = top.Number("clearance_search_share", false, c.clearance_search_share);
   c.command_retry_period_s = top.Number("command_retry_period_s", false, c.command_retry_period_s);
   c.command_give_up_s = top.Number("command_give_up_s", false, c.command_give_up_s);
@@ -120,9 +122,9 @@ CaricConfig CaricConfig::Reference() {
   CaricConfig c;
   c.roster_complete_when_all_reported = false;
   c.task_area = TaskAreaConfig::Reference();
-  c.astar = search::AStarConfig::Reference();
+  c.astar = NoCornerCutting(search::AStarConfig::Reference());
   c.transfer_max_expansions = 1000;
-  c.layer_search = search::LayerSearchConfig::Reference();
+  c.layer_search = NoCornerCutting(search::LayerSearchConfig::Reference());
   c.entry_order = search::EntryOrderConfig::Reference();
   c.layer_stride = 4;
   c.yield_rule = YieldRule::kBlockAll;

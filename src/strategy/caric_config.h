@@ -21,17 +21,18 @@ enum class YieldRule {
   kBlockAll,  // reference: every vehicle treats every other one as an obstacle and waits when blocked
 };
 
-inline map::VoxelMapConfig WithHitMargin(map::VoxelMapConfig config, double hit_margin_m) {
-  config.hit_margin_m = hit_margin_m;
+template <class SearchConfig>
+SearchConfig NoCornerCutting(SearchConfig config) {
+  config.allow_corner_cutting = false;
   return config;
 }
 
 struct CaricConfig {
   // --- Maps (section 3) ---
-  // 2.5 m voxels, the ±200/±200/±100 m global map, ±2.5 m drone filter. Not in the paper or the
-  // reference: a lidar point also marks the voxels it lies within `hit_margin_m` of (0.5 m here), so
-  // that structure grazing a voxel does not leave it free to fly through.
-  map::VoxelMapConfig map = WithHitMargin(map::VoxelMapConfig{}, 0.5);
+  // 2.5 m voxels, the ±200/±200/±100 m global map, ±2.5 m drone filter, the paper's insertion rule
+  // (`map.hit_margin_m` 0: a point marks its own voxel only). A margin was tried against the cranes
+  // collisions: 0.25 m cost 40% of the towers 1E1P score, and forbidding corner cutting fixed them.
+  map::VoxelMapConfig map;
 
   // --- Roster and assignment (sections 1-2) ---
   double roster_timeout_s = 10.0;                 // no new vehicle for this long: the roster is complete
@@ -40,15 +41,19 @@ struct CaricConfig {
   double assignment_repeat_period_s = 0.5;        // the GCS repeats the assignment until everyone acknowledged
 
   // --- Searches (sections 4-6) ---
-  search::AStarConfig astar;               // paper: Euclidean step costs; reference 10/14/17, 10 x Manhattan
+  // Paper: Euclidean step costs; reference 10/14/17, 10 x Manhattan. Neither says whether a diagonal
+  // step may pass between occupied voxels; here it may not (both presets), as that is how vehicles
+  // clipped structure edges in the first cranes runs.
+  search::AStarConfig astar = NoCornerCutting(search::AStarConfig{});
   int transfer_max_expansions = 20000;     // reference 1000
   int return_home_max_expansions = 50000;  // both
   // Flights on the global map first look for a path a voxel clear of the structure with this share of
   // the expansion budget, then for any path (not in the paper or the reference: a bound on replan cost).
   double clearance_search_share = 0.25;
-  search::LayerSearchConfig layer_search;  // paper: 8-connected Euclidean; reference: unit BFS
-  search::EntryOrderConfig entry_order;    // paper: from the nearest voxel, all rings; reference: corner, 3
-  int entry_max_layers = 4;                // layers of the submap tried for an entry voxel
+  // Paper: 8-connected Euclidean; reference: unit BFS. No corner cutting (both presets), as for A*.
+  search::LayerSearchConfig layer_search = NoCornerCutting(search::LayerSearchConfig{});
+  search::EntryOrderConfig entry_order;  // paper: from the nearest voxel, all rings; reference: corner, 3
+  int entry_max_layers = 4;              // layers of the submap tried for an entry voxel
 
   // --- Inspection (section 5) ---
   int layer_stride = 3;                   // one layer in every `layer_stride` (reference 4)

@@ -44,6 +44,21 @@ std::vector<double> BruteForceCosts(const TestGrid& grid, const VoxelIndex& star
     for (const VoxelIndex& step : map::AllNeighbours()) {
       const VoxelIndex n = v + step;
       if (!grid.bounds().Contains(n) || grid.Blocked(n) || testing::Contains(temporary, n)) continue;
+      if (!config.allow_corner_cutting) {
+        // Every voxel the step passes by: each of its axes changed or not, but not none or all.
+        bool cuts = false;
+        for (int dx = 0; dx <= 1; ++dx) {
+          for (int dy = 0; dy <= 1; ++dy) {
+            for (int dz = 0; dz <= 1; ++dz) {
+              const VoxelIndex partial{dx * step.x, dy * step.y, dz * step.z};
+              if (partial == VoxelIndex{0, 0, 0} || partial == step) continue;
+              const VoxelIndex p = v + partial;
+              cuts = cuts || !grid.bounds().Contains(p) || grid.Blocked(p);
+            }
+          }
+        }
+        if (cuts) continue;
+      }
       const std::size_t j = grid.Offset(n);
       const double through = c + StepCost(step, config);
       if (through < cost[j]) {
@@ -115,6 +130,61 @@ TEST(AStarTest, PaperCostsAreOptimalOnRandomGrids) {
   EXPECT_GT(found, 300);
   EXPECT_GT(no_path, 10);
   EXPECT_GT(goal_blocked, 0);
+}
+
+TEST(AStarTest, WithoutCornerCuttingStillOptimalOnRandomGrids) {
+  AStarConfig config;
+  config.max_expansions = 100000;
+  config.allow_corner_cutting = false;
+  int found = 0;
+  int costlier = 0;
+  for (int i = 0; i < 400; ++i) {
+    SCOPED_TRACE(i);
+    const RandomCase c = MakeCase(i);
+    if (testing::Contains(c.temporary, c.goal)) continue;
+    const AStarResult result = FindPath(c.grid.View(), c.start, c.goal, c.temporary, config);
+    const double optimum = BruteForceCosts(c.grid, c.start, c.temporary, config)[c.grid.Offset(c.goal)];
+    if (optimum == kInf) {
+      EXPECT_NE(result.status, SearchStatus::kFound);
+      continue;
+    }
+    ASSERT_EQ(result.status, SearchStatus::kFound);
+    ExpectValidPath(result.path, c.grid, c.start, c.goal, c.temporary);
+    EXPECT_NEAR(result.cost, optimum, 1e-5);
+    // No step of the path passes by a blocked voxel.
+    for (std::size_t k = 1; k < result.path.size(); ++k) {
+      const VoxelIndex step = result.path[k] - result.path[k - 1];
+      for (int mask = 1; mask < 7; ++mask) {
+        const VoxelIndex partial{(mask & 1) ? step.x : 0, (mask & 2) ? step.y : 0, (mask & 4) ? step.z : 0};
+        if (partial == step || partial == VoxelIndex{0, 0, 0}) continue;
+        EXPECT_FALSE(c.grid.Blocked(result.path[k - 1] + partial));
+      }
+    }
+    AStarConfig cutting = config;
+    cutting.allow_corner_cutting = true;
+    if (result.cost > FindPath(c.grid.View(), c.start, c.goal, c.temporary, cutting).cost + 1e-9) ++costlier;
+    ++found;
+  }
+  EXPECT_GT(found, 250);
+  EXPECT_GT(costlier, 10);  // the rule does change paths
+}
+
+// Worked by hand: (1, 0, 0) and (0, 1, 0) blocked in a 2 x 2 x 2 grid. From (0, 0, 0) to (1, 1, 0) the
+// diagonal (cost sqrt 2) passes between them. Without it: up, the diagonal at z = 1, down: 2 + sqrt 2.
+// (The corner steps (0,0,0)->(1,1,1) and (0,0,1)->(1,1,0) pass by a blocked voxel too.)
+TEST(AStarTest, CornerCuttingByHand) {
+  TestGrid grid(2, 2, 2);
+  grid.Block({1, 0, 0});
+  grid.Block({0, 1, 0});
+  AStarConfig config;
+  AStarResult r = FindPath(grid.View(), {0, 0, 0}, {1, 1, 0}, {}, config);
+  ASSERT_EQ(r.status, SearchStatus::kFound);
+  EXPECT_NEAR(r.cost, kSqrt2, 1e-9);
+  config.allow_corner_cutting = false;
+  r = FindPath(grid.View(), {0, 0, 0}, {1, 1, 0}, {}, config);
+  ASSERT_EQ(r.status, SearchStatus::kFound);
+  EXPECT_NEAR(r.cost, 2.0 + kSqrt2, 1e-9);
+  EXPECT_EQ(r.path, (std::vector<VoxelIndex>{{0, 0, 0}, {0, 0, 1}, {1, 1, 1}, {1, 1, 0}}));
 }
 
 TEST(AStarTest, ReferencePresetFindsValidPathsWhereverOneExists) {

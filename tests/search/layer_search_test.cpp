@@ -70,6 +70,26 @@ TEST(LayerSearchTest, GoesAroundTheWallWithinTheLayer) {
   EXPECT_TRUE(testing::Contains(dijkstra.path, {3, 4, 1}));
 }
 
+// Without corner cutting, the diagonals past the wall's end (3, 3) are gone: (1,1) -> (2,4) is
+// sqrt2 + 2, then (3,4) and (4,4) one face step each, then (4,4) -> (5,1) sqrt2 + 2: 6 + 2 sqrt2 over
+// 9 voxels.
+TEST(LayerSearchTest, WithoutCornerCuttingGoesRoundTheWallEnd) {
+  const TestGrid grid = WallLayer();
+  LayerSearchConfig config;
+  config.allow_corner_cutting = false;
+  const LayerSearchResult r = NearestInLayer(grid.View(), {1, 1, 1}, 1, Is({5, 1, 1}), {}, config);
+  ASSERT_EQ(r.status, LayerSearchStatus::kFound);
+  EXPECT_NEAR(r.length, 6 + 2 * kSqrt2, 1e-12);
+  EXPECT_EQ(r.path.size(), 9u);
+  for (std::size_t k = 1; k < r.path.size(); ++k) {
+    const VoxelIndex a = r.path[k - 1];
+    const VoxelIndex b = r.path[k];
+    EXPECT_FALSE(grid.Blocked({b.x, a.y, 1}) || grid.Blocked({a.x, b.y, 1})) << k;
+  }
+  EXPECT_TRUE(testing::Contains(r.path, {2, 4, 1}));
+  EXPECT_TRUE(testing::Contains(r.path, {4, 4, 1}));
+}
+
 TEST(LayerSearchTest, EquallyNearTargetsGoToTheSmallestIndex) {
   // From (3,2) of a free 7 x 5 layer, (1,2), (5,2) and (3,0) are all 2 face steps away; the smallest
   // VoxelIndex (y first) is (3,0). A target 1 diagonal step away, (4,3), beats them all with the paper
