@@ -105,13 +105,13 @@ void PrintSummary(const sim::MissionResult& r, std::size_t box_count) {
   std::cout << fmt::format("time     {:.1f} s wall, {:.0f}x real time; planner tick median {:.3f} ms, p99 {:.2f} ms\n",
                            r.wall_time_s, r.real_time_factor, r.profile.planner_tick_median_ms,
                            r.profile.planner_tick_p99_ms);
-  std::cout << fmt::format("  {:<14} {:<12} {:>7} {:>6} {:>9} {:>9} {:>10} {:>9}\n", "vehicle", "role", "alive",
-                           "home", "boxes in", "flown m", "own score", "sent kB");
+  std::cout << fmt::format("  {:<14} {:<12} {:>7} {:>6} {:>9} {:>9} {:>10} {:>9}\n", "vehicle", "role", "alive", "home",
+                           "boxes in", "flown m", "own score", "sent kB");
   for (const auto& v : r.vehicles) {
     std::cout << fmt::format("  {:<14} {:<12} {:>7} {:>6} {:>9} {:>9.0f} {:>10.1f} {:>9.1f}\n", v.name, v.role,
                              v.alive ? "yes" : (v.killed_by_fault ? "killed" : "NO"), v.ended_home ? "yes" : "no",
-                             fmt::format("{}/{}", v.boxes_entered.size(), box_count), v.distance_m,
-                             v.best_record_sum, static_cast<double>(v.comm_bytes_sent) / 1000.0);
+                             fmt::format("{}/{}", v.boxes_entered.size(), box_count), v.distance_m, v.best_record_sum,
+                             static_cast<double>(v.comm_bytes_sent) / 1000.0);
   }
   for (const auto& c : r.collisions) {
     std::cout << fmt::format("  collision at {:.1f} s: {} hit {} at ({:.1f}, {:.1f}, {:.1f})\n", c.time_s, c.vehicle,
@@ -143,9 +143,11 @@ int Run(const RunArgs& args) {
     if (!faults) return Fail("--faults: " + faults.error().message);
     config.faults = *faults;
     std::vector<std::string> nodes{"gcs"};
-    const auto fleet = config.fleet.explorers + config.fleet.photographers > 0 ? config.fleet : sim::FleetOf(**scenario);
+    const auto fleet =
+        config.fleet.explorers + config.fleet.photographers > 0 ? config.fleet : sim::FleetOf(**scenario);
     for (const auto& v : sim::SelectFleet(**scenario, fleet)) nodes.push_back(v.name);
-    if (auto s = sim::ValidateFaults(config.faults, nodes); !s) return Fail("--faults " + args.faults + ": " + s.error().message);
+    if (auto s = sim::ValidateFaults(config.faults, nodes); !s)
+      return Fail("--faults " + args.faults + ": " + s.error().message);
   }
   std::optional<std::filesystem::path> strategy_config;
   if (!args.strategy_config.empty()) strategy_config = std::filesystem::path(args.strategy_config);

@@ -26,8 +26,8 @@ struct VehicleResult {
   std::size_t rejected_setpoints = 0;  // NaN/Inf setpoints ignored (the vehicle held)
   std::string planner_error;           // what the planner threw, if it did (it was then stopped)
   Vec3 final_position_m = Vec3::Zero();
-  bool ended_home = false;  // alive and, at the end, within 2 m (horizontally) of where it started
-  double best_record_sum = 0.0;  // Σ of this vehicle's own best captures (uploaded or not)
+  bool ended_home = false;         // alive and, at the end, within 2 m (horizontally) of where it started
+  double best_record_sum = 0.0;    // Σ of this vehicle's own best captures (uploaded or not)
   std::vector<int> boxes_entered;  // indices of the inspection boxes its true position was inside (10 Hz)
   bool killed_by_fault = false;
 };

@@ -140,7 +140,8 @@ Status CaricConfig::Validate() const {
   if (!(roster_timeout_s > 0)) return fail("roster_timeout_s must be > 0");
   if (!(assignment_repeat_period_s > 0)) return fail("assignment_repeat_period_s must be > 0");
   if (transfer_max_expansions <= 0 || return_home_max_expansions <= 0) return fail("expansion limits must be > 0");
-  if (!(clearance_search_share > 0 && clearance_search_share <= 1)) return fail("clearance_search_share must be in (0, 1]");
+  if (!(clearance_search_share > 0 && clearance_search_share <= 1))
+    return fail("clearance_search_share must be in (0, 1]");
   if (!(command_retry_period_s > 0) || !(command_give_up_s > 0)) return fail("command periods must be > 0");
   if (entry_max_layers < 1) return fail("entry_max_layers must be >= 1");
   if (layer_stride < 1) return fail("layer_stride must be >= 1");

@@ -7,6 +7,8 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <tuple>
+#include <vector>
 
 #include "test_util.h"
 
@@ -126,6 +128,41 @@ TEST(CliTest, RunRejectsBadFlagsWithExitCode2) {
     EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.out;
     EXPECT_EQ(CountLines(run.out), 1) << args << "\n" << run.out;
   }
+}
+
+TEST(CliTest, RunFaultsFileIsCheckedAndRecorded) {
+  testing::TempDir dir;
+  const auto write = [&](const std::string& name, const std::string& text) {
+    const auto path = dir / name;
+    FILE* f = std::fopen(path.c_str(), "w");
+    std::fputs(text.c_str(), f);
+    std::fclose(f);
+    return path.string();
+  };
+  // A name that is not in the fleet, an unknown key, a reversed interval: one line naming the file.
+  for (const auto& [name, text, needle] : std::vector<std::tuple<std::string, std::string, std::string>>{
+           {"who.yaml", "format_version: 1\nfaults:\n  - {kind: kill, vehicle: raffles, time_s: 2}\n", "raffles"},
+           {"key.yaml", "format_version: 1\nfaults:\n  - {kind: kill, vehicle: jurong, time_s: 2, at: 2}\n", "at"},
+           {"rev.yaml", "format_version: 1\nfaults:\n  - {kind: stop_lidar, vehicle: jurong, from_s: 5, to_s: 1}\n",
+            "to_s"}}) {
+    const std::string file = write(name, text);
+    const CliRun run = RunCli("run --scenario hangar --strategy hover --time-limit 5 --quiet --faults " + file);
+    EXPECT_EQ(run.exit_code, 2) << run.out;
+    EXPECT_EQ(CountLines(run.out), 1) << run.out;
+    EXPECT_NE(run.out.find(name), std::string::npos) << run.out;
+    EXPECT_NE(run.out.find(needle), std::string::npos) << run.out;
+  }
+  // A good schedule: the kill happens and is in the result, with the schedule in the config.
+  const std::string good =
+      write("good.yaml", "format_version: 1\nfaults:\n  - {kind: kill, vehicle: changi, time_s: 2}\n");
+  const CliRun run = RunCli("run --scenario hangar --strategy hover --time-limit 5 --quiet --json --faults " + good);
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  const auto json = nlohmann::json::parse(run.out);
+  EXPECT_EQ(json["vehicles_alive"], 2);
+  ASSERT_EQ(json["faults"].size(), 1u);
+  EXPECT_EQ(json["faults"][0]["what"], "kill changi");
+  EXPECT_DOUBLE_EQ(json["faults"][0]["time_s"].get<double>(), 2.0);
+  EXPECT_EQ(json["config"]["faults"]["kills"][0]["vehicle"], "changi");
 }
 
 TEST(CliTest, ScoreViewFacingTheTowersScores) {

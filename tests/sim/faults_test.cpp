@@ -1,13 +1,12 @@
 #include "sim/faults.h"
 
-#include <cmath>
-#include "sim/faults_yaml.h"
-
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <memory>
 
 #include "scripted_planner.h"
+#include "sim/faults_yaml.h"
 #include "sim/mission.h"
 #include "test_worlds.h"
 
@@ -161,9 +160,9 @@ TEST(FaultsTest, UnknownVehicleInTheScheduleIsAnError) {
   auto scenario = Wall();
   MissionConfig config;
   config.faults.kills.push_back({"sentosa", 1.0});
-  auto result = RunMission(*scenario, config, Factory([](const std::string&) {
-                             return [](const Observation&) { return GoTo(Vec3(0, 0, 3)); };
-                           }));
+  auto result =
+      RunMission(*scenario, config,
+                 Factory([](const std::string&) { return [](const Observation&) { return GoTo(Vec3(0, 0, 3)); }; }));
   ASSERT_FALSE(result.ok());
   EXPECT_NE(result.error().message.find("sentosa"), std::string::npos);
 }

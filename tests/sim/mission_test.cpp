@@ -7,9 +7,9 @@
 
 #include "core/file.h"
 #include "planners/registry.h"
+#include "scripted_planner.h"
 #include "sim/replay.h"
 #include "sim/result_json.h"
-#include "scripted_planner.h"
 #include "test_util.h"
 #include "test_worlds.h"
 

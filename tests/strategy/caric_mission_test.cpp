@@ -88,7 +88,7 @@ TEST(CaricMission, CutLinkDoesNotDeadlockTheTeam) {
   EXPECT_EQ(r.vehicles_alive, 2u);
   ExpectEveryoneHome(*scenario, r, fleet);
   ASSERT_EQ(r.faults.size(), 2u);
-  EXPECT_GT(r.vehicles[1].best_record_sum, 50.0);    // the photographer inspected
+  EXPECT_GT(r.vehicles[1].best_record_sum, 50.0);     // the photographer inspected
   EXPECT_FALSE(r.vehicles[1].boxes_entered.empty());  // inside a box
   EXPECT_GT(r.score, 300.0);
 }
