@@ -6,10 +6,14 @@
 
 namespace si::map {
 
-std::vector<LayerRange> SplitLayersIntoRegions(int layer_count, int region_count) {
+std::vector<LayerRange> SplitLayersIntoRegions(int layer_count, int region_count, double last_region_weight) {
   SI_CHECK(region_count >= 1, "a team has at least one member");
   SI_CHECK(layer_count >= 0, "layer_count must be >= 0");
-  const int interval = layer_count / region_count;
+  SI_CHECK(last_region_weight > 0.0 && last_region_weight <= 1.0, "last_region_weight must be in (0, 1]");
+  // With weight 1 this is exactly floor(layers / M); the division is done in integers then.
+  const int interval = last_region_weight == 1.0
+                           ? layer_count / region_count
+                           : static_cast<int>(std::floor(layer_count / (region_count - 1 + last_region_weight)));
   std::vector<LayerRange> regions;
   regions.reserve(static_cast<std::size_t>(region_count));
   for (int i = 0; i < region_count; ++i) {
@@ -53,6 +57,8 @@ std::vector<VoxelIndex> Submap::VoxelsInLayer(int layer) const {
   return voxels;
 }
 
-std::vector<LayerRange> Submap::Regions(int team_size) const { return SplitLayersIntoRegions(LayerCount(), team_size); }
+std::vector<LayerRange> Submap::Regions(int team_size, double last_region_weight) const {
+  return SplitLayersIntoRegions(LayerCount(), team_size, last_region_weight);
+}
 
 }  // namespace si::map

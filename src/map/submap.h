@@ -26,7 +26,10 @@ struct LayerRange {
 // [i * interval, (i + 1) * interval), the last region also takes the remainder. With fewer layers
 // than regions the first regions are empty and the last takes every layer. region_count >= 1 and
 // layer_count >= 0, else SI_CHECK throws.
-[[nodiscard]] std::vector<LayerRange> SplitLayersIntoRegions(int layer_count, int region_count);
+// `last_region_weight` in (0, 1]: the first regions get floor(layers / (M - 1 + w)) layers each, so that
+// the last one is about w times as deep (1: the reference's rule above).
+[[nodiscard]] std::vector<LayerRange> SplitLayersIntoRegions(int layer_count, int region_count,
+                                                             double last_region_weight = 1.0);
 
 // The submap frame of a box. Map axes in the world: z = PrincipalDirection_W(box, reversed), x = the
 // next box axis after the principal one (cyclically: x -> y -> z -> x), y = z cross x. The grid has
@@ -49,8 +52,8 @@ class Submap {
   [[nodiscard]] static int LayerOf(const VoxelIndex& v) { return v.z; }
   // The voxels of a layer in ascending VoxelIndex order (y, then x). 0 <= layer < LayerCount().
   [[nodiscard]] std::vector<VoxelIndex> VoxelsInLayer(int layer) const;
-  // SplitLayersIntoRegions(LayerCount(), team_size).
-  [[nodiscard]] std::vector<LayerRange> Regions(int team_size) const;
+  // SplitLayersIntoRegions(LayerCount(), team_size, last_region_weight).
+  [[nodiscard]] std::vector<LayerRange> Regions(int team_size, double last_region_weight = 1.0) const;
 
  private:
   OrientedBox box_;

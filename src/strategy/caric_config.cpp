@@ -74,6 +74,7 @@ CaricConfig ParseNode(const YAML::Node& root, const std::string& file) {
   c.transfer_max_expansions = ReadInt(top, "transfer_max_expansions", c.transfer_max_expansions);
   c.return_home_max_expansions = ReadInt(top, "return_home_max_expansions", c.return_home_max_expansions);
   c.layer_search.allow_corner_cutting = top.Bool("layer_allow_corner_cutting", c.layer_search.allow_corner_cutting);
+  c.explorer_region_weight = top.Number("explorer_region_weight", false, c.explorer_region_weight);
   c.clearance_search_share = top.Number("clearance_search_share", false, c.clearance_search_share);
   c.command_retry_period_s = top.Number("command_retry_period_s", false, c.command_retry_period_s);
   c.command_give_up_s = top.Number("command_give_up_s", false, c.command_give_up_s);
@@ -143,6 +144,8 @@ Status CaricConfig::Validate() const {
   if (!(clearance_search_share > 0 && clearance_search_share <= 1))
     return fail("clearance_search_share must be in (0, 1]");
   if (!(command_retry_period_s > 0) || !(command_give_up_s > 0)) return fail("command periods must be > 0");
+  if (!(explorer_region_weight > 0 && explorer_region_weight <= 1))
+    return fail("explorer_region_weight must be in (0, 1]");
   if (entry_max_layers < 1) return fail("entry_max_layers must be >= 1");
   if (layer_stride < 1) return fail("layer_stride must be >= 1");
   if (!(gimbal_aim_tolerance_rad > 0)) return fail("gimbal_aim_tolerance_rad must be > 0");

@@ -56,6 +56,10 @@ struct CaricConfig {
   int entry_max_layers = 4;              // layers of the submap tried for an entry voxel
 
   // --- Inspection (section 5) ---
+  // The explorer's (last) region is this many times as deep as a photographer's (paper and
+  // reference: 1, equal regions). The explorer also flies the bottom layer of every other region
+  // first, so with several photographers it finishes last and they wait for it.
+  double explorer_region_weight = 1.0;
   int layer_stride = 3;                   // one layer in every `layer_stride` (reference 4)
   double gimbal_aim_tolerance_rad = 0.3;  // an aim is done within this of the target angles
   double gimbal_visit_timeout_s = 3.0;    // a voxel is visited after this long at most

@@ -321,7 +321,7 @@ void CaricVehiclePlanner::StartRegionWork(const sim::Observation& obs) {
   const std::uint16_t id = static_cast<std::uint16_t>(box_ + 1);
   const map::Submap& sub = maps_->submap(id);
   const std::size_t team_size = 1 + team_->members.size();
-  const std::vector<map::LayerRange> regions = sub.Regions(static_cast<int>(team_size));
+  const std::vector<map::LayerRange> regions = sub.Regions(static_cast<int>(team_size), config_.explorer_region_weight);
   phase_since_s_ = obs.time_s;
   task_ = LayerTask{};
   task_.map_id = id;
@@ -609,7 +609,7 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
         c.kind = sim::TeamCommand::Kind::kInspectRegion;
         c.box = static_cast<std::uint32_t>(box_);
         const std::vector<map::LayerRange> regions =
-            maps_->submap(box_map).Regions(static_cast<int>(1 + team_->members.size()));
+            maps_->submap(box_map).Regions(static_cast<int>(1 + team_->members.size()), config_.explorer_region_weight);
         c.layer_begin = regions[region_].begin;
         c.layer_end = regions[region_].end;
         c.entry_m = entry_m_;

@@ -61,6 +61,18 @@ TEST(BoxAxesTest, EntryExitPairOfARotatedBox) {
   ExpectNear(t.exit_W_m, Vec3(0, -4, 50));
 }
 
+// A lighter last (explorer) region: interval floor(layers / (M - 1 + w)). 24 layers, 3 regions, w 0.5:
+// floor(24 / 2.5) = 9, so [0, 9), [9, 18) and the explorer's [18, 24); w 1 gives 8 each as above.
+TEST(SplitLayersTest, WeightedLastRegion) {
+  using R = std::vector<LayerRange>;
+  EXPECT_EQ(SplitLayersIntoRegions(24, 3, 0.5), (R{{0, 9}, {9, 18}, {18, 24}}));
+  EXPECT_EQ(SplitLayersIntoRegions(24, 3, 1.0), (R{{0, 8}, {8, 16}, {16, 24}}));
+  EXPECT_EQ(SplitLayersIntoRegions(24, 2, 0.5), (R{{0, 16}, {16, 24}}));  // floor(24 / 1.5) = 16
+  EXPECT_EQ(SplitLayersIntoRegions(7, 1, 0.5), (R{{0, 7}}));              // alone: every layer
+  EXPECT_THROW(static_cast<void>(SplitLayersIntoRegions(10, 2, 0.0)), std::logic_error);
+  EXPECT_THROW(static_cast<void>(SplitLayersIntoRegions(10, 2, 1.5)), std::logic_error);
+}
+
 TEST(SplitLayersTest, ReferenceIntervalWithTheRemainderInTheLastRegion) {
   using R = std::vector<LayerRange>;
   EXPECT_EQ(SplitLayersIntoRegions(10, 3), (R{{0, 3}, {3, 6}, {6, 10}}));
