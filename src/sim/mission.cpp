@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cmath>
 #include <optional>
 
@@ -28,6 +29,14 @@ constexpr double kGcsRadius_m = 0.0707;
 constexpr double kGcsHalfHeight_m = 0.08;
 
 double Seconds(Clock::time_point from) { return std::chrono::duration<double>(Clock::now() - from).count(); }
+
+// CPU time of the calling thread: a planner tick's cost without the time the thread was preempted
+// (on a loaded machine, wall time would measure the other processes).
+double ThreadCpuSeconds() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+}
 
 struct VehicleSlot {
   VehicleSpawn spawn;
@@ -269,10 +278,10 @@ class MissionRun {
       node.inbox.clear();
 
       PlannerOutput out;
-      const auto tick_start = Clock::now();
+      const double tick_start = ThreadCpuSeconds();
       try {
         out = node.planner->Tick(obs);
-        tick_ms_.push_back(static_cast<float>(1e3 * Seconds(tick_start)));
+        tick_ms_.push_back(static_cast<float>(1e3 * (ThreadCpuSeconds() - tick_start)));
       } catch (const std::exception& e) {
         Fail(n, vehicle, e.what());
         continue;

@@ -51,7 +51,8 @@ struct TimeProfile {
   std::size_t depth_rays = 0;
   std::size_t capture_rays = 0;
   std::size_t topology_rays = 0;
-  // Wall time of single planner ticks (every node, the GCS included), in milliseconds.
+  // CPU time (of the simulator's thread) of single planner ticks, every node and the GCS included, in
+  // milliseconds.
   std::size_t planner_ticks = 0;
   double planner_tick_median_ms = 0.0;
   double planner_tick_p99_ms = 0.0;

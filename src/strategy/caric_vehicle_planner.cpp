@@ -285,6 +285,7 @@ void CaricVehiclePlanner::OnAssignment(const sim::TaskAssignment& assignment, co
 }
 
 void CaricVehiclePlanner::StartTransfer(std::size_t box, const sim::Observation& obs) {
+  moving_on_ = false;
   box_ = box;
   phase_ = Phase::kTransfer;
   phase_since_s_ = obs.time_s;
@@ -308,6 +309,7 @@ void CaricVehiclePlanner::StartReturnHome() {
     if (rank(other) < rank(name_) && (start - start_m_).head<2>().norm() < config_.map.voxel_size_m) ++below;
   }
   home_m_ = start_m_ + Vec3(0, 0, config_.home_height_m + config_.map.voxel_size_m * below);
+  moving_on_ = false;
   phase_ = Phase::kReturnHome;
   phase_since_s_ = now_s_;
   home_attempts_ = 0;
@@ -562,6 +564,25 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
         out.outbox.push_back(
             sim::Message{"", team_->leader, sim::StatusFlag{kFlagRegionDone, static_cast<std::int64_t>(box_)}});
       }
+      if (IsExplorer() && moving_on_) {
+        // The team's next-box (or home) command must reach every photographer before the explorer
+        // leaves: out of sight it would never hear it. Retry as for a region command, then give up.
+        std::string undelivered;
+        for (const std::string& member : team_->members) {
+          if (pending_.contains(member)) undelivered = member;
+        }
+        if (undelivered.empty() || now_s_ - phase_since_s_ > config_.command_give_up_s) {
+          moving_on_ = false;
+          if (box_ + 1 >= team_->boxes.size()) {
+            StartReturnHome();
+          } else {
+            StartTransfer(box_ + 1, obs);
+          }
+          return;
+        }
+        if (idle && now_s_ - last_plan_s_ >= config_.command_retry_period_s) RetryDelivery(undelivered);
+        return;
+      }
       if (IsExplorer()) {
         bool all = pending_.empty();
         for (const std::string& member : team_->members) {
@@ -576,11 +597,10 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
             c.box = static_cast<std::uint32_t>(last ? box_ : box_ + 1);
             Command(member, c);
           }
-          if (last) {
-            StartReturnHome();
-          } else {
-            StartTransfer(box_ + 1, obs);
-          }
+          moving_on_ = true;
+          phase_since_s_ = now_s_;
+          deliver_attempts_ = 0;
+          last_plan_s_ = now_s_;
           return;
         }
         if (idle && now_s_ - phase_since_s_ > kWaitTeamRetry_s) {

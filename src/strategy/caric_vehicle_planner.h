@@ -136,6 +136,7 @@ class CaricVehiclePlanner final : public sim::Planner {
   std::map<std::string, sim::TeamCommand> pending_;  // explorer: commands not acknowledged yet
   std::vector<std::string> acked_;
   int deliver_attempts_ = 0;
+  bool moving_on_ = false;  // explorer in kWaitTeam: the next-box / home command is out, not yet heard
 
   // Motion.
   std::vector<Vec3> path_;  // world points still to fly, the last one the goal
