@@ -11,6 +11,7 @@
 #include "run_command.h"
 #include "scenario_commands.h"
 #include "score_view_command.h"
+#include "view_command.h"
 
 int main(int argc, char** argv) {
   using namespace si::cli;
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   AddRunCommand(app, action);
   AddScenarioCommands(app, action);
   AddScoreViewCommand(app, action);
+  AddViewCommand(app, action);
 
   try {
     app.parse(argc, argv);

@@ -13,6 +13,7 @@
 #include "core/file.h"
 #include "exit_codes.h"
 #include "planners/registry.h"
+#include "report_html.h"
 #include "scenario/load.h"
 #include "sim/mission.h"
 #include "sim/replay.h"
@@ -157,6 +158,10 @@ int Run(const RunArgs& args) {
   if (replay) {
     if (auto s = replay->Close(); !s) return Fail(s.error().message);
     if (auto s = WriteFileAtomic(out / "timeline.csv", sim::TimelineCsv(*result)); !s) return Fail(s.error().message);
+    // report.html reads the trajectories back from the replay just written.
+    auto written = sim::LoadReplay(out / "mission.replay");
+    if (!written) return Fail(written.error().message);
+    if (auto s = WriteFileAtomic(out / "report.html", ReportHtml(*result, *written)); !s) return Fail(s.error().message);
     // result.json last: its presence means the run finished and every other file is complete.
     if (auto s = WriteFileAtomic(out / "result.json", json + "\n"); !s) return Fail(s.error().message);
   }
@@ -165,7 +170,7 @@ int Run(const RunArgs& args) {
   } else {
     PrintSummary(*result);
     if (!args.out_dir.empty())
-      std::cout << "wrote " << (out / "result.json").string() << ", timeline.csv, mission.replay\n";
+      std::cout << "wrote " << (out / "result.json").string() << ", timeline.csv, mission.replay, report.html\n";
   }
   return kExitOk;
 }
@@ -187,7 +192,7 @@ void AddRunCommand(CLI::App& app, std::function<int()>& action) {
   run->add_option("--time-limit", args->time_limit_s, "mission time limit in s (default: the scenario's)")
       ->check(CLI::Range(1e-3, 1e6));
   run->add_option("--seed", args->seed, "random seed")->capture_default_str();
-  run->add_option("--out", args->out_dir, "write result.json, timeline.csv and mission.replay here");
+  run->add_option("--out", args->out_dir, "write result.json, timeline.csv, mission.replay and report.html here");
   run->add_option("--comm", args->comm, "communication model")
       ->check(CLI::IsMember({"line-of-sight", "unlimited"}))
       ->capture_default_str();

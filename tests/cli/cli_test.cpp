@@ -1,41 +1,18 @@
 // Runs the real swarm-inspect binary: exit codes, one-line errors, JSON output.
 
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-
-#include <array>
-#include <cstdio>
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "cli/cli_run.h"
 #include "test_util.h"
 
 namespace si {
 namespace {
 
-struct CliRun {
-  int exit_code = -1;
-  std::string out;  // stdout and stderr together
-};
-
-CliRun RunCli(const std::string& arguments) {
-  const std::string command = std::string(SI_CLI_PATH) + " " + arguments + " 2>&1";
-  CliRun run;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return run;
-  std::array<char, 4096> buffer{};
-  std::size_t n = 0;
-  while ((n = fread(buffer.data(), 1, buffer.size(), pipe)) > 0) run.out.append(buffer.data(), n);
-  const int status = pclose(pipe);
-  run.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return run;
-}
-
-int CountLines(const std::string& text) {
-  int lines = 0;
-  for (char c : text) lines += c == '\n';
-  return lines;
-}
+using testing::CliRun;
+using testing::CountLines;
+using testing::RunCli;
 
 TEST(CliTest, ScenarioListNamesBuiltinsAndCaric) {
   const CliRun run = RunCli("scenario list");

@@ -1,0 +1,223 @@
+#include "report_html.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace si::cli {
+namespace {
+
+// The viewer uses the same colours (viewer/src/colors.ts): blues for explorers, warm tones for
+// photographers.
+constexpr std::array<const char*, 4> kExplorerColors = {"#1c7ed6", "#15aabf", "#4c6ef5", "#0b7285"};
+constexpr std::array<const char*, 5> kPhotographerColors = {"#f76707", "#e64980", "#f59f00", "#ae3ec9", "#c92a2a"};
+
+std::string Escape(const std::string& text) {
+  std::string out;
+  for (char c : text) {
+    switch (c) {
+      case '&': out += "&amp;"; break;
+      case '<': out += "&lt;"; break;
+      case '>': out += "&gt;"; break;
+      case '"': out += "&quot;"; break;
+      default: out += c;
+    }
+  }
+  return out;
+}
+
+std::vector<std::string> VehicleColors(const sim::MissionResult& r) {
+  std::vector<std::string> colors;
+  std::size_t e = 0;
+  std::size_t p = 0;
+  for (const auto& v : r.vehicles) {
+    if (v.role == "explorer") {
+      colors.emplace_back(kExplorerColors[e++ % kExplorerColors.size()]);
+    } else {
+      colors.emplace_back(kPhotographerColors[p++ % kPhotographerColors.size()]);
+    }
+  }
+  return colors;
+}
+
+// A "nice" axis step (1, 2 or 5 × 10^k) giving about `ticks` intervals over `range`.
+double NiceStep(double range, int ticks) {
+  if (range <= 0) return 1.0;
+  const double raw = range / ticks;
+  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
+  for (double m : {1.0, 2.0, 5.0}) {
+    if (m * magnitude >= raw) return m * magnitude;
+  }
+  return 10.0 * magnitude;
+}
+
+std::string ScorePlot(const sim::MissionResult& r) {
+  constexpr double kW = 720, kH = 300, kLeft = 60, kRight = 20, kTop = 16, kBottom = 40;
+  const double t_max = std::max(r.time_limit_s, r.timeline.empty() ? 1.0 : r.timeline.back().first);
+  double s_max = 1.0;
+  for (const auto& [t, s] : r.timeline) s_max = std::max(s_max, s);
+  const double s_step = NiceStep(s_max, 5);
+  s_max = std::ceil(s_max / s_step) * s_step;
+  const double t_step = NiceStep(t_max, 6);
+  auto x = [&](double t) { return kLeft + (kW - kLeft - kRight) * t / t_max; };
+  auto y = [&](double s) { return kH - kBottom - (kH - kTop - kBottom) * s / s_max; };
+  std::string svg = fmt::format(
+      "<svg id=\"score-plot\" viewBox=\"0 0 {} {}\" width=\"{}\" height=\"{}\" role=\"img\" "
+      "aria-label=\"score versus mission time\">\n",
+      kW, kH, kW, kH);
+  for (double s = 0; s <= s_max + 1e-9; s += s_step) {
+    svg += fmt::format("<line class=\"grid\" x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\"/>", kLeft, y(s),
+                       kW - kRight, y(s));
+    svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:g}</text>\n", kLeft - 6, y(s) + 4, s);
+  }
+  for (double t = 0; t <= t_max + 1e-9; t += t_step) {
+    svg += fmt::format("<line class=\"grid\" x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\"/>", x(t), kTop,
+                       x(t), kH - kBottom);
+    svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:g}</text>\n", x(t),
+                       kH - kBottom + 16, t);
+  }
+  svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">mission time (s)</text>\n",
+                     (kLeft + kW - kRight) / 2, kH - 6);
+  svg += fmt::format("<text transform=\"translate(14 {:.1f}) rotate(-90)\" text-anchor=\"middle\">GCS score</text>\n",
+                     (kTop + kH - kBottom) / 2);
+  svg += "<polyline class=\"score\" points=\"";
+  svg += fmt::format("{:.1f},{:.1f} ", x(0), y(0));
+  for (const auto& [t, s] : r.timeline) svg += fmt::format("{:.1f},{:.1f} ", x(t), y(s));
+  svg += "\"/>\n</svg>\n";
+  return svg;
+}
+
+std::string TopDown(const sim::MissionResult& r, const sim::Replay& replay) {
+  constexpr double kSize = 720, kMargin = 24;
+  double min_x = std::numeric_limits<double>::infinity(), min_y = min_x;
+  double max_x = -min_x, max_y = -min_x;
+  auto grow = [&](double px, double py) {
+    min_x = std::min(min_x, px);
+    max_x = std::max(max_x, px);
+    min_y = std::min(min_y, py);
+    max_y = std::max(max_y, py);
+  };
+  for (const auto& v : replay.mesh.vertices_m) grow(v.x(), v.y());
+  for (const auto& f : replay.frames) {
+    for (const auto& v : f.vehicles) grow(v.position_m.x(), v.position_m.y());
+  }
+  grow(replay.gcs_position_m.x(), replay.gcs_position_m.y());
+  if (!std::isfinite(min_x)) min_x = min_y = -1, max_x = max_y = 1;
+  const double span = std::max({max_x - min_x, max_y - min_y, 1.0});
+  const double scale = (kSize - 2 * kMargin) / span;
+  // North (+y) up: SVG y grows downwards.
+  auto sx = [&](double wx) { return kMargin + (wx - min_x) * scale; };
+  auto sy = [&](double wy) { return kSize - kMargin - (wy - min_y) * scale; };
+  std::string svg = fmt::format(
+      "<svg id=\"top-down\" viewBox=\"0 0 {0} {0}\" width=\"{0}\" height=\"{0}\" role=\"img\" "
+      "aria-label=\"top-down view of the trajectories\">\n<g class=\"mesh\">",
+      kSize);
+  for (const auto& t : replay.mesh.triangles) {
+    const auto& a = replay.mesh.vertices_m[t[0]];
+    const auto& b = replay.mesh.vertices_m[t[1]];
+    const auto& c = replay.mesh.vertices_m[t[2]];
+    // Skip triangles seen edge-on from above: they add nothing but bytes.
+    const double area = (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
+    if (std::abs(area) < 1e-4) continue;
+    svg += fmt::format("<path d=\"M{:.1f} {:.1f}L{:.1f} {:.1f}L{:.1f} {:.1f}Z\"/>", sx(a.x()), sy(a.y()), sx(b.x()),
+                       sy(b.y()), sx(c.x()), sy(c.y()));
+  }
+  svg += "</g>\n<g class=\"boxes\">";
+  for (const auto& box : replay.boxes) {
+    svg += "<polygon points=\"";
+    for (const auto& [u, v] : std::array<std::pair<double, double>, 4>{{{-1, -1}, {1, -1}, {1, 1}, {-1, 1}}}) {
+      const Vec3 p = box.ToWorld(Vec3(u * box.size_m.x() / 2, v * box.size_m.y() / 2, 0));
+      svg += fmt::format("{:.1f},{:.1f} ", sx(p.x()), sy(p.y()));
+    }
+    svg += "\"/>";
+  }
+  svg += "</g>\n";
+  const auto colors = VehicleColors(r);
+  for (std::size_t i = 0; i < r.vehicles.size(); ++i) {
+    svg += fmt::format("<polyline class=\"trail\" stroke=\"{}\" points=\"", colors[i]);
+    // At most about 2,000 points a trajectory.
+    const std::size_t stride = std::max<std::size_t>(1, replay.frames.size() / 2000);
+    const sim::ReplayVehicle* last = nullptr;
+    for (std::size_t f = 0; f < replay.frames.size(); f += stride) {
+      if (i >= replay.frames[f].vehicles.size()) break;
+      last = &replay.frames[f].vehicles[i];
+      svg += fmt::format("{:.1f},{:.1f} ", sx(last->position_m.x()), sy(last->position_m.y()));
+    }
+    svg += "\"/>\n";
+    if (last != nullptr) {
+      svg += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"{}\"><title>{}</title></circle>\n",
+                         sx(last->position_m.x()), sy(last->position_m.y()), colors[i], Escape(r.vehicles[i].name));
+    }
+  }
+  svg += fmt::format(
+      "<rect class=\"gcs\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"8\" height=\"8\"><title>GCS</title></rect>\n",
+      sx(replay.gcs_position_m.x()) - 4, sy(replay.gcs_position_m.y()) - 4);
+  const double bar_m = NiceStep(span, 5);
+  svg += fmt::format(
+      "<line class=\"scale\" x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\"/><text x=\"{:.1f}\" "
+      "y=\"{:.1f}\">{:g} m</text>\n</svg>\n",
+      kMargin, kSize - 10, kMargin + bar_m * scale, kSize - 10, kMargin + bar_m * scale + 6, kSize - 6, bar_m);
+  return svg;
+}
+
+constexpr const char* kStyle = R"(body{font:14px/1.4 system-ui,sans-serif;margin:24px;color:#212529;max-width:1500px}
+h1{font-size:20px;margin:0 0 4px}h2{font-size:16px;margin:24px 0 8px}
+table{border-collapse:collapse}td,th{padding:3px 10px;border-bottom:1px solid #dee2e6;text-align:right}
+th:first-child,td:first-child,td.text{text-align:left}.muted{color:#868e96}
+.plots{display:flex;flex-wrap:wrap;gap:24px}svg{background:#fff;border:1px solid #dee2e6}
+svg text{font-size:11px;fill:#495057}.grid{stroke:#e9ecef}.score{fill:none;stroke:#2f9e44;stroke-width:2}
+.mesh path{fill:#adb5bd;fill-opacity:.35;stroke:#868e96;stroke-width:.3}
+.boxes polygon{fill:none;stroke:#495057;stroke-dasharray:4 3}.trail{fill:none;stroke-width:1.5;stroke-opacity:.85}
+.gcs{fill:#212529}.scale{stroke:#212529;stroke-width:2}.swatch{display:inline-block;width:10px;height:10px;margin-right:6px}
+.dead{color:#c92a2a;font-weight:600})";
+
+}  // namespace
+
+std::string ReportHtml(const sim::MissionResult& r, const sim::Replay& replay) {
+  const double percent = r.max_score > 0 ? 100.0 * r.score / r.max_score : 0.0;
+  std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
+  html += fmt::format("<title>swarm-inspect: {} / {} / {}</title>\n", Escape(r.scenario), Escape(r.fleet),
+                      Escape(r.strategy));
+  html += std::string("<style>\n") + kStyle + "\n</style>\n</head>\n<body>\n";
+  html += fmt::format("<h1>{} / {} / {}</h1>\n", Escape(r.scenario), Escape(r.fleet), Escape(r.strategy));
+  html += fmt::format("<p class=\"muted\">time limit {:g} s, comm {}, seed {}, {} replay frames</p>\n",
+                      r.time_limit_s, Escape(r.comm_mode), r.seed, replay.frames.size());
+  html += "<h2>Result</h2>\n<table id=\"result\">\n";
+  html += fmt::format("<tr><th>score</th><td id=\"score\" data-score=\"{:.17g}\">{:.1f}</td></tr>\n", r.score, r.score);
+  html += fmt::format("<tr><th>max score</th><td id=\"max-score\">{:.0f}</td></tr>\n", r.max_score);
+  html += fmt::format("<tr><th>percent</th><td id=\"percent\">{:.1f}%</td></tr>\n", percent);
+  html += fmt::format("<tr><th>points detected</th><td>{}</td></tr>\n", r.points_detected);
+  html += fmt::format("<tr><th>vehicles alive</th><td>{} of {}</td></tr>\n", r.vehicles_alive, r.vehicles.size());
+  html += fmt::format("<tr><th>collisions</th><td>{}</td></tr>\n", r.collisions.size());
+  html += fmt::format("<tr><th>communication</th><td>{:.1f} kB</td></tr>\n", static_cast<double>(r.comm_bytes) / 1e3);
+  html += "</table>\n<h2>Vehicles</h2>\n<table id=\"vehicles\">\n";
+  html += "<tr><th>name</th><th>role</th><th>alive</th><th>distance (m)</th><th>own score</th><th>sent (kB)</th></tr>\n";
+  const auto colors = VehicleColors(r);
+  for (std::size_t i = 0; i < r.vehicles.size(); ++i) {
+    const auto& v = r.vehicles[i];
+    html += fmt::format(
+        "<tr><td><span class=\"swatch\" style=\"background:{}\"></span>{}</td><td class=\"text\">{}</td>"
+        "<td{}>{}</td><td>{:.0f}</td><td>{:.1f}</td><td>{:.1f}</td></tr>\n",
+        colors[i], Escape(v.name), Escape(v.role), v.alive ? "" : " class=\"dead\"", v.alive ? "yes" : "no",
+        v.distance_m, v.best_record_sum, static_cast<double>(v.comm_bytes_sent) / 1e3);
+  }
+  html += "</table>\n";
+  if (!r.collisions.empty() || !r.warnings.empty()) {
+    html += "<ul>\n";
+    for (const auto& c : r.collisions) {
+      html += fmt::format("<li>collision at {:.1f} s: {} hit {}</li>\n", c.time_s, Escape(c.vehicle), Escape(c.other));
+    }
+    for (const auto& w : r.warnings) html += "<li>warning: " + Escape(w) + "</li>\n";
+    html += "</ul>\n";
+  }
+  html += "<div class=\"plots\">\n<div><h2>Score vs time</h2>\n" + ScorePlot(r) + "</div>\n";
+  html += "<div><h2>Trajectories (top-down, north up)</h2>\n" + TopDown(r, replay) + "</div>\n</div>\n";
+  html += "<p class=\"muted\">Written by swarm-inspect run --out; the interactive replay: swarm-inspect view "
+          "RUN_DIR.</p>\n</body>\n</html>\n";
+  return html;
+}
+
+}  // namespace si::cli
