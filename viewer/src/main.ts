@@ -1,0 +1,79 @@
+// Entry point: loads run/mission.replay (served by `swarm-inspect view`), builds the scene, the plot
+// and the panel, and plays the mission back. Any load or parse error is shown in the page.
+
+import './style.css';
+
+import { Panel } from './panel';
+import { ScorePlot } from './plot';
+import { parseReplay, type Replay } from './replay';
+import { MissionScene } from './scene';
+import { installTestHook } from './test_hook';
+import { derive, frameAtTime } from './timeline';
+import { Playback } from './playback';
+
+function showError(message: string): void {
+  const box = document.getElementById('error') as HTMLElement;
+  box.hidden = false;
+  (box.querySelector('.message') as HTMLElement).textContent = message;
+  document.body.classList.add('failed');
+  installTestHook({ error: message });
+}
+
+async function load(url: string): Promise<Replay> {
+  let response: Response;
+  try {
+    response = await fetch(url, { cache: 'no-store' });
+  } catch (e) {
+    throw new Error(`cannot fetch ${url}: ${(e as Error).message}`);
+  }
+  if (!response.ok) throw new Error(`cannot load ${url}: HTTP ${response.status} ${response.statusText}`);
+  const bytes = new Uint8Array(await response.arrayBuffer());
+  return parseReplay(bytes, url.split('?')[0]);
+}
+
+async function start(): Promise<void> {
+  const params = new URLSearchParams(window.location.search);
+  const url = params.get('replay') ?? 'run/mission.replay';
+  const status = document.getElementById('status') as HTMLElement;
+  status.textContent = `loading ${url} …`;
+  const replay = await load(url);
+  const derived = derive(replay);
+  status.hidden = true;
+
+  const canvas = document.getElementById('view') as HTMLCanvasElement;
+  const mission = new MissionScene(canvas, replay, derived);
+  const panel = new Panel(document.getElementById('panel') as HTMLElement, replay, derived, mission.colors, (v) => {
+    mission.selected = v;
+    panel.select(v);
+    playback.refresh();
+  });
+  panel.select(0);
+  const plotBox = document.getElementById('plot') as HTMLElement;
+  const plot = new ScorePlot(plotBox, replay, (t) => playback.seek(frameAtTime(replay, t)));
+  const playback = new Playback(replay, (f) => {
+    mission.update(f);
+    panel.update(f);
+    plot.setTime(replay.frames[f].time);
+  });
+
+  const resize = (): void => {
+    const stage = document.getElementById('stage') as HTMLElement;
+    mission.resize(stage.clientWidth, stage.clientHeight);
+    plot.resize(plotBox.clientWidth, plotBox.clientHeight);
+  };
+  window.addEventListener('resize', resize);
+  resize();
+  playback.seek(0);
+
+  installTestHook({ replay, mission, panel, playback });
+  const loop = (now: number): void => {
+    playback.tick(now);
+    mission.render();
+    requestAnimationFrame(loop);
+  };
+  requestAnimationFrame(loop);
+}
+
+window.addEventListener('error', (e) => showError(`script error: ${e.message}`));
+window.addEventListener('unhandledrejection', (e) => showError(String((e.reason as Error)?.message ?? e.reason)));
+start().catch((e: unknown) => showError(e instanceof Error ? e.message : String(e)));
