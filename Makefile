@@ -2,7 +2,7 @@
 JOBS ?= $(shell nproc)
 CLI := build/bin/swarm-inspect
 
-.PHONY: demo test build deps clean asan
+.PHONY: demo test build viewer screenshots deps clean asan
 
 deps:
 	@bash scripts/install-deps.sh
@@ -10,12 +10,34 @@ deps:
 build: deps
 	@cmake --preset release > /dev/null
 	@cmake --build --preset release -j $(JOBS)
+	@$(MAKE) --no-print-directory viewer
+
+# The web viewer: npm ci from the committed lock file (only when the lock file changed), then a
+# type check and a Vite build into viewer/dist (only when a source changed). Never downloads a browser.
+VIEWER_SOURCES := $(wildcard viewer/src/*) viewer/index.html viewer/vite.config.ts viewer/tsconfig.json
+viewer: viewer/dist/index.html
+
+viewer/node_modules/.npm-ci-stamp: viewer/package-lock.json viewer/package.json
+	@cd viewer && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error
+	@touch $@
+
+viewer/dist/index.html: viewer/node_modules/.npm-ci-stamp $(VIEWER_SOURCES)
+	@cd viewer && npm run --silent build > /dev/null
+	@echo "viewer built: viewer/dist"
 
 # The main job on the built-in default scenario: the towers summary, then a 900 s 2E3P mission.
 demo: build
 	@$(CLI) scenario info --scenario towers
 	@echo
 	@$(CLI) run --scenario towers --fleet 2E3P --strategy waypoints --time-limit 900 --out out/demo
+	@echo
+	@echo "read out/demo/report.html, or replay the mission in a browser:"
+	@echo "  $(CLI) view out/demo"
+
+# The README's two images (docs/viewer-towers.png, docs/report-towers.png), taken by the viewer test
+# on the demo run.
+screenshots: demo
+	@node viewer/tests/viewer.test.mjs --cli $(CLI) --demo out/demo --docs docs
 
 test: build
 	@ctest --preset release -j $(JOBS)
@@ -26,4 +48,4 @@ asan: deps
 	@ctest --preset asan -j $(JOBS)
 
 clean:
-	@rm -rf build build-dev build-asan
+	@rm -rf build build-dev build-asan viewer/dist

@@ -8,6 +8,7 @@ packages=(
   libembree-dev libtbb-dev libeigen3-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  chromium
 )
 
 missing=()
@@ -16,6 +17,14 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
+
+# The web viewer (viewer/) needs Node.js >= 20 with npm (Debian 12's own nodejs is 18, too old for
+# Vite): not installed here, only checked.
+node_major=$(node -p 'process.versions.node.split(".")[0]' 2>/dev/null || echo 0)
+if [ "$node_major" -lt 20 ] || ! command -v npm >/dev/null 2>&1; then
+  echo "install-deps: the viewer needs Node.js >= 20 and npm (found: $(node --version 2>/dev/null || echo none))" >&2
+  exit 1
+fi
 
 if [ ${#missing[@]} -eq 0 ]; then
   exit 0

@@ -81,3 +81,16 @@ target_link_libraries(caric_mission_tests PRIVATE si::planners)
 si_add_test(planners_tests
   planners/waypoints_test.cpp)
 target_link_libraries(planners_tests PRIVATE si::planners)
+
+# The web viewer in Debian's headless Chromium (viewer/tests/viewer.test.mjs): needs node, the viewer
+# built into viewer/dist (make build does it) and /usr/bin/chromium (scripts/install-deps.sh).
+find_program(SI_NODE node)
+if(SI_NODE)
+  add_test(NAME viewer_tests
+           COMMAND ${SI_NODE} ${PROJECT_SOURCE_DIR}/viewer/tests/viewer.test.mjs
+                   --cli $<TARGET_FILE:swarm-inspect> --viewer ${PROJECT_SOURCE_DIR}/viewer/dist
+                   --artifacts ${CMAKE_BINARY_DIR}/test-artifacts/viewer)
+  set_tests_properties(viewer_tests PROPERTIES TIMEOUT 240)
+else()
+  message(WARNING "node not found: the viewer browser tests (viewer_tests) are not registered")
+endif()

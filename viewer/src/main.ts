@@ -41,7 +41,8 @@ async function start(): Promise<void> {
   status.hidden = true;
 
   const canvas = document.getElementById('view') as HTMLCanvasElement;
-  const mission = new MissionScene(canvas, replay, derived);
+  // ?aa=0 turns antialiasing off (much cheaper on software GL).
+  const mission = new MissionScene(canvas, replay, derived, params.get('aa') !== '0');
   const panel = new Panel(document.getElementById('panel') as HTMLElement, replay, derived, mission.colors, (v) => {
     mission.selected = v;
     panel.select(v);
@@ -50,16 +51,23 @@ async function start(): Promise<void> {
   panel.select(0);
   const plotBox = document.getElementById('plot') as HTMLElement;
   const plot = new ScorePlot(plotBox, replay, (t) => playback.seek(frameAtTime(replay, t)));
+  // Renders only when something changed: a new frame, the camera, the selection or the size.
+  let dirty = true;
   const playback = new Playback(replay, (f) => {
     mission.update(f);
     panel.update(f);
     plot.setTime(replay.frames[f].time);
+    dirty = true;
+  });
+  mission.controls.addEventListener('change', () => {
+    dirty = true;
   });
 
   const resize = (): void => {
     const stage = document.getElementById('stage') as HTMLElement;
     mission.resize(stage.clientWidth, stage.clientHeight);
     plot.resize(plotBox.clientWidth, plotBox.clientHeight);
+    dirty = true;
   };
   window.addEventListener('resize', resize);
   resize();
@@ -68,7 +76,12 @@ async function start(): Promise<void> {
   installTestHook({ replay, mission, panel, playback });
   const loop = (now: number): void => {
     playback.tick(now);
-    mission.render();
+    mission.controls.update(); // damping and the like may move the camera: 'change' marks dirty
+    if (dirty) {
+      dirty = false;
+      mission.render();
+      playback.recordWork(performance.now() - now);
+    }
     requestAnimationFrame(loop);
   };
   requestAnimationFrame(loop);

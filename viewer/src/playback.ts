@@ -16,6 +16,7 @@ export class Playback {
   private readonly button: HTMLButtonElement;
   private readonly speedSelect: HTMLSelectElement;
   readonly frameTimes = new Float64Array(FRAME_TIMES);
+  readonly workTimes = new Float64Array(FRAME_TIMES); // update + render of one animation frame, ms
   frameTimeCount = 0;
   private lastNow = -1;
 
@@ -63,18 +64,26 @@ export class Playback {
     this.apply(this.frame);
   }
 
+  // Frame intervals are recorded while playing only (paused, nothing is rendered).
   tick(now: number): void {
+    if (!this.playing) {
+      this.lastNow = -1;
+      return;
+    }
     if (this.lastNow >= 0) {
       this.frameTimes[this.frameTimeCount % FRAME_TIMES] = now - this.lastNow;
       this.frameTimeCount++;
     }
     const dt = this.lastNow >= 0 ? Math.min(0.25, (now - this.lastNow) / 1000) : 0;
     this.lastNow = now;
-    if (!this.playing) return;
     this.time += dt * this.speed;
     const f = frameAtTime(this.replay, this.time);
     this.apply(f);
     if (f >= this.replay.frames.length - 1) this.setPlaying(false);
+  }
+
+  recordWork(ms: number): void {
+    this.workTimes[Math.max(0, this.frameTimeCount - 1) % FRAME_TIMES] = ms;
   }
 
   private apply(f: number): void {

@@ -40,8 +40,9 @@ export class MissionScene {
     canvas: HTMLCanvasElement,
     private readonly replay: Replay,
     derived: Derived,
+    antialias = true,
   ) {
-    this.renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+    this.renderer = new THREE.WebGLRenderer({ canvas, antialias, preserveDrawingBuffer: true });
     this.renderer.setPixelRatio(Math.min(window.devicePixelRatio, 2));
     this.scene.background = new THREE.Color(0xf1f3f5);
     this.camera = new THREE.PerspectiveCamera(50, 1, 0.5, 5000);
@@ -101,7 +102,7 @@ export class MissionScene {
     lidarGeometry.setDrawRange(0, 0);
     this.lidarPoints = new THREE.Points(
       lidarGeometry,
-      new THREE.PointsMaterial({ size: 1.5, sizeAttenuation: false, color: 0x3b5bdb, transparent: true, opacity: 0.5 }),
+      new THREE.PointsMaterial({ size: 1.5, sizeAttenuation: false, color: 0x4c6ef5, transparent: true, opacity: 0.35 }),
     );
     this.lidarPoints.userData.kind = 'lidar';
     this.lidarPoints.frustumCulled = false;
@@ -110,7 +111,7 @@ export class MissionScene {
     // Vehicles: a marker and a full-length trail each (drawRange grows with time).
     const n = replay.vehicleCount;
     const frameCount = replay.frames.length;
-    const markerGeometry = new THREE.ConeGeometry(0.9, 2.4, 12).rotateZ(-Math.PI / 2); // points along +x
+    const markerGeometry = new THREE.ConeGeometry(1.2, 3.2, 12).rotateZ(-Math.PI / 2); // points along +x
     for (let v = 0; v < n; v++) {
       const material = new THREE.MeshStandardMaterial({ color: this.colors[v], emissive: this.colors[v], emissiveIntensity: 0.3 });
       this.liveMaterials.push(material);
@@ -186,15 +187,22 @@ export class MissionScene {
     return lines;
   }
 
-  // Looks at the structure from the south-west, above.
+  // Looks from the south-west, above, at the boxes (the mesh may include a large ground plane).
   frameView(): void {
-    const geometry = this.structure.geometry;
-    geometry.computeBoundingSphere();
-    const sphere = geometry.boundingSphere ?? new THREE.Sphere(new THREE.Vector3(), 50);
+    const bounds = new THREE.Box3();
+    const b = this.replay.boxes;
+    for (let o = 0; o < b.length; o += 15) {
+      const half = Math.hypot(b[o + 3], b[o + 4], b[o + 5]) / 2;
+      bounds.expandByPoint(new THREE.Vector3(b[o] - half, b[o + 1] - half, b[o + 2] - half));
+      bounds.expandByPoint(new THREE.Vector3(b[o] + half, b[o + 1] + half, b[o + 2] + half));
+    }
+    if (bounds.isEmpty()) bounds.setFromObject(this.structure);
+    bounds.expandByPoint(new THREE.Vector3(...this.replay.gcs));
+    const sphere = bounds.getBoundingSphere(new THREE.Sphere());
     const r = Math.max(sphere.radius, 10);
     this.controls.target.copy(sphere.center);
-    this.camera.position.set(sphere.center.x - 1.3 * r, sphere.center.y - 1.6 * r, sphere.center.z + 1.0 * r);
-    this.camera.far = 20 * r;
+    this.camera.position.set(sphere.center.x - 0.9 * r, sphere.center.y - 1.25 * r, sphere.center.z + 0.75 * r);
+    this.camera.far = 40 * r;
     this.camera.updateProjectionMatrix();
     this.controls.update();
   }
@@ -313,7 +321,6 @@ export class MissionScene {
   }
 
   render(): void {
-    this.controls.update();
     this.renderer.render(this.scene, this.camera);
   }
 }

@@ -83,7 +83,15 @@ export function installTestHook(parts: {
       const n = Math.min(playback.frameTimeCount, playback.frameTimes.length);
       const times = Array.from(playback.frameTimes.subarray(0, n)).sort((a, b) => a - b);
       const mean = times.reduce((s, t) => s + t, 0) / Math.max(1, n);
-      return { frames: n, meanMs: mean, p95Ms: times[Math.floor(0.95 * (n - 1))] ?? 0, fps: mean > 0 ? 1000 / mean : 0 };
+      const work = Array.from(playback.workTimes.subarray(0, n)).sort((a, b) => a - b);
+      return {
+        frames: n,
+        meanMs: mean,
+        p95Ms: times[Math.floor(0.95 * (n - 1))] ?? 0,
+        fps: mean > 0 ? 1000 / mean : 0,
+        workMeanMs: work.reduce((s, t) => s + t, 0) / Math.max(1, n),
+        workP95Ms: work[Math.floor(0.95 * (n - 1))] ?? 0,
+      };
     },
     resetFrameStats: () => {
       playback.frameTimeCount = 0;
