@@ -100,21 +100,47 @@ std::string TopDown(const sim::MissionResult& r, const sim::Replay& replay) {
     min_y = std::min(min_y, py);
     max_y = std::max(max_y, py);
   };
-  for (const auto& v : replay.mesh.vertices_m) grow(v.x(), v.y());
+  // The boxes, the trajectories and the GCS set the view (a mesh may include a large ground plane;
+  // whatever lies outside is clipped by the viewBox).
+  for (const auto& box : replay.boxes) {
+    for (double u : {-0.5, 0.5}) {
+      for (double v : {-0.5, 0.5}) {
+        const Vec3 p = box.ToWorld(Vec3(u * box.size_m.x(), v * box.size_m.y(), 0));
+        grow(p.x(), p.y());
+      }
+    }
+  }
+  if (replay.boxes.empty()) {
+    for (const auto& v : replay.mesh.vertices_m) grow(v.x(), v.y());
+  }
   for (const auto& f : replay.frames) {
     for (const auto& v : f.vehicles) grow(v.position_m.x(), v.position_m.y());
   }
   grow(replay.gcs_position_m.x(), replay.gcs_position_m.y());
-  if (!std::isfinite(min_x)) min_x = min_y = -1, max_x = max_y = 1;
-  const double span = std::max({max_x - min_x, max_y - min_y, 1.0});
-  const double scale = (kSize - 2 * kMargin) / span;
+  if (!std::isfinite(min_x)) {
+    min_x = min_y = -1;
+    max_x = max_y = 1;
+  }
+  const double pad = 0.05 * std::max(max_x - min_x, max_y - min_y);
+  min_x -= pad;
+  min_y -= pad;
+  max_x += pad;
+  max_y += pad;
+  const double span_x = std::max(max_x - min_x, 1.0);
+  const double span_y = std::max(max_y - min_y, 1.0);
+  const double span = std::max(span_x, span_y);
+  // Width fixed; the height follows the extent (between 320 px and square).
+  const double width = kSize;
+  const double height = std::clamp((kSize - 2 * kMargin) * span_y / span_x, 320.0 - 2 * kMargin, kSize - 2 * kMargin) +
+                        2 * kMargin;
+  const double scale = std::min((width - 2 * kMargin) / span_x, (height - 2 * kMargin) / span_y);
   // North (+y) up: SVG y grows downwards.
   auto sx = [&](double wx) { return kMargin + (wx - min_x) * scale; };
-  auto sy = [&](double wy) { return kSize - kMargin - (wy - min_y) * scale; };
+  auto sy = [&](double wy) { return height - kMargin - (wy - min_y) * scale; };
   std::string svg = fmt::format(
-      "<svg id=\"top-down\" viewBox=\"0 0 {0} {0}\" width=\"{0}\" height=\"{0}\" role=\"img\" "
+      "<svg id=\"top-down\" viewBox=\"0 0 {0:.0f} {1:.0f}\" width=\"{0:.0f}\" height=\"{1:.0f}\" role=\"img\" "
       "aria-label=\"top-down view of the trajectories\">\n<g class=\"mesh\">",
-      kSize);
+      width, height);
   for (const auto& t : replay.mesh.triangles) {
     const auto& a = replay.mesh.vertices_m[t[0]];
     const auto& b = replay.mesh.vertices_m[t[1]];
@@ -159,14 +185,14 @@ std::string TopDown(const sim::MissionResult& r, const sim::Replay& replay) {
   svg += fmt::format(
       "<line class=\"scale\" x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\"/><text x=\"{:.1f}\" "
       "y=\"{:.1f}\">{:g} m</text>\n</svg>\n",
-      kMargin, kSize - 10, kMargin + bar_m * scale, kSize - 10, kMargin + bar_m * scale + 6, kSize - 6, bar_m);
+      kMargin, height - 10, kMargin + bar_m * scale, height - 10, kMargin + bar_m * scale + 6, height - 6, bar_m);
   return svg;
 }
 
 constexpr const char* kStyle = R"(body{font:14px/1.4 system-ui,sans-serif;margin:24px;color:#212529;max-width:1500px}
 h1{font-size:20px;margin:0 0 4px}h2{font-size:16px;margin:24px 0 8px}
 table{border-collapse:collapse}td,th{padding:3px 10px;border-bottom:1px solid #dee2e6;text-align:right}
-th:first-child,td:first-child,td.text{text-align:left}.muted{color:#868e96}
+th:first-child,td:first-child,.text{text-align:left}.muted{color:#868e96}
 .plots{display:flex;flex-wrap:wrap;gap:24px}svg{background:#fff;border:1px solid #dee2e6}
 svg text{font-size:11px;fill:#495057}.grid{stroke:#e9ecef}.score{fill:none;stroke:#2f9e44;stroke-width:2}
 .mesh path{fill:#adb5bd;fill-opacity:.35;stroke:#868e96;stroke-width:.3}
@@ -194,7 +220,7 @@ std::string ReportHtml(const sim::MissionResult& r, const sim::Replay& replay) {
   html += fmt::format("<tr><th>collisions</th><td>{}</td></tr>\n", r.collisions.size());
   html += fmt::format("<tr><th>communication</th><td>{:.1f} kB</td></tr>\n", static_cast<double>(r.comm_bytes) / 1e3);
   html += "</table>\n<h2>Vehicles</h2>\n<table id=\"vehicles\">\n";
-  html += "<tr><th>name</th><th>role</th><th>alive</th><th>distance (m)</th><th>own score</th><th>sent (kB)</th></tr>\n";
+  html += "<tr><th>name</th><th class=\"text\">role</th><th>alive</th><th>distance (m)</th><th>own score</th><th>sent (kB)</th></tr>\n";
   const auto colors = VehicleColors(r);
   for (std::size_t i = 0; i < r.vehicles.size(); ++i) {
     const auto& v = r.vehicles[i];

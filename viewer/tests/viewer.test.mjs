@@ -215,8 +215,8 @@ try {
       });
       assert.equal(await demoPage.evaluate(() => window.__viewer.error), null);
       const frames = await demoPage.evaluate(() => window.__viewer.replay.frames);
-      // Two thirds through: trails, lidar and captured points are all visible.
-      await setSlider(demoPage, Math.floor((2 * frames) / 3));
+      // A third through: the vehicles are out, with trails, lidar and captured points behind them.
+      await setSlider(demoPage, Math.floor(frames / 3));
       await demoPage.waitForTimeout(500);
       await demoPage.screenshot({ path: join(docs, 'viewer-towers.png') });
       assert.deepEqual(demoErrors, []);
