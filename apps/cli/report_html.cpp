@@ -19,11 +19,20 @@ std::string Escape(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -76,8 +85,8 @@ std::string ScorePlot(const sim::MissionResult& r) {
   for (double t = 0; t <= t_max + 1e-9; t += t_step) {
     svg += fmt::format("<line class=\"grid\" x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\"/>", x(t), kTop,
                        x(t), kH - kBottom);
-    svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:g}</text>\n", x(t),
-                       kH - kBottom + 16, t);
+    svg +=
+        fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:g}</text>\n", x(t), kH - kBottom + 16, t);
   }
   svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">mission time (s)</text>\n",
                      (kLeft + kW - kRight) / 2, kH - 6);
@@ -131,8 +140,8 @@ std::string TopDown(const sim::MissionResult& r, const sim::Replay& replay) {
   const double span = std::max(span_x, span_y);
   // Width fixed; the height follows the extent (between 320 px and square).
   const double width = kSize;
-  const double height = std::clamp((kSize - 2 * kMargin) * span_y / span_x, 320.0 - 2 * kMargin, kSize - 2 * kMargin) +
-                        2 * kMargin;
+  const double height =
+      std::clamp((kSize - 2 * kMargin) * span_y / span_x, 320.0 - 2 * kMargin, kSize - 2 * kMargin) + 2 * kMargin;
   const double scale = std::min((width - 2 * kMargin) / span_x, (height - 2 * kMargin) / span_y);
   // North (+y) up: SVG y grows downwards.
   auto sx = [&](double wx) { return kMargin + (wx - min_x) * scale; };
@@ -178,9 +187,9 @@ std::string TopDown(const sim::MissionResult& r, const sim::Replay& replay) {
                          sx(last->position_m.x()), sy(last->position_m.y()), colors[i], Escape(r.vehicles[i].name));
     }
   }
-  svg += fmt::format(
-      "<rect class=\"gcs\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"8\" height=\"8\"><title>GCS</title></rect>\n",
-      sx(replay.gcs_position_m.x()) - 4, sy(replay.gcs_position_m.y()) - 4);
+  svg +=
+      fmt::format("<rect class=\"gcs\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"8\" height=\"8\"><title>GCS</title></rect>\n",
+                  sx(replay.gcs_position_m.x()) - 4, sy(replay.gcs_position_m.y()) - 4);
   const double bar_m = NiceStep(span, 5);
   svg += fmt::format(
       "<line class=\"scale\" x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\"/><text x=\"{:.1f}\" "
@@ -209,8 +218,8 @@ std::string ReportHtml(const sim::MissionResult& r, const sim::Replay& replay) {
                       Escape(r.strategy));
   html += std::string("<style>\n") + kStyle + "\n</style>\n</head>\n<body>\n";
   html += fmt::format("<h1>{} / {} / {}</h1>\n", Escape(r.scenario), Escape(r.fleet), Escape(r.strategy));
-  html += fmt::format("<p class=\"muted\">time limit {:g} s, comm {}, seed {}, {} replay frames</p>\n",
-                      r.time_limit_s, Escape(r.comm_mode), r.seed, replay.frames.size());
+  html += fmt::format("<p class=\"muted\">time limit {:g} s, comm {}, seed {}, {} replay frames</p>\n", r.time_limit_s,
+                      Escape(r.comm_mode), r.seed, replay.frames.size());
   html += "<h2>Result</h2>\n<table id=\"result\">\n";
   html += fmt::format("<tr><th>score</th><td id=\"score\" data-score=\"{:.17g}\">{:.1f}</td></tr>\n", r.score, r.score);
   html += fmt::format("<tr><th>max score</th><td id=\"max-score\">{:.0f}</td></tr>\n", r.max_score);
@@ -220,7 +229,9 @@ std::string ReportHtml(const sim::MissionResult& r, const sim::Replay& replay) {
   html += fmt::format("<tr><th>collisions</th><td>{}</td></tr>\n", r.collisions.size());
   html += fmt::format("<tr><th>communication</th><td>{:.1f} kB</td></tr>\n", static_cast<double>(r.comm_bytes) / 1e3);
   html += "</table>\n<h2>Vehicles</h2>\n<table id=\"vehicles\">\n";
-  html += "<tr><th>name</th><th class=\"text\">role</th><th>alive</th><th>distance (m)</th><th>own score</th><th>sent (kB)</th></tr>\n";
+  html +=
+      "<tr><th>name</th><th class=\"text\">role</th><th>alive</th><th>distance (m)</th><th>own score</th><th>sent "
+      "(kB)</th></tr>\n";
   const auto colors = VehicleColors(r);
   for (std::size_t i = 0; i < r.vehicles.size(); ++i) {
     const auto& v = r.vehicles[i];
@@ -241,8 +252,9 @@ std::string ReportHtml(const sim::MissionResult& r, const sim::Replay& replay) {
   }
   html += "<div class=\"plots\">\n<div><h2>Score vs time</h2>\n" + ScorePlot(r) + "</div>\n";
   html += "<div><h2>Trajectories (top-down, north up)</h2>\n" + TopDown(r, replay) + "</div>\n</div>\n";
-  html += "<p class=\"muted\">Written by swarm-inspect run --out; the interactive replay: swarm-inspect view "
-          "RUN_DIR.</p>\n</body>\n</html>\n";
+  html +=
+      "<p class=\"muted\">Written by swarm-inspect run --out; the interactive replay: swarm-inspect view "
+      "RUN_DIR.</p>\n</body>\n</html>\n";
   return html;
 }
 

@@ -161,7 +161,8 @@ int Run(const RunArgs& args) {
     // report.html reads the trajectories back from the replay just written.
     auto written = sim::LoadReplay(out / "mission.replay");
     if (!written) return Fail(written.error().message);
-    if (auto s = WriteFileAtomic(out / "report.html", ReportHtml(*result, *written)); !s) return Fail(s.error().message);
+    if (auto s = WriteFileAtomic(out / "report.html", ReportHtml(*result, *written)); !s)
+      return Fail(s.error().message);
     // result.json last: its presence means the run finished and every other file is complete.
     if (auto s = WriteFileAtomic(out / "result.json", json + "\n"); !s) return Fail(s.error().message);
   }

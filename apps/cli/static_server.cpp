@@ -108,9 +108,9 @@ void SendFile(int fd, const std::filesystem::path& file, bool head) {
     return SendStatus(fd, "404 Not Found", head);
   }
   const auto size = static_cast<std::size_t>(st.st_size);
-  const std::string header = std::string("HTTP/1.0 200 OK\r\nContent-Type: ") + ContentType(file) +
-                             "\r\nCache-Control: no-store\r\nConnection: close\r\nContent-Length: " +
-                             std::to_string(size) + "\r\n\r\n";
+  const std::string header =
+      std::string("HTTP/1.0 200 OK\r\nContent-Type: ") + ContentType(file) +
+      "\r\nCache-Control: no-store\r\nConnection: close\r\nContent-Length: " + std::to_string(size) + "\r\n\r\n";
   if (SendAll(fd, header) && !head) {
     off_t offset = 0;
     while (static_cast<std::size_t>(offset) < size) {
@@ -194,7 +194,8 @@ Expected<StaticServer> StaticServer::Listen(ServerConfig config) {
   if (::bind(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0) {
     const int err = errno;
     ::close(fd);
-    if (err == EADDRINUSE) return Error{"--port " + std::to_string(config.port) + ": " + address + " is already in use"};
+    if (err == EADDRINUSE)
+      return Error{"--port " + std::to_string(config.port) + ": " + address + " is already in use"};
     return Error{"--port " + std::to_string(config.port) + ": cannot bind " + address + ": " + std::strerror(err)};
   }
   if (::listen(fd, 64) != 0) {

@@ -15,10 +15,10 @@
 namespace si::cli {
 
 struct ServerConfig {
-  std::filesystem::path viewer_dir;          // holds index.html
-  std::filesystem::path run_dir;             // holds mission.replay
-  std::vector<std::string> run_files;        // the only names served under /run/
-  std::uint16_t port = 0;                    // 0: the kernel picks a free port
+  std::filesystem::path viewer_dir;    // holds index.html
+  std::filesystem::path run_dir;       // holds mission.replay
+  std::vector<std::string> run_files;  // the only names served under /run/
+  std::uint16_t port = 0;              // 0: the kernel picks a free port
 };
 
 class StaticServer {

@@ -1,6 +1,7 @@
 // Runs the real swarm-inspect binary: exit codes, one-line errors, JSON output.
 
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 #include <string>
 

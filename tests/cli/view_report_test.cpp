@@ -43,8 +43,8 @@ std::size_t Count(const std::string& text, const std::string& needle) {
 TEST(ReportTest, RunOutWritesASelfContainedReport) {
   testing::TempDir dir;
   const auto out = dir / "r";
-  const auto run = RunCli("run --scenario towers --fleet 1E2P --strategy waypoints --time-limit 30 --quiet --out " +
-                          out.string());
+  const auto run =
+      RunCli("run --scenario towers --fleet 1E2P --strategy waypoints --time-limit 30 --quiet --out " + out.string());
   ASSERT_EQ(run.exit_code, 0) << run.out;
   ASSERT_TRUE(std::filesystem::exists(out / "report.html"));
   const std::string html = Slurp(out / "report.html");
@@ -191,9 +191,9 @@ TEST(ViewTest, ServesTheViewerAndTheRunOnLoopbackOnly) {
   EXPECT_EQ(Get(view.port(), "/run/timeline.csv").rfind("HTTP/1.0 404", 0), 0u);  // allowed but absent
 
   for (const char* target :
-       {"/run/secret.txt", "/../outside.txt", "/run/../outside.txt", "/assets/../../outside.txt",
-        "/%2e%2e/outside.txt", "/%2E%2E%2Foutside.txt", "/run/..%2fsecret.txt", "/..%5coutside.txt",
-        "/../../../../../../etc/passwd", "/run/../../outside.txt", "outside.txt", "/.%2e/outside.txt"}) {
+       {"/run/secret.txt", "/../outside.txt", "/run/../outside.txt", "/assets/../../outside.txt", "/%2e%2e/outside.txt",
+        "/%2E%2E%2Foutside.txt", "/run/..%2fsecret.txt", "/..%5coutside.txt", "/../../../../../../etc/passwd",
+        "/run/../../outside.txt", "outside.txt", "/.%2e/outside.txt"}) {
     const std::string response = Get(view.port(), target);
     EXPECT_EQ(response.rfind("HTTP/1.0 404", 0), 0u) << target << "\n" << response;
     EXPECT_EQ(response.find("OUTSIDE"), std::string::npos) << target;

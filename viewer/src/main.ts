@@ -19,6 +19,16 @@ function showError(message: string): void {
   installTestHook({ error: message });
 }
 
+// True when WebGL runs on a CPU rasteriser (SwiftShader, llvmpipe), e.g. headless Chromium.
+function softwareGl(): boolean {
+  const gl = document.createElement('canvas').getContext('webgl2');
+  if (!gl) return false;
+  const info = gl.getExtension('WEBGL_debug_renderer_info');
+  const name = String(gl.getParameter(info ? info.UNMASKED_RENDERER_WEBGL : gl.RENDERER));
+  gl.getExtension('WEBGL_lose_context')?.loseContext();
+  return /swiftshader|llvmpipe|software/i.test(name);
+}
+
 async function load(url: string): Promise<Replay> {
   let response: Response;
   try {
@@ -41,8 +51,9 @@ async function start(): Promise<void> {
   status.hidden = true;
 
   const canvas = document.getElementById('view') as HTMLCanvasElement;
-  // ?aa=0 turns antialiasing off (much cheaper on software GL).
-  const mission = new MissionScene(canvas, replay, derived, params.get('aa') !== '0');
+  // Antialiasing: ?aa=1 on, ?aa=0 off; by default off on software GL only, where it costs most.
+  const aa = params.get('aa');
+  const mission = new MissionScene(canvas, replay, derived, aa === null ? !softwareGl() : aa !== '0');
   const panel = new Panel(document.getElementById('panel') as HTMLElement, replay, derived, mission.colors, (v) => {
     mission.selected = v;
     panel.select(v);

@@ -12,7 +12,8 @@ import { PointRecords, type Derived } from './timeline';
 const HFOV = (80 * Math.PI) / 180;
 const VFOV = (60 * Math.PI) / 180;
 const FRUSTUM_LENGTH_M = 8;
-const MAX_LIDAR_POINTS = 400_000;
+const MAX_LIDAR_POINTS = 200_000;
+const MAX_TRAIL_VERTICES = 4000;
 const CORNER_SIGNS = [1, 1, -1, 1, -1, -1, 1, -1];
 
 export class MissionScene {
@@ -31,8 +32,9 @@ export class MissionScene {
   readonly pointRecords: PointRecords;
   selected = 0;
   private readonly lidarStride: number;
+  private readonly trailStride: number;
   private readonly deadMaterial = new THREE.MeshBasicMaterial({ color: 0x495057 });
-  private readonly liveMaterials: THREE.MeshStandardMaterial[] = [];
+  private readonly liveMaterials: THREE.MeshLambertMaterial[] = [];
   private readonly tmpDir = new THREE.Vector3();
   private readonly corners = new Float32Array(12);
 
@@ -62,13 +64,13 @@ export class MissionScene {
     mesh.setIndex(new THREE.BufferAttribute(replay.triangles, 1));
     this.structure = new THREE.Mesh(
       mesh,
-      new THREE.MeshStandardMaterial({ color: 0xb0b7bf, flatShading: true, side: THREE.DoubleSide, roughness: 0.9 }),
+      new THREE.MeshLambertMaterial({ color: 0xb0b7bf, flatShading: true, side: THREE.DoubleSide }),
     );
     this.structure.userData.kind = 'structure';
     this.scene.add(this.structure);
 
     this.scene.add(this.makeBoxes());
-    const gcs = new THREE.Mesh(new THREE.BoxGeometry(1.5, 1.5, 1.5), new THREE.MeshStandardMaterial({ color: 0x212529 }));
+    const gcs = new THREE.Mesh(new THREE.BoxGeometry(1.5, 1.5, 1.5), new THREE.MeshLambertMaterial({ color: 0x212529 }));
     gcs.position.set(replay.gcs[0], replay.gcs[1], replay.gcs[2] + 0.75);
     gcs.userData.kind = 'gcs';
     this.scene.add(gcs);
@@ -111,18 +113,21 @@ export class MissionScene {
     // Vehicles: a marker and a full-length trail each (drawRange grows with time).
     const n = replay.vehicleCount;
     const frameCount = replay.frames.length;
+    this.trailStride = Math.max(1, Math.ceil(frameCount / MAX_TRAIL_VERTICES));
     const markerGeometry = new THREE.ConeGeometry(1.2, 3.2, 12).rotateZ(-Math.PI / 2); // points along +x
     for (let v = 0; v < n; v++) {
-      const material = new THREE.MeshStandardMaterial({ color: this.colors[v], emissive: this.colors[v], emissiveIntensity: 0.3 });
+      const material = new THREE.MeshLambertMaterial({ color: this.colors[v], emissive: this.colors[v], emissiveIntensity: 0.3 });
       this.liveMaterials.push(material);
       const marker = new THREE.Mesh(markerGeometry, material);
       marker.userData.kind = 'vehicle';
       marker.userData.index = v;
       this.markers.push(marker);
       this.scene.add(marker);
-      const trailPositions = new Float32Array(frameCount * 3);
-      for (let f = 0; f < frameCount; f++) {
-        trailPositions.set(replay.vehicleState.subarray((f * n + v) * 8, (f * n + v) * 8 + 3), f * 3);
+      // Every trailStride-th frame (the marker covers the gap to the current frame).
+      const trailVertices = Math.ceil(frameCount / this.trailStride);
+      const trailPositions = new Float32Array(trailVertices * 3);
+      for (let f = 0, j = 0; f < frameCount; f += this.trailStride, j++) {
+        trailPositions.set(replay.vehicleState.subarray((f * n + v) * 8, (f * n + v) * 8 + 3), j * 3);
       }
       const trailGeometry = new THREE.BufferGeometry();
       trailGeometry.setAttribute('position', new THREE.BufferAttribute(trailPositions, 3));
@@ -224,7 +229,7 @@ export class MissionScene {
       marker.position.set(s[o], s[o + 1], s[o + 2]);
       marker.rotation.set(s[o + 4], s[o + 5], s[o + 3], 'ZYX');
       marker.material = replay.alive[f * n + v] === 1 ? this.liveMaterials[v] : this.deadMaterial;
-      this.trails[v].geometry.setDrawRange(0, f + 1);
+      this.trails[v].geometry.setDrawRange(0, Math.floor(f / this.trailStride) + 1);
     }
 
     const colorAttr = this.interestPoints.geometry.getAttribute('color') as THREE.BufferAttribute;

@@ -72,6 +72,13 @@ export function installTestHook(parts: {
     linksDrawn: () => mission.links.geometry.drawRange.count / 2,
     trailLengths: () => mission.trails.map((t) => t.geometry.drawRange.count),
     seek: (f: number) => playback.seek(f),
+    // Shows or hides every scene object of a kind (as the layer check boxes do).
+    setVisible: (kind: string, visible: boolean) => {
+      mission.scene.traverse((o) => {
+        if (o.userData.kind === kind) o.visible = visible;
+      });
+      playback.refresh();
+    },
     play: (speed: number) => {
       playback.speed = speed;
       playback.setPlaying(true);

@@ -132,7 +132,7 @@ try {
     assert.ok(end.colored > start.colored, `${end.colored} coloured points at the end, ${start.colored} at 0`);
     assert.equal(end.colored, result.points_detected);
     assert.ok(end.lidar > start.lidar);
-    assert.ok(end.trails.every((n) => n === last + 1));
+    assert.ok(end.trails.every((n) => n === last + 1)); // every frame (trails thin out only past 4,000 frames)
 
     // One point that was captured: grey at frame 0, coloured at the end, grey again after seeking back.
     const captured = await hook(() => {
