@@ -182,6 +182,14 @@ std::optional<std::filesystem::path> ResolveRequestPath(const ServerConfig& conf
 }
 
 Expected<StaticServer> StaticServer::Listen(ServerConfig config) {
+  // The stop signals are caught from here on, before anyone learns the URL.
+  struct sigaction action {};
+  action.sa_handler = OnSignal;
+  sigemptyset(&action.sa_mask);
+  ::sigaction(SIGINT, &action, nullptr);
+  ::sigaction(SIGTERM, &action, nullptr);
+  // A closed stdout or a client that went away must not kill the server.
+  ::signal(SIGPIPE, SIG_IGN);
   const std::string address = "127.0.0.1:" + std::to_string(config.port);
   const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
   if (fd < 0) return Error{"cannot create a socket: " + std::string(std::strerror(errno))};
@@ -219,11 +227,6 @@ StaticServer::~StaticServer() {
 }
 
 void StaticServer::ServeUntilSignal() {
-  struct sigaction action {};
-  action.sa_handler = OnSignal;
-  sigemptyset(&action.sa_mask);
-  ::sigaction(SIGINT, &action, nullptr);
-  ::sigaction(SIGTERM, &action, nullptr);
   // Connection threads only read the config, which outlives them: it is shared and kept alive here.
   auto config = std::make_shared<const ServerConfig>(config_);
   while (g_stop == 0) {

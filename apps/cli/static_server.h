@@ -23,7 +23,8 @@ struct ServerConfig {
 
 class StaticServer {
  public:
-  // Binds and listens on 127.0.0.1:port; an error names the address and the reason.
+  // Catches SIGINT and SIGTERM from now on, binds and listens on 127.0.0.1:port; an error names the
+  // address and the reason.
   static Expected<StaticServer> Listen(ServerConfig config);
   StaticServer(StaticServer&& other) noexcept;
   StaticServer& operator=(StaticServer&&) = delete;
@@ -32,7 +33,7 @@ class StaticServer {
   ~StaticServer();
 
   [[nodiscard]] std::uint16_t port() const { return port_; }
-  // Serves until SIGINT or SIGTERM (installed here), then closes the socket and returns.
+  // Serves until SIGINT or SIGTERM, then closes the socket and returns.
   void ServeUntilSignal();
 
  private:
