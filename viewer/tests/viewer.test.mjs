@@ -209,7 +209,7 @@ try {
       const docs = resolve(values.docs ?? 'docs');
       const demo = await startView(cli, resolve(values.demo), viewerDir);
       servers.push(demo);
-      const { page: demoPage, consoleErrors: demoErrors } = await openViewer(browser, demo.url, {
+      const { page: demoPage, consoleErrors: demoErrors } = await openViewer(browser, `${demo.url}?aa=1`, {
         width: 1600,
         height: 900,
       });
