@@ -82,8 +82,8 @@ si_add_test(planners_tests
   planners/waypoints_test.cpp)
 target_link_libraries(planners_tests PRIVATE si::planners)
 
-# The web viewer in Debian's headless Chromium (viewer/tests/viewer.test.mjs): needs node, the viewer
-# built into viewer/dist (make build does it) and /usr/bin/chromium (scripts/install-deps.sh).
+# The web viewer in Debian's headless Chromium (viewer/tests/viewer.test.mjs): needs node, viewer/
+# node_modules and viewer/dist (make build does both) and /usr/bin/chromium (scripts/install-deps.sh).
 find_program(SI_NODE node)
 if(SI_NODE)
   add_test(NAME viewer_tests
@@ -91,6 +91,10 @@ if(SI_NODE)
                    --cli $<TARGET_FILE:swarm-inspect> --viewer ${PROJECT_SOURCE_DIR}/viewer/dist
                    --artifacts ${CMAKE_BINARY_DIR}/test-artifacts/viewer)
   set_tests_properties(viewer_tests PROPERTIES TIMEOUT 240)
+  # The TypeScript replay reader in Node (through Vite) on a real replay and corrupted copies.
+  add_test(NAME viewer_reader_tests
+           COMMAND ${SI_NODE} ${PROJECT_SOURCE_DIR}/viewer/tests/replay.test.mjs --cli $<TARGET_FILE:swarm-inspect>)
+  set_tests_properties(viewer_reader_tests PROPERTIES TIMEOUT 120)
 else()
   message(WARNING "node not found: the viewer browser tests (viewer_tests) are not registered")
 endif()
