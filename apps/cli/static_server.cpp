@@ -203,7 +203,8 @@ Expected<StaticServer> StaticServer::Listen(ServerConfig config) {
     const int err = errno;
     ::close(fd);
     if (err == EADDRINUSE)
-      return Error{"--port " + std::to_string(config.port) + ": " + address + " is already in use"};
+      return Error{"--port " + std::to_string(config.port) + ": " + address +
+                   " is already in use (--port 0 picks a free port)"};
     return Error{"--port " + std::to_string(config.port) + ": cannot bind " + address + ": " + std::strerror(err)};
   }
   if (::listen(fd, 64) != 0) {

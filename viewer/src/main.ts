@@ -87,6 +87,10 @@ async function start(): Promise<void> {
   installTestHook({ replay, mission, panel, playback });
   const loop = (now: number): void => {
     playback.tick(now);
+    if (playback.playing) {
+      mission.interpolateMarkers(playback.frame, playback.missionTime);
+      dirty = true;
+    }
     mission.controls.update(); // damping and the like may move the camera: 'change' marks dirty
     if (dirty) {
       dirty = false;

@@ -65,6 +65,11 @@ export class Playback {
   }
 
   // Frame intervals are recorded while playing only (paused, nothing is rendered).
+  // Mission time of the playback (between frames while playing).
+  get missionTime(): number {
+    return this.time;
+  }
+
   tick(now: number): void {
     if (!this.playing) {
       this.lastNow = -1;

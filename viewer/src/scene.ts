@@ -258,6 +258,27 @@ export class MissionScene {
     this.updateFrustum(f);
   }
 
+  // Moves the markers between frame f and f + 1 for mission time t (smooth motion at any speed).
+  interpolateMarkers(f: number, t: number): void {
+    const replay = this.replay;
+    const next = f + 1;
+    if (next >= replay.frames.length) return;
+    const t0 = replay.frames[f].time;
+    const dt = replay.frames[next].time - t0;
+    const alpha = dt > 0 ? Math.min(1, Math.max(0, (t - t0) / dt)) : 0;
+    const n = replay.vehicleCount;
+    const s = replay.vehicleState;
+    for (let v = 0; v < n; v++) {
+      const a = (f * n + v) * 8;
+      const b = (next * n + v) * 8;
+      this.markers[v].position.set(
+        s[a] + alpha * (s[b] - s[a]),
+        s[a + 1] + alpha * (s[b + 1] - s[a + 1]),
+        s[a + 2] + alpha * (s[b + 2] - s[a + 2]),
+      );
+    }
+  }
+
   private nodePosition(f: number, node: number, out: Float32Array, offset: number): void {
     if (node === 0) {
       out[offset] = this.replay.gcs[0];
