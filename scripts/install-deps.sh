@@ -18,11 +18,11 @@ for p in "${packages[@]}"; do
   fi
 done
 
-# The web viewer (viewer/) needs Node.js >= 20 with npm (Debian 12's own nodejs is 18, too old for
-# Vite): not installed here, only checked.
-node_major=$(node -p 'process.versions.node.split(".")[0]' 2>/dev/null || echo 0)
-if [ "$node_major" -lt 20 ] || ! command -v npm >/dev/null 2>&1; then
-  echo "install-deps: the viewer needs Node.js >= 20 and npm (found: $(node --version 2>/dev/null || echo none))" >&2
+# The web viewer (viewer/) needs Node.js >= 20.19 with npm (Vite's minimum; Debian 12's own nodejs is
+# 18, too old): not installed here, only checked.
+if ! node -e 'const [a, b] = process.versions.node.split(".").map(Number); process.exit(a > 20 || (a === 20 && b >= 19) ? 0 : 1)' 2>/dev/null ||
+  ! command -v npm >/dev/null 2>&1; then
+  echo "install-deps: the viewer needs Node.js >= 20.19 and npm (found node $(node --version 2>/dev/null || echo none))" >&2
   exit 1
 fi
 
