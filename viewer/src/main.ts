@@ -46,8 +46,17 @@ async function start(): Promise<void> {
   const url = params.get('replay') ?? 'run/mission.replay';
   const status = document.getElementById('status') as HTMLElement;
   status.textContent = `loading ${url} …`;
+  const timings: Record<string, number> = {};
+  let mark = performance.now();
+  const lap = (name: string): void => {
+    const now = performance.now();
+    timings[name] = now - mark;
+    mark = now;
+  };
   const replay = await load(url);
+  lap('fetchAndParseMs');
   const derived = derive(replay);
+  lap('deriveMs');
   status.hidden = true;
 
   const canvas = document.getElementById('view') as HTMLCanvasElement;
@@ -84,7 +93,9 @@ async function start(): Promise<void> {
   resize();
   playback.seek(0);
 
-  installTestHook({ replay, mission, panel, playback });
+  mission.render();
+  lap('sceneAndFirstRenderMs');
+  installTestHook({ replay, mission, panel, playback, timings });
   const loop = (now: number): void => {
     playback.tick(now);
     if (playback.playing) {

@@ -4,6 +4,16 @@
 export const REPLAY_VERSION = 1;
 const FRAME_TAG = 0x4d415246; // "FRAM"
 const END_TAG = 0x21444e45; // "END!"
+const VEHICLE_FIELDS = [
+  'a vehicle position',
+  'a vehicle position',
+  'a vehicle position',
+  'a vehicle yaw',
+  'a vehicle roll',
+  'a vehicle pitch',
+  'a gimbal pitch',
+  'a gimbal yaw',
+] as const;
 
 export interface ReplayHeader {
   scenario?: string;
@@ -97,9 +107,39 @@ class Reader {
     this.pos += 4;
     return v;
   }
-  // Reads `n` finite f32 values into `out` at `offset`.
+  // Reads `n` finite f32 values into `out` at `offset`. Fast path when they all fit; otherwise one by
+  // one, so that the error names the exact offset, as ParseReplay does.
   f32s(out: Float32Array, offset: number, n: number, what: string): void {
-    for (let i = 0; i < n; i++) out[offset + i] = this.f32(what);
+    if (this.remaining < n * 4) {
+      for (let i = 0; i < n; i++) out[offset + i] = this.f32(what);
+      return;
+    }
+    const view = this.view;
+    let pos = this.pos;
+    for (let i = 0; i < n; i++, pos += 4) {
+      const v = view.getFloat32(pos, true);
+      if (v - v !== 0) {
+        this.pos = pos; // NaN or ±Inf
+        this.fail(`${what} is not finite`);
+      }
+      out[offset + i] = v;
+    }
+    this.pos = pos;
+  }
+  // Like f32s with one name per value (e.g. the fields of a vehicle state).
+  f32Fields(out: Float32Array, offset: number, names: readonly string[]): void {
+    const n = names.length;
+    if (this.remaining < n * 4) {
+      for (let i = 0; i < n; i++) out[offset + i] = this.f32(names[i]);
+      return;
+    }
+    const view = this.view;
+    for (let i = 0; i < n; i++) {
+      const v = view.getFloat32(this.pos, true);
+      if (v - v !== 0) this.fail(`${names[i]} is not finite`);
+      out[offset + i] = v;
+      this.pos += 4;
+    }
   }
   count(value: number, itemBytes: number, what: string): number {
     if (itemBytes > 0 && value > Math.floor(this.remaining / itemBytes)) {
@@ -243,12 +283,7 @@ export function parseReplay(buffer: ArrayBuffer | Uint8Array, source: string): R
     }
     state.reserve(n * 8);
     for (let v = 0; v < n; v++) {
-      r.f32s(state.data, state.length, 3, 'a vehicle position');
-      state.data[state.length + 3] = r.f32('a vehicle yaw');
-      state.data[state.length + 4] = r.f32('a vehicle roll');
-      state.data[state.length + 5] = r.f32('a vehicle pitch');
-      state.data[state.length + 6] = r.f32('a gimbal pitch');
-      state.data[state.length + 7] = r.f32('a gimbal yaw');
+      r.f32Fields(state.data, state.length, VEHICLE_FIELDS);
       state.length += 8;
       const a = r.u8('an alive flag');
       if (a > 1) {

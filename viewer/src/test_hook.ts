@@ -24,6 +24,7 @@ export function installTestHook(parts: {
   mission?: MissionScene;
   panel?: Panel;
   playback?: Playback;
+  timings?: Record<string, number>;
 }): void {
   const { replay, mission, panel, playback } = parts;
   if (parts.error !== undefined || !replay || !mission || !panel || !playback) {
@@ -40,6 +41,7 @@ export function installTestHook(parts: {
   window.__viewer = {
     ready: true,
     error: null,
+    timings: parts.timings ?? {},
     replay: {
       vehicles: replay.vehicleCount,
       triangles: replay.triangles.length / 3,
