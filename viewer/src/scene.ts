@@ -277,6 +277,7 @@ export class MissionScene {
         s[a + 2] + alpha * (s[b + 2] - s[a + 2]),
       );
     }
+    this.updateFrustum(f);
   }
 
   private nodePosition(f: number, node: number, out: Float32Array, offset: number): void {
@@ -295,6 +296,7 @@ export class MissionScene {
 
   // The camera looks along heading yaw + gimbal yaw, pitched down by the gimbal pitch (the gimbal is
   // stabilised, so body roll and pitch are left out).
+  // The apex is the selected marker's position (interpolated while playing).
   private updateFrustum(f: number): void {
     const n = this.replay.vehicleCount;
     const attr = this.frustum.geometry.getAttribute('position') as THREE.BufferAttribute;
@@ -303,6 +305,7 @@ export class MissionScene {
     const v = Math.min(this.selected, n - 1);
     const s = this.replay.vehicleState;
     const o = (f * n + v) * 8;
+    const apex = this.markers[v].position;
     const yaw = s[o + 3] + s[o + 7];
     const pitch = s[o + 6];
     const forward = this.tmpDir.set(Math.cos(pitch) * Math.cos(yaw), Math.cos(pitch) * Math.sin(yaw), -Math.sin(pitch));
@@ -314,9 +317,9 @@ export class MissionScene {
     const uz = Math.cos(pitch);
     const w = Math.tan(HFOV / 2) * FRUSTUM_LENGTH_M;
     const h = Math.tan(VFOV / 2) * FRUSTUM_LENGTH_M;
-    const ax = s[o];
-    const ay = s[o + 1];
-    const az = s[o + 2];
+    const ax = apex.x;
+    const ay = apex.y;
+    const az = apex.z;
     const corners = this.corners;
     for (let c = 0; c < 4; c++) {
       const a = CORNER_SIGNS[2 * c];
