@@ -8,6 +8,7 @@ packages=(
   libembree-dev libtbb-dev libeigen3-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
+  chromium
 )
 
 missing=()
@@ -16,6 +17,14 @@ for p in "${packages[@]}"; do
     missing+=("$p")
   fi
 done
+
+# The web viewer (viewer/) needs Node.js >= 20.19 with npm (Vite's minimum; Debian 12's own nodejs is
+# 18, too old): not installed here, only checked.
+if ! node -e 'const [a, b] = process.versions.node.split(".").map(Number); process.exit(a > 20 || (a === 20 && b >= 19) ? 0 : 1)' 2>/dev/null ||
+  ! command -v npm >/dev/null 2>&1; then
+  echo "install-deps: the viewer needs Node.js >= 20.19 and npm (found node $(node --version 2>/dev/null || echo none))" >&2
+  exit 1
+fi
 
 if [ ${#missing[@]} -eq 0 ]; then
   exit 0

@@ -33,10 +33,11 @@ si_add_test(builtin_tests
   scenario/builtin_test.cpp)
 
 si_add_test(cli_tests
-  cli/cli_test.cpp)
+  cli/cli_test.cpp
+  cli/view_report_test.cpp)
 target_compile_definitions(cli_tests PRIVATE SI_CLI_PATH="$<TARGET_FILE:swarm-inspect>")
 add_dependencies(cli_tests swarm-inspect)
-target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
 
 si_add_test(sim_tests
   sim/depth_camera_test.cpp
@@ -81,3 +82,20 @@ target_link_libraries(caric_mission_tests PRIVATE si::planners)
 si_add_test(planners_tests
   planners/waypoints_test.cpp)
 target_link_libraries(planners_tests PRIVATE si::planners)
+
+# The web viewer in Debian's headless Chromium (viewer/tests/viewer.test.mjs): needs node, viewer/
+# node_modules and viewer/dist (make build does both) and /usr/bin/chromium (scripts/install-deps.sh).
+find_program(SI_NODE node)
+if(SI_NODE)
+  add_test(NAME viewer_tests
+           COMMAND ${SI_NODE} ${PROJECT_SOURCE_DIR}/viewer/tests/viewer.test.mjs
+                   --cli $<TARGET_FILE:swarm-inspect> --viewer ${PROJECT_SOURCE_DIR}/viewer/dist
+                   --artifacts ${CMAKE_BINARY_DIR}/test-artifacts/viewer)
+  set_tests_properties(viewer_tests PROPERTIES TIMEOUT 240)
+  # The TypeScript replay reader in Node (through Vite) on a real replay and corrupted copies.
+  add_test(NAME viewer_reader_tests
+           COMMAND ${SI_NODE} ${PROJECT_SOURCE_DIR}/viewer/tests/replay.test.mjs --cli $<TARGET_FILE:swarm-inspect>)
+  set_tests_properties(viewer_reader_tests PROPERTIES TIMEOUT 120)
+else()
+  message(WARNING "node not found: the viewer browser tests (viewer_tests) are not registered")
+endif()
