@@ -76,7 +76,8 @@ target_link_libraries(strategy_tests PRIVATE si::strategy)
 
 # One mission of the `caric` strategy on the built-in towers (a few tens of seconds).
 si_add_test(caric_mission_tests
-  strategy/caric_mission_test.cpp)
+  strategy/caric_mission_test.cpp
+  strategy/caric_golden_test.cpp)
 target_link_libraries(caric_mission_tests PRIVATE si::planners)
 
 si_add_test(planners_tests
