@@ -78,6 +78,8 @@ CaricConfig ParseNode(const YAML::Node& root, const std::string& file) {
   c.clearance_search_share = top.Number("clearance_search_share", false, c.clearance_search_share);
   c.command_retry_period_s = top.Number("command_retry_period_s", false, c.command_retry_period_s);
   c.command_give_up_s = top.Number("command_give_up_s", false, c.command_give_up_s);
+  c.teammate_lost_after_s = top.Number("teammate_lost_after_s", false, c.teammate_lost_after_s);
+  c.leader_lost_after_s = top.Number("leader_lost_after_s", false, c.leader_lost_after_s);
   {
     const std::string metric = ReadChoice(
         top, "layer_metric", c.layer_search.metric == search::LayerMetric::kEuclidean8 ? "euclidean8" : "unit_face4",
@@ -146,6 +148,7 @@ Status CaricConfig::Validate() const {
   if (!(command_retry_period_s > 0) || !(command_give_up_s > 0)) return fail("command periods must be > 0");
   if (!(explorer_region_weight > 0 && explorer_region_weight <= 1))
     return fail("explorer_region_weight must be in (0, 1]");
+  if (!(teammate_lost_after_s > 0) || !(leader_lost_after_s > 0)) return fail("lost-teammate times must be > 0");
   if (entry_max_layers < 1) return fail("entry_max_layers must be >= 1");
   if (layer_stride < 1) return fail("layer_stride must be >= 1");
   if (!(gimbal_aim_tolerance_rad > 0)) return fail("gimbal_aim_tolerance_rad must be > 0");

@@ -77,6 +77,14 @@ struct CaricConfig {
   double command_retry_period_s = 3.0;  // an undelivered command: move (column, then neighbours) this often
   double command_give_up_s = 120.0;     // then go on with the next region; the command stays pending
 
+  // --- Lost teammates (not in the paper: issue 7) ---
+  // A teammate not heard for this long is taken to be lost (dead, or out of sight for good). Line of
+  // sight inside a box comes and goes, so this is well above the usual silences.
+  double teammate_lost_after_s = 120.0;
+  // A photographer gives up on its explorer after this long: an explorer inspecting its own region
+  // can be out of sight of the waiting column for several minutes.
+  double leader_lost_after_s = 300.0;
+
   // --- Collision avoidance (section 7) ---
   YieldRule yield_rule = YieldRule::kPriority;
 

@@ -99,6 +99,12 @@ std::vector<Vec3> CaricVehiclePlanner::OtherPositions() const {
   return out;
 }
 
+bool CaricVehiclePlanner::SilentSince(const std::string& name, double since_s, double timeout_s) const {
+  const auto it = others_.find(name);
+  const double heard_s = it == others_.end() ? -1e18 : it->second.heard_s;
+  return now_s_ - std::max({heard_s, since_s, assigned_s_}) > timeout_s;
+}
+
 const CaricVehiclePlanner::Other* CaricVehiclePlanner::Leader() const {
   if (!team_) return nullptr;
   const auto it = others_.find(team_->leader);
@@ -267,6 +273,7 @@ void CaricVehiclePlanner::OnAssignment(const sim::TaskAssignment& assignment, co
       }
     }
   }
+  assigned_s_ = obs.time_s;
   maps_ = std::make_unique<map::MapSet>(config_.map);
   if (!team_) {
     StartReturnHome();
@@ -327,6 +334,12 @@ void CaricVehiclePlanner::StartRegionWork(const sim::Observation& obs) {
   phase_since_s_ = obs.time_s;
   task_ = LayerTask{};
   task_.map_id = id;
+  // A lost photographer's region is not handed out: the explorer inspects it after its own.
+  while (IsExplorer() && region_ + 1 < team_size && lost_.contains(team_->members[region_])) {
+    taken_over_.insert({team_->members[region_], box_});
+    takeover_.push_back(regions[region_]);
+    ++region_;
+  }
   if (IsExplorer() && region_ + 1 < team_size) {
     phase_ = Phase::kExploreRegion;
     const map::LayerRange r = regions[region_];
@@ -362,6 +375,7 @@ void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Obse
     return;
   }
   if (const auto* p = std::get_if<sim::PositionReport>(&msg.payload)) {
+    lost_.erase(msg.from);  // heard again: it was out of sight, not lost
     Other& o = others_[msg.from];
     o.position_m = p->position_m;
     o.heard_s = obs.time_s;
@@ -475,6 +489,16 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
   const bool idle = PathDone() && aim_targets_.empty();
   const std::uint16_t box_map = static_cast<std::uint16_t>(box_ + 1);
 
+  // Teammates not heard for `teammate_lost_after_s` are taken to be lost (issue 7): an explorer stops
+  // waiting for a lost photographer and inspects its region itself; a photographer whose explorer is
+  // lost finishes the region it is inspecting (its map stays valid) and flies home.
+  // Silence counts only from when the vehicle began to wait for the teammate (phase_since_s_): while
+  // busy elsewhere it cannot expect to hear it.
+  if (!IsExplorer() && (phase_ == Phase::kTransfer || phase_ == Phase::kWaitAtEntry || phase_ == Phase::kWaitTeam) &&
+      SilentSince(team_->leader, std::max(phase_since_s_, wait_began_s_), config_.leader_lost_after_s)) {
+    StartReturnHome();
+  }
+
   // Leave for home in time (captures count only once they reach the GCS).
   if (phase_ != Phase::kReturnHome && phase_ != Phase::kHome && obs.time_limit_s > 0 && obs.mission_time_s > 0) {
     const double eta_s = 1.5 * (position_m_ - home_m_).norm() / config_.cruise_speed_mps;
@@ -569,7 +593,7 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
         // leaves: out of sight it would never hear it. Retry as for a region command, then give up.
         std::string undelivered;
         for (const std::string& member : team_->members) {
-          if (pending_.contains(member)) undelivered = member;
+          if (pending_.contains(member) && !lost_.contains(member)) undelivered = member;
         }
         if (undelivered.empty() || now_s_ - phase_since_s_ > config_.command_give_up_s) {
           moving_on_ = false;
@@ -584,10 +608,30 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
         return;
       }
       if (IsExplorer()) {
-        bool all = pending_.empty();
+        bool all = true;
+        for (const std::string& member : team_->members) {
+          if (SilentSince(member, wait_began_s_, config_.teammate_lost_after_s)) lost_.insert(member);
+          if (lost_.contains(member)) continue;
+          const auto it = done_.find(member);
+          if (pending_.contains(member) || it == done_.end() || it->second != static_cast<std::int64_t>(box_))
+            all = false;
+        }
+        // A photographer lost after it was commanded: its region of this box is the explorer's now.
         for (const std::string& member : team_->members) {
           const auto it = done_.find(member);
-          if (it == done_.end() || it->second != static_cast<std::int64_t>(box_)) all = false;
+          const bool finished = it != done_.end() && it->second == static_cast<std::int64_t>(box_);
+          if (!lost_.contains(member) || finished || taken_over_.contains({member, box_})) continue;
+          taken_over_.insert({member, box_});
+          std::size_t index = 0;
+          while (team_->members[index] != member) ++index;
+          const map::LayerRange r = maps_->submap(box_map).Regions(static_cast<int>(1 + team_->members.size()),
+                                                                   config_.explorer_region_weight)[index];
+          task_ = LayerTask{};
+          task_.map_id = box_map;
+          task_.layers = StrideLayers(maps_->submap(box_map), r.begin, r.end, config_.layer_stride, config_);
+          phase_ = Phase::kInspect;
+          phase_since_s_ = now_s_;
+          return;
         }
         if (all) {
           const bool last = box_ + 1 >= team_->boxes.size();
@@ -640,9 +684,22 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
         last_plan_s_ = now_s_;  // first wait a retry period where we are: the photographer may hear us
         return;
       }
+      if (IsExplorer() && !takeover_.empty()) {
+        const map::LayerRange r = takeover_.front();
+        takeover_.erase(takeover_.begin());
+        task_ = LayerTask{};
+        task_.map_id = box_map;
+        task_.layers = StrideLayers(maps_->submap(box_map), r.begin, r.end, config_.layer_stride, config_);
+        return;
+      }
+      if (!IsExplorer() && SilentSince(team_->leader, -1e18, config_.leader_lost_after_s)) {
+        StartReturnHome();  // no one to wait for: what was mapped is done
+        return;
+      }
       // Done with the region: wait in the entry column.
       phase_ = Phase::kWaitTeam;
       phase_since_s_ = obs.time_s;
+      wait_began_s_ = obs.time_s;
       if (!IsExplorer()) {
         last_done_sent_s_ = -1e9;
       }
@@ -652,6 +709,21 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
     }
     case Phase::kDeliverCommand: {
       const std::string& member = team_->members[region_];
+      // Given up on and not heard since the command went out: lost (or out of reach for good).
+      if (now_s_ - phase_since_s_ > config_.command_give_up_s &&
+          SilentSince(member, phase_since_s_, config_.command_give_up_s))
+        lost_.insert(member);
+      if (lost_.contains(member)) {
+        pending_.erase(member);
+        taken_over_.insert({member, box_});
+        takeover_.push_back(maps_->submap(box_map).Regions(static_cast<int>(1 + team_->members.size()),
+                                                           config_.explorer_region_weight)[region_]);
+        ++region_;
+        path_.clear();
+        path_voxels_.clear();
+        StartRegionWork(obs);
+        return;
+      }
       const bool delivered = !pending_.contains(member);
       // Never wait forever on one command: after the give-up time the explorer goes on with the next
       // region; the command stays pending and goes out whenever the photographer is heard again.

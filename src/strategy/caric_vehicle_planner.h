@@ -14,6 +14,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -101,6 +102,9 @@ class CaricVehiclePlanner final : public sim::Planner {
   void RetryDelivery(const std::string& member);
   [[nodiscard]] map::VoxelIndex EntryColumnTarget(std::uint16_t map_id, const Vec3& position) const;
   [[nodiscard]] const Other* Leader() const;
+  // True when `name` has not been heard since max(its last message, since_s, the assignment) for longer
+  // than timeout_s.
+  [[nodiscard]] bool SilentSince(const std::string& name, double since_s, double timeout_s) const;
 
   CaricConfig config_;
   std::string name_;
@@ -136,7 +140,14 @@ class CaricVehiclePlanner final : public sim::Planner {
   std::map<std::string, sim::TeamCommand> pending_;  // explorer: commands not acknowledged yet
   std::vector<std::string> acked_;
   int deliver_attempts_ = 0;
-  bool moving_on_ = false;  // explorer in kWaitTeam: the next-box / home command is out, not yet heard
+  bool moving_on_ = false;
+  double assigned_s_ = 0.0;
+  double wait_began_s_ = 0.0;              // when the current wait for the team began (kWaitTeam)
+  std::set<std::string> lost_;             // teammates not heard for too long
+  std::vector<map::LayerRange> takeover_;  // explorer: lost photographers' regions to inspect
+  std::set<std::pair<std::string, std::size_t>>
+      taken_over_;  // (photographer, box) regions taken over  // explorer in kWaitTeam: the next-box / home command is
+                    // out, not yet heard
 
   // Motion.
   std::vector<Vec3> path_;  // world points still to fly, the last one the goal
