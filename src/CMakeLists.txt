@@ -25,6 +25,7 @@ add_library(si_scenario
   scenario/scenario_yaml.cpp
   scenario/export.cpp
   scenario/load.cpp
+  scenario/single_box.cpp
   scenario/strict_yaml.cpp
   scenario/caric/box_description.cpp
   scenario/caric/launch_file.cpp
@@ -59,7 +60,7 @@ add_library(si_planners
   planners/registry.cpp
   planners/waypoints.cpp)
 add_library(si::planners ALIAS si_planners)
-target_link_libraries(si_planners PUBLIC si::sim si::strategy PRIVATE yaml-cpp si_options)
+target_link_libraries(si_planners PUBLIC si::sim si::strategy si::peers PRIVATE yaml-cpp si_options)
 
 add_library(si_map
   map/voxel_map.cpp
@@ -83,3 +84,24 @@ add_library(si_strategy
   strategy/caric_vehicle_planner.cpp)
 add_library(si::strategy ALIAS si_strategy)
 target_link_libraries(si_strategy PUBLIC si::search si::sim PRIVATE yaml-cpp si_options)
+
+add_library(si_peers
+  peers/ray_walk.cpp
+  peers/frontier_map.cpp
+  peers/frontier_clusters.cpp
+  peers/viewpoints.cpp
+  peers/tour.cpp
+  peers/frontier_explorer.cpp
+  peers/racer_cells.cpp
+  peers/racer_planner.cpp)
+add_library(si::peers ALIAS si_peers)
+target_link_libraries(si_peers PUBLIC si::search si::sim PRIVATE si_options)
+
+add_library(si_bench
+  bench/suite.cpp
+  bench/trial_result.cpp
+  bench/svg_plot.cpp
+  bench/report.cpp
+  bench/emit.cpp)
+add_library(si::bench ALIAS si_bench)
+target_link_libraries(si_bench PUBLIC si::planners PRIVATE yaml-cpp nlohmann_json::nlohmann_json fmt::fmt si_options)

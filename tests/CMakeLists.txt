@@ -80,3 +80,23 @@ target_link_libraries(caric_mission_tests PRIVATE si::planners)
 si_add_test(planners_tests
   planners/waypoints_test.cpp)
 target_link_libraries(planners_tests PRIVATE si::planners)
+
+si_add_test(peers_tests
+  peers/ray_walk_test.cpp
+  peers/frontier_test.cpp
+  peers/tour_cells_test.cpp
+  peers/peer_mission_test.cpp)
+target_link_libraries(peers_tests PRIVATE si::peers si::planners)
+
+si_add_test(bench_tests
+  bench/suite_test.cpp
+  bench/report_test.cpp)
+target_link_libraries(bench_tests PRIVATE si::bench)
+
+# Runs `bench --suite quick` with the real binary (about a minute on 2 cores).
+si_add_test(bench_quick_tests
+  bench/bench_quick_test.cpp)
+target_compile_definitions(bench_quick_tests PRIVATE SI_CLI_PATH="$<TARGET_FILE:swarm-inspect>")
+add_dependencies(bench_quick_tests swarm-inspect)
+target_link_libraries(bench_quick_tests PRIVATE nlohmann_json::nlohmann_json)
+set_tests_properties(bench_quick_tests PROPERTIES TIMEOUT 400)

@@ -7,6 +7,7 @@
 #include <functional>
 #include <iostream>
 
+#include "bench_command.h"
 #include "exit_codes.h"
 #include "run_command.h"
 #include "scenario_commands.h"
@@ -22,6 +23,7 @@ int main(int argc, char** argv) {
   AddRunCommand(app, action);
   AddScenarioCommands(app, action);
   AddScoreViewCommand(app, action);
+  AddBenchCommand(app, action);
 
   try {
     app.parse(argc, argv);

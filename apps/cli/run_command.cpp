@@ -14,6 +14,7 @@
 #include "exit_codes.h"
 #include "planners/registry.h"
 #include "scenario/load.h"
+#include "scenario/single_box.h"
 #include "sim/mission.h"
 #include "sim/replay.h"
 #include "sim/result_json.h"
@@ -31,6 +32,9 @@ struct RunArgs {
   std::uint64_t seed = 0;
   std::string out_dir;
   std::string comm = "line-of-sight";
+  bool comm_given = false;
+  bool single_box = false;
+  std::string result_file;
   int threads = 0;
   bool json = false;
   bool quiet = false;
@@ -82,6 +86,14 @@ std::string ConfigJson(const RunArgs& args, const Scenario& scenario, const sim:
   j["seed"] = config.seed;
   j["time_limit_s"] = config.time_limit_s > 0 ? config.time_limit_s : scenario.time_limit_s();
   j["comm_mode"] = sim::CommModeName(config.comm_mode);
+  j["single_box"] = args.single_box;
+  if (config.depth_camera.enabled) {
+    const auto& c = config.depth_camera;
+    j["depth_camera"] = {{"hfov_deg", c.hfov_deg}, {"vfov_deg", c.vfov_deg}, {"width_px", c.width_px},
+                         {"height_px", c.height_px}, {"max_range_m", c.max_range_m}, {"rate_hz", c.rate_hz}};
+  } else {
+    j["depth_camera"] = nullptr;
+  }
   j["r_des_mm_per_px"] = scenario.r_des_mm_per_px();
   j["interest_points"] = scenario.interest_points().size();
   nlohmann::json roster = nlohmann::json::array();
@@ -117,6 +129,10 @@ int Run(const RunArgs& args) {
   if (!args.caric_dir.empty()) caric = std::filesystem::path(args.caric_dir);
   auto scenario = LoadScenario(args.scenario, caric);
   if (!scenario) return Fail(scenario.error().message);
+  if (args.single_box) {
+    scenario = WithSingleBox(**scenario);
+    if (!scenario) return Fail(scenario.error().message);
+  }
 
   sim::MissionConfig config;
   config.strategy = args.strategy;
@@ -131,8 +147,17 @@ int Run(const RunArgs& args) {
   }
   std::optional<std::filesystem::path> strategy_config;
   if (!args.strategy_config.empty()) strategy_config = std::filesystem::path(args.strategy_config);
-  auto factory = planners::MakePlannerFactory(args.strategy, strategy_config);
-  if (!factory) return Fail("--strategy: " + factory.error().message);
+  auto setup = planners::MakeStrategy(args.strategy, strategy_config);
+  if (!setup) return Fail("--strategy: " + setup.error().message);
+  if (setup->comm) {
+    if (args.comm_given && *setup->comm != config.comm_mode) {
+      return Fail("--comm " + args.comm + ": strategy '" + args.strategy + "' runs with comm " +
+                  sim::CommModeName(*setup->comm));
+    }
+    config.comm_mode = *setup->comm;
+  }
+  if (setup->depth_camera) config.depth_camera = *setup->depth_camera;
+  const sim::PlannerFactory* factory = &setup->factory;
 
   const std::string config_json = ConfigJson(args, **scenario, config);
   std::unique_ptr<sim::ReplayWriter> replay;
@@ -154,6 +179,9 @@ int Run(const RunArgs& args) {
   if (!result) return Fail(result.error().message);
 
   const std::string json = sim::ResultToJson(*result, config_json);
+  if (!args.result_file.empty()) {
+    if (auto s = WriteFileAtomic(args.result_file, json + "\n"); !s) return Fail(s.error().message);
+  }
   if (replay) {
     if (auto s = replay->Close(); !s) return Fail(s.error().message);
     if (auto s = WriteFileAtomic(out / "timeline.csv", sim::TimelineCsv(*result)); !s) return Fail(s.error().message);
@@ -188,13 +216,20 @@ void AddRunCommand(CLI::App& app, std::function<int()>& action) {
       ->check(CLI::Range(1e-3, 1e6));
   run->add_option("--seed", args->seed, "random seed")->capture_default_str();
   run->add_option("--out", args->out_dir, "write result.json, timeline.csv and mission.replay here");
-  run->add_option("--comm", args->comm, "communication model")
+  run->add_option("--comm", args->comm, "communication model (peer strategies set their own)")
       ->check(CLI::IsMember({"line-of-sight", "unlimited"}))
       ->capture_default_str();
+  run->add_flag("--single-box", args->single_box,
+                "replace the boxes by one axis-aligned box around them all (the paper's single-UAV setting)");
+  run->add_option("--result-file", args->result_file,
+                  "also write the result JSON to this file, atomically (what bench trials use)");
   run->add_option("--threads", args->threads, "worker threads (0: all cores)")->check(CLI::Range(0, 256));
   run->add_flag("--json", args->json, "print the result as one JSON object on stdout");
   run->add_flag("--quiet", args->quiet, "no progress bar");
-  run->callback([&action, args] { action = [args] { return Run(*args); }; });
+  run->callback([&action, args, run] {
+    args->comm_given = run->count("--comm") > 0;
+    action = [args] { return Run(*args); };
+  });
 }
 
 }  // namespace si::cli

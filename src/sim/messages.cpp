@@ -22,6 +22,11 @@ std::size_t PayloadSize(const TaskAssignment& a) {
 std::size_t PayloadSize(const OccupiedVoxels& v) { return 4 + 4 + 2 + 4 + v.voxels.size() * 3 * 2; }
 std::size_t PayloadSize(const MotionIntent&) { return 2 * 3 * 4; }
 std::size_t PayloadSize(const TeamCommand&) { return 1 + 4 + 4 + 4 + 3 * 4; }
+// Two counts (uint32) and three int16 per voxel.
+std::size_t PayloadSize(const FrontierMapDelta& d) {
+  return 4 + 4 + (d.free_voxels.size() + d.occupied_voxels.size()) * 3 * 2;
+}
+std::size_t PayloadSize(const CellOwnership& c) { return 4 + c.claims.size() * (4 + 4 + 2 + 2); }
 
 }  // namespace
 

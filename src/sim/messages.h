@@ -81,8 +81,29 @@ struct TeamCommand {
   Vec3 entry_m = Vec3::Zero();     // where to enter the region
 };
 
+// --- The peer strategies' messages (src/peers) ---
+
+// A vehicle's own new map knowledge since its last update to the recipient: voxel indices of the
+// frontier map grid (every vehicle derives the same grid from the boxes) that became free or occupied.
+struct FrontierMapDelta {
+  std::vector<std::array<std::int16_t, 3>> free_voxels;
+  std::vector<std::array<std::int16_t, 3>> occupied_voxels;
+};
+
+// RACER-like cell ownership: claims (cell, new owner) with a logical stamp; a receiver keeps, per cell,
+// the claim with the larger (stamp, initiator). Sent after a pairwise re-balance and periodically.
+struct CellClaim {
+  std::uint32_t cell = 0;
+  std::uint32_t stamp = 0;
+  std::uint16_t owner = 0;      // index among the roster's vehicles
+  std::uint16_t initiator = 0;  // the vehicle that made the claim
+};
+struct CellOwnership {
+  std::vector<CellClaim> claims;
+};
+
 using Payload = std::variant<PositionReport, StatusFlag, RosterReport, TaskAssignment, OccupiedVoxels, MotionIntent,
-                             TeamCommand>;
+                             TeamCommand, FrontierMapDelta, CellOwnership>;
 
 constexpr const char* kBroadcast = "";  // `to` of a message for every node in direct line of sight
 

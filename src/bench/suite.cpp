@@ -1,0 +1,206 @@
+#include "bench/suite.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <set>
+
+#include "planners/registry.h"
+#include "scenario/strict_yaml.h"
+#include "sim/fleet.h"
+
+namespace si::bench {
+namespace {
+
+Suite PaperSuite() {
+  Suite s;
+  s.name = "paper";
+  // The paper's figures: 900 s missions on mbs (here `towers`).
+  s.experiments = {
+      {"single-uav", "towers", true, 900.0, {"1E0P"}, {"caric", "frontier", "frontier-plus"}},
+      {"multi-uav", "towers", false, 900.0, {"2E3P"}, {"caric", "racer-plus"}},
+      {"ablation", "towers", false, 900.0, {"1E0P", "1E1P", "1E2P", "2E1P", "2E2P", "2E3P"}, {"caric"}},
+      {"cranes", "cranes", false, 0.0, {""}, {"caric"}},
+      {"hangar", "hangar", false, 0.0, {""}, {"caric"}},
+  };
+  return s;
+}
+
+Suite QuickSuite() {
+  Suite s;
+  s.name = "quick";
+  s.experiments = {
+      {"single-uav", "towers", true, 40.0, {"1E0P"}, {"caric", "frontier", "frontier-plus"}},
+      {"multi-uav", "towers", false, 40.0, {"2E3P"}, {"caric", "racer-plus"}},
+      {"ablation", "towers", false, 40.0, {"1E0P", "1E1P"}, {"caric"}},
+  };
+  return s;
+}
+
+bool SafeName(const std::string& name) {
+  return !name.empty() && name.size() <= 64 && std::all_of(name.begin(), name.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
+  });
+}
+
+std::string FileSafe(std::string text) {
+  for (char& c : text) {
+    const bool ok = (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
+    if (!ok) c = '_';
+  }
+  return text;
+}
+
+std::vector<std::string> StringList(StrictYamlMap& map, const std::string& key, bool required) {
+  YAML::Node node = required ? map.Required(key) : map.Optional(key);
+  std::vector<std::string> out;
+  if (!node) return out;
+  if (!node.IsSequence() || node.size() == 0) throw map.Fail(node, "key '" + map.Join(key) + "': expected a non-empty list");
+  for (const auto& item : node) {
+    if (!item.IsScalar()) throw map.Fail(item, "key '" + map.Join(key) + "': expected names");
+    out.push_back(item.Scalar());
+  }
+  return out;
+}
+
+}  // namespace
+
+const std::vector<std::string>& BuiltinSuiteNames() {
+  static const std::vector<std::string> names = {"paper", "quick"};
+  return names;
+}
+
+Status ValidateSuite(const Suite& suite, const std::string& source) {
+  if (!SafeName(suite.name)) return Error{source + ": suite name '" + suite.name + "' must be letters, digits, - or _"};
+  if (suite.seeds < 1 || suite.seeds > 1000) return Error{source + ": seeds must be 1..1000"};
+  if (suite.experiments.empty()) return Error{source + ": no experiments"};
+  std::set<std::string> names;
+  for (const auto& e : suite.experiments) {
+    const std::string where = source + ": experiment '" + e.name + "'";
+    if (!SafeName(e.name)) return Error{where + ": the name must be letters, digits, - or _"};
+    if (!names.insert(e.name).second) return Error{where + ": the name is used twice"};
+    if (e.scenario.empty()) return Error{where + ": empty scenario"};
+    if (!(e.time_limit_s >= 0.0 && e.time_limit_s <= 1e6)) return Error{where + ": time_limit_s must be in [0, 1e6]"};
+    if (e.fleets.empty() || e.strategies.empty()) return Error{where + ": needs fleets and strategies"};
+    for (const auto& f : e.fleets) {
+      if (f.empty()) continue;
+      if (auto parsed = sim::ParseFleet(f); !parsed) return Error{where + ": fleet '" + f + "': " + parsed.error().message};
+    }
+    for (const auto& s : e.strategies) {
+      const auto& known = planners::StrategyNames();
+      if (std::find(known.begin(), known.end(), s) == known.end()) {
+        return Error{where + ": unknown strategy '" + s + "'"};
+      }
+    }
+  }
+  return Ok{};
+}
+
+Expected<Suite> LoadSuiteFile(const std::filesystem::path& file) {
+  auto suite = Capture([&]() -> Suite {
+    const YAML::Node root = LoadYamlFile(file.string());
+    StrictYamlMap top(root, file.string(), "");
+    Suite s;
+    s.name = top.String("name", true, "");
+    const double seeds = top.Number("seeds", false, 1.0);
+    if (seeds != static_cast<double>(static_cast<int>(seeds)) || seeds < 1 || seeds > 1000) {
+      throw top.Fail(top.Required("seeds"), "key 'seeds': expected a whole number 1..1000");
+    }
+    s.seeds = static_cast<int>(seeds);
+    const YAML::Node list = top.Required("experiments");
+    ForEachYamlItem(top, list, "experiments", [&](StrictYamlMap& item, std::size_t) {
+      Experiment e;
+      e.name = item.String("name", true, "");
+      e.scenario = item.String("scenario", true, "");
+      e.single_box = item.Bool("single_box", false);
+      e.time_limit_s = item.Number("time_limit_s", false, 0.0);
+      e.fleets = StringList(item, "fleets", false);
+      if (e.fleets.empty()) e.fleets = {""};
+      e.strategies = StringList(item, "strategies", true);
+      if (!(e.time_limit_s >= 0 && e.time_limit_s <= 1e6)) {
+        throw item.Fail(item.Required("time_limit_s"), "key '" + item.Join("time_limit_s") + "': expected 0..1e6 s");
+      }
+      s.experiments.push_back(std::move(e));
+    });
+    top.Finish();
+    return s;
+  });
+  if (!suite) return suite.error();
+  if (auto valid = ValidateSuite(*suite, file.string()); !valid) return valid.error();
+  return suite;
+}
+
+Expected<Suite> LoadSuite(const std::string& name_or_file) {
+  if (name_or_file == "paper") return PaperSuite();
+  if (name_or_file == "quick") return QuickSuite();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(name_or_file, ec)) {
+    return Error{"suite '" + name_or_file + "' is neither a built-in suite (paper, quick) nor a file"};
+  }
+  return LoadSuiteFile(name_or_file);
+}
+
+std::vector<Trial> ExpandTrials(const Suite& suite, int seeds) {
+  const int n_seeds = seeds > 0 ? seeds : suite.seeds;
+  std::vector<Trial> trials;
+  for (const auto& e : suite.experiments) {
+    for (const auto& fleet : e.fleets) {
+      for (const auto& strategy : e.strategies) {
+        for (int seed = 0; seed < n_seeds; ++seed) {
+          Trial t;
+          t.index = trials.size();
+          t.experiment = e.name;
+          t.scenario = e.scenario;
+          t.single_box = e.single_box;
+          t.fleet = fleet;
+          t.strategy = strategy;
+          t.seed = static_cast<std::uint64_t>(seed);
+          t.time_limit_s = e.time_limit_s;
+          const std::string scenario_tag = FileSafe(std::filesystem::path(e.scenario).stem().string());
+          t.id = fmt::format("{:03d}-{}-{}-{}-{}-s{}", t.index, e.name, scenario_tag, fleet.empty() ? "default" : fleet,
+                             strategy, seed);
+          trials.push_back(std::move(t));
+        }
+      }
+    }
+  }
+  return trials;
+}
+
+std::vector<std::string> TrialArguments(const Trial& trial, const std::string& caric_dir,
+                                        const std::filesystem::path& result_file) {
+  std::vector<std::string> args = {"run", "--json", "--quiet", "--threads", "1", "--scenario", trial.scenario};
+  if (!caric_dir.empty()) {
+    args.push_back("--caric");
+    args.push_back(caric_dir);
+  }
+  if (trial.single_box) args.push_back("--single-box");
+  if (!trial.fleet.empty()) {
+    args.push_back("--fleet");
+    args.push_back(trial.fleet);
+  }
+  args.push_back("--strategy");
+  args.push_back(trial.strategy);
+  args.push_back("--seed");
+  args.push_back(std::to_string(trial.seed));
+  if (trial.time_limit_s > 0) {
+    args.push_back("--time-limit");
+    args.push_back(fmt::format("{:g}", trial.time_limit_s));
+  }
+  args.push_back("--result-file");
+  args.push_back(result_file.string());
+  return args;
+}
+
+std::string ShellQuote(const std::string& word) {
+  const bool plain = !word.empty() && std::all_of(word.begin(), word.end(), [](char c) {
+    return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9') ||
+           std::string_view("-_./=:,+").find(c) != std::string_view::npos;
+  });
+  if (plain) return word;
+  std::string out = "'";
+  for (char c : word) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+}  // namespace si::bench

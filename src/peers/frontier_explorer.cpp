@@ -1,0 +1,263 @@
+#include "peers/frontier_explorer.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+#include "peers/tour.h"
+
+namespace si::peers {
+
+FrontierPlannerConfig FuelConfig() {
+  FrontierPlannerConfig c;
+  c.viewpoints.sensor_range_m = 4.5;
+  c.viewpoints.hfov_deg = 80.0;
+  c.viewpoints.vfov_deg = 64.0;
+  c.viewpoints.min_distance_m = 2.0;
+  c.viewpoints.max_distance_m = 3.5;
+  return c;
+}
+
+FrontierPlannerConfig FuelPlusConfig() {
+  FrontierPlannerConfig c = FuelConfig();
+  c.viewpoints.sensor_range_m = 50.0;
+  c.viewpoints.min_distance_m = 3.0;
+  c.viewpoints.max_distance_m = 6.0;
+  c.depth_pixel_stride = 1;
+  c.clusters.min_cluster_voxels = 4;
+  return c;
+}
+
+FrontierExplorer::FrontierExplorer(const FrontierPlannerConfig& config, std::string name)
+    : config_(config), name_(std::move(name)) {
+  astar_.max_expansions = config.astar_max_expansions;
+}
+
+namespace {
+std::array<std::int16_t, 3> Pack(const VoxelIndex& v) {
+  return {static_cast<std::int16_t>(v.x), static_cast<std::int16_t>(v.y), static_cast<std::int16_t>(v.z)};
+}
+VoxelIndex Unpack(const std::array<std::int16_t, 3>& a) { return {a[0], a[1], a[2]}; }
+}  // namespace
+
+void FrontierExplorer::Sense(const sim::Observation& obs, std::vector<sim::Message>& outbox) {
+  if (!map_) {
+    if (obs.boxes == nullptr || obs.boxes->empty()) return;
+    map_ = std::make_unique<FrontierMap>(*obs.boxes, config_.map);
+  }
+  for (const auto& message : obs.inbox) {
+    peer_heard_s_[message.from] = obs.time_s;
+    if (const auto* report = std::get_if<sim::PositionReport>(&message.payload)) {
+      peer_positions_[message.from] = report->position_m;
+    } else if (const auto* delta = std::get_if<sim::FrontierMapDelta>(&message.payload)) {
+      for (const auto& v : delta->occupied_voxels) map_->MarkOccupied(Unpack(v));
+      for (const auto& v : delta->free_voxels) map_->MarkFree(Unpack(v));
+    }
+  }
+  const std::size_t before = map_->log().size();
+  for (const auto& image : obs.depth_images) map_->IntegrateDepth(image, config_.depth_pixel_stride);
+  own_changes_.insert(own_changes_.end(), map_->log().begin() + static_cast<std::ptrdiff_t>(before), map_->log().end());
+
+  if (obs.time_s + 1e-9 < next_share_s_) return;
+  next_share_s_ = obs.time_s + config_.share_period_s;
+  sim::Message position;
+  position.to = sim::kBroadcast;
+  position.payload = sim::PositionReport{obs.state.position_m, obs.state.velocity_mps, obs.state.yaw_rad};
+  outbox.push_back(std::move(position));
+  for (const auto& [peer, heard_s] : peer_heard_s_) {
+    if (obs.time_s - heard_s > 2.5 * config_.share_period_s) continue;  // out of reach: keep for later
+    std::size_t& sent = sent_[peer];
+    if (sent >= own_changes_.size()) continue;
+    sim::FrontierMapDelta delta;
+    const std::size_t end = std::min(own_changes_.size(), sent + config_.max_voxels_per_message);
+    for (std::size_t i = sent; i < end; ++i) {
+      const auto packed = Pack(map_->FromLinear(own_changes_[i].voxel));
+      (own_changes_[i].state == VoxelState::kOccupied ? delta.occupied_voxels : delta.free_voxels).push_back(packed);
+    }
+    sent = end;
+    sim::Message m;
+    m.to = peer;
+    m.payload = std::move(delta);
+    outbox.push_back(std::move(m));
+  }
+}
+
+sim::PlannerOutput FrontierExplorer::Hold(const Vec3& at_m, double yaw_rad) const {
+  sim::PlannerOutput out;
+  sim::Setpoint s;
+  s.position_m = at_m;
+  s.yaw_rad = yaw_rad;
+  out.setpoint = s;
+  out.gimbal = sim::GimbalCommand{};
+  return out;
+}
+
+void FrontierExplorer::DropTarget(bool make_dormant) {
+  if (target_ && make_dormant && map_) {
+    for (const auto& v : target_->cluster) {
+      if (map_->IsFrontier(v)) map_->SetDormant(v);
+    }
+  }
+  target_.reset();
+  path_.clear();
+  path_index_ = 0;
+  dwell_since_s_ = -1.0;
+}
+
+void FrontierExplorer::Replan(const sim::Observation& obs,
+                              const std::function<bool(const FrontierCluster&)>& prefer) {
+  next_replan_s_ = obs.time_s + config_.replan_period_s;
+  std::vector<FrontierCluster> clusters = ClusterFrontier(map_->FrontierVoxels(), config_.clusters);
+  std::map<std::vector<VoxelIndex>, std::optional<Viewpoint>> cache;
+  struct Candidate {
+    Viewpoint viewpoint;
+    std::size_t cluster;
+    bool preferred;
+  };
+  std::vector<Candidate> candidates;
+  for (std::size_t i = 0; i < clusters.size(); ++i) {
+    std::optional<Viewpoint> vp;
+    if (const auto it = viewpoint_cache_.find(clusters[i].voxels); it != viewpoint_cache_.end()) {
+      vp = it->second;
+    } else {
+      vp = ChooseViewpoint(*map_, clusters[i], config_.viewpoints);
+    }
+    cache.emplace(clusters[i].voxels, vp);
+    if (!vp) {
+      // Nowhere safe to look at it from: FUEL drops such frontiers.
+      for (const auto& v : clusters[i].voxels) map_->SetDormant(v);
+      continue;
+    }
+    candidates.push_back({*vp, i, !prefer || prefer(clusters[i])});
+  }
+  viewpoint_cache_ = std::move(cache);
+  const bool any_preferred = std::any_of(candidates.begin(), candidates.end(), [](const Candidate& c) { return c.preferred; });
+  if (any_preferred) {
+    std::erase_if(candidates, [](const Candidate& c) { return !c.preferred; });
+  }
+  if (candidates.empty()) {
+    DropTarget(false);
+    done_ = true;
+    return;
+  }
+  done_ = false;
+  const Vec3 at = obs.state.position_m;
+  std::stable_sort(candidates.begin(), candidates.end(), [&](const Candidate& a, const Candidate& b) {
+    return (a.viewpoint.position_m - at).squaredNorm() < (b.viewpoint.position_m - at).squaredNorm();
+  });
+  if (candidates.size() > static_cast<std::size_t>(config_.tour_max_viewpoints)) {
+    candidates.resize(static_cast<std::size_t>(config_.tour_max_viewpoints));
+  }
+  std::vector<Vec3> points;
+  for (const auto& c : candidates) points.push_back(c.viewpoint.position_m);
+  const std::vector<int> tour = TwoOpt(at, points, GreedyTour(at, points));
+  const Candidate& first = candidates[static_cast<std::size_t>(tour.front())];
+  if (target_ && (target_->viewpoint.position_m - first.viewpoint.position_m).norm() < 1.0) return;  // same target
+  DropTarget(false);
+  const FrontierCluster& cluster = clusters[first.cluster];
+  target_ = Target{first.viewpoint, cluster.voxels, map_->origin_m() + map_->voxel_size_m() * cluster.centroid_vox};
+  next_path_s_ = obs.time_s;  // plan now
+}
+
+bool FrontierExplorer::PlanPath(const sim::Observation& obs) {
+  next_path_s_ = obs.time_s + config_.replan_period_s;
+  const VoxelIndex start = map_->IndexOf(obs.state.position_m);
+  const VoxelIndex goal = map_->IndexOf(target_->viewpoint.position_m);
+  path_index_ = 0;
+  if (!map_->InBounds(start)) {  // outside the mapped grid (no structure there): fly straight
+    path_ = {target_->viewpoint.position_m};
+    return true;
+  }
+  const double min_alt = config_.viewpoints.min_altitude_m;
+  search::GridView grid{search::IndexBox{{0, 0, 0}, {map_->dims().x - 1, map_->dims().y - 1, map_->dims().z - 1}},
+                        [&](const VoxelIndex& v) {
+                          if (SafeVoxel(*map_, v, min_alt)) return false;
+                          const VoxelIndex d = v - start;
+                          const bool next_to_start = std::abs(d.x) <= 1 && std::abs(d.y) <= 1 && std::abs(d.z) <= 1;
+                          return !(next_to_start && map_->At(v) != VoxelState::kOccupied);
+                        }};
+  std::vector<VoxelIndex> others;
+  for (const auto& [peer, p] : peer_positions_) {
+    if (obs.time_s - peer_heard_s_[peer] < 2.5 * config_.share_period_s) others.push_back(map_->IndexOf(p));
+  }
+  const search::AStarResult r = search::FindPath(grid, start, goal, others, astar_);
+  if (r.status != search::SearchStatus::kFound) return false;
+  path_.clear();
+  for (std::size_t i = 1; i < r.path.size(); ++i) path_.push_back(map_->Center(r.path[i]));
+  path_.push_back(target_->viewpoint.position_m);
+  return true;
+}
+
+sim::PlannerOutput FrontierExplorer::Act(const sim::Observation& obs,
+                                         const std::function<bool(const FrontierCluster&)>& prefer) {
+  const Vec3 at = obs.state.position_m;
+  if (!map_) return Hold(at, obs.state.yaw_rad);
+  if (!airborne_) {
+    if (!hold_m_) hold_m_ = Vec3(at.x(), at.y(), config_.takeoff_altitude_m + 0.5);
+    if (at.z() < config_.takeoff_altitude_m) return Hold(*hold_m_, obs.state.yaw_rad);
+    airborne_ = true;
+    hold_m_.reset();
+  }
+  if (target_ && dwell_since_s_ >= 0 && obs.time_s - dwell_since_s_ >= config_.dwell_s) {
+    DropTarget(true);  // looked at it: what is still unknown there cannot be seen from here
+    next_replan_s_ = obs.time_s;
+  }
+  if (dwell_since_s_ < 0 && obs.time_s + 1e-9 >= next_replan_s_) Replan(obs, prefer);
+  for (int attempt = 0; target_ && path_.empty() && attempt < 3; ++attempt) {
+    if (PlanPath(obs)) break;
+    DropTarget(true);  // unreachable in the known free space
+    Replan(obs, prefer);
+  }
+  if (!target_) {
+    if (!hold_m_) {
+      hold_m_ = at;
+      hold_yaw_rad_ = obs.state.yaw_rad;
+    }
+    return Hold(*hold_m_, hold_yaw_rad_);
+  }
+  hold_m_.reset();
+  if (dwell_since_s_ < 0 && obs.time_s + 1e-9 >= next_path_s_) {
+    if (!PlanPath(obs)) {
+      DropTarget(true);
+      next_replan_s_ = obs.time_s;
+      return Hold(at, obs.state.yaw_rad);
+    }
+  }
+  const Viewpoint& vp = target_->viewpoint;
+  const double to_goal = (vp.position_m - at).norm();
+  sim::PlannerOutput out;
+  sim::Setpoint s;
+  sim::GimbalCommand g;
+  if (to_goal <= config_.approach_radius_m || path_.empty()) {
+    s.position_m = vp.position_m;
+    s.yaw_rad = vp.yaw_rad;
+    g.pitch = vp.pitch_down_rad;
+    if (to_goal <= config_.arrival_radius_m && dwell_since_s_ < 0) dwell_since_s_ = obs.time_s;
+  } else {
+    while (path_index_ + 1 < path_.size() && (path_[path_index_] - at).norm() < 1.5) ++path_index_;
+    const Vec3 carrot = path_[path_index_];
+    const Vec3 d = carrot - at;
+    const double n = d.norm();
+    if (n < 1e-6) {
+      s.position_m = carrot;
+    } else {
+      s.velocity_mps = d / n * config_.cruise_speed_mps;  // position term off: velocity mode
+      if (d.head<2>().norm() > 0.3) s.yaw_rad = std::atan2(d.y(), d.x());
+      else s.yaw_rad = obs.state.yaw_rad;
+      g.pitch = std::atan2(-d.z(), d.head<2>().norm());
+    }
+  }
+  out.setpoint = s;
+  out.gimbal = g;
+  return out;
+}
+
+sim::PlannerOutput FrontierPlanner::Tick(const sim::Observation& obs) {
+  std::vector<sim::Message> outbox;
+  explorer_.Sense(obs, outbox);
+  sim::PlannerOutput out = explorer_.Act(obs, {});
+  out.outbox = std::move(outbox);
+  return out;
+}
+
+}  // namespace si::peers

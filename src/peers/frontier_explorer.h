@@ -1,0 +1,102 @@
+#pragma once
+// The FUEL-like exploration core shared by `frontier`, `frontier-plus` and `racer-plus`: the three-state
+// map fed by the own depth images and by peers' map updates, frontier clusters, one viewpoint each, a
+// greedy + 2-opt tour, A* (search/astar.h) to the tour's first viewpoint, yaw and gimbal toward the
+// frontier; it stops (holds) when no frontier is left. Sees only its observations.
+
+#include <functional>
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "peers/frontier_clusters.h"
+#include "peers/frontier_map.h"
+#include "peers/viewpoints.h"
+#include "search/astar.h"
+#include "sim/planner.h"
+
+namespace si::peers {
+
+struct FrontierPlannerConfig {
+  FrontierMapConfig map;
+  ClusterConfig clusters;
+  ViewpointConfig viewpoints;
+  int depth_pixel_stride = 1;      // integrate every n-th pixel of every n-th row
+  double cruise_speed_mps = 2.0;
+  double takeoff_altitude_m = 3.0;
+  double replan_period_s = 1.0;    // clusters, viewpoints and tour
+  double arrival_radius_m = 1.0;   // at the viewpoint
+  double approach_radius_m = 3.0;  // from here on: position control, facing the frontier
+  double dwell_s = 0.5;            // looking at the cluster before leaving it
+  int tour_max_viewpoints = 30;    // the tour covers the nearest ones
+  int astar_max_expansions = 30000;
+  double share_period_s = 1.0;     // map updates and position reports
+  std::size_t max_voxels_per_message = 20000;
+};
+
+// FUEL's single-vehicle parameters: 80 x 64 deg, 4.5 m depth; `Plus`: the lidar's 50 m range.
+FrontierPlannerConfig FuelConfig();
+FrontierPlannerConfig FuelPlusConfig();
+
+class FrontierExplorer {
+ public:
+  explicit FrontierExplorer(const FrontierPlannerConfig& config, std::string name);
+
+  // Integrates the observation (depth images, peers' map updates and positions), shares own updates.
+  void Sense(const sim::Observation& obs, std::vector<sim::Message>& outbox);
+  // Plans and commands. `prefer`: when set, only clusters it accepts are explored while there are any.
+  sim::PlannerOutput Act(const sim::Observation& obs, const std::function<bool(const FrontierCluster&)>& prefer);
+
+  [[nodiscard]] const FrontierMap* map() const { return map_.get(); }
+  [[nodiscard]] bool done() const { return done_; }
+  [[nodiscard]] const std::map<std::string, Vec3>& peer_positions() const { return peer_positions_; }
+  [[nodiscard]] const std::map<std::string, double>& peer_heard_s() const { return peer_heard_s_; }
+  [[nodiscard]] const std::string& name() const { return name_; }
+
+ private:
+  struct Target {
+    Viewpoint viewpoint;
+    std::vector<VoxelIndex> cluster;
+    Vec3 centroid_m = Vec3::Zero();
+  };
+  void Replan(const sim::Observation& obs, const std::function<bool(const FrontierCluster&)>& prefer);
+  bool PlanPath(const sim::Observation& obs);
+  void DropTarget(bool make_dormant);
+  sim::PlannerOutput Hold(const Vec3& at_m, double yaw_rad) const;
+
+  FrontierPlannerConfig config_;
+  std::string name_;
+  std::unique_ptr<FrontierMap> map_;
+  search::AStarConfig astar_;
+  std::size_t own_log_begin_ = 0;           // map log entries before this one were shared or received
+  std::vector<MapChange> own_changes_;      // this vehicle's own sensing, in order
+  std::map<std::string, std::size_t> sent_;  // per peer: own_changes_ already sent
+  std::map<std::string, Vec3> peer_positions_;
+  std::map<std::string, double> peer_heard_s_;
+  double next_share_s_ = 0.0;
+  double next_replan_s_ = 0.0;
+  double next_path_s_ = 0.0;
+  bool airborne_ = false;
+  bool done_ = false;
+  std::optional<Vec3> hold_m_;
+  double hold_yaw_rad_ = 0.0;
+  std::optional<Target> target_;
+  double dwell_since_s_ = -1.0;
+  std::vector<Vec3> path_;
+  std::size_t path_index_ = 0;
+  std::map<std::vector<VoxelIndex>, std::optional<Viewpoint>> viewpoint_cache_;
+};
+
+// The planner of `frontier` / `frontier-plus`.
+class FrontierPlanner final : public sim::Planner {
+ public:
+  FrontierPlanner(const FrontierPlannerConfig& config, std::string name) : explorer_(config, std::move(name)) {}
+  sim::PlannerOutput Tick(const sim::Observation& obs) override;
+
+ private:
+  FrontierExplorer explorer_;
+};
+
+}  // namespace si::peers

@@ -1,0 +1,206 @@
+#include "peers/frontier_map.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/check.h"
+#include "peers/ray_walk.h"
+
+namespace si::peers {
+
+FrontierMap::FrontierMap(const Vec3& origin_m, const VoxelIndex& dims, double voxel_size_m,
+                         std::vector<std::uint8_t> in_scope)
+    : origin_m_(origin_m), dims_(dims), voxel_size_m_(voxel_size_m) {
+  SI_CHECK(dims.x > 0 && dims.y > 0 && dims.z > 0 && voxel_size_m > 0, "empty frontier map grid");
+  const auto n = static_cast<std::size_t>(dims.x) * static_cast<std::size_t>(dims.y) * static_cast<std::size_t>(dims.z);
+  state_.assign(n, 0);
+  dormant_.assign(n, 0);
+  near_occupied_.assign(n, 0);
+  if (in_scope.empty()) in_scope.assign(n, 1);
+  SI_CHECK(in_scope.size() == n, "scope mask size");
+  in_scope_ = std::move(in_scope);
+  in_scope_count_ = static_cast<std::size_t>(std::count(in_scope_.begin(), in_scope_.end(), std::uint8_t{1}));
+}
+
+namespace {
+struct GridFrame {
+  Vec3 origin;
+  VoxelIndex dims;
+};
+GridFrame FrameAround(const std::vector<OrientedBox>& boxes, const FrontierMapConfig& config) {
+  SI_CHECK(!boxes.empty(), "a frontier map needs a box");
+  Vec3 lo = Vec3::Constant(1e300);
+  Vec3 hi = Vec3::Constant(-1e300);
+  for (const auto& box : boxes) {
+    for (const auto& c : box.Corners()) {
+      lo = lo.cwiseMin(c);
+      hi = hi.cwiseMax(c);
+    }
+  }
+  lo -= Vec3::Constant(config.margin_m);
+  hi += Vec3::Constant(config.margin_m);
+  const double s = config.voxel_size_m;
+  // Origin on a multiple of the voxel size, offset by half a voxel, so that a flat ground at z = 0
+  // falls in the middle of a voxel layer rather than on a boundary.
+  const Vec3 origin((std::floor(lo.x() / s) - 0.5) * s, (std::floor(lo.y() / s) - 0.5) * s,
+                    (std::floor(lo.z() / s) - 0.5) * s);
+  const Vec3 extent = (hi - origin) / s;
+  return {origin, VoxelIndex{static_cast<int>(std::ceil(extent.x())), static_cast<int>(std::ceil(extent.y())),
+                             static_cast<int>(std::ceil(extent.z()))}};
+}
+}  // namespace
+
+FrontierMap::FrontierMap(const std::vector<OrientedBox>& boxes, const FrontierMapConfig& config)
+    : FrontierMap(FrameAround(boxes, config).origin, FrameAround(boxes, config).dims, config.voxel_size_m) {
+  in_scope_count_ = 0;
+  for (int z = 0; z < dims_.z; ++z) {
+    for (int y = 0; y < dims_.y; ++y) {
+      for (int x = 0; x < dims_.x; ++x) {
+        const VoxelIndex v{x, y, z};
+        const Vec3 c = Center(v);
+        const bool inside = std::any_of(boxes.begin(), boxes.end(), [&](const OrientedBox& b) { return b.Contains(c); });
+        in_scope_[Index(v)] = inside ? 1 : 0;
+        in_scope_count_ += inside ? 1 : 0;
+      }
+    }
+  }
+}
+
+VoxelIndex FrontierMap::FromLinear(std::int64_t i) const {
+  const std::int64_t x = i % dims_.x;
+  const std::int64_t y = (i / dims_.x) % dims_.y;
+  const std::int64_t z = i / (static_cast<std::int64_t>(dims_.x) * dims_.y);
+  return {static_cast<int>(x), static_cast<int>(y), static_cast<int>(z)};
+}
+
+VoxelIndex FrontierMap::IndexOf(const Vec3& p_m) const {
+  const Vec3 u = ToVoxelUnits(p_m);
+  return {static_cast<int>(std::floor(u.x())), static_cast<int>(std::floor(u.y())), static_cast<int>(std::floor(u.z()))};
+}
+
+Vec3 FrontierMap::Center(const VoxelIndex& v) const {
+  return origin_m_ + voxel_size_m_ * Vec3(v.x + 0.5, v.y + 0.5, v.z + 0.5);
+}
+
+bool FrontierMap::IsFrontier(const VoxelIndex& v) const {
+  if (!InScope(v) || At(v) != VoxelState::kUnknown || dormant_[Index(v)] != 0) return false;
+  for (const auto& o : map::FaceNeighbours()) {
+    if (At(v + o) == VoxelState::kFree) return true;
+  }
+  return false;
+}
+
+void FrontierMap::UpdateFrontier(const VoxelIndex& v) {
+  if (!InBounds(v)) return;
+  if (IsFrontier(v)) {
+    frontier_.insert(Linear(v));
+  } else {
+    frontier_.erase(Linear(v));
+  }
+}
+
+void FrontierMap::UpdateAround(const VoxelIndex& v) {
+  UpdateFrontier(v);
+  for (const auto& o : map::FaceNeighbours()) UpdateFrontier(v + o);
+}
+
+bool FrontierMap::MarkFree(const VoxelIndex& v) {
+  if (!InBounds(v) || state_[Index(v)] != static_cast<std::uint8_t>(VoxelState::kUnknown)) return false;
+  state_[Index(v)] = static_cast<std::uint8_t>(VoxelState::kFree);
+  log_.push_back({Linear(v), VoxelState::kFree});
+  UpdateAround(v);
+  return true;
+}
+
+bool FrontierMap::MarkOccupied(const VoxelIndex& v) {
+  if (!InBounds(v) || state_[Index(v)] == static_cast<std::uint8_t>(VoxelState::kOccupied)) return false;
+  state_[Index(v)] = static_cast<std::uint8_t>(VoxelState::kOccupied);
+  log_.push_back({Linear(v), VoxelState::kOccupied});
+  near_occupied_[Index(v)] = static_cast<std::uint8_t>(std::min(255, near_occupied_[Index(v)] + 1));
+  for (const auto& o : map::AllNeighbours()) {
+    const VoxelIndex n = v + o;
+    if (InBounds(n)) near_occupied_[Index(n)] = static_cast<std::uint8_t>(std::min(255, near_occupied_[Index(n)] + 1));
+  }
+  UpdateAround(v);
+  return true;
+}
+
+void FrontierMap::SetDormant(const VoxelIndex& v) {
+  if (!InBounds(v)) return;
+  dormant_[Index(v)] = 1;
+  frontier_.erase(Linear(v));
+}
+
+std::vector<VoxelIndex> FrontierMap::FrontierVoxels() const {
+  std::vector<VoxelIndex> out;
+  out.reserve(frontier_.size());
+  for (const std::int64_t i : frontier_) out.push_back(FromLinear(i));
+  return out;
+}
+
+namespace {
+// Clips the segment a..b (voxel units) to the box [0, dims]; false when it misses the box.
+bool ClipToGrid(const VoxelIndex& dims, Vec3& a, Vec3& b) {
+  double t0 = 0.0;
+  double t1 = 1.0;
+  const Vec3 d = b - a;
+  const double hi[3] = {static_cast<double>(dims.x), static_cast<double>(dims.y), static_cast<double>(dims.z)};
+  for (int i = 0; i < 3; ++i) {
+    constexpr double kInside = 1e-9;
+    if (std::abs(d[i]) < 1e-15) {
+      if (a[i] < 0 || a[i] >= hi[i]) return false;
+      continue;
+    }
+    double ta = (kInside - a[i]) / d[i];
+    double tb = (hi[i] - kInside - a[i]) / d[i];
+    if (ta > tb) std::swap(ta, tb);
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+    if (t0 > t1) return false;
+  }
+  const Vec3 a0 = a;
+  a = a0 + t0 * d;
+  b = a0 + t1 * d;
+  return true;
+}
+}  // namespace
+
+int FrontierMap::CarveRay(const Vec3& from_m, const Vec3& to_m, bool hit) {
+  Vec3 a = ToVoxelUnits(from_m);
+  Vec3 b = ToVoxelUnits(to_m);
+  const VoxelIndex end{static_cast<int>(std::floor(b.x())), static_cast<int>(std::floor(b.y())),
+                       static_cast<int>(std::floor(b.z()))};
+  if (!ClipToGrid(dims_, a, b)) return 0;
+  int visited = 0;
+  WalkSegment(a, b, [&](const VoxelIndex& v) {
+    ++visited;
+    if (!InBounds(v)) return true;
+    if (hit && v == end) {
+      MarkOccupied(v);
+    } else if (At(v) == VoxelState::kOccupied) {
+      // A ray does not see through an occupied voxel it grazes; free space behind stays unknown.
+      return !hit;
+    } else {
+      MarkFree(v);
+    }
+    return true;
+  });
+  return visited;
+}
+
+void FrontierMap::IntegrateDepth(const sim::DepthImage& image, int pixel_stride) {
+  const int stride = std::max(1, pixel_stride);
+  for (int row = stride / 2; row < image.height_px; row += stride) {
+    for (int col = stride / 2; col < image.width_px; col += stride) {
+      Vec3 p;
+      if (image.PixelPoint_W(row, col, p)) {
+        CarveRay(image.origin_W_m, p, true);
+      } else {
+        const Vec3 d = image.PixelDirection_C(row, col);
+        CarveRay(image.origin_W_m, image.origin_W_m + image.R_world_cam * (d * (image.max_range_m / d.x())), false);
+      }
+    }
+  }
+}
+
+}  // namespace si::peers

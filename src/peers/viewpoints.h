@@ -1,0 +1,38 @@
+#pragma once
+// One viewpoint per frontier cluster (FUEL): candidates on rings around the cluster's centroid, kept
+// when they are in known free space away from obstacles; the one seeing the most cluster voxels within
+// the sensor's range and field of view (facing the centroid) wins.
+
+#include <optional>
+
+#include "peers/frontier_clusters.h"
+#include "peers/frontier_map.h"
+
+namespace si::peers {
+
+struct ViewpointConfig {
+  double min_distance_m = 2.0;  // candidate ring radii, from the centroid
+  double max_distance_m = 4.0;
+  int rings = 2;
+  int yaw_samples = 12;
+  double sensor_range_m = 4.5;
+  double hfov_deg = 80.0;
+  double vfov_deg = 64.0;
+  double min_altitude_m = 2.0;  // world z
+};
+
+struct Viewpoint {
+  Vec3 position_m = Vec3::Zero();
+  double yaw_rad = 0.0;          // facing the centroid
+  double pitch_down_rad = 0.0;   // gimbal pitch toward the centroid (positive looks down)
+  int coverage = 0;              // cluster voxels in range and field of view
+};
+
+// Known free, not next to an occupied voxel, above the minimum altitude. Outside the scope (the boxes)
+// unknown counts as free: nothing is mapped there.
+bool SafeVoxel(const FrontierMap& map, const VoxelIndex& v, double min_altitude_m);
+
+std::optional<Viewpoint> ChooseViewpoint(const FrontierMap& map, const FrontierCluster& cluster,
+                                         const ViewpointConfig& config);
+
+}  // namespace si::peers

@@ -1,0 +1,94 @@
+// Whole short missions of the peer strategies on the built-in towers: they take off, fly, share their
+// maps (racer-plus) and never throw; the same inputs give bit-identical results.
+
+#include <gtest/gtest.h>
+
+#include "planners/registry.h"
+#include "scenario/builtin/builtin.h"
+#include "scenario/single_box.h"
+#include "sim/mission.h"
+#include "sim/result_json.h"
+
+namespace si {
+namespace {
+
+sim::MissionResult Fly(const std::string& strategy, sim::FleetSize fleet, double time_limit_s, bool single_box) {
+  auto spec = MakeBuiltinScenario("towers");
+  EXPECT_TRUE(spec.ok());
+  auto scenario = Scenario::Build(*spec);
+  EXPECT_TRUE(scenario.ok());
+  if (single_box) scenario = WithSingleBox(**scenario);
+  EXPECT_TRUE(scenario.ok());
+  auto setup = planners::MakeStrategy(strategy, std::nullopt);
+  EXPECT_TRUE(setup.ok()) << setup.error().message;
+  sim::MissionConfig config;
+  config.strategy = strategy;
+  config.fleet = fleet;
+  config.time_limit_s = time_limit_s;
+  config.threads = 1;
+  if (setup->depth_camera) config.depth_camera = *setup->depth_camera;
+  if (setup->comm) config.comm_mode = *setup->comm;
+  auto result = sim::RunMission(**scenario, config, setup->factory);
+  EXPECT_TRUE(result.ok()) << result.error().message;
+  return *result;
+}
+
+TEST(SingleBoxTest, OneAxisAlignedBoxAroundAllTheBoxes) {
+  auto spec = MakeBuiltinScenario("towers");
+  ASSERT_TRUE(spec.ok());
+  auto scenario = Scenario::Build(*spec);
+  ASSERT_TRUE(scenario.ok());
+  auto single = WithSingleBox(**scenario, 5.0);
+  ASSERT_TRUE(single.ok()) << single.error().message;
+  ASSERT_EQ((*single)->boxes().size(), 1u);
+  const OrientedBox& box = (*single)->boxes().front();
+  EXPECT_TRUE(box.R_world_box.isApprox(Mat3::Identity()));
+  for (const auto& old : (*scenario)->boxes()) {
+    for (const auto& c : old.Corners()) EXPECT_TRUE(box.Contains(c, 1e-9));
+  }
+  for (const auto& p : (*single)->interest_points()) EXPECT_TRUE(box.Contains(p.position_m));
+}
+
+TEST(PeerMissionTest, FrontierTakesOffExploresAndScores) {
+  const auto r = Fly("frontier", sim::FleetSize{1, 0}, 60.0, true);
+  ASSERT_EQ(r.vehicles.size(), 1u);
+  EXPECT_TRUE(r.vehicles[0].planner_error.empty()) << r.vehicles[0].planner_error;
+  EXPECT_GT(r.vehicles[0].distance_m, 20.0);
+  EXPECT_EQ(r.vehicles_alive, 1u);
+}
+
+TEST(PeerMissionTest, RacerPlusSharesMapsAndCells) {
+  const auto r = Fly("racer-plus", sim::FleetSize{1, 1}, 40.0, false);
+  ASSERT_EQ(r.vehicles.size(), 2u);
+  for (const auto& v : r.vehicles) {
+    EXPECT_TRUE(v.planner_error.empty()) << v.name << ": " << v.planner_error;
+    EXPECT_GT(v.comm_bytes_sent, 1000u) << v.name;
+    EXPECT_GT(v.distance_m, 10.0) << v.name;
+  }
+  EXPECT_EQ(r.comm_mode, "unlimited");
+}
+
+TEST(PeerMissionTest, FrontierPlusIsDeterministic) {
+  const auto a = Fly("frontier-plus", sim::FleetSize{1, 0}, 30.0, true);
+  const auto b = Fly("frontier-plus", sim::FleetSize{1, 0}, 30.0, true);
+  EXPECT_EQ(sim::ResultToJson(a, "", false), sim::ResultToJson(b, "", false));
+}
+
+TEST(PeerMissionTest, PeersRequireTheirMissionSetup) {
+  auto fuel = planners::MakeStrategy("frontier", std::nullopt);
+  ASSERT_TRUE(fuel.ok());
+  ASSERT_TRUE(fuel->depth_camera.has_value());
+  EXPECT_DOUBLE_EQ(fuel->depth_camera->max_range_m, 4.5);
+  EXPECT_EQ(fuel->comm, sim::CommMode::kLineOfSight);
+  auto plus = planners::MakeStrategy("frontier-plus", std::nullopt);
+  ASSERT_TRUE(plus.ok());
+  EXPECT_DOUBLE_EQ(plus->depth_camera->max_range_m, 50.0);
+  EXPECT_EQ(plus->comm, sim::CommMode::kUnlimited);
+  auto caric = planners::MakeStrategy("caric", std::nullopt);
+  ASSERT_TRUE(caric.ok());
+  EXPECT_FALSE(caric->depth_camera.has_value());
+  EXPECT_FALSE(planners::MakeStrategy("frontier", std::filesystem::path("x.yaml")).ok());
+}
+
+}  // namespace
+}  // namespace si
