@@ -12,8 +12,12 @@ std::vector<std::string> TrialCommands(const std::vector<Trial>& trials, const s
   const std::filesystem::path dir = out_dir / "trials";
   for (const auto& t : trials) {
     std::string line = ShellQuote(binary);
-    for (const auto& a : TrialArguments(t, caric_dir, ResultPath(dir, t))) line += " " + ShellQuote(a);
-    line += " > /dev/null 2> " + ShellQuote(LogPath(dir, t).string());
+    for (const auto& a : TrialArguments(t, caric_dir, ResultPath(dir, t))) {
+      line.append(" ");
+      line.append(ShellQuote(a));
+    }
+    line.append(" > /dev/null 2> ");
+    line.append(ShellQuote(LogPath(dir, t).string()));
     commands.push_back(line);
   }
   return commands;
@@ -49,7 +53,7 @@ std::string ParallelJobs(const std::vector<Trial>& trials, const std::string& bi
   std::string s;
   const auto commands = TrialCommands(trials, binary, caric_dir, out_dir);
   for (std::size_t i = 0; i < trials.size(); ++i) {
-    s += "[ -f " + ShellQuote(ResultPath(out_dir / "trials", trials[i]).string()) + " ] || " + commands[i] + "\n";
+    s += fmt::format("[ -f {} ] || {}\n", ShellQuote(ResultPath(out_dir / "trials", trials[i]).string()), commands[i]);
   }
   return s;
 }

@@ -137,6 +137,10 @@ void FrontierExplorer::Replan(const sim::Observation& obs,
   }
   if (candidates.empty()) {
     DropTarget(false);
+    if (map_->KnownInScope() == 0) {
+      ApproachBoxes(obs);
+      return;
+    }
     done_ = true;
     return;
   }
@@ -156,7 +160,33 @@ void FrontierExplorer::Replan(const sim::Observation& obs,
   DropTarget(false);
   const FrontierCluster& cluster = clusters[first.cluster];
   target_ = Target{first.viewpoint, cluster.voxels, map_->origin_m() + map_->voxel_size_m() * cluster.centroid_vox};
+  target_since_s_ = obs.time_s;
   next_path_s_ = obs.time_s;  // plan now
+}
+
+void FrontierExplorer::ApproachBoxes(const sim::Observation& obs) {
+  const Vec3 at = obs.state.position_m;
+  std::optional<Vec3> best;
+  Vec3 best_center = Vec3::Zero();
+  for (const auto& box : *obs.boxes) {
+    const Vec3 half = box.size_m / 2;
+    const Vec3 local = box.ToBox(at).cwiseMax(-half).cwiseMin(half);
+    const Vec3 p = box.ToWorld(local);
+    if (!best || (p - at).norm() < (*best - at).norm()) {
+      best = p;
+      best_center = box.center_m;
+    }
+  }
+  // Stand off the box by half the sensor range (at most 5 m), at the takeoff altitude or above.
+  const Vec3 out = (at - *best).norm() > 1e-6 ? (at - *best).normalized() : Vec3::UnitX();
+  Vec3 goal = *best + out * std::min(5.0, config_.viewpoints.sensor_range_m / 2);
+  goal.z() = std::max(goal.z(), config_.takeoff_altitude_m);
+  const Vec3 look = best_center - goal;
+  Viewpoint vp{goal, std::atan2(look.y(), look.x()), 0.0, 0};
+  target_ = Target{vp, {}, best_center};
+  target_since_s_ = obs.time_s;
+  next_path_s_ = obs.time_s;
+  done_ = false;
 }
 
 bool FrontierExplorer::PlanPath(const sim::Observation& obs) {
@@ -200,6 +230,10 @@ sim::PlannerOutput FrontierExplorer::Act(const sim::Observation& obs,
   }
   if (target_ && dwell_since_s_ >= 0 && obs.time_s - dwell_since_s_ >= config_.dwell_s) {
     DropTarget(true);  // looked at it: what is still unknown there cannot be seen from here
+    next_replan_s_ = obs.time_s;
+  }
+  if (target_ && dwell_since_s_ < 0 && obs.time_s - target_since_s_ > config_.target_timeout_s) {
+    DropTarget(true);  // not reached in time: give it up
     next_replan_s_ = obs.time_s;
   }
   if (dwell_since_s_ < 0 && obs.time_s + 1e-9 >= next_replan_s_) Replan(obs, prefer);

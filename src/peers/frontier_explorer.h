@@ -30,6 +30,7 @@ struct FrontierPlannerConfig {
   double arrival_radius_m = 1.0;   // at the viewpoint
   double approach_radius_m = 3.0;  // from here on: position control, facing the frontier
   double dwell_s = 0.5;            // looking at the cluster before leaving it
+  double target_timeout_s = 40.0;  // a viewpoint not reached by then is given up (and its cluster dormant)
   int tour_max_viewpoints = 30;    // the tour covers the nearest ones
   int astar_max_expansions = 30000;
   double share_period_s = 1.0;     // map updates and position reports
@@ -62,6 +63,8 @@ class FrontierExplorer {
     Vec3 centroid_m = Vec3::Zero();
   };
   void Replan(const sim::Observation& obs, const std::function<bool(const FrontierCluster&)>& prefer);
+  // Nothing of the boxes seen yet: the nearest point of the nearest box, to look into it from there.
+  void ApproachBoxes(const sim::Observation& obs);
   bool PlanPath(const sim::Observation& obs);
   void DropTarget(bool make_dormant);
   sim::PlannerOutput Hold(const Vec3& at_m, double yaw_rad) const;
@@ -84,6 +87,7 @@ class FrontierExplorer {
   double hold_yaw_rad_ = 0.0;
   std::optional<Target> target_;
   double dwell_since_s_ = -1.0;
+  double target_since_s_ = 0.0;
   std::vector<Vec3> path_;
   std::size_t path_index_ = 0;
   std::map<std::vector<VoxelIndex>, std::optional<Viewpoint>> viewpoint_cache_;

@@ -107,6 +107,7 @@ void FrontierMap::UpdateAround(const VoxelIndex& v) {
 bool FrontierMap::MarkFree(const VoxelIndex& v) {
   if (!InBounds(v) || state_[Index(v)] != static_cast<std::uint8_t>(VoxelState::kUnknown)) return false;
   state_[Index(v)] = static_cast<std::uint8_t>(VoxelState::kFree);
+  known_in_scope_ += in_scope_[Index(v)];
   log_.push_back({Linear(v), VoxelState::kFree});
   UpdateAround(v);
   return true;
@@ -114,6 +115,7 @@ bool FrontierMap::MarkFree(const VoxelIndex& v) {
 
 bool FrontierMap::MarkOccupied(const VoxelIndex& v) {
   if (!InBounds(v) || state_[Index(v)] == static_cast<std::uint8_t>(VoxelState::kOccupied)) return false;
+  if (state_[Index(v)] == static_cast<std::uint8_t>(VoxelState::kUnknown)) known_in_scope_ += in_scope_[Index(v)];
   state_[Index(v)] = static_cast<std::uint8_t>(VoxelState::kOccupied);
   log_.push_back({Linear(v), VoxelState::kOccupied});
   near_occupied_[Index(v)] = static_cast<std::uint8_t>(std::min(255, near_occupied_[Index(v)] + 1));

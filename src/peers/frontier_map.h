@@ -80,6 +80,8 @@ class FrontierMap {
   // Every change this map made, in order (own sensing and received updates alike).
   [[nodiscard]] const std::vector<MapChange>& log() const { return log_; }
   [[nodiscard]] std::size_t InScopeCount() const { return in_scope_count_; }
+  // In-scope voxels known (free or occupied).
+  [[nodiscard]] std::size_t KnownInScope() const { return known_in_scope_; }
 
  private:
   [[nodiscard]] std::size_t Index(const VoxelIndex& v) const { return static_cast<std::size_t>(Linear(v)); }
@@ -96,6 +98,7 @@ class FrontierMap {
   std::set<std::int64_t> frontier_;
   std::vector<MapChange> log_;
   std::size_t in_scope_count_ = 0;
+  std::size_t known_in_scope_ = 0;
 };
 
 }  // namespace si::peers

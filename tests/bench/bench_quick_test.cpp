@@ -119,7 +119,7 @@ TEST(BenchQuickTest, EmitsSlurmAndParallelWithoutRunning) {
 TEST(BenchQuickTest, BadInputIsOneLineAndExitCode2) {
   testing::TempDir dir;
   const auto bad = dir.Write("bad.yaml", "name: x\nexperiments:\n  - name: a\n    scenario: towers\n    strategies: [caric]\n    oops: 1\n");
-  for (const std::string args : {std::string("bench"), std::string("bench --suite nosuch"),
+  for (const std::string& args : {std::string("bench"), std::string("bench --suite nosuch"),
                                  std::string("bench --suite quick --jobs 0"), std::string("bench --suite quick --emit pbs"),
                                  std::string("bench --suite quick --seeds -1"), "bench --suite " + bad.string(),
                                  "bench collect " + dir.path().string(), std::string("bench collect /nonexistent")}) {

@@ -29,7 +29,7 @@ TEST(FrontierMapTest, FrontierIsUnknownInScopeNextToFree) {
   EXPECT_EQ(map.FrontierVoxels(), after);
   // Dormant voxels leave the frontier for good.
   map.SetDormant({0, 0, 0});
-  EXPECT_EQ(map.FrontierVoxels(), std::vector<VoxelIndex>{VoxelIndex{0, 1, 0}});
+  EXPECT_EQ(map.FrontierVoxels(), (std::vector<VoxelIndex>{VoxelIndex{0, 1, 0}}));
   map.MarkFree({0, 1, 0});
   EXPECT_FALSE(map.IsFrontier({0, 0, 0}));
 }
