@@ -58,7 +58,8 @@ FrontierMap::FrontierMap(const std::vector<OrientedBox>& boxes, const FrontierMa
       for (int x = 0; x < dims_.x; ++x) {
         const VoxelIndex v{x, y, z};
         const Vec3 c = Center(v);
-        const bool inside = std::any_of(boxes.begin(), boxes.end(), [&](const OrientedBox& b) { return b.Contains(c); });
+        const bool inside = c.z() >= config.min_scope_z_m &&
+                            std::any_of(boxes.begin(), boxes.end(), [&](const OrientedBox& b) { return b.Contains(c); });
         in_scope_[Index(v)] = inside ? 1 : 0;
         in_scope_count_ += inside ? 1 : 0;
       }

@@ -26,6 +26,9 @@ enum class VoxelState : std::uint8_t { kUnknown = 0, kFree = 1, kOccupied = 2 };
 struct FrontierMapConfig {
   double voxel_size_m = 1.0;
   double margin_m = 15.0;  // grid beyond the boxes' bounds on every side
+  // Voxels whose centre is lower are never in scope: the ground (z = 0 in CARIC's worlds, where every
+  // vehicle starts) would otherwise be an endless frontier under the boxes that reach into it.
+  double min_scope_z_m = 1.0;
 };
 
 struct MapChange {

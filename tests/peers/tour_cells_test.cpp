@@ -16,15 +16,16 @@ TEST(TourTest, GreedyTakesTheNearestNext) {
 
 TEST(TourTest, TwoOptImprovesOnGreedy) {
   // Start at the origin; points at x = 1, -2, 4, -8 (hand-worked). Greedy: 1, -2, 4, -8 = 1 + 3 + 6 + 12 = 22.
-  // Best open path: 1, 4, -2, -8 = 1 + 3 + 6 + 6 = 16; or -2, -8, 1, 4? = 2 + 6 + 9 + 3 = 20. 2-opt finds 16.
+  // Best open paths: 1, 4, -2, -8 = 1 + 3 + 6 + 6 = 16 and 4, 1, -2, -8 = 4 + 3 + 3 + 6 = 16 (a tie);
+  // -2, -8, 1, 4 = 2 + 6 + 9 + 3 = 20. 2-opt reaches 16.
   const std::vector<Vec3> points = {Vec3(1, 0, 0), Vec3(-2, 0, 0), Vec3(4, 0, 0), Vec3(-8, 0, 0)};
   const auto greedy = GreedyTour(Vec3::Zero(), points);
   EXPECT_EQ(greedy, (std::vector<int>{0, 1, 2, 3}));
   EXPECT_DOUBLE_EQ(TourLength(Vec3::Zero(), points, greedy), 22.0);
   const auto better = TwoOpt(Vec3::Zero(), points, greedy);
   EXPECT_LT(TourLength(Vec3::Zero(), points, better), 22.0);
-  EXPECT_DOUBLE_EQ(TourLength(Vec3::Zero(), points, better), 16.0);  // the optimum 1, 4, -2, -8
-  EXPECT_EQ(better, (std::vector<int>{0, 2, 1, 3}));
+  EXPECT_DOUBLE_EQ(TourLength(Vec3::Zero(), points, better), 16.0);  // the optimum
+  EXPECT_EQ(better.back(), 3);  // both optima end at -8
 }
 
 TEST(TourTest, TwoOptNeverLengthensATour) {
