@@ -58,12 +58,15 @@ void FrontierExplorer::Sense(const sim::Observation& obs, std::vector<sim::Messa
   for (const auto& image : obs.depth_images) map_->IntegrateDepth(image, config_.depth_pixel_stride);
   own_changes_.insert(own_changes_.end(), map_->log().begin() + static_cast<std::ptrdiff_t>(before), map_->log().end());
 
+  if (obs.time_s + 1e-9 >= next_position_s_) {
+    next_position_s_ = obs.time_s + config_.position_period_s;
+    sim::Message position;
+    position.to = sim::kBroadcast;
+    position.payload = sim::PositionReport{obs.state.position_m, obs.state.velocity_mps, obs.state.yaw_rad};
+    outbox.push_back(std::move(position));
+  }
   if (obs.time_s + 1e-9 < next_share_s_) return;
   next_share_s_ = obs.time_s + config_.share_period_s;
-  sim::Message position;
-  position.to = sim::kBroadcast;
-  position.payload = sim::PositionReport{obs.state.position_m, obs.state.velocity_mps, obs.state.yaw_rad};
-  outbox.push_back(std::move(position));
   for (const auto& [peer, heard_s] : peer_heard_s_) {
     if (obs.time_s - heard_s > 2.5 * config_.share_period_s) continue;  // out of reach: keep for later
     std::size_t& sent = sent_[peer];
@@ -80,6 +83,19 @@ void FrontierExplorer::Sense(const sim::Observation& obs, std::vector<sim::Messa
     m.payload = std::move(delta);
     outbox.push_back(std::move(m));
   }
+}
+
+Vec3 FrontierExplorer::Separation(const sim::Observation& obs) const {
+  Vec3 push = Vec3::Zero();
+  for (const auto& [peer, p] : peer_positions_) {
+    const auto heard = peer_heard_s_.find(peer);
+    if (heard == peer_heard_s_.end() || obs.time_s - heard->second > 1.0) continue;
+    const Vec3 away = obs.state.position_m - p;
+    const double d = away.norm();
+    if (d >= config_.separation_m || d < 1e-6) continue;
+    push += away / d * config_.cruise_speed_mps * 1.5 * (config_.separation_m - d) / config_.separation_m;
+  }
+  return push;
 }
 
 sim::PlannerOutput FrontierExplorer::Hold(const Vec3& at_m, double yaw_rad) const {
@@ -223,8 +239,18 @@ sim::PlannerOutput FrontierExplorer::Act(const sim::Observation& obs,
   const Vec3 at = obs.state.position_m;
   if (!map_) return Hold(at, obs.state.yaw_rad);
   if (!airborne_) {
-    if (!hold_m_) hold_m_ = Vec3(at.x(), at.y(), config_.takeoff_altitude_m + 0.5);
-    if (at.z() < config_.takeoff_altitude_m) return Hold(*hold_m_, obs.state.yaw_rad);
+    if (!hold_m_) {
+      int index = 0;
+      if (obs.roster != nullptr) {
+        for (const auto& entry : *obs.roster) {
+          if (entry.name == name_) break;
+          if (entry.role != sim::NodeRole::kGcs) ++index;
+        }
+      }
+      takeoff_altitude_m_ = config_.takeoff_altitude_m + config_.takeoff_stagger_m * index;
+      hold_m_ = Vec3(at.x(), at.y(), takeoff_altitude_m_ + 0.5);
+    }
+    if (at.z() < takeoff_altitude_m_) return Hold(*hold_m_, obs.state.yaw_rad);
     airborne_ = true;
     hold_m_.reset();
   }
@@ -280,6 +306,13 @@ sim::PlannerOutput FrontierExplorer::Act(const sim::Observation& obs,
       else s.yaw_rad = obs.state.yaw_rad;
       g.pitch = std::atan2(-d.z(), d.head<2>().norm());
     }
+  }
+  const Vec3 push = Separation(obs);
+  if (push.squaredNorm() > 0) {  // a peer too near: velocity mode, away from it
+    const Vec3 along = s.position_m.norm() > 0.01 ? Vec3(s.position_m - at) : Vec3(s.velocity_mps);
+    const Vec3 v = (along.norm() > 1e-6 ? Vec3(along.normalized() * 0.5 * config_.cruise_speed_mps) : Vec3::Zero()) + push;
+    s.position_m = Vec3::Zero();
+    s.velocity_mps = v.norm() > 1e-3 ? v : push;
   }
   out.setpoint = s;
   out.gimbal = g;

@@ -33,7 +33,10 @@ struct FrontierPlannerConfig {
   double target_timeout_s = 40.0;  // a viewpoint not reached by then is given up (and its cluster dormant)
   int tour_max_viewpoints = 30;    // the tour covers the nearest ones
   int astar_max_expansions = 30000;
-  double share_period_s = 1.0;     // map updates and position reports
+  double share_period_s = 1.0;     // map updates
+  double position_period_s = 0.2;  // position reports (collision avoidance between vehicles)
+  double separation_m = 4.0;       // closer peers push this vehicle away
+  double takeoff_stagger_m = 1.5;  // the i-th vehicle of the roster climbs i x this higher first
   std::size_t max_voxels_per_message = 20000;
 };
 
@@ -68,6 +71,8 @@ class FrontierExplorer {
   bool PlanPath(const sim::Observation& obs);
   void DropTarget(bool make_dormant);
   sim::PlannerOutput Hold(const Vec3& at_m, double yaw_rad) const;
+  // Velocity away from peers nearer than separation_m (zero when none is).
+  [[nodiscard]] Vec3 Separation(const sim::Observation& obs) const;
 
   FrontierPlannerConfig config_;
   std::string name_;
@@ -79,6 +84,8 @@ class FrontierExplorer {
   std::map<std::string, Vec3> peer_positions_;
   std::map<std::string, double> peer_heard_s_;
   double next_share_s_ = 0.0;
+  double next_position_s_ = 0.0;
+  double takeoff_altitude_m_ = 0.0;
   double next_replan_s_ = 0.0;
   double next_path_s_ = 0.0;
   bool airborne_ = false;
