@@ -58,9 +58,10 @@ int Report(const std::vector<bench::Trial>& trials, const std::filesystem::path&
     failed += o.status == bench::TrialStatus::kFailed;
   }
   std::cout << bench::ComparisonMarkdown(bench::Curves(outcomes));
-  std::cout << fmt::format("{} trials: {} ok, {} failed, {} missing; wrote {}/trials.jsonl, summary.csv, "
-                           "comparison.md and the SVG plots\n",
-                           outcomes.size(), ok, failed, outcomes.size() - ok - failed, out.string());
+  std::cout << fmt::format(
+      "{} trials: {} ok, {} failed, {} missing; wrote {}/trials.jsonl, summary.csv, "
+      "comparison.md and the SVG plots\n",
+      outcomes.size(), ok, failed, outcomes.size() - ok - failed, out.string());
   for (const auto& o : outcomes) {
     if (o.status == bench::TrialStatus::kFailed) std::cout << "  failed: " << o.trial.id << ": " << o.error << "\n";
   }
@@ -123,7 +124,8 @@ void AddBenchCommand(CLI::App& app, std::function<int()>& action) {
   bench->add_option("--suite", args->suite, "built-in suite (paper, quick) or a suite YAML file");
   bench->add_option("--jobs", args->jobs, "trials at a time (default: the number of cores)")->check(CLI::Range(1, 256));
   bench->add_option("--out", args->out_dir, "output folder (default out/bench-SUITE)");
-  bench->add_option("--seeds", args->seeds, "seeds per configuration (default: the suite's)")->check(CLI::Range(1, 1000));
+  bench->add_option("--seeds", args->seeds, "seeds per configuration (default: the suite's)")
+      ->check(CLI::Range(1, 1000));
   bench->add_option("--caric", args->caric_dir, "run on a caric_mission checkout's scenarios")
       ->check(CLI::ExistingDirectory);
   bench->add_option("--emit", args->emit, "write a job script instead of running: slurm or parallel")

@@ -123,8 +123,9 @@ RunnerCounts RunTrials(const std::vector<bench::Trial>& trials, const std::strin
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && bench::HasResult(dir, t)) {
       // ok
     } else {
-      std::string why = WIFEXITED(status) ? fmt::format("exit code {}", WEXITSTATUS(status))
-                                          : fmt::format("killed by signal {}", WIFSIGNALED(status) ? WTERMSIG(status) : 0);
+      std::string why = WIFEXITED(status)
+                            ? fmt::format("exit code {}", WEXITSTATUS(status))
+                            : fmt::format("killed by signal {}", WIFSIGNALED(status) ? WTERMSIG(status) : 0);
       const std::string last = LastLine(bench::LogPath(dir, t));
       if (!last.empty()) why += ": " + last;
       fail(t, why);

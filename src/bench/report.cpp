@@ -58,8 +58,10 @@ std::vector<Curve> Curves(const std::vector<TrialOutcome>& outcomes) {
       c.label = label;
       curves.push_back(c);
     }
-    if (o.status == TrialStatus::kOk) members[key].push_back(&o);
-    else members[key];
+    if (o.status == TrialStatus::kOk)
+      members[key].push_back(&o);
+    else
+      members[key];
   }
   for (auto& c : curves) {
     const auto& list = members[{c.experiment, c.label}];
@@ -121,9 +123,9 @@ std::string ComparisonMarkdown(const std::vector<Curve>& curves) {
       "|---|---|---|---|---|---|---|\n";
   for (const auto& c : curves) {
     auto t = [](const std::optional<double>& v) { return v ? fmt::format("{:.0f} s", *v) : std::string("never"); };
-    out += fmt::format("| {} | {} | {} | {:.1f} | {:.1f}% | {} | {} |\n", c.experiment, c.label, c.trials,
-                       c.final_score, c.max_score > 0 ? 100.0 * c.final_score / c.max_score : 0.0, t(c.t50_s),
-                       t(c.t80_s));
+    out +=
+        fmt::format("| {} | {} | {} | {:.1f} | {:.1f}% | {} | {} |\n", c.experiment, c.label, c.trials, c.final_score,
+                    c.max_score > 0 ? 100.0 * c.final_score / c.max_score : 0.0, t(c.t50_s), t(c.t80_s));
   }
   return out;
 }

@@ -55,7 +55,8 @@ std::vector<std::string> StringList(StrictYamlMap& map, const std::string& key, 
   YAML::Node node = required ? map.Required(key) : map.Optional(key);
   std::vector<std::string> out;
   if (!node) return out;
-  if (!node.IsSequence() || node.size() == 0) throw map.Fail(node, "key '" + map.Join(key) + "': expected a non-empty list");
+  if (!node.IsSequence() || node.size() == 0)
+    throw map.Fail(node, "key '" + map.Join(key) + "': expected a non-empty list");
   for (const auto& item : node) {
     if (!item.IsScalar()) throw map.Fail(item, "key '" + map.Join(key) + "': expected names");
     out.push_back(item.Scalar());
@@ -84,7 +85,8 @@ Status ValidateSuite(const Suite& suite, const std::string& source) {
     if (e.fleets.empty() || e.strategies.empty()) return Error{where + ": needs fleets and strategies"};
     for (const auto& f : e.fleets) {
       if (f.empty()) continue;
-      if (auto parsed = sim::ParseFleet(f); !parsed) return Error{where + ": fleet '" + f + "': " + parsed.error().message};
+      if (auto parsed = sim::ParseFleet(f); !parsed)
+        return Error{where + ": fleet '" + f + "': " + parsed.error().message};
     }
     for (const auto& s : e.strategies) {
       const auto& known = planners::StrategyNames();

@@ -27,9 +27,15 @@ std::filesystem::path LogPath(const std::filesystem::path& dir, const Trial& t) 
 namespace {
 
 nlohmann::json TrialJson(const Trial& t) {
-  return {{"index", t.index},       {"id", t.id},       {"experiment", t.experiment},
-          {"scenario", t.scenario}, {"single_box", t.single_box}, {"fleet", t.fleet},
-          {"strategy", t.strategy}, {"seed", t.seed},   {"time_limit_s", t.time_limit_s}};
+  return {{"index", t.index},
+          {"id", t.id},
+          {"experiment", t.experiment},
+          {"scenario", t.scenario},
+          {"single_box", t.single_box},
+          {"fleet", t.fleet},
+          {"strategy", t.strategy},
+          {"seed", t.seed},
+          {"time_limit_s", t.time_limit_s}};
 }
 
 bool ParseResult(const std::string& text, TrialOutcome& o) {
@@ -86,7 +92,7 @@ TrialOutcome ReadOutcome(const std::filesystem::path& dir, const Trial& trial) {
     o.status = TrialStatus::kFailed;
     const auto j = text ? nlohmann::json::parse(*text, nullptr, false) : nlohmann::json();
     o.error = j.is_object() && j.contains("error") && j["error"].is_string() ? j["error"].get<std::string>()
-                                                                              : "unreadable failure record";
+                                                                             : "unreadable failure record";
     o.json = FailureJson(trial, o.error);
     return o;
   }

@@ -18,8 +18,8 @@ const char* TrialStatusName(TrialStatus status);
 struct TrialOutcome {
   Trial trial;
   TrialStatus status = TrialStatus::kMissing;
-  std::string error;     // failed: why
-  std::string json;      // ok: the result object as one line; failed / missing: a status object
+  std::string error;  // failed: why
+  std::string json;   // ok: the result object as one line; failed / missing: a status object
   double score = 0.0;
   double max_score = 0.0;
   double time_limit_s = 0.0;

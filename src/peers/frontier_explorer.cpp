@@ -120,8 +120,7 @@ void FrontierExplorer::DropTarget(bool make_dormant) {
   dwell_since_s_ = -1.0;
 }
 
-void FrontierExplorer::Replan(const sim::Observation& obs,
-                              const std::function<bool(const FrontierCluster&)>& prefer) {
+void FrontierExplorer::Replan(const sim::Observation& obs, const std::function<bool(const FrontierCluster&)>& prefer) {
   next_replan_s_ = obs.time_s + config_.replan_period_s;
   std::vector<FrontierCluster> clusters = ClusterFrontier(map_->FrontierVoxels(), config_.clusters);
   std::map<std::vector<VoxelIndex>, std::optional<Viewpoint>> cache;
@@ -147,7 +146,8 @@ void FrontierExplorer::Replan(const sim::Observation& obs,
     candidates.push_back({*vp, i, !prefer || prefer(clusters[i])});
   }
   viewpoint_cache_ = std::move(cache);
-  const bool any_preferred = std::any_of(candidates.begin(), candidates.end(), [](const Candidate& c) { return c.preferred; });
+  const bool any_preferred =
+      std::any_of(candidates.begin(), candidates.end(), [](const Candidate& c) { return c.preferred; });
   if (any_preferred) {
     std::erase_if(candidates, [](const Candidate& c) { return !c.preferred; });
   }
@@ -302,15 +302,18 @@ sim::PlannerOutput FrontierExplorer::Act(const sim::Observation& obs,
       s.position_m = carrot;
     } else {
       s.velocity_mps = d / n * config_.cruise_speed_mps;  // position term off: velocity mode
-      if (d.head<2>().norm() > 0.3) s.yaw_rad = std::atan2(d.y(), d.x());
-      else s.yaw_rad = obs.state.yaw_rad;
+      if (d.head<2>().norm() > 0.3)
+        s.yaw_rad = std::atan2(d.y(), d.x());
+      else
+        s.yaw_rad = obs.state.yaw_rad;
       g.pitch = std::atan2(-d.z(), d.head<2>().norm());
     }
   }
   const Vec3 push = Separation(obs);
   if (push.squaredNorm() > 0) {  // a peer too near: velocity mode, away from it
     const Vec3 along = s.position_m.norm() > 0.01 ? Vec3(s.position_m - at) : Vec3(s.velocity_mps);
-    const Vec3 v = (along.norm() > 1e-6 ? Vec3(along.normalized() * 0.5 * config_.cruise_speed_mps) : Vec3::Zero()) + push;
+    const Vec3 v =
+        (along.norm() > 1e-6 ? Vec3(along.normalized() * 0.5 * config_.cruise_speed_mps) : Vec3::Zero()) + push;
     s.position_m = Vec3::Zero();
     s.velocity_mps = v.norm() > 1e-3 ? v : push;
   }

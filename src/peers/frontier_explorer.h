@@ -23,7 +23,7 @@ struct FrontierPlannerConfig {
   FrontierMapConfig map;
   ClusterConfig clusters;
   ViewpointConfig viewpoints;
-  int depth_pixel_stride = 1;      // integrate every n-th pixel of every n-th row
+  int depth_pixel_stride = 1;  // integrate every n-th pixel of every n-th row
   double cruise_speed_mps = 2.0;
   double takeoff_altitude_m = 3.0;
   double replan_period_s = 1.0;    // clusters, viewpoints and tour
@@ -78,8 +78,8 @@ class FrontierExplorer {
   std::string name_;
   std::unique_ptr<FrontierMap> map_;
   search::AStarConfig astar_;
-  std::size_t own_log_begin_ = 0;           // map log entries before this one were shared or received
-  std::vector<MapChange> own_changes_;      // this vehicle's own sensing, in order
+  std::size_t own_log_begin_ = 0;            // map log entries before this one were shared or received
+  std::vector<MapChange> own_changes_;       // this vehicle's own sensing, in order
   std::map<std::string, std::size_t> sent_;  // per peer: own_changes_ already sent
   std::map<std::string, Vec3> peer_positions_;
   std::map<std::string, double> peer_heard_s_;

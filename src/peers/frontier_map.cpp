@@ -58,8 +58,9 @@ FrontierMap::FrontierMap(const std::vector<OrientedBox>& boxes, const FrontierMa
       for (int x = 0; x < dims_.x; ++x) {
         const VoxelIndex v{x, y, z};
         const Vec3 c = Center(v);
-        const bool inside = c.z() >= config.min_scope_z_m &&
-                            std::any_of(boxes.begin(), boxes.end(), [&](const OrientedBox& b) { return b.Contains(c); });
+        const bool inside =
+            c.z() >= config.min_scope_z_m &&
+            std::any_of(boxes.begin(), boxes.end(), [&](const OrientedBox& b) { return b.Contains(c); });
         in_scope_[Index(v)] = inside ? 1 : 0;
         in_scope_count_ += inside ? 1 : 0;
       }
@@ -76,7 +77,8 @@ VoxelIndex FrontierMap::FromLinear(std::int64_t i) const {
 
 VoxelIndex FrontierMap::IndexOf(const Vec3& p_m) const {
   const Vec3 u = ToVoxelUnits(p_m);
-  return {static_cast<int>(std::floor(u.x())), static_cast<int>(std::floor(u.y())), static_cast<int>(std::floor(u.z()))};
+  return {static_cast<int>(std::floor(u.x())), static_cast<int>(std::floor(u.y())),
+          static_cast<int>(std::floor(u.z()))};
 }
 
 Vec3 FrontierMap::Center(const VoxelIndex& v) const {

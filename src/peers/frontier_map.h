@@ -41,7 +41,8 @@ class FrontierMap {
   // The grid around `boxes` (at least one).
   FrontierMap(const std::vector<OrientedBox>& boxes, const FrontierMapConfig& config);
   // A bare grid (tests): origin, size in voxels; every voxel in scope unless `in_scope` is given.
-  FrontierMap(const Vec3& origin_m, const VoxelIndex& dims, double voxel_size_m, std::vector<std::uint8_t> in_scope = {});
+  FrontierMap(const Vec3& origin_m, const VoxelIndex& dims, double voxel_size_m,
+              std::vector<std::uint8_t> in_scope = {});
 
   [[nodiscard]] const VoxelIndex& dims() const { return dims_; }
   [[nodiscard]] double voxel_size_m() const { return voxel_size_m_; }

@@ -103,7 +103,8 @@ Ownership::Ownership(const std::vector<std::uint16_t>& owners) {
 bool Ownership::Merge(const sim::CellClaim& claim) {
   if (claim.cell >= claims_.size()) return false;
   sim::CellClaim& current = claims_[claim.cell];
-  const bool wins = claim.stamp > current.stamp || (claim.stamp == current.stamp && claim.initiator > current.initiator);
+  const bool wins =
+      claim.stamp > current.stamp || (claim.stamp == current.stamp && claim.initiator > current.initiator);
   if (!wins) return false;
   current = claim;
   max_stamp_ = std::max(max_stamp_, claim.stamp);

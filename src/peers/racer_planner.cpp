@@ -69,7 +69,8 @@ sim::PlannerOutput RacerPlanner::Tick(const sim::Observation& obs) {
   if (obs.time_s + 1e-9 >= next_rebalance_s_) Rebalance(obs, outbox);
   sim::PlannerOutput out = explorer_.Act(obs, [&](const FrontierCluster& cluster) {
     const Vec3 c = cluster.centroid_vox;
-    const int cell = cells_->CellOf(VoxelIndex{static_cast<int>(c.x()), static_cast<int>(c.y()), static_cast<int>(c.z())});
+    const int cell =
+        cells_->CellOf(VoxelIndex{static_cast<int>(c.x()), static_cast<int>(c.y()), static_cast<int>(c.z())});
     const int cell_of_first = cell >= 0 ? cell : cells_->CellOf(cluster.voxels.front());
     return cell_of_first >= 0 && ownership_.Owner(static_cast<std::size_t>(cell_of_first)) == self_;
   });

@@ -15,6 +15,7 @@ double TourLength(const Vec3& start, const std::vector<Vec3>& points, const std:
 std::vector<int> GreedyTour(const Vec3& start, const std::vector<Vec3>& points);
 // 2-opt on an open path with a fixed start: reverses segments while that shortens the tour (first
 // improvement, at most max_passes passes). Never returns a longer tour.
-std::vector<int> TwoOpt(const Vec3& start, const std::vector<Vec3>& points, std::vector<int> order, int max_passes = 20);
+std::vector<int> TwoOpt(const Vec3& start, const std::vector<Vec3>& points, std::vector<int> order,
+                        int max_passes = 20);
 
 }  // namespace si::peers

@@ -23,9 +23,9 @@ struct ViewpointConfig {
 
 struct Viewpoint {
   Vec3 position_m = Vec3::Zero();
-  double yaw_rad = 0.0;          // facing the centroid
-  double pitch_down_rad = 0.0;   // gimbal pitch toward the centroid (positive looks down)
-  int coverage = 0;              // cluster voxels in range and field of view
+  double yaw_rad = 0.0;         // facing the centroid
+  double pitch_down_rad = 0.0;  // gimbal pitch toward the centroid (positive looks down)
+  int coverage = 0;             // cluster voxels in range and field of view
 };
 
 // Known free, not next to an occupied voxel, above the minimum altitude. Outside the scope (the boxes)

@@ -14,9 +14,8 @@
 namespace si::planners {
 
 const std::vector<std::string>& StrategyNames() {
-  static const std::vector<std::string> names = {"waypoints",     "hover",         "caric",
-                                                  "caric-reference", "frontier",   "frontier-plus",
-                                                  "racer-plus"};
+  static const std::vector<std::string> names = {"waypoints", "hover",         "caric",     "caric-reference",
+                                                 "frontier",  "frontier-plus", "racer-plus"};
   return names;
 }
 

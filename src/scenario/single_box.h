@@ -13,7 +13,6 @@ namespace si {
 
 constexpr double kSingleBoxMargin_m = 5.0;
 
-Expected<std::shared_ptr<const Scenario>> WithSingleBox(const Scenario& scenario,
-                                                        double margin_m = kSingleBoxMargin_m);
+Expected<std::shared_ptr<const Scenario>> WithSingleBox(const Scenario& scenario, double margin_m = kSingleBoxMargin_m);
 
 }  // namespace si

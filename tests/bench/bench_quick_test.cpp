@@ -61,8 +61,8 @@ TEST(BenchQuickTest, RunsEveryTrialAndWritesTheReport) {
   std::vector<nlohmann::json> results;
   while (std::getline(lines, line)) results.push_back(nlohmann::json::parse(line));
   ASSERT_EQ(results.size(), 7u);  // 3 single-UAV + 2 multi-UAV + 2 ablation
-  const std::vector<std::string> strategies = {"caric", "frontier", "frontier-plus", "caric", "racer-plus", "caric",
-                                               "caric"};
+  const std::vector<std::string> strategies = {"caric",      "frontier", "frontier-plus", "caric",
+                                               "racer-plus", "caric",    "caric"};
   for (std::size_t i = 0; i < results.size(); ++i) {
     const auto& r = results[i];
     ASSERT_TRUE(r.contains("score")) << "trial " << i << " did not finish: " << r.dump();
@@ -118,11 +118,13 @@ TEST(BenchQuickTest, EmitsSlurmAndParallelWithoutRunning) {
 
 TEST(BenchQuickTest, BadInputIsOneLineAndExitCode2) {
   testing::TempDir dir;
-  const auto bad = dir.Write("bad.yaml", "name: x\nexperiments:\n  - name: a\n    scenario: towers\n    strategies: [caric]\n    oops: 1\n");
-  for (const std::string& args : {std::string("bench"), std::string("bench --suite nosuch"),
-                                 std::string("bench --suite quick --jobs 0"), std::string("bench --suite quick --emit pbs"),
-                                 std::string("bench --suite quick --seeds -1"), "bench --suite " + bad.string(),
-                                 "bench collect " + dir.path().string(), std::string("bench collect /nonexistent")}) {
+  const auto bad = dir.Write(
+      "bad.yaml", "name: x\nexperiments:\n  - name: a\n    scenario: towers\n    strategies: [caric]\n    oops: 1\n");
+  for (const std::string& args :
+       {std::string("bench"), std::string("bench --suite nosuch"), std::string("bench --suite quick --jobs 0"),
+        std::string("bench --suite quick --emit pbs"), std::string("bench --suite quick --seeds -1"),
+        "bench --suite " + bad.string(), "bench collect " + dir.path().string(),
+        std::string("bench collect /nonexistent")}) {
     const CliRun run = RunCli(args);
     EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.out;
     EXPECT_EQ(Count(run.out, "\n"), 1u) << args << "\n" << run.out;

@@ -1,10 +1,11 @@
 // Outcomes, curves (time to 50% / 80% of the best), the CSV and the SVG plots, on hand-made results.
 
+#include "bench/report.h"
+
 #include <gtest/gtest.h>
 
 #include <fstream>
 
-#include "bench/report.h"
 #include "bench/svg_plot.h"
 #include "bench/trial_result.h"
 #include "core/file.h"

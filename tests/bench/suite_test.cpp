@@ -1,9 +1,10 @@
 // Suites: the built-ins, strict YAML files, the trial matrix and the per-trial command.
 
+#include "bench/suite.h"
+
 #include <gtest/gtest.h>
 
 #include "bench/emit.h"
-#include "bench/suite.h"
 #include "test_util.h"
 
 namespace si::bench {
@@ -47,10 +48,9 @@ TEST(SuiteTest, TrialArgumentsAreARunJsonCommand) {
   t.seed = 3;
   t.time_limit_s = 900;
   const auto args = TrialArguments(t, "", "/x/t.json");
-  const std::vector<std::string> expected = {"run",      "--json",       "--quiet",  "--threads", "1",
-                                             "--scenario", "towers",     "--single-box", "--fleet", "1E0P",
-                                             "--strategy", "frontier",   "--seed",   "3",         "--time-limit",
-                                             "900",      "--result-file", "/x/t.json"};
+  const std::vector<std::string> expected = {
+      "run",  "--json",     "--quiet",  "--threads", "1", "--scenario",   "towers", "--single-box",  "--fleet",
+      "1E0P", "--strategy", "frontier", "--seed",    "3", "--time-limit", "900",    "--result-file", "/x/t.json"};
   EXPECT_EQ(args, expected);
   EXPECT_EQ(ShellQuote("a b'c"), "'a b'\\''c'");
   EXPECT_EQ(ShellQuote("plain/path-1.json"), "plain/path-1.json");
@@ -73,9 +73,11 @@ TEST(SuiteTest, SuiteFileIsReadStrictly) {
     const char* message;
   };
   const Case cases[] = {
-      {"name: m\nexperiments:\n  - name: a\n    scenario: towers\n    strategies: [caric]\n    colour: red\n", "colour"},
+      {"name: m\nexperiments:\n  - name: a\n    scenario: towers\n    strategies: [caric]\n    colour: red\n",
+       "colour"},
       {"name: m\nexperiments:\n  - name: a\n    scenario: towers\n    strategies: [nope]\n", "unknown strategy 'nope'"},
-      {"name: m\nexperiments:\n  - name: a\n    scenario: towers\n    fleets: [3X]\n    strategies: [caric]\n", "fleet"},
+      {"name: m\nexperiments:\n  - name: a\n    scenario: towers\n    fleets: [3X]\n    strategies: [caric]\n",
+       "fleet"},
       {"name: m\nseeds: 0\nexperiments: []\n", "seeds"},
       {"name: m\nexperiments:\n  - name: a b\n    scenario: towers\n    strategies: [caric]\n", "name"},
       {"experiments: []\n", "name"},

@@ -1,6 +1,8 @@
 // The DDA ray walk and the map's free-space carving against a brute-force walk: every voxel whose cube
 // the segment intersects (slab test), on random segments.
 
+#include "peers/ray_walk.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -9,7 +11,6 @@
 #include <set>
 
 #include "peers/frontier_map.h"
-#include "peers/ray_walk.h"
 
 namespace si::peers {
 namespace {
@@ -88,8 +89,8 @@ TEST(FrontierMapTest, CarveMatchesBruteForceWalk) {
       for (int y = 0; y < 10; ++y)
         for (int x = 0; x < 10; ++x) {
           const VoxelIndex v{x, y, z};
-          const VoxelState want = v == end ? VoxelState::kOccupied
-                                           : (expected.contains(v) ? VoxelState::kFree : VoxelState::kUnknown);
+          const VoxelState want =
+              v == end ? VoxelState::kOccupied : (expected.contains(v) ? VoxelState::kFree : VoxelState::kUnknown);
           ASSERT_EQ(map.At(v), want) << "segment " << k << " voxel " << x << "," << y << "," << z;
         }
   }

@@ -25,7 +25,7 @@ TEST(TourTest, TwoOptImprovesOnGreedy) {
   const auto better = TwoOpt(Vec3::Zero(), points, greedy);
   EXPECT_LT(TourLength(Vec3::Zero(), points, better), 22.0);
   EXPECT_DOUBLE_EQ(TourLength(Vec3::Zero(), points, better), 16.0);  // the optimum
-  EXPECT_EQ(better.back(), 3);  // both optima end at -8
+  EXPECT_EQ(better.back(), 3);                                       // both optima end at -8
 }
 
 TEST(TourTest, TwoOptNeverLengthensATour) {
@@ -61,7 +61,7 @@ TEST(RacerCellsTest, ClaimsMergeByStampThenInitiator) {
   EXPECT_FALSE(own.Merge({0, 0, 1, 0}));  // same stamp, same initiator: no change
   EXPECT_TRUE(own.Merge({0, 1, 1, 0}));
   EXPECT_EQ(own.Owner(0), 1);
-  EXPECT_TRUE(own.Merge({0, 1, 2, 3}));   // same stamp, higher initiator wins
+  EXPECT_TRUE(own.Merge({0, 1, 2, 3}));  // same stamp, higher initiator wins
   EXPECT_EQ(own.Owner(0), 2);
   EXPECT_FALSE(own.Merge({0, 1, 0, 1}));  // same stamp, lower initiator loses
   EXPECT_FALSE(own.Merge({7, 9, 0, 0}));  // no such cell
