@@ -71,6 +71,7 @@ int Report(const std::vector<bench::Trial>& trials, const std::filesystem::path&
 int Run(const BenchArgs& args) {
   auto suite = bench::LoadSuite(args.suite);
   if (!suite) return Fail("--suite: " + suite.error().message);
+  if (!args.caric_dir.empty()) suite = bench::WithCaricScenarios(*suite);
   const std::vector<bench::Trial> trials = bench::ExpandTrials(*suite, args.seeds);
   const std::filesystem::path out(args.out_dir.empty() ? "out/bench-" + suite->name : args.out_dir);
   std::error_code ec;

@@ -142,6 +142,14 @@ Expected<Suite> LoadSuite(const std::string& name_or_file) {
   return LoadSuiteFile(name_or_file);
 }
 
+Suite WithCaricScenarios(Suite suite) {
+  for (auto& e : suite.experiments) {
+    if (e.scenario == "towers") e.scenario = "mbs";
+    if (e.scenario == "cranes") e.scenario = "crane";
+  }
+  return suite;
+}
+
 std::vector<Trial> ExpandTrials(const Suite& suite, int seeds) {
   const int n_seeds = seeds > 0 ? seeds : suite.seeds;
   std::vector<Trial> trials;

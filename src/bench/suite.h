@@ -56,6 +56,10 @@ Expected<Suite> LoadSuiteFile(const std::filesystem::path& file);
 // Checks names, fleets and strategies.
 Status ValidateSuite(const Suite& suite, const std::string& source);
 
+// For `--caric DIR`: the built-in scenarios replaced by the CARIC ones they stand for (towers -> mbs,
+// cranes -> crane, hangar -> hangar); other names (files, CARIC names) are kept.
+Suite WithCaricScenarios(Suite suite);
+
 // Matrix order: experiments, then fleets, then strategies, then seeds. seeds <= 0: the suite's.
 std::vector<Trial> ExpandTrials(const Suite& suite, int seeds);
 

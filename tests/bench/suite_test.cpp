@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include "bench/emit.h"
 #include "test_util.h"
 
@@ -24,6 +26,19 @@ TEST(SuiteTest, PaperSuiteHasThePapersExperiments) {
   EXPECT_EQ(trials[4].fleet, "2E3P");
   EXPECT_EQ(trials[4].time_limit_s, 900.0);
   EXPECT_EQ(trials[12].scenario, "hangar");
+}
+
+TEST(SuiteTest, CaricRunsTheSameSuiteOnTheCaricScenarios) {
+  auto suite = LoadSuite("paper");
+  ASSERT_TRUE(suite.ok());
+  const auto trials = ExpandTrials(WithCaricScenarios(*suite), 1);
+  ASSERT_EQ(trials.size(), 13u);
+  EXPECT_EQ(trials[0].scenario, "mbs");
+  EXPECT_EQ(trials[0].id, "000-single-uav-mbs-1E0P-caric-s0");
+  EXPECT_EQ(trials[11].scenario, "crane");
+  EXPECT_EQ(trials[12].scenario, "hangar");
+  const auto args = TrialArguments(trials[0], "/data/caric_mission", "/o/r.json");
+  EXPECT_NE(std::find(args.begin(), args.end(), "--caric"), args.end());
 }
 
 TEST(SuiteTest, MatrixOrderIsFleetsThenStrategiesThenSeeds) {
