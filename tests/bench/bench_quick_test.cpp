@@ -124,7 +124,9 @@ TEST(BenchQuickTest, BadInputIsOneLineAndExitCode2) {
        {std::string("bench"), std::string("bench --suite nosuch"), std::string("bench --suite quick --jobs 0"),
         std::string("bench --suite quick --emit pbs"), std::string("bench --suite quick --seeds -1"),
         "bench --suite " + bad.string(), "bench collect " + dir.path().string(),
-        std::string("bench collect /nonexistent")}) {
+        std::string("bench collect /nonexistent"),
+        std::string("run --strategy frontier-plus --comm line-of-sight --time-limit 1"),
+        "run --strategy racer-plus --strategy-config " + bad.string()}) {
     const CliRun run = RunCli(args);
     EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.out;
     EXPECT_EQ(Count(run.out, "\n"), 1u) << args << "\n" << run.out;
