@@ -85,6 +85,7 @@ si_add_test(peers_tests
   peers/ray_walk_test.cpp
   peers/frontier_test.cpp
   peers/tour_cells_test.cpp
+  peers/sharing_test.cpp
   peers/peer_mission_test.cpp)
 target_link_libraries(peers_tests PRIVATE si::peers si::planners)
 
