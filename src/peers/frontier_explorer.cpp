@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <stdexcept>
+#include <string>
 
 #include "peers/tour.h"
 
@@ -43,6 +45,13 @@ VoxelIndex Unpack(const std::array<std::int16_t, 3>& a) { return {a[0], a[1], a[
 void FrontierExplorer::Sense(const sim::Observation& obs, std::vector<sim::Message>& outbox) {
   if (!map_) {
     if (obs.boxes == nullptr || obs.boxes->empty()) return;
+    const VoxelIndex d = FrontierMap::GridDims(*obs.boxes, config_.map);
+    const std::int64_t n = static_cast<std::int64_t>(d.x) * d.y * d.z;
+    if (std::max({d.x, d.y, d.z}) > FrontierMap::kMaxVoxelsPerAxis || n > FrontierMap::kMaxVoxels) {
+      // The simulator stops a planner that throws and records why.
+      throw std::runtime_error("frontier map: the boxes need " + std::to_string(d.x) + " x " + std::to_string(d.y) +
+                               " x " + std::to_string(d.z) + " voxels, more than this planner supports");
+    }
     map_ = std::make_unique<FrontierMap>(*obs.boxes, config_.map);
   }
   for (const auto& message : obs.inbox) {

@@ -50,6 +50,10 @@ GridFrame FrameAround(const std::vector<OrientedBox>& boxes, const FrontierMapCo
 }
 }  // namespace
 
+VoxelIndex FrontierMap::GridDims(const std::vector<OrientedBox>& boxes, const FrontierMapConfig& config) {
+  return FrameAround(boxes, config).dims;
+}
+
 FrontierMap::FrontierMap(const std::vector<OrientedBox>& boxes, const FrontierMapConfig& config)
     : FrontierMap(FrameAround(boxes, config).origin, FrameAround(boxes, config).dims, config.voxel_size_m) {
   in_scope_count_ = 0;

@@ -38,8 +38,12 @@ struct MapChange {
 
 class FrontierMap {
  public:
-  // The grid around `boxes` (at least one).
+  // The grid around `boxes` (at least one); GridDims first tells how large it would be.
   FrontierMap(const std::vector<OrientedBox>& boxes, const FrontierMapConfig& config);
+  static VoxelIndex GridDims(const std::vector<OrientedBox>& boxes, const FrontierMapConfig& config);
+  // Voxel indices travel as int16 in messages, and the map stays below 1 GiB.
+  static constexpr int kMaxVoxelsPerAxis = 32767;
+  static constexpr std::int64_t kMaxVoxels = std::int64_t{1} << 28;
   // A bare grid (tests): origin, size in voxels; every voxel in scope unless `in_scope` is given.
   FrontierMap(const Vec3& origin_m, const VoxelIndex& dims, double voxel_size_m,
               std::vector<std::uint8_t> in_scope = {});

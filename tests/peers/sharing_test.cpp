@@ -85,5 +85,14 @@ TEST(SharingTest, OwnVoxelsGoOnlyToPeersHeardFromAndReachTheirMaps) {
   for (const auto& out : later) EXPECT_EQ(std::get_if<sim::FrontierMapDelta>(&out.payload), nullptr);
 }
 
+TEST(SharingTest, BoxesTooLargeForTheGridAreAnErrorNotACrash) {
+  OrientedBox box;
+  box.size_m = Vec3(40000, 10, 10);  // more than 32767 voxels along x
+  const std::vector<OrientedBox> boxes = {box};
+  FrontierPlanner planner(FuelConfig(), "a");
+  EXPECT_THROW(planner.Tick(At(0.0, Vec3::Zero(), &boxes)), std::runtime_error);
+  EXPECT_EQ(FrontierMap::GridDims(boxes, FrontierMapConfig{}).x, 40031);
+}
+
 }  // namespace
 }  // namespace si::peers
