@@ -7,6 +7,7 @@
 #include <functional>
 #include <iostream>
 
+#include "bench_command.h"
 #include "exit_codes.h"
 #include "run_command.h"
 #include "scenario_commands.h"
@@ -24,6 +25,7 @@ int main(int argc, char** argv) {
   AddScenarioCommands(app, action);
   AddScoreViewCommand(app, action);
   AddViewCommand(app, action);
+  AddBenchCommand(app, action);
 
   try {
     app.parse(argc, argv);
