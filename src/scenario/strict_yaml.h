@@ -48,6 +48,8 @@ class StrictYamlMap {
 
 // Reads and parses a YAML file (at most 64 MiB); throws InputError naming the file and line.
 YAML::Node LoadYamlFile(const std::string& file);
+// Parses YAML text that came from `file` (errors name it and the line, as LoadYamlFile's do).
+YAML::Node ParseYamlText(const std::string& text, const std::string& file);
 
 // Calls fn(item_map, index) for each mapping in the list `list` found under `key` of `parent`.
 template <class Fn>

@@ -169,15 +169,7 @@ Expected<CaricConfig> LoadCaricConfig(const std::filesystem::path& path) {
 }
 
 Expected<CaricConfig> ParseCaricConfig(const std::string& yaml_text, const std::string& file_name) {
-  return Capture([&] {
-    YAML::Node root;
-    try {
-      root = YAML::Load(yaml_text);
-    } catch (const YAML::Exception& e) {
-      throw InputError(file_name + ": " + e.what());
-    }
-    return ParseNode(root, file_name);
-  });
+  return Capture([&] { return ParseNode(ParseYamlText(yaml_text, file_name), file_name); });
 }
 
 }  // namespace si::strategy
