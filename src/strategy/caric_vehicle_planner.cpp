@@ -326,11 +326,24 @@ void CaricVehiclePlanner::StartReturnHome() {
 
 void CaricVehiclePlanner::Command(const std::string& member, sim::TeamCommand command) { pending_[member] = command; }
 
+std::vector<map::LayerRange> CaricVehiclePlanner::TeamRegions(std::uint16_t map_id) const {
+  return maps_->submap(map_id).Regions(static_cast<int>(1 + team_->members.size()), config_.explorer_region_weight);
+}
+
+void CaricVehiclePlanner::StartInspecting(std::uint16_t map_id, const map::LayerRange& region) {
+  task_ = LayerTask{};
+  task_.map_id = map_id;
+  task_.layers = StrideLayers(maps_->submap(map_id), region.begin, region.end, config_.layer_stride, config_);
+  task_.aim = true;
+  phase_ = Phase::kInspect;
+  phase_since_s_ = now_s_;
+}
+
 void CaricVehiclePlanner::StartRegionWork(const sim::Observation& obs) {
   const std::uint16_t id = static_cast<std::uint16_t>(box_ + 1);
   const map::Submap& sub = maps_->submap(id);
   const std::size_t team_size = 1 + team_->members.size();
-  const std::vector<map::LayerRange> regions = sub.Regions(static_cast<int>(team_size), config_.explorer_region_weight);
+  const std::vector<map::LayerRange> regions = TeamRegions(id);
   phase_since_s_ = obs.time_s;
   task_ = LayerTask{};
   task_.map_id = id;
@@ -349,10 +362,7 @@ void CaricVehiclePlanner::StartRegionWork(const sim::Observation& obs) {
     task_.boundary_when_empty = true;
     return;
   }
-  const map::LayerRange r = IsExplorer() ? regions.back() : regions[member_index_];
-  phase_ = Phase::kInspect;
-  task_.layers = StrideLayers(sub, r.begin, r.end, config_.layer_stride, config_);
-  task_.aim = true;
+  StartInspecting(id, IsExplorer() ? regions.back() : regions[member_index_]);
 }
 
 VoxelIndex CaricVehiclePlanner::EntryColumnTarget(std::uint16_t map_id, const Vec3& position) const {
@@ -489,11 +499,10 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
   const bool idle = PathDone() && aim_targets_.empty();
   const std::uint16_t box_map = static_cast<std::uint16_t>(box_ + 1);
 
-  // Teammates not heard for `teammate_lost_after_s` are taken to be lost (issue 7): an explorer stops
-  // waiting for a lost photographer and inspects its region itself; a photographer whose explorer is
-  // lost finishes the region it is inspecting (its map stays valid) and flies home.
-  // Silence counts only from when the vehicle began to wait for the teammate (phase_since_s_): while
-  // busy elsewhere it cannot expect to hear it.
+  // Lost teammates (issue 7): an explorer inspects the region of a photographer it cannot reach with a
+  // command or stops hearing while it waits (kDeliverCommand, kWaitTeam); a photographer whose explorer
+  // stays silent finishes the region it is inspecting (its map stays valid) and flies home. Silence
+  // counts only from when the vehicle began to wait: while busy elsewhere it cannot expect to hear.
   if (!IsExplorer() && (phase_ == Phase::kTransfer || phase_ == Phase::kWaitAtEntry || phase_ == Phase::kWaitTeam) &&
       SilentSince(team_->leader, std::max(phase_since_s_, wait_began_s_), config_.leader_lost_after_s)) {
     StartReturnHome();
@@ -624,13 +633,7 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
           taken_over_.insert({member, box_});
           std::size_t index = 0;
           while (team_->members[index] != member) ++index;
-          const map::LayerRange r = maps_->submap(box_map).Regions(static_cast<int>(1 + team_->members.size()),
-                                                                   config_.explorer_region_weight)[index];
-          task_ = LayerTask{};
-          task_.map_id = box_map;
-          task_.layers = StrideLayers(maps_->submap(box_map), r.begin, r.end, config_.layer_stride, config_);
-          phase_ = Phase::kInspect;
-          phase_since_s_ = now_s_;
+          StartInspecting(box_map, TeamRegions(box_map)[index]);
           return;
         }
         if (all) {
@@ -672,8 +675,7 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
         sim::TeamCommand c;
         c.kind = sim::TeamCommand::Kind::kInspectRegion;
         c.box = static_cast<std::uint32_t>(box_);
-        const std::vector<map::LayerRange> regions =
-            maps_->submap(box_map).Regions(static_cast<int>(1 + team_->members.size()), config_.explorer_region_weight);
+        const std::vector<map::LayerRange> regions = TeamRegions(box_map);
         c.layer_begin = regions[region_].begin;
         c.layer_end = regions[region_].end;
         c.entry_m = entry_m_;
@@ -687,9 +689,7 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
       if (IsExplorer() && !takeover_.empty()) {
         const map::LayerRange r = takeover_.front();
         takeover_.erase(takeover_.begin());
-        task_ = LayerTask{};
-        task_.map_id = box_map;
-        task_.layers = StrideLayers(maps_->submap(box_map), r.begin, r.end, config_.layer_stride, config_);
+        StartInspecting(box_map, r);
         return;
       }
       if (!IsExplorer() && SilentSince(team_->leader, -1e18, config_.leader_lost_after_s)) {
@@ -716,8 +716,7 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
       if (lost_.contains(member)) {
         pending_.erase(member);
         taken_over_.insert({member, box_});
-        takeover_.push_back(maps_->submap(box_map).Regions(static_cast<int>(1 + team_->members.size()),
-                                                           config_.explorer_region_weight)[region_]);
+        takeover_.push_back(TeamRegions(box_map)[region_]);
         ++region_;
         path_.clear();
         path_voxels_.clear();

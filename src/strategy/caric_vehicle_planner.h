@@ -97,6 +97,10 @@ class CaricVehiclePlanner final : public sim::Planner {
 
   void StartTransfer(std::size_t box, const sim::Observation& obs);
   void StartRegionWork(const sim::Observation& obs);
+  // The layer regions of the current team in submap `map_id` (photographers first, the explorer last).
+  [[nodiscard]] std::vector<map::LayerRange> TeamRegions(std::uint16_t map_id) const;
+  // kInspect over `region` of submap `map_id`, one layer in every stride, aiming at each visited voxel.
+  void StartInspecting(std::uint16_t map_id, const map::LayerRange& region);
   void StartReturnHome();
   void Command(const std::string& member, sim::TeamCommand command);
   void RetryDelivery(const std::string& member);
