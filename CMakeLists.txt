@@ -10,6 +10,7 @@ option(SI_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(SI_BUILD_TESTS "Build the test suite" ON)
 option(SI_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(SI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SI_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; libraries get ASan+UBSan+fuzzer coverage)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -33,6 +34,11 @@ find_package(Threads REQUIRED)
 
 add_subdirectory(src)
 add_subdirectory(apps)
+
+if(SI_FUZZ)
+  enable_testing()
+  add_subdirectory(fuzz)
+endif()
 
 if(SI_BUILD_TESTS)
   enable_testing()

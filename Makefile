@@ -2,7 +2,7 @@
 JOBS ?= $(shell nproc)
 CLI := build/bin/swarm-inspect
 
-.PHONY: demo test build viewer screenshots deps clean asan
+.PHONY: demo test build viewer screenshots deps clean asan fuzz
 
 deps:
 	@bash scripts/install-deps.sh
@@ -48,5 +48,14 @@ asan: deps
 	@cmake --build --preset asan -j $(JOBS)
 	@ctest --preset asan -j $(JOBS)
 
+# libFuzzer on every parser (clang, ASan + UBSan): builds the fuzz preset, writes the seed corpora,
+# runs each target FUZZ_SECONDS and fails on any finding; summary in build-fuzz/fuzz-summary.txt.
+FUZZ_SECONDS ?= 20
+fuzz: deps
+	@cmake --preset fuzz > /dev/null
+	@cmake --build --preset fuzz -j $(JOBS)
+	@ctest --preset fuzz -j $(JOBS) --no-tests=ignore
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) bash scripts/fuzz.sh
+
 clean:
-	@rm -rf build build-dev build-asan viewer/dist
+	@rm -rf build build-dev build-asan build-fuzz viewer/dist

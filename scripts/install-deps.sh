@@ -3,8 +3,9 @@
 # and does nothing (no apt-get update, no root needed) when everything is already there.
 set -euo pipefail
 
+# clang and libclang-rt-14-dev (libFuzzer) are for `make fuzz` only.
 packages=(
-  build-essential cmake ninja-build pkg-config
+  build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev
   libembree-dev libtbb-dev libeigen3-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev

@@ -95,9 +95,8 @@ TriangleMesh ReadMeshes(Map& top, const std::filesystem::path& folder) {
   return merged;
 }
 
-ScenarioSpec ReadScenario(const std::filesystem::path& path) {
+ScenarioSpec ReadScenario(const YAML::Node& root, const std::filesystem::path& path) {
   const std::string file = path.string();
-  YAML::Node root = LoadYamlFile(file);
   Map top(root, file, "");
 
   const YAML::Node version = top.Required("format_version");
@@ -170,7 +169,11 @@ std::string Vec(const Vec3& v) { return fmt::format("[{}, {}, {}]", v.x(), v.y()
 }  // namespace
 
 Expected<ScenarioSpec> LoadScenarioYaml(const std::filesystem::path& path) {
-  return Capture([&] { return ReadScenario(path); });
+  return Capture([&] { return ReadScenario(LoadYamlFile(path.string()), path); });
+}
+
+Expected<ScenarioSpec> ParseScenarioYaml(const std::string& text, const std::filesystem::path& path) {
+  return Capture([&] { return ReadScenario(ParseYamlText(text, path.string()), path); });
 }
 
 std::string EncodeScenarioYaml(const ScenarioSpec& spec, const std::string& mesh_file,

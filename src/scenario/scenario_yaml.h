@@ -33,6 +33,9 @@ namespace si {
 constexpr int kScenarioFormatVersion = 1;
 
 Expected<ScenarioSpec> LoadScenarioYaml(const std::filesystem::path& path);
+// The same for YAML text in memory: `path` names it in errors, and its folder is where the mesh and
+// interest-point files are looked for.
+Expected<ScenarioSpec> ParseScenarioYaml(const std::string& text, const std::filesystem::path& path);
 
 // The YAML text for `spec`, referring to the given mesh and interest-point files (relative paths).
 std::string EncodeScenarioYaml(const ScenarioSpec& spec, const std::string& mesh_file,

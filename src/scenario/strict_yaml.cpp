@@ -89,9 +89,13 @@ InputError StrictYamlMap::Fail(const YAML::Node& at, const std::string& what) co
 YAML::Node LoadYamlFile(const std::string& file) {
   auto text = ReadFile(file, std::size_t{64} << 20);
   if (!text) throw InputError(text.error().message);
+  return ParseYamlText(*text, file);
+}
+
+YAML::Node ParseYamlText(const std::string& text, const std::string& file) {
   YAML::Node root;
   try {
-    root = YAML::Load(*text);
+    root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw InputError(file + ": line " + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
   }

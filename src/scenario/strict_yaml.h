@@ -48,6 +48,8 @@ class StrictYamlMap {
 
 // Reads and parses a YAML file (at most 64 MiB); throws InputError naming the file and line.
 YAML::Node LoadYamlFile(const std::string& file);
+// The same for YAML text already in memory; `file` names it in errors.
+YAML::Node ParseYamlText(const std::string& text, const std::string& file);
 
 // Calls fn(item_map, index) for each mapping in the list `list` found under `key` of `parent`.
 template <class Fn>

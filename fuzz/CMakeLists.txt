@@ -1,0 +1,24 @@
+# libFuzzer targets, one per parser (configure with the `fuzz` preset; `make fuzz` runs them). Each
+# target is fuzz_<name>, built from <name>.cpp; make_seeds writes the generated seed corpora.
+set(SI_FUZZ_TARGETS stl obj pcd box_yaml launch_xml world_xml scenario_yaml caric_config faults_yaml replay
+                    number_list)
+
+add_custom_target(si_fuzz)
+
+add_executable(make_seeds make_seeds.cpp)
+target_link_libraries(make_seeds PRIVATE si::sim si_options)
+add_dependencies(si_fuzz make_seeds)
+
+foreach(name IN LISTS SI_FUZZ_TARGETS)
+  add_executable(fuzz_${name} ${name}.cpp)
+  target_link_libraries(fuzz_${name} PRIVATE si::strategy si::sim si_options)
+  target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  add_dependencies(si_fuzz fuzz_${name})
+  # Every input a fuzzer once failed on, replayed once (no fuzzing): the regression check.
+  set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})
+  if(EXISTS ${regressions})
+    add_test(NAME fuzz_${name}_regressions COMMAND fuzz_${name} -runs=0 ${regressions})
+  endif()
+endforeach()
+
+file(WRITE ${CMAKE_BINARY_DIR}/fuzz-targets.txt "${SI_FUZZ_TARGETS}")
