@@ -1,4 +1,5 @@
-// libFuzzer target: CARIC box_description.yaml (si::ParseCaricBoxes). Errors are expected; crashes, UB, leaks and hangs are findings.
+// libFuzzer target: CARIC box_description.yaml (si::ParseCaricBoxes). Errors are expected; crashes, UB, leaks and hangs
+// are findings.
 #include <cstddef>
 #include <cstdint>
 #include <string>

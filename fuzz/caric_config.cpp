@@ -1,10 +1,11 @@
-// libFuzzer target: the caric strategy config YAML (si::strategy::ParseCaricConfig). Errors are expected; crashes, UB, leaks and hangs are findings.
+// libFuzzer target: the caric strategy config YAML (si::strategy::ParseCaricConfig). Errors are expected; crashes, UB,
+// leaks and hangs are findings.
+#include "strategy/caric_config.h"
+
 #include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
-
-#include "strategy/caric_config.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);

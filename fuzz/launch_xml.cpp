@@ -1,4 +1,5 @@
-// libFuzzer target: CARIC run_<s>.launch XML (si::ParseCaricLaunch). Errors are expected; crashes, UB, leaks and hangs are findings.
+// libFuzzer target: CARIC run_<s>.launch XML (si::ParseCaricLaunch). Errors are expected; crashes, UB, leaks and hangs
+// are findings.
 #include <cstddef>
 #include <cstdint>
 #include <string>

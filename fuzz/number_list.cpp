@@ -1,4 +1,5 @@
-// libFuzzer target: the CLI numeric lists --pose, --gimbal, --gimbal-rates (si::ParseNumberList) and the scalar parsers. Errors are expected; crashes, UB, leaks and hangs are findings.
+// libFuzzer target: the CLI numeric lists --pose, --gimbal, --gimbal-rates (si::ParseNumberList) and the scalar
+// parsers. Errors are expected; crashes, UB, leaks and hangs are findings.
 #include <cstddef>
 #include <cstdint>
 #include <string>

@@ -2,6 +2,8 @@
 // files resolve in a temporary folder holding the seed world's mesh.stl and points.pcd (the names the
 // seed YAML uses), so that the whole file is read, not just up to the first mesh. Errors are expected;
 // crashes, UB, leaks and hangs are findings.
+#include "scenario/scenario_yaml.h"
+
 #include <unistd.h>
 
 #include <cstddef>
@@ -13,7 +15,6 @@
 
 #include "core/file.h"
 #include "scenario/pcd.h"
-#include "scenario/scenario_yaml.h"
 #include "seed_world.h"
 #include "world/mesh_io.h"
 

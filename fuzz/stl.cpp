@@ -1,4 +1,5 @@
-// libFuzzer target: STL bytes, binary or ASCII (si::ParseStl). Errors are expected; crashes, UB, leaks and hangs are findings.
+// libFuzzer target: STL bytes, binary or ASCII (si::ParseStl). Errors are expected; crashes, UB, leaks and hangs are
+// findings.
 #include <cstddef>
 #include <cstdint>
 #include <string>

@@ -1,4 +1,5 @@
-// libFuzzer target: CARIC <s>.world SDF XML (si::ParseCaricWorld). Errors are expected; crashes, UB, leaks and hangs are findings.
+// libFuzzer target: CARIC <s>.world SDF XML (si::ParseCaricWorld). Errors are expected; crashes, UB, leaks and hangs
+// are findings.
 #include <cstddef>
 #include <cstdint>
 #include <string>

@@ -10,7 +10,7 @@ build=build-fuzz
 read -r -a targets < <(tr ';' ' ' < "$build/fuzz-targets.txt")
 
 # Seed corpora: the generated ones (our encoders) plus the hand-written text seeds.
-"$build/fuzz/make_seeds" "$build/corpus" || exit 1
+"$build/bin/make_seeds" "$build/corpus" || exit 1
 for t in "${targets[@]}"; do
   mkdir -p "$build/corpus/$t"
   if [ -d "fuzz/seeds/$t" ]; then cp fuzz/seeds/"$t"/* "$build/corpus/$t/"; fi
@@ -24,7 +24,7 @@ for t in "${targets[@]}"; do
   findings=$build/findings/$t
   mkdir -p "$findings" "$build/logs"
   log=$build/logs/$t.log
-  "$build/fuzz/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
+  "$build/bin/fuzz_$t" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$findings/" "$build/corpus/$t" > "$log" 2>&1
   rc=$?
   execs=$(sed -n 's/^stat::number_of_executed_units: *//p' "$log" | tail -1)
