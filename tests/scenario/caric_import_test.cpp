@@ -690,5 +690,24 @@ TEST(CaricScenario, BadContentIsReportedWithTheFile) {
   EXPECT_TRUE(HasPart(message, "no DATA line"));
 }
 
+// ---------------------------------------------------------------------------------------------------
+// Hostile nesting (hand-written, beside the fuzz targets): yaml-cpp and tinyxml2 bound their recursion
+// depth, and the parsers turn that into an error naming the file instead of overflowing the stack.
+
+TEST(CaricFiles, DeeplyNestedInputIsAnError) {
+  constexpr int kDepth = 20000;
+  EXPECT_TRUE(HasPart(BoxError(std::string(kDepth, '[') + std::string(kDepth, ']')), "boxes.yaml"));
+  EXPECT_TRUE(HasPart(BoxError(std::string(100000, '[')), "boxes.yaml"));  // unterminated
+  std::string nested_map;
+  for (int i = 0; i < kDepth; ++i) nested_map += "{a: ";
+  EXPECT_TRUE(HasPart(BoxError("box0: " + nested_map + "1" + std::string(kDepth, '}')), "boxes.yaml"));
+  std::string nested_xml;
+  for (int i = 0; i < kDepth; ++i) nested_xml += "<group>";
+  for (int i = 0; i < kDepth; ++i) nested_xml += "</group>";
+  EXPECT_TRUE(HasPart(LaunchError("<launch>" + nested_xml + "</launch>"), "run_mbs.launch"));
+  EXPECT_TRUE(
+      HasPart(WorldError("<sdf version='1.7'><world name='default'>" + nested_xml + "</world></sdf>"), "mbs.world"));
+}
+
 }  // namespace
 }  // namespace si

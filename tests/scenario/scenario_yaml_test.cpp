@@ -154,5 +154,27 @@ TEST(ScenarioYamlGeneratorTest, GeneratorWithOverrides) {
   EXPECT_NE(mixed.error().message.find("cannot be used with 'generator'"), std::string::npos);
 }
 
+// The in-memory parser (the fuzz target's entry point) reads what the file loader reads, with files
+// relative to the folder of the path it is given, and names that path in errors.
+TEST_F(ScenarioYamlTest, ParsesTextLikeTheFileLoader) {
+  auto loaded = LoadScenarioYaml(dir_.Write("site.yaml", kSiteYaml));
+  auto parsed = ParseScenarioYaml(kSiteYaml, dir_ / "site.yaml");
+  ASSERT_TRUE(loaded.ok()) << loaded.error().message;
+  ASSERT_TRUE(parsed.ok()) << parsed.error().message;
+  EXPECT_EQ(parsed->mesh, loaded->mesh);
+  EXPECT_EQ(parsed->vehicles, loaded->vehicles);
+  EXPECT_EQ(parsed->boxes.size(), loaded->boxes.size());
+  EXPECT_EQ(parsed->source, loaded->source);
+
+  auto elsewhere = ParseScenarioYaml(kSiteYaml, dir_ / "other" / "site.yaml");
+  ASSERT_FALSE(elsewhere.ok());
+  EXPECT_NE(elsewhere.error().message.find("block.obj"), std::string::npos) << elsewhere.error().message;
+  for (const std::string text : {std::string(""), std::string("[: ]"), std::string(100000, '[')}) {
+    auto bad = ParseScenarioYaml(text, "in/memory.yaml");
+    ASSERT_FALSE(bad.ok()) << text.substr(0, 20);
+    EXPECT_NE(bad.error().message.find("in/memory.yaml"), std::string::npos) << bad.error().message;
+  }
+}
+
 }  // namespace
 }  // namespace si
