@@ -169,7 +169,7 @@ TEST_F(ScenarioYamlTest, ParsesTextLikeTheFileLoader) {
   auto elsewhere = ParseScenarioYaml(kSiteYaml, dir_ / "other" / "site.yaml");
   ASSERT_FALSE(elsewhere.ok());
   EXPECT_NE(elsewhere.error().message.find("block.obj"), std::string::npos) << elsewhere.error().message;
-  for (const std::string text : {std::string(""), std::string("[: ]"), std::string(100000, '[')}) {
+  for (const std::string& text : {std::string(""), std::string("[: ]"), std::string(100000, '[')}) {
     auto bad = ParseScenarioYaml(text, "in/memory.yaml");
     ASSERT_FALSE(bad.ok()) << text.substr(0, 20);
     EXPECT_NE(bad.error().message.find("in/memory.yaml"), std::string::npos) << bad.error().message;
