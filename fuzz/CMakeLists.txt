@@ -7,12 +7,15 @@ add_custom_target(si_fuzz)
 
 add_executable(make_seeds make_seeds.cpp)
 target_link_libraries(make_seeds PRIVATE si::sim si_options)
+# The seed world is the simulator tests' inline wall world (tests/sim/test_worlds.h).
+target_include_directories(make_seeds PRIVATE ${PROJECT_SOURCE_DIR}/tests)
 add_dependencies(si_fuzz make_seeds)
 
 foreach(name IN LISTS SI_FUZZ_TARGETS)
   add_executable(fuzz_${name} ${name}.cpp)
   target_link_libraries(fuzz_${name} PRIVATE si::strategy si::sim si_options)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
+  target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   add_dependencies(si_fuzz fuzz_${name})
   # Every input a fuzzer once failed on, replayed once (no fuzzing): the regression check.
   set(regressions ${CMAKE_CURRENT_SOURCE_DIR}/regressions/${name})

@@ -8,8 +8,8 @@
 #include "core/file.h"
 #include "scenario/pcd.h"
 #include "scenario/scenario_yaml.h"
-#include "seed_world.h"
 #include "sim/replay.h"
+#include "sim/test_worlds.h"  // the wall world the simulator tests use
 #include "world/mesh_io.h"
 
 namespace {
@@ -35,7 +35,7 @@ si::sim::ReplayFrame Frame(double t) {
 }
 
 int Run(const std::filesystem::path& out) {
-  const si::ScenarioSpec spec = si::fuzz::SeedSpec();
+  const si::ScenarioSpec spec = si::sim::testing::WallSpec();
   si::TriangleMesh small;  // a second, tiny STL seed: one triangle
   small.AddTriangle(si::Vec3(0, 0, 0), si::Vec3(1, 0, 0), si::Vec3(0, 1, 0));
   std::vector<si::InterestPoint> few(spec.interest_points.begin(), spec.interest_points.begin() + 3);

@@ -15,7 +15,7 @@
 
 #include "core/file.h"
 #include "scenario/pcd.h"
-#include "seed_world.h"
+#include "sim/test_worlds.h"  // the wall world the simulator tests use
 #include "world/mesh_io.h"
 
 namespace {
@@ -35,7 +35,7 @@ void RemoveFolder() {
 extern "C" int LLVMFuzzerInitialize(int*, char***) {
   Folder() = std::filesystem::temp_directory_path() / ("si-fuzz-scenario-" + std::to_string(getpid()));
   std::filesystem::create_directories(Folder());
-  const si::ScenarioSpec spec = si::fuzz::SeedSpec();
+  const si::ScenarioSpec spec = si::sim::testing::WallSpec();
   if (!si::WriteFileAtomic(Folder() / "mesh.stl", si::EncodeBinaryStl(spec.mesh)) ||
       !si::WriteFileAtomic(Folder() / "points.pcd", si::EncodeInterestPointsPcd(spec.interest_points))) {
     std::abort();
