@@ -80,6 +80,11 @@ si_add_test(caric_mission_tests
   strategy/caric_golden_test.cpp)
 target_link_libraries(caric_mission_tests PRIVATE si::planners)
 
+# The caric strategy's fleet sizes and quality bar: five towers missions of 900 s (about 100 s).
+si_add_test(caric_fleet_tests
+  strategy/caric_fleet_test.cpp)
+target_link_libraries(caric_fleet_tests PRIVATE si::planners)
+
 # The caric strategy under faults: four towers 2E3P 900 s missions (about a minute each).
 si_add_test(caric_fault_tests
   strategy/caric_fault_test.cpp)

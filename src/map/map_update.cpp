@@ -56,6 +56,23 @@ ScanInsertStats MapSet::InsertScan(std::span<const Vec3> points_W, const Vec3& o
   return stats;
 }
 
+std::size_t MapSet::CarveScan(std::span<const Vec3> points_W, const Vec3& origin_W, std::uint16_t map_id,
+                              std::vector<MapVoxel>* newly_seen) {
+  VoxelMap& m = map(map_id);
+  std::vector<VoxelIndex> seen;
+  VoxelIndex previous{-1, -1, -1};
+  for (const Vec3& p : points_W) {
+    const VoxelIndex v = m.IndexOf(p);
+    if (v == previous) continue;
+    previous = v;
+    m.CarveRay(origin_W, p, &seen);
+  }
+  if (newly_seen != nullptr) {
+    for (const VoxelIndex& v : seen) newly_seen->push_back({map_id, v, VoxelEvent::kSeenFree});
+  }
+  return seen.size();
+}
+
 std::size_t MapUpdate::VoxelCount() const {
   std::size_t count = 0;
   for (const auto& section : sections) count += section.voxels.size();
@@ -76,7 +93,11 @@ bool MapUpdate::Apply(MapSet& maps) const {
     VoxelMap& m = maps.map(section.map_id);
     for (const VoxelIndex& v : section.voxels) {
       SI_CHECK(m.Contains(v), "map update voxel outside the follower's map: map configs differ");
-      static_cast<void>(m.MarkOccupied(v));
+      if (section.event == VoxelEvent::kOccupied) {
+        static_cast<void>(m.MarkOccupied(v));
+      } else {
+        static_cast<void>(m.MarkSeen(v));
+      }
     }
   }
   return complete;
@@ -96,19 +117,21 @@ std::uint32_t MapShareTracker::Acknowledged(std::string_view follower) const {
 std::optional<MapUpdate> MapShareTracker::MakeUpdate(std::string_view follower) const {
   const std::uint32_t begin = Acknowledged(follower);
   if (begin == LogSize()) return std::nullopt;
-  // Group the entries by map id, keeping log order within each map.
-  std::vector<std::vector<VoxelIndex>> by_map;
+  // Group the entries by (map id, event), keeping log order within each group.
+  std::vector<std::vector<VoxelIndex>> by_group;  // index 2 * map id + event
   for (std::size_t i = begin; i < log_.size(); ++i) {
     const MapVoxel& entry = log_[i];
-    if (entry.map_id >= by_map.size()) by_map.resize(entry.map_id + 1u);
-    by_map[entry.map_id].push_back(entry.voxel);
+    const std::size_t group = 2u * entry.map_id + static_cast<std::size_t>(entry.event);
+    if (group >= by_group.size()) by_group.resize(group + 1u);
+    by_group[group].push_back(entry.voxel);
   }
   MapUpdate update;
   update.begin_entry = begin;
   update.end_entry = LogSize();
-  for (std::size_t id = 0; id < by_map.size(); ++id) {
-    if (by_map[id].empty()) continue;
-    update.sections.push_back({static_cast<std::uint16_t>(id), std::move(by_map[id])});
+  for (std::size_t group = 0; group < by_group.size(); ++group) {
+    if (by_group[group].empty()) continue;
+    update.sections.push_back(
+        {static_cast<std::uint16_t>(group / 2), static_cast<VoxelEvent>(group % 2), std::move(by_group[group])});
   }
   return update;
 }

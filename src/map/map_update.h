@@ -2,11 +2,12 @@
 // The maps one vehicle keeps (MapSet: the global travel map and one submap per box of its team's task
 // area) and the incremental sharing of their occupancy from an explorer to its followers
 // (seed-strategy.md section 3: only explorers sense; they send occupied voxels, incrementally, to their
-// followers whenever they are in line of sight).
+// followers whenever they are in line of sight). Seen-free voxels (VoxelMap::CarveRay) are shared the
+// same way, as a second kind of event.
 //
 // Sharing protocol, go-back-N on a cumulative log:
-// - The explorer records, in order, every voxel that becomes occupied in any of its maps in a
-//   MapShareTracker: log entry n is the n-th such voxel. Each voxel enters the log once.
+// - The explorer records, in order, every voxel event (became occupied, was seen free) in any of its
+//   maps in a MapShareTracker: log entry n is the n-th event. Each (voxel, event) enters the log once.
 // - To a follower it sends a MapUpdate with the log entries [acknowledged, end).
 // - The follower applies it (the same insertion rule, so its occupied and interesting voxels match the
 //   explorer's) and, if Apply returned true, acknowledges end_entry (in a MapUpdateAck, or a field of a
@@ -35,10 +36,14 @@ namespace si::map {
 
 constexpr std::uint16_t kGlobalMapId = 0;
 
+// What happened to a voxel: it became occupied (a lidar return), or it was seen free (a ray crossed it).
+enum class VoxelEvent : std::uint8_t { kOccupied, kSeenFree };
+
 // A voxel of one of a vehicle's maps: map 0 is the global map, map i >= 1 the i-th submap added.
 struct MapVoxel {
   std::uint16_t map_id = kGlobalMapId;
   VoxelIndex voxel;
+  VoxelEvent event = VoxelEvent::kOccupied;
   friend bool operator==(const MapVoxel&, const MapVoxel&) = default;
 };
 
@@ -67,6 +72,12 @@ class MapSet {
   // by ascending map id. points_outside counts the points outside every map.
   ScanInsertStats InsertScan(std::span<const Vec3> points_W, const Vec3& own_position_W,
                              std::span<const Vec3> other_vehicles_W, std::vector<MapVoxel>* newly_occupied);
+  // The free space of a scan in map `map_id` only (VoxelMap::CarveRay from the sensor origin to each
+  // point; no drone filter: the space before a drone is free too). A ray ending in the same voxel as
+  // the previous one is skipped, which can only leave a voxel unseen, never mark one wrongly. Newly seen
+  // voxels are appended to `newly_seen` (may be null) as kSeenFree events; returns how many.
+  std::size_t CarveScan(std::span<const Vec3> points_W, const Vec3& origin_W, std::uint16_t map_id,
+                        std::vector<MapVoxel>* newly_seen);
 
  private:
   VoxelMapConfig config_;
@@ -76,26 +87,28 @@ class MapSet {
 
 // Wire sizes: log positions as uint32, map ids as uint16, voxel counts as uint32, voxel indices as
 // three int16 (every map is at most kMaxVoxelsPerAxis long).
-constexpr std::size_t kMapUpdateHeaderBytes = 4 + 4 + 2;     // begin_entry, end_entry, section count
-constexpr std::size_t kMapUpdateSectionHeaderBytes = 2 + 4;  // map id, voxel count
+constexpr std::size_t kMapUpdateHeaderBytes = 4 + 4 + 2;         // begin_entry, end_entry, section count
+constexpr std::size_t kMapUpdateSectionHeaderBytes = 2 + 1 + 4;  // map id, event, voxel count
 constexpr std::size_t kMapUpdateVoxelBytes = 3 * 2;
 constexpr std::size_t kMapUpdateAckBytes = 4;
 
 struct MapUpdateSection {
   std::uint16_t map_id = kGlobalMapId;
+  VoxelEvent event = VoxelEvent::kOccupied;
   std::vector<VoxelIndex> voxels;  // in log order
   friend bool operator==(const MapUpdateSection&, const MapUpdateSection&) = default;
 };
 
-// Explorer -> follower: the newly occupied voxels of log entries [begin_entry, end_entry).
+// Explorer -> follower: the voxel events of log entries [begin_entry, end_entry).
 struct MapUpdate {
   std::uint32_t begin_entry = 0;
   std::uint32_t end_entry = 0;
-  std::vector<MapUpdateSection> sections;  // ascending map_id, none empty
+  std::vector<MapUpdateSection> sections;  // ascending (map_id, event), none empty
 
   [[nodiscard]] std::size_t VoxelCount() const;
   [[nodiscard]] std::size_t EncodedSizeBytes() const;
-  // Marks every voxel occupied in the follower's maps (MarkOccupied: the insertion rule). Returns false
+  // Marks every voxel occupied (MarkOccupied: the insertion rule) or seen (MarkSeen) in the follower's
+  // maps, as its section says. Returns false
   // if a section names a map the follower does not have yet (its task area arrived later than the
   // explorer's): the other sections are applied, and the update must not be acknowledged. A voxel
   // outside its map means the two vehicles' map configs differ: SI_CHECK throws.

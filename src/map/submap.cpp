@@ -1,5 +1,6 @@
 #include "map/submap.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/check.h"
@@ -18,6 +19,33 @@ std::vector<LayerRange> SplitLayersIntoRegions(int layer_count, int region_count
   regions.reserve(static_cast<std::size_t>(region_count));
   for (int i = 0; i < region_count; ++i) {
     regions.push_back({i * interval, i + 1 == region_count ? layer_count : (i + 1) * interval});
+  }
+  return regions;
+}
+
+std::vector<LayerRange> SplitLayersByStartDelay(int layer_count, int first_layer, int stride,
+                                                std::span<const int> start_delays_layers) {
+  SI_CHECK(!start_delays_layers.empty(), "a team has at least one member");
+  SI_CHECK(stride >= 1 && first_layer >= 0 && layer_count >= 0, "bad stride, first layer or layer count");
+  const std::size_t members = start_delays_layers.size();
+  std::vector<int> finish(start_delays_layers.begin(), start_delays_layers.end());
+  for (int d : finish) SI_CHECK(d >= 0, "start delays must be >= 0");
+  const int stride_layers = layer_count > first_layer ? (layer_count - first_layer + stride - 1) / stride : 0;
+  std::vector<int> counts(members, 0);
+  for (int k = 0; k < stride_layers; ++k) {
+    const std::size_t i =
+        static_cast<std::size_t>(std::min_element(finish.begin(), finish.end()) - finish.begin());  // first minimum
+    ++counts[i];
+    ++finish[i];
+  }
+  std::vector<LayerRange> regions;
+  regions.reserve(members);
+  int next = 0;  // the next stride layer to hand out
+  for (std::size_t i = 0; i < members; ++i) {
+    const int begin = i == 0 ? 0 : std::min(layer_count, first_layer + stride * next);
+    next += counts[i];
+    const int end = i + 1 == members ? layer_count : std::min(layer_count, first_layer + stride * next);
+    regions.push_back({begin, std::max(begin, end)});
   }
   return regions;
 }

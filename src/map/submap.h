@@ -4,6 +4,7 @@
 // `submap_padding_voxels` on every side. Layers are the local z slices (layer 0 at the entry side);
 // a team splits them into regions R_1..R_M, one per member.
 
+#include <span>
 #include <vector>
 
 #include "map/box_axes.h"
@@ -30,6 +31,18 @@ struct LayerRange {
 // the last one is about w times as deep (1: the reference's rule above).
 [[nodiscard]] std::vector<LayerRange> SplitLayersIntoRegions(int layer_count, int region_count,
                                                              double last_region_weight = 1.0);
+
+// Regions balanced for when their members can start (not in the paper or the reference). The layers
+// to inspect are first_layer, first_layer + stride, ... < layer_count ("stride layers"); member i can
+// start after start_delays_layers[i] layer flights (a photographer waits for the explorer to map the
+// bottom layer of its region and of those before it). Stride layers go one at a time to the member that
+// would finish earliest (start delay + layers so far; ties to the lower index), so that everyone
+// finishes about together, then each member gets a consecutive run of them in member order. Region i
+// spans from its first stride layer to the next region's; the first starts at layer 0 and the last
+// ends at layer_count. A member without a stride layer gets an empty range. start_delays_layers must
+// not be empty, delays >= 0, stride >= 1, 0 <= first_layer, layer_count >= 0 (SI_CHECK).
+[[nodiscard]] std::vector<LayerRange> SplitLayersByStartDelay(int layer_count, int first_layer, int stride,
+                                                              std::span<const int> start_delays_layers);
 
 // The submap frame of a box. Map axes in the world: z = PrincipalDirection_W(box, reversed), x = the
 // next box axis after the principal one (cyclically: x -> y -> z -> x), y = z cross x. The grid has

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 #include "core/check.h"
@@ -123,6 +124,79 @@ void VoxelMap::MarkVisited(const VoxelIndex& v) {
   flags = static_cast<std::uint8_t>((flags | kVisited) & ~kInteresting);
 }
 
+bool VoxelMap::MarkSeen(const VoxelIndex& v) {
+  SI_CHECK(Contains(v), "voxel index outside the map");
+  std::uint8_t& flags = flags_[Linear(v)];
+  if ((flags & kSeen) != 0) return false;
+  flags |= kSeen;
+  return true;
+}
+
+int VoxelMap::CarveRay(const Vec3& origin_W, const Vec3& point_W, std::vector<VoxelIndex>* newly_seen) {
+  // Amanatides & Woo's traversal in voxel coordinates, on the part of the segment inside the grid
+  // [0, dims] (slab clipping).
+  const std::array<double, 3> a{VoxelCoordinate(origin_W, 0), VoxelCoordinate(origin_W, 1),
+                                VoxelCoordinate(origin_W, 2)};
+  const std::array<double, 3> b{VoxelCoordinate(point_W, 0), VoxelCoordinate(point_W, 1), VoxelCoordinate(point_W, 2)};
+  const std::array<int, 3> dim{dims().x, dims().y, dims().z};
+  std::array<double, 3> d{};
+  double t_enter = 0.0;
+  double t_leave = 1.0;
+  for (std::size_t i = 0; i < 3; ++i) {
+    if (!std::isfinite(a[i]) || !std::isfinite(b[i])) return 0;
+    d[i] = b[i] - a[i];
+    if (d[i] == 0.0) {
+      if (a[i] < 0.0 || a[i] >= dim[i]) return 0;
+      continue;
+    }
+    double t0 = (0.0 - a[i]) / d[i];
+    double t1 = (dim[i] - a[i]) / d[i];
+    if (t0 > t1) std::swap(t0, t1);
+    t_enter = std::max(t_enter, t0);
+    t_leave = std::min(t_leave, t1);
+  }
+  if (t_enter >= t_leave) return 0;
+  std::array<int, 3> v{};
+  std::array<int, 3> step{};
+  std::array<double, 3> t_max{};
+  std::array<double, 3> t_delta{};
+  std::array<int, 3> hit{};
+  for (std::size_t i = 0; i < 3; ++i) {
+    const double p = a[i] + t_enter * d[i];
+    v[i] = std::clamp(static_cast<int>(std::floor(p)), 0, dim[i] - 1);
+    hit[i] = static_cast<int>(std::floor(std::clamp(b[i], -2.0, dim[i] + 1.0)));
+    if (d[i] > 0.0) {
+      step[i] = 1;
+      t_max[i] = (v[i] + 1 - a[i]) / d[i];
+      t_delta[i] = 1.0 / d[i];
+    } else if (d[i] < 0.0) {
+      step[i] = -1;
+      t_max[i] = (v[i] - a[i]) / d[i];
+      t_delta[i] = -1.0 / d[i];
+    } else {
+      t_max[i] = std::numeric_limits<double>::infinity();
+      t_delta[i] = std::numeric_limits<double>::infinity();
+    }
+  }
+  int marked = 0;
+  // A segment crosses at most |di| + 1 voxels per axis; the bound only guards against rounding.
+  const int max_steps = 4 + static_cast<int>(std::abs(d[0]) + std::abs(d[1]) + std::abs(d[2]));
+  for (int n = 0; n < max_steps; ++n) {
+    if (v == hit) break;
+    const VoxelIndex idx{v[0], v[1], v[2]};
+    if (MarkSeen(idx)) {
+      ++marked;
+      if (newly_seen != nullptr) newly_seen->push_back(idx);
+    }
+    const std::size_t axis = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
+    if (t_max[axis] >= t_leave) break;
+    v[axis] += step[axis];
+    if (v[axis] < 0 || v[axis] >= dim[axis]) break;
+    t_max[axis] += t_delta[axis];
+  }
+  return marked;
+}
+
 int VoxelMap::HitVoxels(const Vec3& p_W, std::array<VoxelIndex, 8>& out) const {
   VoxelIndex v;
   if (config_.hit_margin_m <= 0.0) {
@@ -192,6 +266,7 @@ ScanInsertStats VoxelMap::InsertScan(std::span<const Vec3> points_W, const Vec3&
 
 std::vector<VoxelIndex> VoxelMap::OccupiedVoxels() const { return VoxelsWith(kOccupied); }
 std::vector<VoxelIndex> VoxelMap::InterestingVoxels() const { return VoxelsWith(kInteresting); }
+std::vector<VoxelIndex> VoxelMap::SeenVoxels() const { return VoxelsWith(kSeen); }
 
 std::vector<VoxelIndex> VoxelMap::VoxelsWith(std::uint8_t flag) const {
   // The storage order (x fastest, then y, then z) is ascending VoxelIndex order.

@@ -2,7 +2,9 @@
 // The planner-side voxel map of the seed strategy (seed-strategy.md section 3). It is built only from
 // lidar points and map messages, never from the mesh. A map is a bounded, dense grid in its own frame M
 // (axis-aligned for the global travel map, rotated for a box's submap); each voxel has three flags,
-// occupied / interesting / visited, all false at start except the ground voxels (occupied).
+// occupied / interesting / visited, all false at start except the ground voxels (occupied), and a
+// fourth, seen: a lidar ray has crossed the voxel, so it was observed free at least once (an addition to
+// the paper's map, which knows only occupied voxels; see CarveRay).
 //
 // Invariant kept by every mutation: interesting implies free (not occupied) and not visited, so a search
 // looking for targets only needs IsInteresting().
@@ -118,6 +120,7 @@ class VoxelMap {
   [[nodiscard]] bool IsOccupied(const VoxelIndex& v) const { return (Flags(v) & kOccupied) != 0; }
   [[nodiscard]] bool IsInteresting(const VoxelIndex& v) const { return (Flags(v) & kInteresting) != 0; }
   [[nodiscard]] bool IsVisited(const VoxelIndex& v) const { return (Flags(v) & kVisited) != 0; }
+  [[nodiscard]] bool IsSeen(const VoxelIndex& v) const { return (Flags(v) & kSeen) != 0; }
   // Inside the map and not occupied (an index outside the map is not free).
   [[nodiscard]] bool IsFree(const VoxelIndex& v) const { return Contains(v) && (flags_[Linear(v)] & kOccupied) == 0; }
 
@@ -128,6 +131,15 @@ class VoxelMap {
   bool MarkOccupied(const VoxelIndex& v);
   // A vehicle entered v: visited, no longer interesting.
   void MarkVisited(const VoxelIndex& v);
+  // v was observed free (a ray crossed it, or a vehicle is in it). Returns true if it was not seen
+  // before. Occupancy is unaffected: an occupied voxel that is also seen stays occupied.
+  bool MarkSeen(const VoxelIndex& v);
+
+  // The free-space part of a lidar return: marks seen every voxel of this map that the segment from the
+  // sensor origin to the point crosses, except the point's own voxel (the hit). The part of the segment
+  // outside the map is ignored. Newly seen voxels are appended to `newly_seen` (may be null) in order
+  // from the origin; returns how many there were.
+  int CarveRay(const Vec3& origin_W, const Vec3& point_W, std::vector<VoxelIndex>* newly_seen);
 
   // Inserts one lidar point (no drone filter). Returns true if it fell inside the map; appends its
   // voxel to `newly_occupied` (may be null) if that voxel went from free to occupied.
@@ -141,11 +153,14 @@ class VoxelMap {
   [[nodiscard]] std::vector<VoxelIndex> OccupiedVoxels() const;
   // Every interesting voxel, in the same order.
   [[nodiscard]] std::vector<VoxelIndex> InterestingVoxels() const;
+  // Every seen voxel, in the same order.
+  [[nodiscard]] std::vector<VoxelIndex> SeenVoxels() const;
 
  private:
   static constexpr std::uint8_t kOccupied = 1;
   static constexpr std::uint8_t kInteresting = 2;
   static constexpr std::uint8_t kVisited = 4;
+  static constexpr std::uint8_t kSeen = 8;
 
   [[nodiscard]] std::size_t Linear(const VoxelIndex& v) const {
     return static_cast<std::size_t>(v.x) +
@@ -168,7 +183,7 @@ class VoxelMap {
   GridFrame frame_;
   Mat3 R_map_world_;                 // R_world_map transposed
   double inverse_voxel_size_per_m_;  // 1 / voxel_size_m
-  std::vector<std::uint8_t> flags_;  // one byte of kOccupied | kInteresting | kVisited per voxel, x fastest
+  std::vector<std::uint8_t> flags_;  // one byte of kOccupied | kInteresting | kVisited | kSeen per voxel, x fastest
 };
 
 }  // namespace si::map

@@ -9,7 +9,7 @@ constexpr std::size_t kTypeTagBytes = 1;
 std::size_t PayloadSize(const PositionReport&) { return 3 * 4 + 3 * 4 + 4; }  // float32 fields
 std::size_t PayloadSize(const StatusFlag&) { return 4 + 8; }
 std::size_t PayloadSize(const RosterReport&) { return 1 + 3 * 4; }
-constexpr std::size_t kBoxBytes = (3 + 3 + 9) * 4;   // centre, size, rotation as float32
+constexpr std::size_t kBoxBytes = (3 + 3 + 9) * 4;  // centre, size, rotation as float32
 constexpr std::size_t kBoxTaskBytes = kBoxBytes + 2 * 3 * 4;
 std::size_t PayloadSize(const TaskAssignment& a) {
   std::size_t bytes = 2;  // team count
@@ -19,7 +19,7 @@ std::size_t PayloadSize(const TaskAssignment& a) {
   }
   return bytes;
 }
-std::size_t PayloadSize(const OccupiedVoxels& v) { return 4 + 4 + 2 + 4 + v.voxels.size() * 3 * 2; }
+std::size_t PayloadSize(const MapVoxels& v) { return 4 + 4 + 2 + 1 + 4 + v.voxels.size() * 3 * 2; }
 std::size_t PayloadSize(const MotionIntent&) { return 2 * 3 * 4; }
 std::size_t PayloadSize(const TeamCommand&) { return 1 + 4 + 4 + 4 + 3 * 4; }
 // Two counts (uint32) and three int16 per voxel.

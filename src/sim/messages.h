@@ -53,14 +53,16 @@ struct TaskAssignment {
   std::vector<TeamTask> teams;
 };
 
-// Explorer -> followers: newly occupied voxels of the global travel map since the last update.
-// `sequence` is the end of the explorer's log range [begin_entry, sequence) that these voxels are part
-// of (map/map_update.h); `map_id` names the map (0 global, i >= 1 the team's i-th submap). One message
-// per map section of an update; the follower acknowledges `sequence` (StatusFlag).
-struct OccupiedVoxels {
+// Explorer -> followers: the voxels of one map that became occupied (kind 0) or were seen free (kind 1)
+// since the last update. `sequence` is the end of the explorer's log range [begin_entry, sequence) that
+// these voxels are part of (map/map_update.h); `map_id` names the map (0 global, i >= 1 the team's
+// i-th submap). One message per section of an update; the follower acknowledges `sequence`
+// (StatusFlag).
+struct MapVoxels {
   std::uint32_t sequence = 0;
   std::uint32_t begin_entry = 0;
   std::uint16_t map_id = 0;
+  std::uint8_t kind = 0;
   std::vector<std::array<std::int16_t, 3>> voxels;
 };
 
@@ -75,10 +77,10 @@ struct MotionIntent {
 struct TeamCommand {
   enum class Kind : std::uint8_t { kFollow, kWaitAtEntry, kInspectRegion, kNextBox, kReturnHome };
   Kind kind = Kind::kFollow;
-  std::uint32_t box = 0;           // index into the team's boxes
-  std::int32_t layer_begin = 0;    // the region's layers [begin, end) of that box's submap
+  std::uint32_t box = 0;         // index into the team's boxes
+  std::int32_t layer_begin = 0;  // the region's layers [begin, end) of that box's submap
   std::int32_t layer_end = 0;
-  Vec3 entry_m = Vec3::Zero();     // where to enter the region
+  Vec3 entry_m = Vec3::Zero();  // where to enter the region
 };
 
 // --- The peer strategies' messages (src/peers) ---
@@ -102,7 +104,7 @@ struct CellOwnership {
   std::vector<CellClaim> claims;
 };
 
-using Payload = std::variant<PositionReport, StatusFlag, RosterReport, TaskAssignment, OccupiedVoxels, MotionIntent,
+using Payload = std::variant<PositionReport, StatusFlag, RosterReport, TaskAssignment, MapVoxels, MotionIntent,
                              TeamCommand, FrontierMapDelta, CellOwnership>;
 
 constexpr const char* kBroadcast = "";  // `to` of a message for every node in direct line of sight

@@ -75,6 +75,13 @@ CaricConfig ParseNode(const YAML::Node& root, const std::string& file) {
   c.return_home_max_expansions = ReadInt(top, "return_home_max_expansions", c.return_home_max_expansions);
   c.layer_search.allow_corner_cutting = top.Bool("layer_allow_corner_cutting", c.layer_search.allow_corner_cutting);
   c.explorer_region_weight = top.Number("explorer_region_weight", false, c.explorer_region_weight);
+  {
+    const std::string split = ReadChoice(
+        top, "region_split", c.region_split == RegionSplit::kEqual ? "equal" : "start_delay", {"equal", "start_delay"});
+    c.region_split = split == "equal" ? RegionSplit::kEqual : RegionSplit::kStartDelay;
+  }
+  c.fly_seen_free_only = top.Bool("fly_seen_free_only", c.fly_seen_free_only);
+  c.lidar_silent_after_s = top.Number("lidar_silent_after_s", false, c.lidar_silent_after_s);
   c.clearance_search_share = top.Number("clearance_search_share", false, c.clearance_search_share);
   c.command_retry_period_s = top.Number("command_retry_period_s", false, c.command_retry_period_s);
   c.command_give_up_s = top.Number("command_give_up_s", false, c.command_give_up_s);
@@ -127,6 +134,7 @@ CaricConfig CaricConfig::Reference() {
   c.task_area = TaskAreaConfig::Reference();
   c.astar = NoCornerCutting(search::AStarConfig::Reference());
   c.transfer_max_expansions = 1000;
+  c.region_split = RegionSplit::kEqual;
   c.layer_search = NoCornerCutting(search::LayerSearchConfig::Reference());
   c.entry_order = search::EntryOrderConfig::Reference();
   c.layer_stride = 4;
@@ -149,6 +157,7 @@ Status CaricConfig::Validate() const {
   if (!(explorer_region_weight > 0 && explorer_region_weight <= 1))
     return fail("explorer_region_weight must be in (0, 1]");
   if (!(teammate_lost_after_s > 0) || !(leader_lost_after_s > 0)) return fail("lost-teammate times must be > 0");
+  if (!(lidar_silent_after_s > 0)) return fail("lidar_silent_after_s must be > 0");
   if (entry_max_layers < 1) return fail("entry_max_layers must be >= 1");
   if (layer_stride < 1) return fail("layer_stride must be >= 1");
   if (!(gimbal_aim_tolerance_rad > 0)) return fail("gimbal_aim_tolerance_rad must be > 0");

@@ -27,6 +27,12 @@ SearchConfig NoCornerCutting(SearchConfig config) {
   return config;
 }
 
+// How a box's layers are divided among the team (section 5).
+enum class RegionSplit {
+  kEqual,       // the reference: interval = floor(layers / M) (with explorer_region_weight)
+  kStartDelay,  // map::SplitLayersByStartDelay: fewer stride layers for members that start later
+};
+
 struct CaricConfig {
   // --- Maps (section 3) ---
   // 2.5 m voxels, the ±200/±200/±100 m global map, ±2.5 m drone filter, the paper's insertion rule
@@ -60,6 +66,19 @@ struct CaricConfig {
   // reference: 1, equal regions). The explorer also flies the bottom layer of every other region
   // first, so with several photographers it finishes last and they wait for it.
   double explorer_region_weight = 1.0;
+  // The paper says only "M regions"; the reference splits the layers equally. Equal regions leave the
+  // members that start later (photographer k waits for the explorer to map k + 1 bottom layers, the
+  // explorer for all of them) the last to finish while the others wait, so that a second photographer
+  // added nothing on towers (1E2P scored below 1E1P). `caric`: kStartDelay; `caric-reference`: kEqual.
+  RegionSplit region_split = RegionSplit::kStartDelay;
+  // Photographers fly, inside a box, only through voxels the explorer's lidar has seen free (its rays
+  // crossed them; shared with the occupied voxels) and inspect only from those; so does an explorer
+  // whose lidar has been silent for lidar_silent_after_s, which also plans no new flight on the global
+  // map (where nothing is marked seen) except home. Not in the paper or the reference, whose maps know
+  // only occupied voxels: there a photographer can fly into structure the lidar never saw (it did on
+  // towers, 1E2P and 2E3P). On in both presets; false is the paper's behaviour.
+  bool fly_seen_free_only = true;
+  double lidar_silent_after_s = 1.0;      // no scan for this long: the explorer flies blind (10 Hz lidar)
   int layer_stride = 3;                   // one layer in every `layer_stride` (reference 4)
   double gimbal_aim_tolerance_rad = 0.3;  // an aim is done within this of the target angles
   double gimbal_visit_timeout_s = 3.0;    // a voxel is visited after this long at most

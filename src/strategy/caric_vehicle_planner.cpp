@@ -69,8 +69,24 @@ bool AimReached(const GimbalAim& aim, double body_yaw_rad, const sim::GimbalStat
 CaricVehiclePlanner::CaricVehiclePlanner(const CaricConfig& config, std::string name, sim::NodeRole role)
     : config_(config), name_(std::move(name)), role_(role) {}
 
+bool CaricVehiclePlanner::RequiresSeen(const VoxelMap& m) const {
+  return config_.fly_seen_free_only && (!IsExplorer() || Blind()) && maps_ && &m != &maps_->global();
+}
+
+bool CaricVehiclePlanner::Blind() const {
+  return IsExplorer() && config_.fly_seen_free_only && now_s_ - last_scan_s_ > config_.lidar_silent_after_s;
+}
+
+bool CaricVehiclePlanner::Passable(const VoxelMap& m, const VoxelIndex& v) const {
+  return m.IsFree(v) && (!RequiresSeen(m) || m.IsSeen(v));
+}
+
 search::GridView CaricVehiclePlanner::View(const VoxelMap& m) const {
   const VoxelIndex max{m.dims().x - 1, m.dims().y - 1, m.dims().z - 1};
+  if (RequiresSeen(m)) {
+    return search::GridView{search::IndexBox{VoxelIndex{0, 0, 0}, max},
+                            [&m](const VoxelIndex& v) { return m.IsOccupied(v) || !m.IsSeen(v); }};
+  }
   return search::GridView{search::IndexBox{VoxelIndex{0, 0, 0}, max},
                           [&m](const VoxelIndex& v) { return m.IsOccupied(v); }};
 }
@@ -152,13 +168,13 @@ bool CaricVehiclePlanner::PlanTo(const Vec3& target_W, std::uint16_t map_id, int
       };
     }
     const std::vector<VoxelIndex> obstacles = Obstacles(m, ignore);
-    if (m.IsOccupied(start)) {
+    if (!Passable(m, start)) {
       // Mapped into an occupied voxel (noise near a surface): start from the nearest free neighbour.
       double best = 1e18;
       bool found = false;
       for (const VoxelIndex& d : map::AllNeighbours()) {
         const VoxelIndex n = start + d;
-        if (!m.IsFree(n)) continue;
+        if (!Passable(m, n)) continue;
         const double dist = (m.CenterOf(n) - position_m_).norm();
         if (dist < best) {
           best = dist;
@@ -181,6 +197,8 @@ bool CaricVehiclePlanner::PlanTo(const Vec3& target_W, std::uint16_t map_id, int
     return true;
   };
   if (map_id != map::kGlobalMapId && map_id < maps_->MapCount() && try_map(map_id, false)) return true;
+  // Blind, only the way home may cross the global map.
+  if (Blind() && phase_ != Phase::kReturnHome) return false;
   // Travel between boxes keeps a voxel of clearance when it can.
   return try_map(map::kGlobalMapId, true) || try_map(map::kGlobalMapId, false);
 }
@@ -208,7 +226,7 @@ bool CaricVehiclePlanner::StepLayerTask(LayerTask& task, const sim::Observation&
     VoxelIndex v = m.IndexOf(position_m_);
     if (!path_voxels_.empty() && path_map_ == task.map_id) v = path_voxels_.back();
     const std::vector<VoxelIndex> obstacles = Obstacles(m);
-    if (!m.Contains(v) || v.z != layer || m.IsOccupied(v)) {
+    if (!m.Contains(v) || v.z != layer || !Passable(m, v)) {
       // Get into the layer first: the free voxels of the layer ring by ring around our x, y.
       if (task.enter_attempts >= 3) {
         ++task.layer_index;
@@ -221,7 +239,7 @@ bool CaricVehiclePlanner::StepLayerTask(LayerTask& task, const sim::Observation&
       const std::vector<VoxelIndex> ring = search::RingOrder(view.bounds, layer, cx, cy, -1);
       int tries = 0;
       for (const VoxelIndex& c : ring) {
-        if (m.IsOccupied(c)) continue;
+        if (!Passable(m, c)) continue;
         if (std::find(obstacles.begin(), obstacles.end(), c) != obstacles.end()) continue;
         if (++tries > 12) break;
         if (PlanTo(m.CenterOf(c), task.map_id, config_.transfer_max_expansions, {})) return true;
@@ -235,7 +253,10 @@ bool CaricVehiclePlanner::StepLayerTask(LayerTask& task, const sim::Observation&
       StartAiming(m, v, obs.time_s);
       if (!aim_targets_.empty()) return true;
     }
-    const auto interesting = [&m](const VoxelIndex& u) { return m.IsInteresting(u) && !m.IsVisited(u); };
+    const bool seen_only = RequiresSeen(m);
+    const auto interesting = [&m, seen_only](const VoxelIndex& u) {
+      return m.IsInteresting(u) && !m.IsVisited(u) && (!seen_only || m.IsSeen(u));
+    };
     search::LayerSearchResult r = search::NearestInLayer(view, v, layer, interesting, obstacles, config_.layer_search);
     if (r.status != search::LayerSearchStatus::kFound && task.boundary_when_empty) {
       bool any_occupied = false;
@@ -246,7 +267,9 @@ bool CaricVehiclePlanner::StepLayerTask(LayerTask& task, const sim::Observation&
         }
       }
       if (!any_occupied) {
-        const auto unvisited = [&m](const VoxelIndex& u) { return !m.IsVisited(u); };
+        const auto unvisited = [&m, seen_only](const VoxelIndex& u) {
+          return !m.IsVisited(u) && (!seen_only || m.IsSeen(u));
+        };
         r = search::NearestOnLayerBoundary(view, v, layer, unvisited, obstacles, config_.layer_search);
       }
     }
@@ -327,7 +350,18 @@ void CaricVehiclePlanner::StartReturnHome() {
 void CaricVehiclePlanner::Command(const std::string& member, sim::TeamCommand command) { pending_[member] = command; }
 
 std::vector<map::LayerRange> CaricVehiclePlanner::TeamRegions(std::uint16_t map_id) const {
-  return maps_->submap(map_id).Regions(static_cast<int>(1 + team_->members.size()), config_.explorer_region_weight);
+  const map::Submap& sub = maps_->submap(map_id);
+  const int photographers = static_cast<int>(team_->members.size());
+  if (config_.region_split == RegionSplit::kEqual)
+    return sub.Regions(1 + photographers, config_.explorer_region_weight);
+  // Photographer k starts once the explorer has mapped k + 1 bottom layers; the explorer after all of
+  // them (or at once when alone). Only the box geometry goes in, so every member computes the same.
+  std::vector<int> delays;
+  for (int k = 0; k < photographers; ++k) delays.push_back(k + 1);
+  delays.push_back(photographers);
+  int first = 0;
+  while (first < sub.LayerCount() && !LayerFlyable(sub, first, config_)) ++first;
+  return map::SplitLayersByStartDelay(sub.LayerCount(), first, config_.layer_stride, delays);
 }
 
 void CaricVehiclePlanner::StartInspecting(std::uint16_t map_id, const map::LayerRange& region) {
@@ -415,13 +449,19 @@ void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Obse
     }
     return;
   }
-  if (const auto* v = std::get_if<sim::OccupiedVoxels>(&msg.payload)) {
+  if (const auto* v = std::get_if<sim::MapVoxels>(&msg.payload)) {
     if (IsExplorer() || !maps_ || !team_ || msg.from != team_->leader) return;
     if (v->map_id >= maps_->MapCount()) return;
     VoxelMap& m = maps_->map(v->map_id);
+    const bool seen_free = v->kind == static_cast<std::uint8_t>(map::VoxelEvent::kSeenFree);
     for (const auto& a : v->voxels) {
       const VoxelIndex idx{a[0], a[1], a[2]};
-      if (m.Contains(idx)) m.MarkOccupied(idx);
+      if (!m.Contains(idx)) continue;
+      if (seen_free) {
+        m.MarkSeen(idx);
+      } else {
+        m.MarkOccupied(idx);
+      }
     }
     if (v->begin_entry <= map_acknowledged_ && v->sequence > map_acknowledged_) {
       map_acknowledged_ = v->sequence;
@@ -820,11 +860,13 @@ void CaricVehiclePlanner::MoveAndAim(const sim::Observation& obs, sim::PlannerOu
         blocked_ = true;
     }
   }
-  // The map changed under the path (newly seen structure): stop and replan.
+  // The map changed under the path (newly seen structure), or the path leaves what may be flown now
+  // (the lidar fell silent): stop and replan.
   if (!path_.empty() && maps_ && path_map_ < maps_->MapCount()) {
     const VoxelMap& pm = maps_->map(path_map_);
+    if (path_map_ == map::kGlobalMapId && Blind() && phase_ != Phase::kReturnHome) blocked_ = true;
     for (const VoxelIndex& v : path_voxels_) {
-      if (pm.Contains(v) && pm.IsOccupied(v)) {
+      if (pm.Contains(v) && !Passable(pm, v)) {
         blocked_ = true;
         break;
       }
@@ -892,6 +934,7 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
   if (!started_) {
     started_ = true;
     start_m_ = position_m_;
+    last_scan_s_ = now_s_;
     home_m_ = start_m_ + Vec3(0, 0, config_.home_height_m);
     hold_m_ = home_m_;
     hold_yaw_rad_ = yaw_rad_;
@@ -913,12 +956,24 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
     out.outbox.push_back(sim::Message{"", sim::kBroadcast, report});
   }
 
+  // A follower is where it is: its voxel of the current box's submap is free.
+  if (maps_ && !IsExplorer() && box_ + 1 < maps_->MapCount()) {
+    VoxelMap& sm = maps_->map(static_cast<std::uint16_t>(box_ + 1));
+    const VoxelIndex here = sm.IndexOf(position_m_);
+    if (sm.Contains(here)) sm.MarkSeen(here);
+  }
+
   // Mapping (explorers) and sharing.
   if (maps_ && IsExplorer()) {
     const std::vector<Vec3> others = OtherPositions();
     std::vector<map::MapVoxel> fresh;
+    const std::uint16_t box_map = static_cast<std::uint16_t>(box_ + 1);
+    const bool carve = config_.fly_seen_free_only && team_ && box_map < maps_->MapCount();
+    if (!obs.scans.empty()) last_scan_s_ = now_s_;
     for (const sim::LidarScan& scan : obs.scans) {
       maps_->InsertScan(scan.points_W_m, position_m_, others, &fresh);
+      // The free space the followers may fly through, in the current box's submap only.
+      if (carve) maps_->CarveScan(scan.points_W_m, scan.origin_W_m, box_map, &fresh);
     }
     share_.Record(fresh);
     if (team_ && now_s_ - last_share_s_ >= config_.replan_period_s) {
@@ -929,10 +984,11 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
         const std::optional<map::MapUpdate> update = share_.MakeUpdate(member);
         if (!update) continue;
         for (const map::MapUpdateSection& s : update->sections) {
-          sim::OccupiedVoxels v;
+          sim::MapVoxels v;
           v.sequence = update->end_entry;
           v.begin_entry = update->begin_entry;
           v.map_id = s.map_id;
+          v.kind = static_cast<std::uint8_t>(s.event);
           v.voxels.reserve(s.voxels.size());
           for (const VoxelIndex& x : s.voxels) {
             v.voxels.push_back(

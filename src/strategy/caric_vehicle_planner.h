@@ -89,6 +89,14 @@ class CaricVehiclePlanner final : public sim::Planner {
   [[nodiscard]] std::vector<map::VoxelIndex> Obstacles(const map::VoxelMap& m,
                                                        const std::vector<std::string>& ignore = {}) const;
   [[nodiscard]] std::vector<Vec3> OtherPositions() const;
+  // True when this vehicle may only fly through seen-free voxels of `m` (with fly_seen_free_only: a
+  // follower, or a blind explorer, in a submap).
+  [[nodiscard]] bool RequiresSeen(const map::VoxelMap& m) const;
+  // Free, and seen if RequiresSeen(m).
+  // An explorer whose lidar has been silent for lidar_silent_after_s (with fly_seen_free_only).
+  [[nodiscard]] bool Blind() const;
+  [[nodiscard]] bool Passable(const map::VoxelMap& m, const map::VoxelIndex& v) const;
+  // The search view of `m`: occupied voxels are blocked, and unseen ones too if RequiresSeen(m).
   [[nodiscard]] search::GridView View(const map::VoxelMap& m) const;
 
   // One step of a layer task when idle; false when the task is finished.
@@ -128,6 +136,7 @@ class CaricVehiclePlanner final : public sim::Planner {
   map::MapShareTracker share_;
   std::uint32_t map_acknowledged_ = 0;  // follower: log entries applied
   double last_share_s_ = -1e9;
+  double last_scan_s_ = 0.0;  // explorer: when a lidar scan last arrived
   std::map<std::string, Other> others_;
   std::map<std::string, sim::NodeRole> roles_;  // from the observation's roster
   std::vector<std::string> roster_;             // names in roster order
@@ -144,14 +153,12 @@ class CaricVehiclePlanner final : public sim::Planner {
   std::map<std::string, sim::TeamCommand> pending_;  // explorer: commands not acknowledged yet
   std::vector<std::string> acked_;
   int deliver_attempts_ = 0;
-  bool moving_on_ = false;
+  bool moving_on_ = false;  // explorer in kWaitTeam: the next-box / home command is out, not yet heard
   double assigned_s_ = 0.0;
-  double wait_began_s_ = 0.0;              // when the current wait for the team began (kWaitTeam)
-  std::set<std::string> lost_;             // teammates not heard for too long
-  std::vector<map::LayerRange> takeover_;  // explorer: lost photographers' regions to inspect
-  std::set<std::pair<std::string, std::size_t>>
-      taken_over_;  // (photographer, box) regions taken over  // explorer in kWaitTeam: the next-box / home command is
-                    // out, not yet heard
+  double wait_began_s_ = 0.0;                                 // when the current wait for the team began (kWaitTeam)
+  std::set<std::string> lost_;                                // teammates not heard for too long
+  std::vector<map::LayerRange> takeover_;                     // explorer: lost photographers' regions to inspect
+  std::set<std::pair<std::string, std::size_t>> taken_over_;  // (photographer, box) regions taken over
 
   // Motion.
   std::vector<Vec3> path_;  // world points still to fly, the last one the goal

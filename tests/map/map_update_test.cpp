@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <vector>
@@ -78,6 +79,7 @@ void ExpectSameMaps(const MapSet& a, const MapSet& b) {
   for (std::uint16_t id = 0; id < a.MapCount(); ++id) {
     EXPECT_EQ(a.map(id).OccupiedVoxels(), b.map(id).OccupiedVoxels()) << "map " << id;
     EXPECT_EQ(a.map(id).InterestingVoxels(), b.map(id).InterestingVoxels()) << "map " << id;
+    EXPECT_EQ(a.map(id).SeenVoxels(), b.map(id).SeenVoxels()) << "map " << id;
   }
 }
 
@@ -107,12 +109,12 @@ TEST(MapSetTest, APointGoesIntoEveryMapThatContainsIt) {
   EXPECT_THROW(static_cast<void>(maps.submap(0)), std::logic_error);
 }
 
-TEST(MapUpdateTest, EncodedSizeIsHeaderSectionsAndSixBytesAVoxel) {
+TEST(MapUpdateTest, EncodedSizeIsHeaderSevenBytesASectionAndSixAVoxel) {
   MapUpdate update;
   EXPECT_EQ(update.EncodedSizeBytes(), 10u);
-  update.sections = {{0, {{1, 2, 3}, {4, 5, 6}}}, {2, {{7, 8, 9}}}};
+  update.sections = {{0, VoxelEvent::kOccupied, {{1, 2, 3}, {4, 5, 6}}}, {2, VoxelEvent::kSeenFree, {{7, 8, 9}}}};
   EXPECT_EQ(update.VoxelCount(), 3u);
-  EXPECT_EQ(update.EncodedSizeBytes(), 10u + 2u * 6u + 3u * 6u);
+  EXPECT_EQ(update.EncodedSizeBytes(), 10u + 2u * 7u + 3u * 6u);
   EXPECT_EQ(kMapUpdateAckBytes, 4u);
 }
 
@@ -128,7 +130,8 @@ TEST(MapShareTrackerTest, SendsOnlyWhatWasNotAcknowledged) {
   EXPECT_EQ(update->begin_entry, 0u);
   EXPECT_EQ(update->end_entry, 3u);
   // Grouped by map id, log order within a map.
-  const std::vector<MapUpdateSection> sections = {{0, {{1, 1, 1}, {3, 3, 3}}}, {1, {{2, 2, 2}}}};
+  const std::vector<MapUpdateSection> sections = {{0, VoxelEvent::kOccupied, {{1, 1, 1}, {3, 3, 3}}},
+                                                  {1, VoxelEvent::kOccupied, {{2, 2, 2}}}};
   EXPECT_EQ(update->sections, sections);
 
   // Not acknowledged yet: the same update again.
@@ -145,15 +148,24 @@ TEST(MapShareTrackerTest, SendsOnlyWhatWasNotAcknowledged) {
   ASSERT_TRUE(next.has_value());
   EXPECT_EQ(next->begin_entry, 3u);
   EXPECT_EQ(next->end_entry, 4u);
-  EXPECT_EQ(next->sections, (std::vector<MapUpdateSection>{{2, {{4, 4, 4}}}}));
+  EXPECT_EQ(next->sections, (std::vector<MapUpdateSection>{{2, VoxelEvent::kOccupied, {{4, 4, 4}}}}));
+
+  // A seen-free event of a voxel already logged as occupied is a separate entry and section.
+  const std::vector<MapVoxel> third = {{2, {4, 4, 4}, VoxelEvent::kSeenFree}, {0, {5, 5, 5}, VoxelEvent::kSeenFree}};
+  tracker.Record(third);
+  EXPECT_EQ(tracker.MakeUpdate("p1")->sections,
+            (std::vector<MapUpdateSection>{{0, VoxelEvent::kSeenFree, {{5, 5, 5}}},
+                                           {2, VoxelEvent::kOccupied, {{4, 4, 4}}},
+                                           {2, VoxelEvent::kSeenFree, {{4, 4, 4}}}}));
   // An older acknowledgement (a late message) does not move it back.
   tracker.Acknowledge("p1", 1);
   EXPECT_EQ(tracker.Acknowledged("p1"), 3u);
-  EXPECT_THROW(tracker.Acknowledge("p1", 5), std::logic_error);
+  EXPECT_THROW(tracker.Acknowledge("p1", 7), std::logic_error);  // the log has 6 entries
 }
 
-// The explorer maps while flying a circle and shares with its follower every third scan; the
-// follower ends with exactly the explorer's occupied and interesting voxels, and no voxel is sent twice.
+// The explorer maps while flying a circle, carves the free space of its scans in the block's submap,
+// and shares with its follower every third scan; the follower ends with exactly the explorer's
+// occupied, interesting and seen voxels, and no voxel event is sent twice.
 TEST(MapSharingTest, FollowerConvergesToTheExplorersMapInRounds) {
   MapSet explorer = TeamMaps();
   MapSet follower = TeamMaps();
@@ -168,6 +180,10 @@ TEST(MapSharingTest, FollowerConvergesToTheExplorersMapInRounds) {
     const std::vector<Vec3> points = Scan(positions[static_cast<std::size_t>(scan)], scan);
     const ScanInsertStats stats = explorer.InsertScan(points, positions[static_cast<std::size_t>(scan)], {}, &changed);
     EXPECT_GE(stats.points_near_vehicles, 2u);  // its own returns, and the walls it flies through
+    const std::size_t carved = explorer.CarveScan(points, positions[static_cast<std::size_t>(scan)], 1, &changed);
+    EXPECT_EQ(carved, static_cast<std::size_t>(std::count_if(changed.begin(), changed.end(), [](const MapVoxel& e) {
+                return e.event == VoxelEvent::kSeenFree;
+              })));
     tracker.Record(changed);
     if (scan % 3 != 2) continue;
 
@@ -183,10 +199,11 @@ TEST(MapSharingTest, FollowerConvergesToTheExplorersMapInRounds) {
   }
   EXPECT_EQ(rounds, 4);
   EXPECT_EQ(voxels_sent, tracker.LogSize());
-  EXPECT_LE(bytes_sent, 4 * (kMapUpdateHeaderBytes + 3 * kMapUpdateSectionHeaderBytes) + 6 * voxels_sent);
-  // Every map received something.
+  EXPECT_LE(bytes_sent, 4 * (kMapUpdateHeaderBytes + 4 * kMapUpdateSectionHeaderBytes) + 6 * voxels_sent);
+  // Every map received something; only the block's submap was carved.
   for (std::uint16_t id = 0; id < explorer.MapCount(); ++id) {
     EXPECT_GT(explorer.map(id).InterestingVoxels().size(), 0u) << "map " << id;
+    EXPECT_EQ(explorer.map(id).SeenVoxels().empty(), id != 1) << "map " << id;
   }
   ExpectSameMaps(explorer, follower);
 }
@@ -244,7 +261,7 @@ TEST(MapSharingTest, MismatchedMapConfigsAreAProgrammerError) {
   MapSet follower(SmallConfig());
   MapUpdate update;
   update.end_entry = 1;
-  update.sections = {{kGlobalMapId, {{100, 0, 0}}}};  // the global map is 40 voxels long
+  update.sections = {{kGlobalMapId, VoxelEvent::kOccupied, {{100, 0, 0}}}};  // the global map is 40 voxels long
   EXPECT_THROW(static_cast<void>(update.Apply(follower)), std::logic_error);
 }
 

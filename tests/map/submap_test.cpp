@@ -73,6 +73,32 @@ TEST(SplitLayersTest, WeightedLastRegion) {
   EXPECT_THROW(static_cast<void>(SplitLayersIntoRegions(10, 2, 1.5)), std::logic_error);
 }
 
+// Start-delay split by hand. 26 layers, the first flyable is 1, stride 3: stride layers 1, 4, ..., 25
+// (nine). Two photographers start after 1 and 2 layer flights, the explorer after 2. Handing out one at
+// a time to the earliest finisher (ties: lower index), finish times go [1,2,2] -> p0 [2,2,2] -> p0
+// [3,2,2] -> p1 [3,3,2] -> ex [3,3,3] -> p0, p1, ex -> p0, p1: counts 4, 3, 2. Regions: p0 layers
+// 1..10 -> [0, 13), p1 13..19 -> [13, 22), the explorer 22, 25 -> [22, 26).
+TEST(SplitLayersTest, ByStartDelayBalancesFinishTimes) {
+  using R = std::vector<LayerRange>;
+  const std::vector<int> one_explorer_two_photographers{1, 2, 2};
+  EXPECT_EQ(SplitLayersByStartDelay(26, 1, 3, one_explorer_two_photographers), (R{{0, 13}, {13, 22}, {22, 26}}));
+  // One photographer and the explorer both start after one flight: 5 and 4 -> [0, 16), [16, 26).
+  const std::vector<int> pair{1, 1};
+  EXPECT_EQ(SplitLayersByStartDelay(26, 1, 3, pair), (R{{0, 16}, {16, 26}}));
+  // Alone: every layer.
+  const std::vector<int> alone{0};
+  EXPECT_EQ(SplitLayersByStartDelay(26, 1, 3, alone), (R{{0, 26}}));
+  // One stride layer (layer 1 of 4): the first photographer gets it, the others nothing.
+  EXPECT_EQ(SplitLayersByStartDelay(4, 1, 3, one_explorer_two_photographers), (R{{0, 4}, {4, 4}, {4, 4}}));
+  // No flyable layer at all.
+  EXPECT_EQ(SplitLayersByStartDelay(3, 3, 3, pair), (R{{0, 3}, {3, 3}}));
+  const std::vector<int> none;
+  const std::vector<int> negative{1, -1};
+  EXPECT_THROW(static_cast<void>(SplitLayersByStartDelay(26, 1, 3, none)), std::logic_error);
+  EXPECT_THROW(static_cast<void>(SplitLayersByStartDelay(26, 1, 3, negative)), std::logic_error);
+  EXPECT_THROW(static_cast<void>(SplitLayersByStartDelay(26, 1, 0, pair)), std::logic_error);
+}
+
 TEST(SplitLayersTest, ReferenceIntervalWithTheRemainderInTheLastRegion) {
   using R = std::vector<LayerRange>;
   EXPECT_EQ(SplitLayersIntoRegions(10, 3), (R{{0, 3}, {3, 6}, {6, 10}}));

@@ -141,6 +141,60 @@ TEST(VoxelMapTest, FarAndNonFinitePointsAreOutside) {
   EXPECT_FALSE(map.IsFree({5, 0, 0}));
 }
 
+// A point of SmallFrame given in voxel coordinates (voxel (i, j, k) covers [i, i+1) x ... ).
+Vec3 SmallFramePoint(double x, double y, double z) { return Vec3(2.5 * x, 2.5 * y, 10.0 + 2.5 * z); }
+
+TEST(VoxelMapTest, CarveRayMarksTheCrossedVoxelsButNotTheHit) {
+  VoxelMap map(VoxelMapConfig{}, SmallFrame());
+  std::vector<VoxelIndex> seen;
+  // Along x through voxel centres: (0,0,0) .. (2,0,0) seen, (3,0,0) is the hit.
+  EXPECT_EQ(map.CarveRay(SmallFramePoint(0.5, 0.5, 0.5), SmallFramePoint(3.5, 0.5, 0.5), &seen), 3);
+  EXPECT_EQ(seen, (std::vector<VoxelIndex>{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}));
+  EXPECT_FALSE(map.IsSeen({3, 0, 0}));
+  EXPECT_TRUE(map.IsFree({3, 0, 0}));  // carving never changes occupancy
+
+  // A diagonal in the layer z = 2, (0.4, 0.4) to (2.4, 1.4): it crosses x = 1 at t = 0.3, y = 1 at
+  // t = 0.6 and x = 2 at t = 0.8, so (0,0) -> (1,0) -> (1,1) -> (2,1), the hit.
+  seen.clear();
+  EXPECT_EQ(map.CarveRay(SmallFramePoint(0.4, 0.4, 2.5), SmallFramePoint(2.4, 1.4, 2.5), &seen), 3);
+  EXPECT_EQ(seen, (std::vector<VoxelIndex>{{0, 0, 2}, {1, 0, 2}, {1, 1, 2}}));
+
+  // Voxels already seen are not reported again.
+  seen.clear();
+  EXPECT_EQ(map.CarveRay(SmallFramePoint(0.5, 0.5, 0.5), SmallFramePoint(4.5, 0.5, 0.5), &seen), 1);
+  EXPECT_EQ(seen, (std::vector<VoxelIndex>{{3, 0, 0}}));
+  EXPECT_EQ(map.SeenVoxels().size(), 7u);
+}
+
+TEST(VoxelMapTest, CarveRayKeepsOnlyThePartInsideTheMap) {
+  VoxelMap map(VoxelMapConfig{}, SmallFrame());
+  std::vector<VoxelIndex> seen;
+  // From outside (x = -3 voxels) to the hit in voxel (1, 4, 4): only (0, 4, 4) is crossed inside.
+  EXPECT_EQ(map.CarveRay(SmallFramePoint(-3.0, 4.5, 4.5), SmallFramePoint(1.5, 4.5, 4.5), &seen), 1);
+  EXPECT_EQ(seen, (std::vector<VoxelIndex>{{0, 4, 4}}));
+  // A hit beyond the map: every voxel of the row up to the map's end is free.
+  seen.clear();
+  EXPECT_EQ(map.CarveRay(SmallFramePoint(2.5, 2.5, 4.5), SmallFramePoint(2.5, 2.5, -7.0), &seen), 5);
+  EXPECT_EQ(seen, (std::vector<VoxelIndex>{{2, 2, 4}, {2, 2, 3}, {2, 2, 2}, {2, 2, 1}, {2, 2, 0}}));
+  // Segments that miss the map, and non-finite ones, mark nothing.
+  EXPECT_EQ(map.CarveRay(SmallFramePoint(-1, -1, 0.5), SmallFramePoint(-1, 9, 0.5), nullptr), 0);
+  EXPECT_EQ(map.CarveRay(SmallFramePoint(0.5, 0.5, 0.5), Vec3(std::nan(""), 0, 12), nullptr), 0);
+  // The hit in the origin's voxel: nothing is crossed.
+  EXPECT_EQ(map.CarveRay(SmallFramePoint(3.2, 3.2, 3.2), SmallFramePoint(3.8, 3.1, 3.9), nullptr), 0);
+}
+
+TEST(VoxelMapTest, ASeenVoxelStaysOccupiedOnceHit) {
+  VoxelMap map(VoxelMapConfig{}, SmallFrame());
+  EXPECT_TRUE(map.InsertPoint(SmallFramePoint(2.5, 0.5, 0.5), nullptr));
+  // A later ray grazes through the occupied voxel (2, 0, 0) to a hit behind it.
+  EXPECT_EQ(map.CarveRay(SmallFramePoint(0.5, 0.5, 0.5), SmallFramePoint(4.5, 0.5, 0.5), nullptr), 4);
+  EXPECT_TRUE(map.IsSeen({2, 0, 0}));
+  EXPECT_TRUE(map.IsOccupied({2, 0, 0}));
+  EXPECT_TRUE(map.MarkSeen({4, 4, 4}));
+  EXPECT_FALSE(map.MarkSeen({4, 4, 4}));
+  EXPECT_THROW(static_cast<void>(map.MarkSeen({5, 0, 0})), std::logic_error);
+}
+
 TEST(VoxelMapTest, OnePointMarksItsVoxelAndItsSixFaceNeighbours) {
   VoxelMap map(VoxelMapConfig{}, SmallFrame());
   EXPECT_TRUE(map.OccupiedVoxels().empty());

@@ -5,45 +5,18 @@
 
 #include <gtest/gtest.h>
 
-#include "planners/registry.h"
-#include "scenario/builtin/builtin.h"
-#include "sim/mission.h"
+#include "towers_missions.h"
 
 namespace si {
 namespace {
 
 constexpr double kLimit_s = 900.0;
 
-std::shared_ptr<const Scenario> Towers() {
-  auto spec = MakeBuiltinScenario("towers");
-  EXPECT_TRUE(spec.ok());
-  auto scenario = Scenario::Build(*spec);
-  EXPECT_TRUE(scenario.ok());
-  return *scenario;
-}
+using testing::ExpectSurvivorsHome;
+using testing::Towers;
 
 sim::MissionResult Fly(const Scenario& scenario, const sim::FaultSchedule& faults) {
-  auto factory = planners::MakePlannerFactory("caric", std::nullopt);
-  EXPECT_TRUE(factory.ok());
-  sim::MissionConfig config;
-  config.strategy = "caric";
-  config.fleet = sim::FleetSize{2, 3};
-  config.time_limit_s = kLimit_s;
-  config.faults = faults;
-  auto result = sim::RunMission(scenario, config, *factory);
-  EXPECT_TRUE(result.ok()) << result.error().message;
-  return *result;
-}
-
-// Survivors (not killed by the schedule) alive, home, without a planner error; nobody collided.
-void ExpectSurvivorsHome(const sim::MissionResult& r) {
-  EXPECT_TRUE(r.collisions.empty());
-  for (const auto& v : r.vehicles) {
-    EXPECT_TRUE(v.planner_error.empty()) << v.name << ": " << v.planner_error;
-    if (v.killed_by_fault) continue;
-    EXPECT_TRUE(v.alive) << v.name;
-    EXPECT_TRUE(v.ended_home) << v.name << " ended at " << v.final_position_m.transpose();
-  }
+  return testing::FlyCaric(scenario, sim::FleetSize{2, 3}, kLimit_s, faults);
 }
 
 // Names by role in the 2E3P fleet (explorers first, then photographers).

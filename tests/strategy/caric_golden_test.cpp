@@ -21,7 +21,7 @@
 namespace si {
 namespace {
 
-constexpr std::uint64_t kResultHash = 0x6075c9768d0fa506ull;
+constexpr std::uint64_t kResultHash = 0xae8d1dbddf033224ull;
 constexpr std::uint64_t kReplayHash = 0x15c3c69703933209ull;
 
 std::uint64_t Fnv1a64(const std::string& bytes) {

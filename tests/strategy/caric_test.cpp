@@ -20,6 +20,8 @@ TEST(CaricConfig, DefaultsArePaperAndReferenceDiffers) {
   EXPECT_EQ(paper.layer_stride, 3);
   EXPECT_EQ(paper.task_area.path_start, PathStart::kGcs);
   EXPECT_EQ(paper.yield_rule, YieldRule::kPriority);
+  EXPECT_EQ(paper.region_split, RegionSplit::kStartDelay);
+  EXPECT_TRUE(paper.fly_seen_free_only);
   const CaricConfig ref = CaricConfig::Reference();
   EXPECT_TRUE(ref.Validate().ok());
   EXPECT_EQ(ref.layer_stride, 4);
@@ -33,6 +35,7 @@ TEST(CaricConfig, DefaultsArePaperAndReferenceDiffers) {
   EXPECT_DOUBLE_EQ(ref.cruise_speed_mps, 2.0);
   EXPECT_EQ(ref.layer_search.metric, search::LayerMetric::kUnitFace4);
   EXPECT_EQ(ref.entry_order.origin, search::EntryOrigin::kMinCorner);
+  EXPECT_EQ(ref.region_split, RegionSplit::kEqual);
 }
 
 TEST(CaricConfig, YamlPresetAndOverrides) {
@@ -41,6 +44,14 @@ TEST(CaricConfig, YamlPresetAndOverrides) {
   EXPECT_EQ(c->layer_stride, 2);
   EXPECT_EQ(c->astar.max_expansions, 77);
   EXPECT_DOUBLE_EQ(c->astar.face_step_cost, 10.0);  // from the preset
+  const auto d =
+      ParseCaricConfig("region_split: equal\nfly_seen_free_only: false\nlidar_silent_after_s: 2\n", "t.yaml");
+  ASSERT_TRUE(d.ok()) << d.error().message;
+  EXPECT_EQ(d->region_split, RegionSplit::kEqual);
+  EXPECT_FALSE(d->fly_seen_free_only);
+  EXPECT_DOUBLE_EQ(d->lidar_silent_after_s, 2.0);
+  EXPECT_FALSE(ParseCaricConfig("region_split: fair\n", "t.yaml").ok());
+  EXPECT_FALSE(ParseCaricConfig("lidar_silent_after_s: 0\n", "t.yaml").ok());
 }
 
 TEST(CaricConfig, YamlIsStrict) {
@@ -182,6 +193,52 @@ TEST(CaricExplorer, TransfersToTheFirstBoxAfterTheAssignment) {
   EXPECT_GT(heading.x(), 0.0);
   ASSERT_NE(planner.maps(), nullptr);
   EXPECT_TRUE(planner.maps()->global().IsOccupied(planner.maps()->global().IndexOf(Vec3(10.1, 0.1, 5.1))));
+}
+
+// With no lidar scan for longer than lidar_silent_after_s the explorer is blind: it drops its flight
+// across the global map (nothing there is known free) and holds where it is; once scans arrive again it
+// heads for the box.
+TEST(CaricExplorer, ABlindExplorerHoldsUntilItsLidarIsBack) {
+  const std::vector<sim::RosterEntry> roster = {{"gcs", sim::NodeRole::kGcs}, {"e1", sim::NodeRole::kExplorer}};
+  const std::vector<OrientedBox> boxes = {Box(Vec3(30, 0, 10), Vec3(10, 10, 20))};
+  CaricVehiclePlanner planner(CaricConfig{}, "e1", sim::NodeRole::kExplorer);
+  sim::Observation obs;
+  obs.name = "e1";
+  obs.roster = &roster;
+  obs.boxes = &boxes;
+  obs.state.position_m = Vec3(0, 0, 5);
+  static_cast<void>(planner.Tick(obs));
+  const std::vector<RosterVehicle> heard = {{"e1", Role::kExplorer, Vec3(0, 0, 5)}};
+  obs.time_s = 0.1;
+  obs.inbox = {sim::Message{"gcs", "", MakeTaskAssignment(heard, boxes, Vec3(0, 0, 0), TaskAreaConfig{})}};
+  static_cast<void>(planner.Tick(obs));
+  ASSERT_EQ(planner.phase(), CaricVehiclePlanner::Phase::kTransfer);
+  obs.inbox.clear();
+  sim::LidarScan scan;
+  scan.origin_W_m = obs.state.position_m;
+  const auto heading_x = [&](const sim::PlannerOutput& out) {
+    EXPECT_TRUE(out.setpoint.has_value());
+    if (!out.setpoint) return 0.0;
+    // A velocity command, or a position setpoint (zero velocity).
+    const Vec3& v = out.setpoint->velocity_mps;
+    return v.norm() > 1e-9 ? v.x() : out.setpoint->position_m.x() - obs.state.position_m.x();
+  };
+  // Seeing: it flies toward the box (+x).
+  obs.time_s = 0.5;
+  obs.scans = {scan};
+  EXPECT_GT(heading_x(planner.Tick(obs)), 0.5);
+  // Silent for 1.5 s (> 1 s): it holds, for as long as the silence lasts.
+  obs.scans.clear();
+  for (const double t : {2.0, 2.5, 5.0, 9.0}) {
+    obs.time_s = t;
+    EXPECT_NEAR(heading_x(planner.Tick(obs)), 0.0, 1e-9) << "t = " << t;
+  }
+  // Scans again: it replans and moves on toward the box.
+  obs.time_s = 9.1;
+  obs.scans = {scan};
+  static_cast<void>(planner.Tick(obs));
+  obs.time_s = 9.6;
+  EXPECT_GT(heading_x(planner.Tick(obs)), 0.5);
 }
 
 }  // namespace
