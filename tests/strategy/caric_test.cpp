@@ -143,27 +143,40 @@ TEST(CaricGimbal, AimAtClampsAndReportsReached) {
   EXPECT_TRUE(AimReached(aim, kPi / 2, g, c));  // body yaw + gimbal yaw = target yaw
 }
 
+// A hand-made world for one explorer e1 at (0, 0, 5): one 10 x 10 x 20 m box centred at (30, 0, 10).
+struct OneExplorerWorld {
+  std::vector<sim::RosterEntry> roster = {{"gcs", sim::NodeRole::kGcs}, {"e1", sim::NodeRole::kExplorer}};
+  std::vector<OrientedBox> boxes = {Box(Vec3(30, 0, 10), Vec3(10, 10, 20))};
+  CaricVehiclePlanner planner{CaricConfig{}, "e1", sim::NodeRole::kExplorer};
+  sim::Observation obs;
+
+  OneExplorerWorld() {
+    obs.name = "e1";
+    obs.roster = &roster;
+    obs.boxes = &boxes;
+    obs.state.position_m = Vec3(0, 0, 5);
+  }
+  // The GCS's assignment, delivered at time t.
+  void DeliverAssignment(double t) {
+    const std::vector<RosterVehicle> heard = {{"e1", Role::kExplorer, Vec3(0, 0, 5)}};
+    obs.time_s = t;
+    obs.inbox = {sim::Message{"gcs", "", MakeTaskAssignment(heard, boxes, Vec3(0, 0, 0), TaskAreaConfig{})}};
+  }
+};
+
 // One explorer on a hand-made world: after the assignment it transfers toward the box's entry voxel
 // and, with one wall point sensed, plans around it within a tick.
 TEST(CaricExplorer, TransfersToTheFirstBoxAfterTheAssignment) {
-  const std::vector<sim::RosterEntry> roster = {{"gcs", sim::NodeRole::kGcs}, {"e1", sim::NodeRole::kExplorer}};
-  const std::vector<OrientedBox> boxes = {Box(Vec3(30, 0, 10), Vec3(10, 10, 20))};
-  CaricVehiclePlanner planner(CaricConfig{}, "e1", sim::NodeRole::kExplorer);
-  sim::Observation obs;
-  obs.name = "e1";
-  obs.roster = &roster;
-  obs.boxes = &boxes;
-  obs.state.position_m = Vec3(0, 0, 5);
-  obs.time_s = 0.0;
+  OneExplorerWorld world;
+  CaricVehiclePlanner& planner = world.planner;
+  sim::Observation& obs = world.obs;
   sim::PlannerOutput out = planner.Tick(obs);
   bool reported = false;
   for (const auto& m : out.outbox) reported = reported || std::holds_alternative<sim::RosterReport>(m.payload);
   EXPECT_TRUE(reported);
   EXPECT_EQ(planner.phase(), CaricVehiclePlanner::Phase::kWaitAssignment);
 
-  const std::vector<RosterVehicle> heard = {{"e1", Role::kExplorer, Vec3(0, 0, 5)}};
-  obs.time_s = 0.1;
-  obs.inbox = {sim::Message{"gcs", "", MakeTaskAssignment(heard, boxes, Vec3(0, 0, 0), TaskAreaConfig{})}};
+  world.DeliverAssignment(0.1);
   out = planner.Tick(obs);
   EXPECT_EQ(planner.phase(), CaricVehiclePlanner::Phase::kTransfer);
   bool acknowledged = false;
@@ -199,18 +212,11 @@ TEST(CaricExplorer, TransfersToTheFirstBoxAfterTheAssignment) {
 // across the global map (nothing there is known free) and holds where it is; once scans arrive again it
 // heads for the box.
 TEST(CaricExplorer, ABlindExplorerHoldsUntilItsLidarIsBack) {
-  const std::vector<sim::RosterEntry> roster = {{"gcs", sim::NodeRole::kGcs}, {"e1", sim::NodeRole::kExplorer}};
-  const std::vector<OrientedBox> boxes = {Box(Vec3(30, 0, 10), Vec3(10, 10, 20))};
-  CaricVehiclePlanner planner(CaricConfig{}, "e1", sim::NodeRole::kExplorer);
-  sim::Observation obs;
-  obs.name = "e1";
-  obs.roster = &roster;
-  obs.boxes = &boxes;
-  obs.state.position_m = Vec3(0, 0, 5);
+  OneExplorerWorld world;
+  CaricVehiclePlanner& planner = world.planner;
+  sim::Observation& obs = world.obs;
   static_cast<void>(planner.Tick(obs));
-  const std::vector<RosterVehicle> heard = {{"e1", Role::kExplorer, Vec3(0, 0, 5)}};
-  obs.time_s = 0.1;
-  obs.inbox = {sim::Message{"gcs", "", MakeTaskAssignment(heard, boxes, Vec3(0, 0, 0), TaskAreaConfig{})}};
+  world.DeliverAssignment(0.1);
   static_cast<void>(planner.Tick(obs));
   ASSERT_EQ(planner.phase(), CaricVehiclePlanner::Phase::kTransfer);
   obs.inbox.clear();
