@@ -179,8 +179,9 @@ int VoxelMap::CarveRay(const Vec3& origin_W, const Vec3& point_W, std::vector<Vo
     }
   }
   int marked = 0;
-  // A segment crosses at most |di| + 1 voxels per axis; the bound only guards against rounding.
-  const int max_steps = 4 + static_cast<int>(std::abs(d[0]) + std::abs(d[1]) + std::abs(d[2]));
+  // A segment crosses at most one voxel per step and dims x + y + z voxels in all inside the grid; the
+  // bound only guards against rounding.
+  const int max_steps = dim[0] + dim[1] + dim[2] + 3;
   for (int n = 0; n < max_steps; ++n) {
     if (v == hit) break;
     const VoxelIndex idx{v[0], v[1], v[2]};

@@ -62,9 +62,9 @@ struct CaricConfig {
   int entry_max_layers = 4;              // layers of the submap tried for an entry voxel
 
   // --- Inspection (section 5) ---
-  // The explorer's (last) region is this many times as deep as a photographer's (paper and
-  // reference: 1, equal regions). The explorer also flies the bottom layer of every other region
-  // first, so with several photographers it finishes last and they wait for it.
+  // With region_split kEqual: the explorer's (last) region is this many times as deep as a
+  // photographer's (paper and reference: 1, equal regions); kStartDelay ignores it. The explorer also
+  // flies the bottom layer of every other region first, so with equal regions it finishes last.
   double explorer_region_weight = 1.0;
   // The paper says only "M regions"; the reference splits the layers equally. Equal regions leave the
   // members that start later (photographer k waits for the explorer to map k + 1 bottom layers, the

@@ -143,7 +143,8 @@ bool CaricVehiclePlanner::PlanTo(const Vec3& target_W, std::uint16_t map_id, int
   path_.clear();
   path_voxels_.clear();
   mark_path_visited_ = false;
-  const auto try_map = [&](std::uint16_t id, bool inflate) -> bool {
+  // `seen_guard`: a submap whose unseen voxels also block a global-map search inside it.
+  const auto try_map = [&](std::uint16_t id, bool inflate, const VoxelMap* seen_guard) -> bool {
     search::AStarConfig astar = config_.astar;
     // A goal that is only reachable close to the structure would make the clearance search expand its
     // whole budget each replan; it gets a share of it, then the plain search runs.
@@ -184,6 +185,16 @@ bool CaricVehiclePlanner::PlanTo(const Vec3& target_W, std::uint16_t map_id, int
       }
       if (!found) return false;
     }
+    if (seen_guard != nullptr) {
+      // The global voxels whose centre lies in an unseen voxel of the submap are blocked too (not the
+      // ends: the start is where the vehicle is, the goal was chosen seen).
+      view.blocked = [&m, seen_guard, goal, from = start, inner = std::move(view.blocked)](const VoxelIndex& v) {
+        if (inner(v)) return true;
+        if (v == goal || v == from) return false;
+        const VoxelIndex s = seen_guard->IndexOf(m.CenterOf(v));
+        return seen_guard->Contains(s) && !seen_guard->IsSeen(s);
+      };
+    }
     const search::AStarResult r = search::FindPath(view, start, goal, obstacles, astar);
     if (r.status != search::SearchStatus::kFound) return false;
     std::vector<VoxelIndex> voxels = r.path;
@@ -196,11 +207,16 @@ bool CaricVehiclePlanner::PlanTo(const Vec3& target_W, std::uint16_t map_id, int
     path_map_ = id;
     return true;
   };
-  if (map_id != map::kGlobalMapId && map_id < maps_->MapCount() && try_map(map_id, false)) return true;
+  const VoxelMap* seen_guard = nullptr;
+  if (map_id != map::kGlobalMapId && map_id < maps_->MapCount()) {
+    if (try_map(map_id, false, nullptr)) return true;
+    // Limited to seen voxels in this submap: so is the way round on the global map, inside it.
+    if (RequiresSeen(maps_->map(map_id))) seen_guard = &maps_->map(map_id);
+  }
   // Blind, only the way home may cross the global map.
   if (Blind() && phase_ != Phase::kReturnHome) return false;
   // Travel between boxes keeps a voxel of clearance when it can.
-  return try_map(map::kGlobalMapId, true) || try_map(map::kGlobalMapId, false);
+  return try_map(map::kGlobalMapId, true, seen_guard) || try_map(map::kGlobalMapId, false, seen_guard);
 }
 
 void CaricVehiclePlanner::StartAiming(const VoxelMap& m, const VoxelIndex& v, double time_s) {
@@ -244,7 +260,7 @@ bool CaricVehiclePlanner::StepLayerTask(LayerTask& task, const sim::Observation&
         if (++tries > 12) break;
         if (PlanTo(m.CenterOf(c), task.map_id, config_.transfer_max_expansions, {})) return true;
       }
-      continue;  // count the attempt; the next call tries again or skips the layer
+      continue;  // counted: the loop tries this layer again at once, and skips it after three rounds
     }
     task.enter_attempts = 0;
     const bool fresh = !m.IsVisited(v);
@@ -528,7 +544,7 @@ void CaricVehiclePlanner::RetryDelivery(const std::string& member) {
   for (std::size_t k = 0; k < neighbours.size(); ++k) {
     // A different neighbour each attempt, in a fixed order.
     const VoxelIndex n = here + neighbours[(static_cast<std::size_t>(attempt) * 7 + k) % neighbours.size()];
-    if (!m.IsFree(n) || m.CenterOf(n).z() < config_.map.ground_clearance_m + config_.map.voxel_size_m) continue;
+    if (!Passable(m, n) || m.CenterOf(n).z() < config_.map.ground_clearance_m + config_.map.voxel_size_m) continue;
     if (std::find(obstacles.begin(), obstacles.end(), n) != obstacles.end()) continue;
     if (PlanTo(m.CenterOf(n), box_map, config_.transfer_max_expansions, {})) return;
   }
@@ -947,6 +963,7 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
   }
   if (!obs.alive) return out;
 
+  if (!obs.scans.empty()) last_scan_s_ = now_s_;
   for (const sim::Message& m : obs.inbox) HandleMessage(m, obs, out);
 
   if (!team_) {
@@ -969,7 +986,6 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
     std::vector<map::MapVoxel> fresh;
     const std::uint16_t box_map = static_cast<std::uint16_t>(box_ + 1);
     const bool carve = config_.fly_seen_free_only && team_ && box_map < maps_->MapCount();
-    if (!obs.scans.empty()) last_scan_s_ = now_s_;
     for (const sim::LidarScan& scan : obs.scans) {
       maps_->InsertScan(scan.points_W_m, position_m_, others, &fresh);
       // The free space the followers may fly through, in the current box's submap only.

@@ -92,9 +92,9 @@ class CaricVehiclePlanner final : public sim::Planner {
   // True when this vehicle may only fly through seen-free voxels of `m` (with fly_seen_free_only: a
   // follower, or a blind explorer, in a submap).
   [[nodiscard]] bool RequiresSeen(const map::VoxelMap& m) const;
-  // Free, and seen if RequiresSeen(m).
   // An explorer whose lidar has been silent for lidar_silent_after_s (with fly_seen_free_only).
   [[nodiscard]] bool Blind() const;
+  // Free, and seen if RequiresSeen(m).
   [[nodiscard]] bool Passable(const map::VoxelMap& m, const map::VoxelIndex& v) const;
   // The search view of `m`: occupied voxels are blocked, and unseen ones too if RequiresSeen(m).
   [[nodiscard]] search::GridView View(const map::VoxelMap& m) const;
