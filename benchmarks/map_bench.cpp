@@ -2,7 +2,8 @@
 // swept over one period) from 12 m off the first `towers` tower at mid-height, into the global travel
 // map alone and into a MapSet with the four box submaps. The `towers` scans return about 2,100 points
 // (many beams see only sky); the bar is a full 7,040-point scan, so the scene also gets a
-// closed 40 m room around the sensor (argument 1), where every beam returns.
+// closed 40 m room around the sensor (argument 1), where every beam returns. The explorer also carves
+// each scan's free space into the submap of the box it works on (BM_CarveScanSubmap: the first box).
 
 #include <benchmark/benchmark.h>
 
@@ -82,8 +83,24 @@ void BM_InsertScanMapSet(benchmark::State& state) {
   state.counters["points_per_scan"] = MeanPoints(s);
 }
 
+void BM_CarveScanSubmap(benchmark::State& state) {
+  const Scans& s = TowersScans(state.range(0));
+  map::MapSet maps(map::VoxelMapConfig{});
+  for (const auto& box : s.boxes) maps.AddSubmap(box, false);
+  std::vector<map::MapVoxel> seen;
+  std::size_t k = 0;
+  for (auto _ : state) {
+    seen.clear();
+    const sim::LidarScan& scan = s.scans[k++ % s.scans.size()];
+    maps.CarveScan(scan.points_W_m, scan.origin_W_m, 1, &seen);
+    benchmark::DoNotOptimize(seen.data());
+  }
+  state.counters["points_per_scan"] = MeanPoints(s);
+}
+
 BENCHMARK(BM_InsertScanGlobal)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_InsertScanMapSet)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_CarveScanSubmap)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace si
