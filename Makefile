@@ -43,10 +43,12 @@ screenshots: demo
 test: build
 	@ctest --preset release -j $(JOBS)
 
+# The unit tier (ctest -L unit) under AddressSanitizer + UBSan: modules, tiny-world missions, the golden
+# hashes. The long mission tier is a benchmark of the Release build and is not run here.
 asan: deps
 	@cmake --preset asan > /dev/null
 	@cmake --build --preset asan -j $(JOBS)
-	@ctest --preset asan -j $(JOBS)
+	@ctest --preset asan -j $(JOBS) -L unit
 
 # libFuzzer on every parser (clang, ASan + UBSan): builds the fuzz preset, writes the seed corpora,
 # runs each target FUZZ_SECONDS and fails on any finding; summary in build-fuzz/fuzz-summary.txt.

@@ -47,12 +47,19 @@ add_library(si_sim
   sim/fleet.cpp
   sim/gimbal.cpp
   sim/lidar.cpp
+  sim/message_bus.cpp
   sim/messages.cpp
   sim/mission.cpp
+  sim/model.cpp
+  sim/physics.cpp
   sim/planner.cpp
+  sim/recorder.cpp
   sim/replay.cpp
   sim/result_json.cpp
   sim/scoring.cpp
+  sim/sensors.cpp
+  sim/state.cpp
+  sim/step.cpp
   sim/vehicle.cpp)
 add_library(si::sim ALIAS si_sim)
 target_link_libraries(si_sim PUBLIC si::scenario PRIVATE TBB::tbb yaml-cpp nlohmann_json::nlohmann_json si_options)
@@ -82,6 +89,7 @@ add_library(si_strategy
   strategy/team_assignment.cpp
   strategy/task_area.cpp
   strategy/caric_config.cpp
+  strategy/caric_messages.cpp
   strategy/gcs_planner.cpp
   strategy/caric_vehicle_planner.cpp)
 add_library(si::strategy ALIAS si_strategy)

@@ -1,11 +1,22 @@
 # One test executable per module, each registered with CTest. Tests write their small input files
 # themselves (tests/test_util.h gives each test a temporary folder).
+#
+# Every test carries one tier label (ctest -L <label>):
+#   unit     seconds each: modules, tiny-world missions, the golden hashes (make asan runs these);
+#   mission  the long strategy missions and their quality bars (900 s towers missions, bench quick),
+#            which are benchmarks more than tests: Release only (make test);
+#   browser  the web viewer in headless Chromium and the replay reader in Node.
 
 function(si_add_test name)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE si::scenario GTest::gtest_main si_options)
   add_test(NAME ${name} COMMAND ${name})
+  set_tests_properties(${name} PROPERTIES LABELS unit)
+endfunction()
+
+function(si_label_tests label)
+  set_tests_properties(${ARGN} PROPERTIES LABELS ${label})
 endfunction()
 
 si_add_test(core_tests
@@ -115,6 +126,8 @@ add_dependencies(bench_quick_tests swarm-inspect)
 target_link_libraries(bench_quick_tests PRIVATE nlohmann_json::nlohmann_json)
 set_tests_properties(bench_quick_tests PROPERTIES TIMEOUT 400)
 
+si_label_tests(mission caric_fleet_tests caric_fault_tests bench_quick_tests)
+
 # The web viewer in Debian's headless Chromium (viewer/tests/viewer.test.mjs): needs node, viewer/
 # node_modules and viewer/dist (make build does both) and /usr/bin/chromium (scripts/install-deps.sh).
 find_program(SI_NODE node)
@@ -128,6 +141,7 @@ if(SI_NODE)
   add_test(NAME viewer_reader_tests
            COMMAND ${SI_NODE} ${PROJECT_SOURCE_DIR}/viewer/tests/replay.test.mjs --cli $<TARGET_FILE:swarm-inspect>)
   set_tests_properties(viewer_reader_tests PROPERTIES TIMEOUT 120)
+  si_label_tests(browser viewer_tests viewer_reader_tests)
 else()
   message(WARNING "node not found: the viewer browser tests (viewer_tests) are not registered")
 endif()

@@ -56,9 +56,9 @@ void FrontierExplorer::Sense(const sim::Observation& obs, std::vector<sim::Messa
   }
   for (const auto& message : obs.inbox) {
     peer_heard_s_[message.from] = obs.time_s;
-    if (const auto* report = std::get_if<sim::PositionReport>(&message.payload)) {
+    if (const auto* report = message.payload.As<msg::PositionReport>()) {
       peer_positions_[message.from] = report->position_m;
-    } else if (const auto* delta = std::get_if<sim::FrontierMapDelta>(&message.payload)) {
+    } else if (const auto* delta = message.payload.As<msg::FrontierMapDelta>()) {
       for (const auto& v : delta->occupied_voxels) map_->MarkOccupied(Unpack(v));
       for (const auto& v : delta->free_voxels) map_->MarkFree(Unpack(v));
     }
@@ -71,7 +71,7 @@ void FrontierExplorer::Sense(const sim::Observation& obs, std::vector<sim::Messa
     next_position_s_ = obs.time_s + config_.position_period_s;
     sim::Message position;
     position.to = sim::kBroadcast;
-    position.payload = sim::PositionReport{obs.state.position_m, obs.state.velocity_mps, obs.state.yaw_rad};
+    position.payload = msg::PositionReport{obs.state.position_m, obs.state.velocity_mps, obs.state.yaw_rad};
     outbox.push_back(std::move(position));
   }
   if (obs.time_s + 1e-9 < next_share_s_) return;
@@ -80,7 +80,7 @@ void FrontierExplorer::Sense(const sim::Observation& obs, std::vector<sim::Messa
     if (obs.time_s - heard_s > 2.5 * config_.share_period_s) continue;  // out of reach: keep for later
     std::size_t& sent = sent_[peer];
     if (sent >= own_changes_.size()) continue;
-    sim::FrontierMapDelta delta;
+    msg::FrontierMapDelta delta;
     const std::size_t end = std::min(own_changes_.size(), sent + config_.max_voxels_per_message);
     for (std::size_t i = sent; i < end; ++i) {
       const auto packed = Pack(map_->FromLinear(own_changes_[i].voxel));

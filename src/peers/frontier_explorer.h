@@ -15,6 +15,7 @@
 #include "peers/frontier_map.h"
 #include "peers/viewpoints.h"
 #include "search/astar.h"
+#include "peers/peer_messages.h"
 #include "sim/planner.h"
 
 namespace si::peers {

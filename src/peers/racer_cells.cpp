@@ -96,13 +96,13 @@ std::vector<bool> BalancePair(const std::vector<std::size_t>& cells, const std::
 Ownership::Ownership(const std::vector<std::uint16_t>& owners) {
   claims_.resize(owners.size());
   for (std::size_t c = 0; c < owners.size(); ++c) {
-    claims_[c] = sim::CellClaim{static_cast<std::uint32_t>(c), 0, owners[c], 0};
+    claims_[c] = msg::CellClaim{static_cast<std::uint32_t>(c), 0, owners[c], 0};
   }
 }
 
-bool Ownership::Merge(const sim::CellClaim& claim) {
+bool Ownership::Merge(const msg::CellClaim& claim) {
   if (claim.cell >= claims_.size()) return false;
-  sim::CellClaim& current = claims_[claim.cell];
+  msg::CellClaim& current = claims_[claim.cell];
   const bool wins =
       claim.stamp > current.stamp || (claim.stamp == current.stamp && claim.initiator > current.initiator);
   if (!wins) return false;

@@ -9,7 +9,7 @@
 
 #include "core/math.h"
 #include "peers/frontier_map.h"
-#include "sim/messages.h"
+#include "peers/peer_messages.h"
 
 namespace si::peers {
 
@@ -59,10 +59,10 @@ class Ownership {
   [[nodiscard]] std::size_t size() const { return claims_.size(); }
   [[nodiscard]] std::uint32_t MaxStamp() const { return max_stamp_; }
   // Applies a claim if it wins over the current one; returns true if it did.
-  bool Merge(const sim::CellClaim& claim);
+  bool Merge(const msg::CellClaim& claim);
 
  private:
-  std::vector<sim::CellClaim> claims_;
+  std::vector<msg::CellClaim> claims_;
   std::uint32_t max_stamp_ = 0;
 };
 

@@ -40,12 +40,12 @@ void RacerPlanner::Rebalance(const sim::Observation& obs, std::vector<sim::Messa
   std::vector<Vec3> centers;
   for (std::size_t c = 0; c < cells_->size(); ++c) centers.push_back(cells_->Center(c));
   const std::vector<bool> mine = BalancePair(joint, centers, work, obs.state.position_m, heard->second);
-  sim::CellOwnership claims;
+  msg::CellOwnership claims;
   const std::uint32_t stamp = ownership_.MaxStamp() + 1;
   for (std::size_t k = 0; k < joint.size(); ++k) {
     const auto owner = static_cast<std::uint16_t>(mine[k] ? self_ : partner);
     if (owner == ownership_.Owner(joint[k])) continue;
-    const sim::CellClaim claim{static_cast<std::uint32_t>(joint[k]), stamp, owner, static_cast<std::uint16_t>(self_)};
+    const msg::CellClaim claim{static_cast<std::uint32_t>(joint[k]), stamp, owner, static_cast<std::uint16_t>(self_)};
     ownership_.Merge(claim);
     claims.claims.push_back(claim);
   }
@@ -62,7 +62,7 @@ sim::PlannerOutput RacerPlanner::Tick(const sim::Observation& obs) {
   if (explorer_.map() == nullptr) return explorer_.Act(obs, {});
   if (!cells_) Start(obs);
   for (const auto& message : obs.inbox) {
-    if (const auto* claims = std::get_if<sim::CellOwnership>(&message.payload)) {
+    if (const auto* claims = message.payload.As<msg::CellOwnership>()) {
       for (const auto& claim : claims->claims) ownership_.Merge(claim);
     }
   }

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/model.h"
+#include "sim/state.h"
+
 namespace si::sim {
 namespace {
 
@@ -58,6 +61,33 @@ bool LidarStoppedAt(const FaultSchedule& faults, const std::string& vehicle, dou
     if (o.vehicle == vehicle && t_s >= o.from_s && t_s < o.to_s) return true;
   }
   return false;
+}
+
+void ApplyFaults(const Model& model, State& state) {
+  const FaultSchedule& faults = model.config.faults;
+  if (faults.empty() || !state.started()) return;
+  const Tick now = state.tick - state.start_tick;
+  const double t = state.mission_time_s();
+  const auto at = [&](double t_s) { return std::isfinite(t_s) && SecondsToTicks(t_s) == now; };
+  for (const VehicleKill& k : faults.kills) {
+    if (!at(k.time_s)) continue;
+    for (std::size_t i = 0; i < state.vehicles.size(); ++i) {
+      VehicleSimState& v = state.vehicles[i];
+      if (model.vehicles[i].spawn.name != k.vehicle || !v.alive) continue;
+      v.alive = false;
+      v.result.killed_by_fault = true;
+      state.faults.push_back(FaultEvent{t, "kill " + k.vehicle});
+    }
+  }
+  for (const LinkCut& c : faults.link_cuts) {
+    const std::string what = c.b.empty() ? "links of " + c.a : "link " + c.a + " - " + c.b;
+    if (at(c.from_s)) state.faults.push_back(FaultEvent{t, what + " cut"});
+    if (at(c.to_s)) state.faults.push_back(FaultEvent{t, what + " restored"});
+  }
+  for (const LidarOutage& o : faults.lidar_outages) {
+    if (at(o.from_s)) state.faults.push_back(FaultEvent{t, "lidar of " + o.vehicle + " stopped"});
+    if (at(o.to_s)) state.faults.push_back(FaultEvent{t, "lidar of " + o.vehicle + " back"});
+  }
 }
 
 }  // namespace si::sim

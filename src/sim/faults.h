@@ -48,4 +48,12 @@ bool LinkCutAt(const FaultSchedule& faults, const std::string& a, const std::str
 // True when the lidar of `vehicle` is stopped at mission time `t_s`.
 bool LidarStoppedAt(const FaultSchedule& faults, const std::string& vehicle, double t_s);
 
+struct Model;
+struct State;
+
+// The faults of the model's schedule at the state's tick (once the mission clock runs): kills take
+// effect here; link cuts and lidar outages are applied where links and scans are made (UpdateTopology,
+// ScanLidars) and only recorded here, when they begin and end.
+void ApplyFaults(const Model& model, State& state);
+
 }  // namespace si::sim

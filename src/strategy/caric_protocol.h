@@ -1,5 +1,5 @@
 #pragma once
-// The StatusFlag codes of the `caric` strategy's protocol (sent with sim::StatusFlag).
+// The StatusFlag codes of the `caric` strategy's protocol (sent with msg::StatusFlag, strategy/caric_messages.h).
 
 #include <cstdint>
 

@@ -26,7 +26,7 @@ constexpr int kColumnRetryEvery = 4;  // undelivered command: back to the waitin
 
 double WrapAngle(double a) { return std::remainder(a, 2.0 * kPi); }
 
-std::int64_t AckValue(const sim::TeamCommand& c) {
+std::int64_t AckValue(const msg::TeamCommand& c) {
   return static_cast<std::int64_t>(c.kind) * 1000 + static_cast<std::int64_t>(c.box);
 }
 
@@ -301,9 +301,9 @@ bool CaricVehiclePlanner::StepLayerTask(LayerTask& task, const sim::Observation&
   return false;
 }
 
-void CaricVehiclePlanner::OnAssignment(const sim::TaskAssignment& assignment, const sim::Observation& obs) {
+void CaricVehiclePlanner::OnAssignment(const msg::TaskAssignment& assignment, const sim::Observation& obs) {
   if (team_) return;
-  for (const sim::TeamTask& t : assignment.teams) {
+  for (const msg::TeamTask& t : assignment.teams) {
     if (t.leader == name_) team_ = t;
     for (std::size_t i = 0; i < t.members.size(); ++i) {
       if (t.members[i] == name_) {
@@ -318,7 +318,7 @@ void CaricVehiclePlanner::OnAssignment(const sim::TaskAssignment& assignment, co
     StartReturnHome();
     return;
   }
-  for (const sim::BoxTask& b : team_->boxes) {
+  for (const msg::BoxTask& b : team_->boxes) {
     const Vec3 axis = b.box.R_world_box.col(map::PrincipalAxis(b.box));
     const bool reversed = (b.entry_m - b.box.center_m).dot(axis) > 0.0;
     maps_->AddSubmap(b.box, reversed);
@@ -363,7 +363,7 @@ void CaricVehiclePlanner::StartReturnHome() {
   path_voxels_.clear();
 }
 
-void CaricVehiclePlanner::Command(const std::string& member, sim::TeamCommand command) { pending_[member] = command; }
+void CaricVehiclePlanner::Command(const std::string& member, msg::TeamCommand command) { pending_[member] = command; }
 
 std::vector<map::LayerRange> CaricVehiclePlanner::TeamRegions(std::uint16_t map_id) const {
   const map::Submap& sub = maps_->submap(map_id);
@@ -425,23 +425,23 @@ VoxelIndex CaricVehiclePlanner::EntryColumnTarget(std::uint16_t map_id, const Ve
 }
 
 void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Observation& obs, sim::PlannerOutput& out) {
-  if (const auto* a = std::get_if<sim::TaskAssignment>(&msg.payload)) {
-    out.outbox.push_back(sim::Message{"", msg.from, sim::StatusFlag{kFlagAssignmentAck, 0}});
+  if (const auto* a = msg.payload.As<msg::TaskAssignment>()) {
+    out.outbox.push_back(sim::Message{"", msg.from, msg::StatusFlag{kFlagAssignmentAck, 0}});
     OnAssignment(*a, obs);
     return;
   }
-  if (const auto* rr = std::get_if<sim::RosterReport>(&msg.payload)) {
+  if (const auto* rr = msg.payload.As<msg::RosterReport>()) {
     starts_[msg.from] = rr->start_m;
     return;
   }
-  if (const auto* p = std::get_if<sim::PositionReport>(&msg.payload)) {
+  if (const auto* p = msg.payload.As<msg::PositionReport>()) {
     lost_.erase(msg.from);  // heard again: it was out of sight, not lost
     Other& o = others_[msg.from];
     o.position_m = p->position_m;
     o.heard_s = obs.time_s;
     return;
   }
-  if (const auto* i = std::get_if<sim::MotionIntent>(&msg.payload)) {
+  if (const auto* i = msg.payload.As<msg::MotionIntent>()) {
     Other& o = others_[msg.from];
     o.current_m = i->current_m;
     o.next_m = i->next_m;
@@ -449,7 +449,7 @@ void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Obse
     o.heard_s = obs.time_s;
     return;
   }
-  if (const auto* f = std::get_if<sim::StatusFlag>(&msg.payload)) {
+  if (const auto* f = msg.payload.As<msg::StatusFlag>()) {
     if (!IsExplorer()) return;
     if (f->code == kFlagMapAck) {
       if (f->value >= 0 && f->value <= share_.LogSize())
@@ -465,7 +465,7 @@ void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Obse
     }
     return;
   }
-  if (const auto* v = std::get_if<sim::MapVoxels>(&msg.payload)) {
+  if (const auto* v = msg.payload.As<msg::MapVoxels>()) {
     if (IsExplorer() || !maps_ || !team_ || msg.from != team_->leader) return;
     if (v->map_id >= maps_->MapCount()) return;
     VoxelMap& m = maps_->map(v->map_id);
@@ -484,14 +484,14 @@ void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Obse
     }
     return;
   }
-  if (const auto* c = std::get_if<sim::TeamCommand>(&msg.payload)) {
+  if (const auto* c = msg.payload.As<msg::TeamCommand>()) {
     if (IsExplorer() || !team_ || msg.from != team_->leader) return;
-    out.outbox.push_back(sim::Message{"", msg.from, sim::StatusFlag{kFlagCommandAck, AckValue(*c)}});
+    out.outbox.push_back(sim::Message{"", msg.from, msg::StatusFlag{kFlagCommandAck, AckValue(*c)}});
     if (phase_ == Phase::kReturnHome || phase_ == Phase::kHome) return;
     switch (c->kind) {
-      case sim::TeamCommand::Kind::kFollow:
+      case msg::TeamCommand::Kind::kFollow:
         break;
-      case sim::TeamCommand::Kind::kWaitAtEntry:
+      case msg::TeamCommand::Kind::kWaitAtEntry:
         if (c->box == box_ && phase_ == Phase::kTransfer) {
           entry_m_ = c->entry_m;
           has_entry_ = true;
@@ -501,7 +501,7 @@ void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Obse
           path_voxels_.clear();
         }
         break;
-      case sim::TeamCommand::Kind::kInspectRegion:
+      case msg::TeamCommand::Kind::kInspectRegion:
         if (c->box == box_ && (phase_ == Phase::kWaitAtEntry || phase_ == Phase::kTransfer)) {
           entry_m_ = c->entry_m;
           has_entry_ = true;
@@ -514,10 +514,10 @@ void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Obse
           }
         }
         break;
-      case sim::TeamCommand::Kind::kNextBox:
+      case msg::TeamCommand::Kind::kNextBox:
         if (c->box > box_ && c->box < team_->boxes.size()) StartTransfer(c->box, obs);
         break;
-      case sim::TeamCommand::Kind::kReturnHome:
+      case msg::TeamCommand::Kind::kReturnHome:
         StartReturnHome();
         break;
     }
@@ -579,8 +579,8 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
         const VoxelMap& sm = maps_->map(box_map);
         if (has_entry_ && (position_m_ - entry_m_).norm() < config_.map.voxel_size_m) {
           for (const std::string& member : team_->members) {
-            sim::TeamCommand c;
-            c.kind = sim::TeamCommand::Kind::kWaitAtEntry;
+            msg::TeamCommand c;
+            c.kind = msg::TeamCommand::Kind::kWaitAtEntry;
             c.box = static_cast<std::uint32_t>(box_);
             c.entry_m = entry_m_;
             Command(member, c);
@@ -651,7 +651,7 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
       if (!IsExplorer() && phase_ == Phase::kWaitTeam && now_s_ - last_done_sent_s_ >= kDoneRepeat_s) {
         last_done_sent_s_ = now_s_;
         out.outbox.push_back(
-            sim::Message{"", team_->leader, sim::StatusFlag{kFlagRegionDone, static_cast<std::int64_t>(box_)}});
+            sim::Message{"", team_->leader, msg::StatusFlag{kFlagRegionDone, static_cast<std::int64_t>(box_)}});
       }
       if (IsExplorer() && moving_on_) {
         // The team's next-box (or home) command must reach every photographer before the explorer
@@ -695,8 +695,8 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
         if (all) {
           const bool last = box_ + 1 >= team_->boxes.size();
           for (const std::string& member : team_->members) {
-            sim::TeamCommand c;
-            c.kind = last ? sim::TeamCommand::Kind::kReturnHome : sim::TeamCommand::Kind::kNextBox;
+            msg::TeamCommand c;
+            c.kind = last ? msg::TeamCommand::Kind::kReturnHome : msg::TeamCommand::Kind::kNextBox;
             c.box = static_cast<std::uint32_t>(last ? box_ : box_ + 1);
             Command(member, c);
           }
@@ -728,8 +728,8 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
       if (StepLayerTask(task_, obs)) return;
       if (!aim_targets_.empty() || !path_.empty()) return;
       if (phase_ == Phase::kExploreRegion) {
-        sim::TeamCommand c;
-        c.kind = sim::TeamCommand::Kind::kInspectRegion;
+        msg::TeamCommand c;
+        c.kind = msg::TeamCommand::Kind::kInspectRegion;
         c.box = static_cast<std::uint32_t>(box_);
         const std::vector<map::LayerRange> regions = TeamRegions(box_map);
         c.layer_begin = regions[region_].begin;
@@ -967,7 +967,7 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
   for (const sim::Message& m : obs.inbox) HandleMessage(m, obs, out);
 
   if (!team_) {
-    sim::RosterReport report;
+    msg::RosterReport report;
     report.role = IsExplorer() ? 1 : 2;
     report.start_m = start_m_;
     out.outbox.push_back(sim::Message{"", sim::kBroadcast, report});
@@ -1000,7 +1000,7 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
         const std::optional<map::MapUpdate> update = share_.MakeUpdate(member);
         if (!update) continue;
         for (const map::MapUpdateSection& s : update->sections) {
-          sim::MapVoxels v;
+          msg::MapVoxels v;
           v.sequence = update->end_entry;
           v.begin_entry = update->begin_entry;
           v.map_id = s.map_id;
@@ -1024,7 +1024,7 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
   if (maps_ && !IsExplorer() && team_ && map_acknowledged_ > 0 && now_s_ - last_share_s_ >= config_.replan_period_s) {
     last_share_s_ = now_s_;
     out.outbox.push_back(
-        sim::Message{"", team_->leader, sim::StatusFlag{kFlagMapAck, static_cast<std::int64_t>(map_acknowledged_)}});
+        sim::Message{"", team_->leader, msg::StatusFlag{kFlagMapAck, static_cast<std::int64_t>(map_acknowledged_)}});
   }
 
   Decide(obs, out);
@@ -1032,14 +1032,14 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
 
   if (now_s_ - last_intent_s_ >= config_.intent_period_s - 1e-9) {
     last_intent_s_ = now_s_;
-    sim::PositionReport report;
+    msg::PositionReport report;
     report.position_m = position_m_;
     report.velocity_mps = obs.state.velocity_mps;
     report.yaw_rad = yaw_rad_;
     out.outbox.push_back(sim::Message{"", sim::kBroadcast, report});
     if (maps_) {
       const VoxelMap& gm = maps_->global();
-      sim::MotionIntent intent;
+      msg::MotionIntent intent;
       intent.current_m = gm.CenterOf(gm.IndexOf(position_m_));
       intent.next_m = path_.empty() ? intent.current_m : gm.CenterOf(gm.IndexOf(path_.front()));
       out.outbox.push_back(sim::Message{"", sim::kBroadcast, intent});

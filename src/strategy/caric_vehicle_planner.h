@@ -21,6 +21,7 @@
 #include "map/map_update.h"
 #include "search/grid.h"
 #include "sim/planner.h"
+#include "strategy/caric_messages.h"
 #include "strategy/caric_config.h"
 
 namespace si::strategy {
@@ -77,7 +78,7 @@ class CaricVehiclePlanner final : public sim::Planner {
 
   [[nodiscard]] bool IsExplorer() const { return role_ == sim::NodeRole::kExplorer; }
   void HandleMessage(const sim::Message& m, const sim::Observation& obs, sim::PlannerOutput& out);
-  void OnAssignment(const sim::TaskAssignment& assignment, const sim::Observation& obs);
+  void OnAssignment(const msg::TaskAssignment& assignment, const sim::Observation& obs);
   void Decide(const sim::Observation& obs, sim::PlannerOutput& out);
   void MoveAndAim(const sim::Observation& obs, sim::PlannerOutput& out);
 
@@ -110,7 +111,7 @@ class CaricVehiclePlanner final : public sim::Planner {
   // kInspect over `region` of submap `map_id`, one layer in every stride, aiming at each visited voxel.
   void StartInspecting(std::uint16_t map_id, const map::LayerRange& region);
   void StartReturnHome();
-  void Command(const std::string& member, sim::TeamCommand command);
+  void Command(const std::string& member, msg::TeamCommand command);
   void RetryDelivery(const std::string& member);
   [[nodiscard]] map::VoxelIndex EntryColumnTarget(std::uint16_t map_id, const Vec3& position) const;
   [[nodiscard]] const Other* Leader() const;
@@ -130,7 +131,7 @@ class CaricVehiclePlanner final : public sim::Planner {
   double hold_yaw_rad_ = 0.0;
 
   Phase phase_ = Phase::kWaitAssignment;
-  std::optional<sim::TeamTask> team_;
+  std::optional<msg::TeamTask> team_;
   std::size_t member_index_ = 0;  // photographer: its index in team.members (its region)
   std::unique_ptr<map::MapSet> maps_;
   map::MapShareTracker share_;
@@ -150,7 +151,7 @@ class CaricVehiclePlanner final : public sim::Planner {
   double phase_since_s_ = 0.0;
   double last_done_sent_s_ = -1e9;
   std::map<std::string, std::int64_t> done_;         // explorer: photographer -> box it reported done
-  std::map<std::string, sim::TeamCommand> pending_;  // explorer: commands not acknowledged yet
+  std::map<std::string, msg::TeamCommand> pending_;  // explorer: commands not acknowledged yet
   std::vector<std::string> acked_;
   int deliver_attempts_ = 0;
   bool moving_on_ = false;  // explorer in kWaitTeam: the next-box / home command is out, not yet heard

@@ -4,17 +4,17 @@
 
 namespace si::strategy {
 
-sim::TaskAssignment MakeTaskAssignment(const std::vector<RosterVehicle>& roster, const std::vector<OrientedBox>& boxes,
+msg::TaskAssignment MakeTaskAssignment(const std::vector<RosterVehicle>& roster, const std::vector<OrientedBox>& boxes,
                                        const Vec3& gcs_position_m, const TaskAreaConfig& config) {
   const TeamAssignment teams = AssignTeams(roster);
   const Vec3 start = PathStartPoint(config, gcs_position_m, roster);
   const TaskAssignment areas = AssignTaskAreas(boxes, teams.teams, start, config);
-  sim::TaskAssignment out;
+  msg::TaskAssignment out;
   for (const TaskArea& area : areas.areas) {
-    sim::TeamTask team;
+    msg::TeamTask team;
     team.leader = area.team.leader;
     team.members = area.team.photographers;
-    for (const TaskBox& b : area.boxes) team.boxes.push_back(sim::BoxTask{b.box, b.entry_m, b.exit_m});
+    for (const TaskBox& b : area.boxes) team.boxes.push_back(msg::BoxTask{b.box, b.entry_m, b.exit_m});
     out.teams.push_back(std::move(team));
   }
   return out;
@@ -23,10 +23,10 @@ sim::TaskAssignment MakeTaskAssignment(const std::vector<RosterVehicle>& roster,
 sim::PlannerOutput GcsPlanner::Tick(const sim::Observation& obs) {
   sim::PlannerOutput out;
   for (const sim::Message& m : obs.inbox) {
-    if (const auto* report = std::get_if<sim::RosterReport>(&m.payload)) {
+    if (const auto* report = m.payload.As<msg::RosterReport>()) {
       if (!reports_.contains(m.from)) last_new_report_s_ = obs.time_s;
       reports_[m.from] = *report;
-    } else if (const auto* flag = std::get_if<sim::StatusFlag>(&m.payload)) {
+    } else if (const auto* flag = m.payload.As<msg::StatusFlag>()) {
       if (flag->code == kFlagAssignmentAck) acknowledged_.insert(m.from);
     }
   }
@@ -42,7 +42,7 @@ sim::PlannerOutput GcsPlanner::Tick(const sim::Observation& obs) {
     if (!complete) return out;
     // Roster order (the observation's) when known, else name order.
     std::vector<RosterVehicle> roster;
-    const auto add = [&](const std::string& name, const sim::RosterReport& r) {
+    const auto add = [&](const std::string& name, const msg::RosterReport& r) {
       roster.push_back(RosterVehicle{name, r.role == 2 ? Role::kPhotographer : Role::kExplorer, r.start_m});
     };
     if (obs.roster != nullptr) {

@@ -43,7 +43,7 @@ TEST(SharingTest, OwnVoxelsGoOnlyToPeersHeardFromAndReachTheirMaps) {
   sim::Observation obs = At(0.0, Vec3(0, 0, 10), &boxes);
   sim::Message hello;
   hello.from = "b";
-  hello.payload = sim::PositionReport{Vec3(3, 3, 10), Vec3::Zero(), 0.0};
+  hello.payload = msg::PositionReport{Vec3(3, 3, 10), Vec3::Zero(), 0.0};
   obs.inbox = {hello};
   obs.depth_images = {ForwardRay(Vec3(0, 0, 10))};
   std::vector<sim::Message> outbox;
@@ -52,13 +52,13 @@ TEST(SharingTest, OwnVoxelsGoOnlyToPeersHeardFromAndReachTheirMaps) {
   const std::size_t carved = a.map()->log().size();
   EXPECT_EQ(carved, 5u);  // voxels centred at x = 0..4 (a voxel's centre sits on a whole metre)
 
-  const sim::FrontierMapDelta* delta = nullptr;
+  const msg::FrontierMapDelta* delta = nullptr;
   int to_b = 0;
   for (const auto& m : outbox) {
     EXPECT_TRUE(m.to == "b" || m.to == sim::kBroadcast) << m.to;
     if (m.to == "b") {
       ++to_b;
-      delta = std::get_if<sim::FrontierMapDelta>(&m.payload);
+      delta = m.payload.As<msg::FrontierMapDelta>();
     }
   }
   ASSERT_EQ(to_b, 1);
@@ -77,12 +77,12 @@ TEST(SharingTest, OwnVoxelsGoOnlyToPeersHeardFromAndReachTheirMaps) {
     const VoxelIndex v = b.map()->IndexOf(Vec3(x, 0, 10));
     EXPECT_EQ(b.map()->At(v), VoxelState::kFree) << x;
   }
-  for (const auto& out : outbox_b) EXPECT_EQ(std::get_if<sim::FrontierMapDelta>(&out.payload), nullptr);
+  for (const auto& out : outbox_b) EXPECT_EQ(out.payload.As<msg::FrontierMapDelta>(), nullptr);
 
   // Nothing new and b not heard from for long: a sends b nothing more.
   std::vector<sim::Message> later;
   a.Sense(At(10.0, Vec3(0, 0, 10), &boxes), later);
-  for (const auto& out : later) EXPECT_EQ(std::get_if<sim::FrontierMapDelta>(&out.payload), nullptr);
+  for (const auto& out : later) EXPECT_EQ(out.payload.As<msg::FrontierMapDelta>(), nullptr);
 }
 
 TEST(SharingTest, BoxesTooLargeForTheGridAreAnErrorNotACrash) {

@@ -149,7 +149,7 @@ TEST(MissionTest, MessagesNeedLineOfSightUnlessUnlimited) {
       if (name == "jurong") {
         return [](const Observation&) {
           PlannerOutput out = GoTo(Vec3(0, 0, 3));
-          out.outbox.push_back(Message{"", kBroadcast, StatusFlag{1, 2}});
+          out.outbox.push_back(Message{"", kBroadcast, testing::Ping{2}});
           return out;
         };
       }

@@ -1,6 +1,7 @@
 #pragma once
 // Planners driven by a function of the observation, for the mission tests.
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -8,6 +9,13 @@
 #include "sim/mission.h"
 
 namespace si::sim::testing {
+
+// A message type of the tests' own: the simulator moves it without knowing it (sim/messages.h).
+struct Ping {
+  static constexpr const char* kTypeName = "test.ping";
+  std::int64_t value = 0;
+  [[nodiscard]] std::size_t EncodedSizeBytes() const { return 8; }
+};
 
 class ScriptedPlanner final : public Planner {
  public:

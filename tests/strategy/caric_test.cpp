@@ -84,15 +84,15 @@ TEST(GcsPlanner, AssignsWhenEveryRosterEntryReportedAndRepeatsUntilAcknowledged)
   obs.roster = &roster;
   obs.boxes = &boxes;
   obs.time_s = 0.1;
-  obs.inbox = {sim::Message{"e1", "", sim::RosterReport{1, Vec3(0, 0, 0.1)}}};
+  obs.inbox = {sim::Message{"e1", "", msg::RosterReport{1, Vec3(0, 0, 0.1)}}};
   EXPECT_TRUE(gcs.Tick(obs).outbox.empty());  // p1 has not reported yet
   EXPECT_FALSE(gcs.assignment().has_value());
   obs.time_s = 0.2;
-  obs.inbox = {sim::Message{"p1", "", sim::RosterReport{2, Vec3(1, 0, 0.1)}}};
+  obs.inbox = {sim::Message{"p1", "", msg::RosterReport{2, Vec3(1, 0, 0.1)}}};
   const sim::PlannerOutput out = gcs.Tick(obs);
   ASSERT_TRUE(gcs.assignment().has_value());
   ASSERT_EQ(out.outbox.size(), 1u);
-  const auto* a = std::get_if<sim::TaskAssignment>(&out.outbox[0].payload);
+  const auto* a = out.outbox[0].payload.As<msg::TaskAssignment>();
   ASSERT_NE(a, nullptr);
   ASSERT_EQ(a->teams.size(), 1u);
   EXPECT_EQ(a->teams[0].leader, "e1");
@@ -103,8 +103,8 @@ TEST(GcsPlanner, AssignsWhenEveryRosterEntryReportedAndRepeatsUntilAcknowledged)
   obs.time_s = 1.0;
   EXPECT_EQ(gcs.Tick(obs).outbox.size(), 1u);
   obs.time_s = 2.0;
-  obs.inbox = {sim::Message{"e1", "gcs", sim::StatusFlag{kFlagAssignmentAck, 0}},
-               sim::Message{"p1", "gcs", sim::StatusFlag{kFlagAssignmentAck, 0}}};
+  obs.inbox = {sim::Message{"e1", "gcs", msg::StatusFlag{kFlagAssignmentAck, 0}},
+               sim::Message{"p1", "gcs", msg::StatusFlag{kFlagAssignmentAck, 0}}};
   EXPECT_TRUE(gcs.Tick(obs).outbox.empty());
 }
 
@@ -114,7 +114,7 @@ TEST(GcsPlanner, RosterTimeoutWithoutKnownRoster) {
   sim::Observation obs;
   obs.boxes = &boxes;
   obs.time_s = 1.0;
-  obs.inbox = {sim::Message{"e1", "", sim::RosterReport{1, Vec3(0, 0, 0.1)}}};
+  obs.inbox = {sim::Message{"e1", "", msg::RosterReport{1, Vec3(0, 0, 0.1)}}};
   (void)gcs.Tick(obs);
   obs.inbox.clear();
   obs.time_s = 10.9;
@@ -172,7 +172,7 @@ TEST(CaricExplorer, TransfersToTheFirstBoxAfterTheAssignment) {
   sim::Observation& obs = world.obs;
   sim::PlannerOutput out = planner.Tick(obs);
   bool reported = false;
-  for (const auto& m : out.outbox) reported = reported || std::holds_alternative<sim::RosterReport>(m.payload);
+  for (const auto& m : out.outbox) reported = reported || m.payload.Is<msg::RosterReport>();
   EXPECT_TRUE(reported);
   EXPECT_EQ(planner.phase(), CaricVehiclePlanner::Phase::kWaitAssignment);
 
@@ -181,7 +181,7 @@ TEST(CaricExplorer, TransfersToTheFirstBoxAfterTheAssignment) {
   EXPECT_EQ(planner.phase(), CaricVehiclePlanner::Phase::kTransfer);
   bool acknowledged = false;
   for (const auto& m : out.outbox) {
-    if (const auto* f = std::get_if<sim::StatusFlag>(&m.payload))
+    if (const auto* f = m.payload.As<msg::StatusFlag>())
       acknowledged = acknowledged || f->code == kFlagAssignmentAck;
   }
   EXPECT_TRUE(acknowledged);

@@ -1,0 +1,96 @@
+#include "sim/physics.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/model.h"
+#include "sim/state.h"
+
+namespace si::sim {
+namespace {
+
+bool CylindersTouch(const VerticalCylinder& a, const VerticalCylinder& b) {
+  const double dz = std::abs(a.center_m.z() - b.center_m.z());
+  const double dxy = (a.center_m.head<2>() - b.center_m.head<2>()).norm();
+  return dz <= a.half_height_m + b.half_height_m && dxy <= a.radius_m + b.radius_m;
+}
+
+bool Airborne(const VehicleSimState& v) { return v.body.position_m.z() > kAirborneHeight_m + 1e-6; }
+
+void Kill(const Model& model, State& state, std::size_t i, const std::string& other) {
+  VehicleSimState& v = state.vehicles[i];
+  v.alive = false;
+  state.collisions.push_back(
+      CollisionEvent{state.mission_time_s(), model.vehicles[i].spawn.name, other, v.body.position_m});
+}
+
+}  // namespace
+
+void StepVehicles(const Model& model, State& state) {
+  const Tick tick = state.tick;
+  const bool control = tick % kControllerPeriodTicks == 0;
+  const bool gimbal = tick % kGimbalPeriodTicks == 0;
+  for (std::size_t i = 0; i < state.vehicles.size(); ++i) {
+    const ModelVehicle& m = model.vehicles[i];
+    VehicleSimState& v = state.vehicles[i];
+    if (v.alive && control) {
+      const bool fresh = v.setpoint && tick - v.setpoint_tick <= kCommandTimeoutTicks;
+      m.dynamics.Control(fresh ? &*v.setpoint : nullptr, v.body, v.controller);
+    }
+    if (v.alive && gimbal) {
+      const bool fresh = v.gimbal_command && tick - v.gimbal_command_tick <= kCommandTimeoutTicks;
+      m.gimbal.Update(fresh ? &*v.gimbal_command : nullptr, v.gimbal);
+    }
+    const Vec3 before = v.body.position_m;
+    m.dynamics.Step(kPhysicsStep_s, v.alive, v.controller, v.body);
+    if (v.alive) {
+      m.gimbal.Step(kPhysicsStep_s, v.gimbal);
+      v.result.distance_m += (v.body.position_m - before).norm();
+    }
+  }
+}
+
+void DetectCollisions(const Model& model, State& state) {
+  for (std::size_t i = 0; i < state.vehicles.size(); ++i) {
+    if (!state.vehicles[i].alive || !Airborne(state.vehicles[i])) continue;
+    const VerticalCylinder body = BodyOf(model, state, i);
+    if (model.caster->Overlaps(body)) {
+      Kill(model, state, i, "structure");
+      continue;
+    }
+    if (CylindersTouch(body, model.gcs_body)) {
+      Kill(model, state, i, "gcs");
+      continue;
+    }
+    for (std::size_t j = i + 1; j < state.vehicles.size(); ++j) {
+      if (state.vehicles[j].alive && CylindersTouch(body, BodyOf(model, state, j))) {
+        Kill(model, state, i, model.vehicles[j].spawn.name);
+        Kill(model, state, j, model.vehicles[i].spawn.name);
+        break;
+      }
+    }
+  }
+}
+
+void TrackBoxes(const Model& model, State& state) {
+  const auto& boxes = model.scenario->boxes();
+  for (VehicleSimState& v : state.vehicles) {
+    if (!v.alive) continue;
+    for (std::size_t b = 0; b < boxes.size(); ++b) {
+      if (!boxes[b].Contains(v.body.position_m)) continue;
+      auto& entered = v.result.boxes_entered;
+      const int index = static_cast<int>(b);
+      if (std::find(entered.begin(), entered.end(), index) == entered.end()) {
+        entered.insert(std::upper_bound(entered.begin(), entered.end(), index), index);
+      }
+    }
+  }
+}
+
+bool AnyTakeoff(const State& state) {
+  return std::any_of(state.vehicles.begin(), state.vehicles.end(), [](const VehicleSimState& v) {
+    return v.alive && v.body.position_m.z() > kAirborneHeight_m && v.body.velocity_mps.norm() > kTakeoffSpeed_mps;
+  });
+}
+
+}  // namespace si::sim

@@ -1,0 +1,42 @@
+#pragma once
+// sim::Step: one 2.5 ms tick of the simulator. What the planners decided before the tick comes in as
+// Inputs; everything else follows from the model and the state. In order:
+//   1. topology and uploads to the GCS (50 Hz)             message_bus.h
+//   2. the inputs: commands accepted or rejected, planner failures, messages routed over the topology
+//   3. controller, gimbal and one physics step; collisions  physics.h
+//   4. lidar (10 Hz) and depth camera; captures and boxes (10 Hz, once the clock runs)  sensors.h
+//   5. faults of the schedule                               faults.h
+//   6. the mission clock starts at the first take-off (or after the longest wait)
+// Messages routed at a tick are in their recipients' mailboxes for their next planner tick: every
+// message takes at least one tick, whatever the order of the nodes.
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/messages.h"
+#include "sim/gimbal.h"
+#include "sim/vehicle.h"
+
+namespace si::sim {
+
+struct Model;
+struct State;
+
+// What one node's planner decided at this tick (all empty when it did not tick).
+struct NodeInput {
+  std::optional<Setpoint> setpoint;    // vehicles only; non-finite ones are rejected and counted
+  std::optional<GimbalCommand> gimbal;  // vehicles only; likewise
+  std::vector<Message> outbox;
+  // The planner threw this: it is stopped, and its vehicle holds from now on (commands and messages
+  // of this input are ignored).
+  std::optional<std::string> failure;
+};
+
+struct Inputs {
+  std::vector<NodeInput> nodes;  // empty (nobody decided anything), or one per roster node
+};
+
+void Step(const Model& model, State& state, Inputs inputs);
+
+}  // namespace si::sim

@@ -1,0 +1,97 @@
+#pragma once
+// The `caric` strategy's messages (seed-strategy.md). The simulator moves them as opaque payloads
+// (sim/messages.h); each type gives its name and its encoded size on the wire here.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "core/math.h"
+#include "world/oriented_box.h"
+
+namespace si::strategy::msg {
+
+// "Where I am": every vehicle's heartbeat.
+struct PositionReport {
+  static constexpr const char* kTypeName = "caric.position";
+  Vec3 position_m = Vec3::Zero();
+  Vec3 velocity_mps = Vec3::Zero();
+  double yaw_rad = 0.0;
+  [[nodiscard]] std::size_t EncodedSizeBytes() const;
+};
+
+// An acknowledgement or a "done" (the codes of strategy/caric_protocol.h), with a small argument.
+struct StatusFlag {
+  static constexpr const char* kTypeName = "caric.flag";
+  std::uint32_t code = 0;
+  std::int64_t value = 0;
+  [[nodiscard]] std::size_t EncodedSizeBytes() const;
+};
+
+// Vehicle -> GCS at start: who I am and where I started (team assignment input).
+struct RosterReport {
+  static constexpr const char* kTypeName = "caric.roster";
+  std::uint8_t role = 0;  // 1 explorer, 2 photographer
+  Vec3 start_m = Vec3::Zero();
+  [[nodiscard]] std::size_t EncodedSizeBytes() const;
+};
+
+// One box of a team's task area, with where to enter it and where it ends.
+struct BoxTask {
+  OrientedBox box;
+  Vec3 entry_m = Vec3::Zero();
+  Vec3 exit_m = Vec3::Zero();
+};
+
+struct TeamTask {
+  std::string leader;                // the explorer
+  std::vector<std::string> members;  // photographers, in roster order
+  std::vector<BoxTask> boxes;        // in flying order
+};
+
+// GCS -> everyone: the teams and their task areas.
+struct TaskAssignment {
+  static constexpr const char* kTypeName = "caric.assignment";
+  std::vector<TeamTask> teams;
+  [[nodiscard]] std::size_t EncodedSizeBytes() const;
+};
+
+// Explorer -> followers: the voxels of one map that became occupied (kind 0) or were seen free (kind 1)
+// since the last update. `sequence` is the end of the explorer's log range [begin_entry, sequence) that
+// these voxels are part of (map/map_update.h); `map_id` names the map (0 global, i >= 1 the team's
+// i-th submap). One message per section of an update; the follower acknowledges `sequence`
+// (StatusFlag).
+struct MapVoxels {
+  static constexpr const char* kTypeName = "caric.map_voxels";
+  std::uint32_t sequence = 0;
+  std::uint32_t begin_entry = 0;
+  std::uint16_t map_id = 0;
+  std::uint8_t kind = 0;
+  std::vector<std::array<std::int16_t, 3>> voxels;
+  [[nodiscard]] std::size_t EncodedSizeBytes() const;
+};
+
+// Every vehicle, 10 Hz: the centres of the voxel it is in and of the one it goes to next (collision
+// avoidance).
+struct MotionIntent {
+  static constexpr const char* kTypeName = "caric.intent";
+  Vec3 current_m = Vec3::Zero();
+  Vec3 next_m = Vec3::Zero();
+  [[nodiscard]] std::size_t EncodedSizeBytes() const;
+};
+
+// Explorer -> a follower (or the whole team): what to do next.
+struct TeamCommand {
+  static constexpr const char* kTypeName = "caric.command";
+  enum class Kind : std::uint8_t { kFollow, kWaitAtEntry, kInspectRegion, kNextBox, kReturnHome };
+  Kind kind = Kind::kFollow;
+  std::uint32_t box = 0;         // index into the team's boxes
+  std::int32_t layer_begin = 0;  // the region's layers [begin, end) of that box's submap
+  std::int32_t layer_end = 0;
+  Vec3 entry_m = Vec3::Zero();  // where to enter the region
+  [[nodiscard]] std::size_t EncodedSizeBytes() const;
+};
+
+}  // namespace si::strategy::msg
