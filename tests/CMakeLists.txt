@@ -55,6 +55,7 @@ si_add_test(sim_tests
   sim/gimbal_test.cpp
   sim/lidar_test.cpp
   sim/scoring_test.cpp
+  sim/step_test.cpp
   sim/vehicle_test.cpp)
 target_link_libraries(sim_tests PRIVATE si::sim)
 
