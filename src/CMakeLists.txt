@@ -53,6 +53,7 @@ add_library(si_sim
   sim/model.cpp
   sim/physics.cpp
   sim/planner.cpp
+  sim/planner_host.cpp
   sim/recorder.cpp
   sim/replay.cpp
   sim/result_json.cpp

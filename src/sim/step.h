@@ -14,8 +14,8 @@
 #include <string>
 #include <vector>
 
-#include "sim/messages.h"
 #include "sim/gimbal.h"
+#include "sim/messages.h"
 #include "sim/vehicle.h"
 
 namespace si::sim {
