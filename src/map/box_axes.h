@@ -19,11 +19,14 @@ constexpr double kPrincipalAxisTieTolerance_m = 1e-6;
   return 1;
 }
 
-// The principal axis as a world unit vector, pointing from the entry face to the exit face: the box
-// axis itself, or its opposite when `reversed`.
-[[nodiscard]] inline Vec3 PrincipalDirection_W(const OrientedBox& box, bool reversed) {
-  const Vec3 axis_W = box.R_world_box.col(PrincipalAxis(box));
+// Box axis `axis` (0..2) as a world unit vector, pointing from the entry face to the exit face: the
+// box axis itself, or its opposite when `reversed`.
+[[nodiscard]] inline Vec3 AxisDirection_W(const OrientedBox& box, int axis, bool reversed) {
+  const Vec3 axis_W = box.R_world_box.col(axis);
   return reversed ? Vec3(-axis_W) : axis_W;
+}
+[[nodiscard]] inline Vec3 PrincipalDirection_W(const OrientedBox& box, bool reversed) {
+  return AxisDirection_W(box, PrincipalAxis(box), reversed);
 }
 
 // The enter/exit pair (p1, p2): the world centres of the faces perpendicular to the principal axis.
@@ -33,9 +36,13 @@ struct EntryExit {
   Vec3 exit_W_m = Vec3::Zero();
 };
 
-[[nodiscard]] inline EntryExit EntryExitPair(const OrientedBox& box, bool reversed) {
-  const Vec3 half_W = 0.5 * box.size_m[PrincipalAxis(box)] * PrincipalDirection_W(box, reversed);
+// The centres of the faces perpendicular to box axis `axis` (0..2), in the order flown.
+[[nodiscard]] inline EntryExit EntryExitAlong(const OrientedBox& box, int axis, bool reversed) {
+  const Vec3 half_W = 0.5 * box.size_m[axis] * AxisDirection_W(box, axis, reversed);
   return {box.center_m - half_W, box.center_m + half_W};
+}
+[[nodiscard]] inline EntryExit EntryExitPair(const OrientedBox& box, bool reversed) {
+  return EntryExitAlong(box, PrincipalAxis(box), reversed);
 }
 
 }  // namespace si::map

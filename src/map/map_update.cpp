@@ -8,10 +8,14 @@ namespace si::map {
 
 MapSet::MapSet(const VoxelMapConfig& config) : config_(config), global_(VoxelMap::Global(config)) {}
 
-std::uint16_t MapSet::AddSubmap(const OrientedBox& box, bool reversed) {
+std::uint16_t MapSet::AddSubmap(const OrientedBox& box, int axis, bool reversed) {
   SI_CHECK(MapCount() < std::numeric_limits<std::uint16_t>::max(), "too many submaps for a uint16 map id");
-  submaps_.emplace_back(box, reversed, config_);
+  submaps_.emplace_back(box, axis, reversed, config_);
   return static_cast<std::uint16_t>(submaps_.size());
+}
+
+std::uint16_t MapSet::AddSubmap(const OrientedBox& box, bool reversed) {
+  return AddSubmap(box, PrincipalAxis(box), reversed);
 }
 
 const Submap& MapSet::submap(std::uint16_t id) const {

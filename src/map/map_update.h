@@ -54,7 +54,9 @@ class MapSet {
 
   // Adds the submap of the next box of the team's task area and returns its id (1, 2, ...). Every
   // member of a team adds the same boxes in the same order, so that their ids agree. A submap only sees
-  // the scans inserted after it was added. References to maps stay valid.
+  // the scans inserted after it was added. References to maps stay valid. `axis` is the box axis the
+  // team flies (a split part keeps its box's); the two-argument form takes the principal axis.
+  std::uint16_t AddSubmap(const OrientedBox& box, int axis, bool reversed);
   std::uint16_t AddSubmap(const OrientedBox& box, bool reversed);
 
   [[nodiscard]] std::size_t MapCount() const { return 1 + submaps_.size(); }

@@ -51,11 +51,16 @@ std::vector<LayerRange> SplitLayersByStartDelay(int layer_count, int first_layer
 }
 
 GridFrame SubmapGridFrame(const OrientedBox& box, bool reversed, const VoxelMapConfig& config) {
-  const int principal = PrincipalAxis(box);
+  return SubmapGridFrame(box, PrincipalAxis(box), reversed, config);
+}
+
+GridFrame SubmapGridFrame(const OrientedBox& box, int axis, bool reversed, const VoxelMapConfig& config) {
+  SI_CHECK(axis >= 0 && axis <= 2, "a box axis is 0, 1 or 2");
+  const int principal = axis;
   const int next = (principal + 1) % 3;
   const int last = (principal + 2) % 3;
   GridFrame frame;
-  frame.R_world_map.col(2) = PrincipalDirection_W(box, reversed);
+  frame.R_world_map.col(2) = AxisDirection_W(box, axis, reversed);
   frame.R_world_map.col(0) = box.R_world_box.col(next);
   frame.R_world_map.col(1) = frame.R_world_map.col(2).cross(frame.R_world_map.col(0));
   const Vec3 sides_M_m(box.size_m[next], box.size_m[last], box.size_m[principal]);
@@ -69,11 +74,14 @@ GridFrame SubmapGridFrame(const OrientedBox& box, bool reversed, const VoxelMapC
   return frame;
 }
 
-Submap::Submap(const OrientedBox& box, bool reversed, const VoxelMapConfig& config)
+Submap::Submap(const OrientedBox& box, int axis, bool reversed, const VoxelMapConfig& config)
     : box_(box),
       reversed_(reversed),
-      entry_exit_(EntryExitPair(box, reversed)),
-      map_(config, SubmapGridFrame(box, reversed, config)) {}
+      entry_exit_(EntryExitAlong(box, axis, reversed)),
+      map_(config, SubmapGridFrame(box, axis, reversed, config)) {}
+
+Submap::Submap(const OrientedBox& box, bool reversed, const VoxelMapConfig& config)
+    : Submap(box, PrincipalAxis(box), reversed, config) {}
 
 std::vector<VoxelIndex> Submap::VoxelsInLayer(int layer) const {
   SI_CHECK(layer >= 0 && layer < LayerCount(), "layer outside the submap");

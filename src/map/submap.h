@@ -44,14 +44,21 @@ struct LayerRange {
 [[nodiscard]] std::vector<LayerRange> SplitLayersByStartDelay(int layer_count, int first_layer, int stride,
                                                               std::span<const int> start_delays_layers);
 
-// The submap frame of a box. Map axes in the world: z = PrincipalDirection_W(box, reversed), x = the
-// next box axis after the principal one (cyclically: x -> y -> z -> x), y = z cross x. The grid has
-// ceil(side / voxel) + 2 * padding voxels per axis and is centred on the box centre.
+// The submap frame of a box flown along box axis `axis` (0..2; a whole box's is its principal axis, a
+// split part keeps the axis of the box it was cut from). Map axes in the world: z =
+// AxisDirection_W(box, axis, reversed), x = the next box axis after that one (cyclically: x -> y -> z
+// -> x), y = z cross x. The grid has ceil(side / voxel) + 2 * padding voxels per axis and is centred
+// on the box centre.
+[[nodiscard]] GridFrame SubmapGridFrame(const OrientedBox& box, int axis, bool reversed, const VoxelMapConfig& config);
+// The same along the box's principal axis.
 [[nodiscard]] GridFrame SubmapGridFrame(const OrientedBox& box, bool reversed, const VoxelMapConfig& config);
 
 class Submap {
  public:
   // `reversed`: the team enters the box through the face on the positive side of its principal axis.
+  // `axis`: the box axis flown (SubmapGridFrame).
+  Submap(const OrientedBox& box, int axis, bool reversed, const VoxelMapConfig& config);
+  // Flown along the box's principal axis.
   Submap(const OrientedBox& box, bool reversed, const VoxelMapConfig& config);
 
   [[nodiscard]] const OrientedBox& box() const { return box_; }

@@ -38,31 +38,96 @@ bool SegmentTouchesCylinder(const Segment& segment, const VerticalCylinder& body
   return (a + t * ab).norm() <= body.radius_m;
 }
 
+namespace {
+
+struct Aabb2 {
+  Vec3 lo;
+  Vec3 hi;
+};
+
+Aabb2 Around(const std::array<Vec3, 6>& a, const std::array<Vec3, 6>& b) {
+  Aabb2 box{a[0], a[0]};
+  for (const auto* points : {&a, &b}) {
+    for (const Vec3& p : *points) {
+      box.lo = box.lo.cwiseMin(p);
+      box.hi = box.hi.cwiseMax(p);
+    }
+  }
+  return box;
+}
+
+// True if the cylinder's bounding box meets `box` (closed): only then can it touch a segment inside it.
+bool Reaches(const VerticalCylinder& body, const Aabb2& box) {
+  if (body.radius_m <= 0.0) return false;
+  const Vec3 half(body.radius_m, body.radius_m, body.half_height_m);
+  return ((body.center_m - half).array() <= box.hi.array()).all() &&
+         ((body.center_m + half).array() >= box.lo.array()).all();
+}
+
+}  // namespace
+
 void Topology::Update(const RayCaster& caster, std::span<const CommNode> nodes, bool unlimited) {
-  count_ = nodes.size();
-  links_.assign(count_ * count_, 0);
+  if (count_ != nodes.size()) {
+    count_ = nodes.size();
+    links_.assign(count_ * count_, 0);
+    hints_.assign(count_ * count_, 0);
+  }
   last_rays_ = 0;
+  std::array<Segment, kSegmentsPerPair> candidates;
+  std::array<std::uint8_t, kSegmentsPerPair> index;
+  std::array<std::uint8_t, kSegmentsPerPair> occluded;
+  std::vector<std::size_t> bodies(count_);
   for (std::size_t i = 0; i < count_; ++i) {
     for (std::size_t j = i + 1; j < count_; ++j) {
-      if (!nodes[i].alive || !nodes[j].alive) continue;
-      bool linked = unlimited;
-      if (!linked) {
+      const std::size_t pair = i * count_ + j;
+      const bool was_linked = links_[pair] != 0;
+      bool linked = false;
+      if (nodes[i].alive && nodes[j].alive) {
+        linked = unlimited;
         const auto pa = AntennaPoints(nodes[i].position_m, nodes[i].antenna_offset_m);
         const auto pb = AntennaPoints(nodes[j].position_m, nodes[j].antenna_offset_m);
-        for (std::size_t u = 0; u < pa.size() && !linked; ++u) {
-          for (std::size_t v = 0; v < pb.size() && !linked; ++v) {
-            const Segment segment{pa[u], pb[v]};
-            bool blocked = false;
-            for (std::size_t k = 0; k < count_ && !blocked; ++k) {
-              if (k != i && k != j && nodes[k].alive) blocked = SegmentTouchesCylinder(segment, nodes[k].body);
+        // Only bodies that reach into the box around both nodes' antenna points can block a segment.
+        std::size_t near = 0;
+        const Aabb2 span = Around(pa, pb);
+        for (std::size_t m = 0; m < count_; ++m) {
+          if (m != i && m != j && nodes[m].alive && Reaches(nodes[m].body, span)) bodies[near++] = m;
+        }
+        // The segments not blocked by those bodies, the last clear one first: a link that held at the
+        // last update usually holds through the same segment, at the cost of one ray.
+        std::size_t n = 0;
+        for (std::size_t s = 0; s < kSegmentsPerPair && !linked; ++s) {
+          const std::uint8_t k = static_cast<std::uint8_t>((hints_[pair] + s) % kSegmentsPerPair);
+          const Segment segment{pa[k / 6], pb[k % 6]};
+          bool blocked = false;
+          for (std::size_t b = 0; b < near && !blocked; ++b) blocked = SegmentTouchesCylinder(segment, nodes[bodies[b]].body);
+          if (blocked) continue;
+          candidates[n] = segment;
+          index[n++] = k;
+        }
+        if (!linked && n > 0) {
+          if (was_linked) {
+            // One ray at a time, stopping at the first clear one.
+            for (std::size_t c = 0; c < n && !linked; ++c) {
+              ++last_rays_;
+              if (!caster.Occluded(candidates[c])) {
+                linked = true;
+                hints_[pair] = index[c];
+              }
             }
-            if (blocked) continue;
-            ++last_rays_;
-            linked = !caster.Occluded(segment);
+          } else {
+            // Probably still blocked: every segment is needed to show it, cast as one coherent batch.
+            last_rays_ += n;
+            caster.Occluded(std::span<const Segment>(candidates.data(), n), std::span<std::uint8_t>(occluded.data(), n));
+            for (std::size_t c = 0; c < n && !linked; ++c) {
+              if (occluded[c] == 0) {
+                linked = true;
+                hints_[pair] = index[c];
+              }
+            }
           }
         }
       }
-      links_[i * count_ + j] = links_[j * count_ + i] = linked ? 1 : 0;
+      links_[pair] = links_[j * count_ + i] = linked ? 1 : 0;
     }
   }
 }

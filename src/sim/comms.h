@@ -26,7 +26,8 @@ bool SegmentTouchesCylinder(const Segment& segment, const VerticalCylinder& body
 
 class Topology {
  public:
-  // Recomputes every pair. With `unlimited`, every pair of alive nodes is linked.
+  // Recomputes every pair. With `unlimited`, every pair of alive nodes is linked. Which segments are
+  // cast, and in what order, depends on the last update (the links never do).
   void Update(const RayCaster& caster, std::span<const CommNode> nodes, bool unlimited);
 
   [[nodiscard]] bool Linked(std::size_t a, std::size_t b) const { return links_[a * count_ + b] != 0; }
@@ -39,8 +40,10 @@ class Topology {
   [[nodiscard]] std::size_t last_ray_count() const { return last_rays_; }
 
  private:
+  static constexpr std::size_t kSegmentsPerPair = 36;
   std::size_t count_ = 0;
   std::vector<std::uint8_t> links_;
+  std::vector<std::uint8_t> hints_;  // per pair: the segment (6 u + v) that was clear last time
   std::size_t last_rays_ = 0;
 };
 

@@ -3,25 +3,13 @@
 namespace si::strategy::msg {
 namespace {
 
-constexpr std::size_t kStringLengthBytes = 2;
 constexpr std::size_t kFloat = 4;
-constexpr std::size_t kBoxBytes = (3 + 3 + 9) * kFloat;  // centre, size, rotation as float32
-constexpr std::size_t kBoxTaskBytes = kBoxBytes + 2 * 3 * kFloat;
 
 }  // namespace
 
 std::size_t PositionReport::EncodedSizeBytes() const { return 3 * kFloat + 3 * kFloat + kFloat; }
 std::size_t StatusFlag::EncodedSizeBytes() const { return 4 + 8; }
 std::size_t RosterReport::EncodedSizeBytes() const { return 1 + 3 * kFloat; }
-
-std::size_t TaskAssignment::EncodedSizeBytes() const {
-  std::size_t bytes = 2;  // team count
-  for (const auto& team : teams) {
-    bytes += kStringLengthBytes + team.leader.size() + 2 + 2 + team.boxes.size() * kBoxTaskBytes;
-    for (const auto& m : team.members) bytes += kStringLengthBytes + m.size();
-  }
-  return bytes;
-}
 
 std::size_t MapVoxels::EncodedSizeBytes() const { return 4 + 4 + 2 + 1 + 4 + voxels.size() * 3 * 2; }
 std::size_t MotionIntent::EncodedSizeBytes() const { return 2 * 3 * kFloat; }

@@ -5,11 +5,9 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
-#include <string>
 #include <vector>
 
 #include "core/math.h"
-#include "world/oriented_box.h"
 
 namespace si::strategy::msg {
 
@@ -38,25 +36,7 @@ struct RosterReport {
   [[nodiscard]] std::size_t EncodedSizeBytes() const;
 };
 
-// One box of a team's task area, with where to enter it and where it ends.
-struct BoxTask {
-  OrientedBox box;
-  Vec3 entry_m = Vec3::Zero();
-  Vec3 exit_m = Vec3::Zero();
-};
-
-struct TeamTask {
-  std::string leader;                // the explorer
-  std::vector<std::string> members;  // photographers, in roster order
-  std::vector<BoxTask> boxes;        // in flying order
-};
-
-// GCS -> everyone: the teams and their task areas.
-struct TaskAssignment {
-  static constexpr const char* kTypeName = "caric.assignment";
-  std::vector<TeamTask> teams;
-  [[nodiscard]] std::size_t EncodedSizeBytes() const;
-};
+// GCS -> everyone: the teams and their task areas is strategy::TaskAssignment (task_area.h).
 
 // Explorer -> followers: the voxels of one map that became occupied (kind 0) or were seen free (kind 1)
 // since the last update. `sequence` is the end of the explorer's log range [begin_entry, sequence) that

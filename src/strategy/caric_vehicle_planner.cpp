@@ -123,7 +123,7 @@ bool CaricVehiclePlanner::SilentSince(const std::string& name, double since_s, d
 
 const CaricVehiclePlanner::Other* CaricVehiclePlanner::Leader() const {
   if (!team_) return nullptr;
-  const auto it = others_.find(team_->leader);
+  const auto it = others_.find(team_->team.leader);
   return it == others_.end() ? nullptr : &it->second;
 }
 
@@ -301,12 +301,12 @@ bool CaricVehiclePlanner::StepLayerTask(LayerTask& task, const sim::Observation&
   return false;
 }
 
-void CaricVehiclePlanner::OnAssignment(const msg::TaskAssignment& assignment, const sim::Observation& obs) {
+void CaricVehiclePlanner::OnAssignment(const TaskAssignment& assignment, const sim::Observation& obs) {
   if (team_) return;
-  for (const msg::TeamTask& t : assignment.teams) {
-    if (t.leader == name_) team_ = t;
-    for (std::size_t i = 0; i < t.members.size(); ++i) {
-      if (t.members[i] == name_) {
+  for (const TaskArea& t : assignment.areas) {
+    if (t.team.leader == name_) team_ = t;
+    for (std::size_t i = 0; i < t.team.photographers.size(); ++i) {
+      if (t.team.photographers[i] == name_) {
         team_ = t;
         member_index_ = i;
       }
@@ -318,10 +318,11 @@ void CaricVehiclePlanner::OnAssignment(const msg::TaskAssignment& assignment, co
     StartReturnHome();
     return;
   }
-  for (const msg::BoxTask& b : team_->boxes) {
-    const Vec3 axis = b.box.R_world_box.col(map::PrincipalAxis(b.box));
-    const bool reversed = (b.entry_m - b.box.center_m).dot(axis) > 0.0;
-    maps_->AddSubmap(b.box, reversed);
+  for (const TaskBox& b : team_->boxes) {
+    // The axis flown is the one the GCS sent: a split part's longest side may be another.
+    const int axis = static_cast<int>(b.axis);
+    const bool reversed = (b.entry_m - b.box.center_m).dot(b.box.R_world_box.col(axis)) > 0.0;
+    maps_->AddSubmap(b.box, axis, reversed);
   }
   if (team_->boxes.empty()) {
     StartReturnHome();
@@ -367,7 +368,7 @@ void CaricVehiclePlanner::Command(const std::string& member, msg::TeamCommand co
 
 std::vector<map::LayerRange> CaricVehiclePlanner::TeamRegions(std::uint16_t map_id) const {
   const map::Submap& sub = maps_->submap(map_id);
-  const int photographers = static_cast<int>(team_->members.size());
+  const int photographers = static_cast<int>(team_->team.photographers.size());
   if (config_.region_split == RegionSplit::kEqual)
     return sub.Regions(1 + photographers, config_.explorer_region_weight);
   // Photographer k starts once the explorer has mapped k + 1 bottom layers; the explorer after all of
@@ -392,14 +393,14 @@ void CaricVehiclePlanner::StartInspecting(std::uint16_t map_id, const map::Layer
 void CaricVehiclePlanner::StartRegionWork(const sim::Observation& obs) {
   const std::uint16_t id = static_cast<std::uint16_t>(box_ + 1);
   const map::Submap& sub = maps_->submap(id);
-  const std::size_t team_size = 1 + team_->members.size();
+  const std::size_t team_size = 1 + team_->team.photographers.size();
   const std::vector<map::LayerRange> regions = TeamRegions(id);
   phase_since_s_ = obs.time_s;
   task_ = LayerTask{};
   task_.map_id = id;
   // A lost photographer's region is not handed out: the explorer inspects it after its own.
-  while (IsExplorer() && region_ + 1 < team_size && lost_.contains(team_->members[region_])) {
-    taken_over_.insert({team_->members[region_], box_});
+  while (IsExplorer() && region_ + 1 < team_size && lost_.contains(team_->team.photographers[region_])) {
+    taken_over_.insert({team_->team.photographers[region_], box_});
     takeover_.push_back(regions[region_]);
     ++region_;
   }
@@ -425,7 +426,7 @@ VoxelIndex CaricVehiclePlanner::EntryColumnTarget(std::uint16_t map_id, const Ve
 }
 
 void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Observation& obs, sim::PlannerOutput& out) {
-  if (const auto* a = msg.payload.As<msg::TaskAssignment>()) {
+  if (const auto* a = msg.payload.As<TaskAssignment>()) {
     out.outbox.push_back(sim::Message{"", msg.from, msg::StatusFlag{kFlagAssignmentAck, 0}});
     OnAssignment(*a, obs);
     return;
@@ -466,7 +467,7 @@ void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Obse
     return;
   }
   if (const auto* v = msg.payload.As<msg::MapVoxels>()) {
-    if (IsExplorer() || !maps_ || !team_ || msg.from != team_->leader) return;
+    if (IsExplorer() || !maps_ || !team_ || msg.from != team_->team.leader) return;
     if (v->map_id >= maps_->MapCount()) return;
     VoxelMap& m = maps_->map(v->map_id);
     const bool seen_free = v->kind == static_cast<std::uint8_t>(map::VoxelEvent::kSeenFree);
@@ -485,7 +486,7 @@ void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Obse
     return;
   }
   if (const auto* c = msg.payload.As<msg::TeamCommand>()) {
-    if (IsExplorer() || !team_ || msg.from != team_->leader) return;
+    if (IsExplorer() || !team_ || msg.from != team_->team.leader) return;
     out.outbox.push_back(sim::Message{"", msg.from, msg::StatusFlag{kFlagCommandAck, AckValue(*c)}});
     if (phase_ == Phase::kReturnHome || phase_ == Phase::kHome) return;
     switch (c->kind) {
@@ -560,7 +561,7 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
   // stays silent finishes the region it is inspecting (its map stays valid) and flies home. Silence
   // counts only from when the vehicle began to wait: while busy elsewhere it cannot expect to hear.
   if (!IsExplorer() && (phase_ == Phase::kTransfer || phase_ == Phase::kWaitAtEntry || phase_ == Phase::kWaitTeam) &&
-      SilentSince(team_->leader, std::max(phase_since_s_, wait_began_s_), config_.leader_lost_after_s)) {
+      SilentSince(team_->team.leader, std::max(phase_since_s_, wait_began_s_), config_.leader_lost_after_s)) {
     StartReturnHome();
   }
 
@@ -578,7 +579,7 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
       if (IsExplorer()) {
         const VoxelMap& sm = maps_->map(box_map);
         if (has_entry_ && (position_m_ - entry_m_).norm() < config_.map.voxel_size_m) {
-          for (const std::string& member : team_->members) {
+          for (const std::string& member : team_->team.photographers) {
             msg::TeamCommand c;
             c.kind = msg::TeamCommand::Kind::kWaitAtEntry;
             c.box = static_cast<std::uint32_t>(box_);
@@ -636,7 +637,7 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
       // At most one plan per replan period, moving or not: a leader just beyond the follow distance
       // gives a path that the follow distance cuts to nothing, and the follower waits.
       if (now_s_ - last_plan_s_ < (idle ? config_.replan_period_s : 1.0)) return;
-      if (PlanTo(leader->position_m, map::kGlobalMapId, config_.transfer_max_expansions, {team_->leader})) {
+      if (PlanTo(leader->position_m, map::kGlobalMapId, config_.transfer_max_expansions, {team_->team.leader})) {
         // Stop short of the leader.
         const std::size_t keep = path_.size() > static_cast<std::size_t>(follow_voxels)
                                      ? path_.size() - static_cast<std::size_t>(follow_voxels)
@@ -651,13 +652,13 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
       if (!IsExplorer() && phase_ == Phase::kWaitTeam && now_s_ - last_done_sent_s_ >= kDoneRepeat_s) {
         last_done_sent_s_ = now_s_;
         out.outbox.push_back(
-            sim::Message{"", team_->leader, msg::StatusFlag{kFlagRegionDone, static_cast<std::int64_t>(box_)}});
+            sim::Message{"", team_->team.leader, msg::StatusFlag{kFlagRegionDone, static_cast<std::int64_t>(box_)}});
       }
       if (IsExplorer() && moving_on_) {
         // The team's next-box (or home) command must reach every photographer before the explorer
         // leaves: out of sight it would never hear it. Retry as for a region command, then give up.
         std::string undelivered;
-        for (const std::string& member : team_->members) {
+        for (const std::string& member : team_->team.photographers) {
           if (pending_.contains(member) && !lost_.contains(member)) undelivered = member;
         }
         if (undelivered.empty() || now_s_ - phase_since_s_ > config_.command_give_up_s) {
@@ -674,7 +675,7 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
       }
       if (IsExplorer()) {
         bool all = true;
-        for (const std::string& member : team_->members) {
+        for (const std::string& member : team_->team.photographers) {
           if (SilentSince(member, wait_began_s_, config_.teammate_lost_after_s)) lost_.insert(member);
           if (lost_.contains(member)) continue;
           const auto it = done_.find(member);
@@ -682,19 +683,19 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
             all = false;
         }
         // A photographer lost after it was commanded: its region of this box is the explorer's now.
-        for (const std::string& member : team_->members) {
+        for (const std::string& member : team_->team.photographers) {
           const auto it = done_.find(member);
           const bool finished = it != done_.end() && it->second == static_cast<std::int64_t>(box_);
           if (!lost_.contains(member) || finished || taken_over_.contains({member, box_})) continue;
           taken_over_.insert({member, box_});
           std::size_t index = 0;
-          while (team_->members[index] != member) ++index;
+          while (team_->team.photographers[index] != member) ++index;
           StartInspecting(box_map, TeamRegions(box_map)[index]);
           return;
         }
         if (all) {
           const bool last = box_ + 1 >= team_->boxes.size();
-          for (const std::string& member : team_->members) {
+          for (const std::string& member : team_->team.photographers) {
             msg::TeamCommand c;
             c.kind = last ? msg::TeamCommand::Kind::kReturnHome : msg::TeamCommand::Kind::kNextBox;
             c.box = static_cast<std::uint32_t>(last ? box_ : box_ + 1);
@@ -735,7 +736,7 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
         c.layer_begin = regions[region_].begin;
         c.layer_end = regions[region_].end;
         c.entry_m = entry_m_;
-        Command(team_->members[region_], c);
+        Command(team_->team.photographers[region_], c);
         phase_ = Phase::kDeliverCommand;
         phase_since_s_ = obs.time_s;
         deliver_attempts_ = 0;
@@ -748,7 +749,7 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
         StartInspecting(box_map, r);
         return;
       }
-      if (!IsExplorer() && SilentSince(team_->leader, -1e18, config_.leader_lost_after_s)) {
+      if (!IsExplorer() && SilentSince(team_->team.leader, -1e18, config_.leader_lost_after_s)) {
         StartReturnHome();  // no one to wait for: what was mapped is done
         return;
       }
@@ -764,7 +765,7 @@ void CaricVehiclePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput
       return;
     }
     case Phase::kDeliverCommand: {
-      const std::string& member = team_->members[region_];
+      const std::string& member = team_->team.photographers[region_];
       // Given up on and not heard since the command went out: lost (or out of reach for good).
       if (now_s_ - phase_since_s_ > config_.command_give_up_s &&
           SilentSince(member, phase_since_s_, config_.command_give_up_s))
@@ -845,7 +846,7 @@ void CaricVehiclePlanner::MoveAndAim(const sim::Observation& obs, sim::PlannerOu
     const VoxelIndex next = gm.IndexOf(path_.front());
     for (const auto& [other, o] : others_) {
       if (now_s_ - o.heard_s > kIntentValid_s) continue;
-      if (team_ && phase_ == Phase::kTransfer && !IsExplorer() && other == team_->leader &&
+      if (team_ && phase_ == Phase::kTransfer && !IsExplorer() && other == team_->team.leader &&
           (o.position_m - path_.front()).norm() > 2.0)
         continue;
       const bool in_way = gm.IndexOf(o.position_m) == next ||
@@ -994,7 +995,7 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
     share_.Record(fresh);
     if (team_ && now_s_ - last_share_s_ >= config_.replan_period_s) {
       last_share_s_ = now_s_;
-      for (const std::string& member : team_->members) {
+      for (const std::string& member : team_->team.photographers) {
         const auto it = others_.find(member);
         if (it == others_.end() || now_s_ - it->second.heard_s > kHeardRecently_s) continue;
         const std::optional<map::MapUpdate> update = share_.MakeUpdate(member);
@@ -1024,7 +1025,7 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
   if (maps_ && !IsExplorer() && team_ && map_acknowledged_ > 0 && now_s_ - last_share_s_ >= config_.replan_period_s) {
     last_share_s_ = now_s_;
     out.outbox.push_back(
-        sim::Message{"", team_->leader, msg::StatusFlag{kFlagMapAck, static_cast<std::int64_t>(map_acknowledged_)}});
+        sim::Message{"", team_->team.leader, msg::StatusFlag{kFlagMapAck, static_cast<std::int64_t>(map_acknowledged_)}});
   }
 
   Decide(obs, out);

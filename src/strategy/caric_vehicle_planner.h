@@ -22,6 +22,7 @@
 #include "search/grid.h"
 #include "sim/planner.h"
 #include "strategy/caric_messages.h"
+#include "strategy/task_area.h"
 #include "strategy/caric_config.h"
 
 namespace si::strategy {
@@ -78,7 +79,7 @@ class CaricVehiclePlanner final : public sim::Planner {
 
   [[nodiscard]] bool IsExplorer() const { return role_ == sim::NodeRole::kExplorer; }
   void HandleMessage(const sim::Message& m, const sim::Observation& obs, sim::PlannerOutput& out);
-  void OnAssignment(const msg::TaskAssignment& assignment, const sim::Observation& obs);
+  void OnAssignment(const TaskAssignment& assignment, const sim::Observation& obs);
   void Decide(const sim::Observation& obs, sim::PlannerOutput& out);
   void MoveAndAim(const sim::Observation& obs, sim::PlannerOutput& out);
 
@@ -131,7 +132,7 @@ class CaricVehiclePlanner final : public sim::Planner {
   double hold_yaw_rad_ = 0.0;
 
   Phase phase_ = Phase::kWaitAssignment;
-  std::optional<msg::TeamTask> team_;
+  std::optional<TaskArea> team_;
   std::size_t member_index_ = 0;  // photographer: its index in team.members (its region)
   std::unique_ptr<map::MapSet> maps_;
   map::MapShareTracker share_;

@@ -4,20 +4,10 @@
 
 namespace si::strategy {
 
-msg::TaskAssignment MakeTaskAssignment(const std::vector<RosterVehicle>& roster, const std::vector<OrientedBox>& boxes,
-                                       const Vec3& gcs_position_m, const TaskAreaConfig& config) {
+TaskAssignment MakeTaskAssignment(const std::vector<RosterVehicle>& roster, const std::vector<OrientedBox>& boxes,
+                                  const Vec3& gcs_position_m, const TaskAreaConfig& config) {
   const TeamAssignment teams = AssignTeams(roster);
-  const Vec3 start = PathStartPoint(config, gcs_position_m, roster);
-  const TaskAssignment areas = AssignTaskAreas(boxes, teams.teams, start, config);
-  msg::TaskAssignment out;
-  for (const TaskArea& area : areas.areas) {
-    msg::TeamTask team;
-    team.leader = area.team.leader;
-    team.members = area.team.photographers;
-    for (const TaskBox& b : area.boxes) team.boxes.push_back(msg::BoxTask{b.box, b.entry_m, b.exit_m});
-    out.teams.push_back(std::move(team));
-  }
-  return out;
+  return AssignTaskAreas(boxes, teams.teams, PathStartPoint(config, gcs_position_m, roster), config);
 }
 
 sim::PlannerOutput GcsPlanner::Tick(const sim::Observation& obs) {

@@ -189,4 +189,6 @@ std::size_t EncodedSizeBytes(const TaskAssignment& assignment) {
   return bytes;
 }
 
+std::size_t TaskAssignment::EncodedSizeBytes() const { return ::si::strategy::EncodedSizeBytes(*this); }
+
 }  // namespace si::strategy

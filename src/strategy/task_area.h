@@ -70,9 +70,12 @@ struct TaskArea {
   bool operator==(const TaskArea& other) const = default;
 };
 
-// The message the GCS sends to every vehicle: one task area per team, in the teams' order.
+// The message the GCS sends to every vehicle: one task area per team, in the teams' order (its wire
+// size: EncodedSizeBytes below).
 struct TaskAssignment {
+  static constexpr const char* kTypeName = "caric.assignment";
   std::vector<TaskArea> areas;
+  [[nodiscard]] std::size_t EncodedSizeBytes() const;
   bool operator==(const TaskAssignment& other) const = default;
 };
 

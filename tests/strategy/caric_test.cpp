@@ -92,12 +92,12 @@ TEST(GcsPlanner, AssignsWhenEveryRosterEntryReportedAndRepeatsUntilAcknowledged)
   const sim::PlannerOutput out = gcs.Tick(obs);
   ASSERT_TRUE(gcs.assignment().has_value());
   ASSERT_EQ(out.outbox.size(), 1u);
-  const auto* a = out.outbox[0].payload.As<msg::TaskAssignment>();
+  const auto* a = out.outbox[0].payload.As<TaskAssignment>();
   ASSERT_NE(a, nullptr);
-  ASSERT_EQ(a->teams.size(), 1u);
-  EXPECT_EQ(a->teams[0].leader, "e1");
-  EXPECT_EQ(a->teams[0].members, std::vector<std::string>{"p1"});
-  EXPECT_EQ(a->teams[0].boxes.size(), 2u);
+  ASSERT_EQ(a->areas.size(), 1u);
+  EXPECT_EQ(a->areas[0].team.leader, "e1");
+  EXPECT_EQ(a->areas[0].team.photographers, std::vector<std::string>{"p1"});
+  EXPECT_EQ(a->areas[0].boxes.size(), 2u);
   // Repeated (after the period) until both acknowledged.
   obs.inbox.clear();
   obs.time_s = 1.0;
@@ -163,6 +163,33 @@ struct OneExplorerWorld {
     obs.inbox = {sim::Message{"gcs", "", MakeTaskAssignment(heard, boxes, Vec3(0, 0, 0), TaskAreaConfig{})}};
   }
 };
+
+// A split part keeps the flight axis of the box it was cut from, also where that is no longer its
+// longest side: the vehicle's submap must be laid out along the axis the GCS sent. Here the part is
+// 10 x 10 x 6 m flown bottom to top (axis z), while its own longest sides are x and y.
+TEST(CaricExplorer, TheSubmapOfASplitPartFollowsTheSentAxisNotItsLongestSide) {
+  OneExplorerWorld world;
+  const OrientedBox part = Box(Vec3(30, 0, 3), Vec3(10, 10, 6));
+  ASSERT_EQ(PrincipalAxisOf(part), BoxAxis::kX);
+  TaskArea area;
+  area.team = Team{"e1", {}};
+  const FaceCentres faces = FaceCentresAlong(part, BoxAxis::kZ);
+  area.boxes.push_back(TaskBox{part, 0, BoxAxis::kZ, faces.negative_m, faces.positive_m});
+  TaskAssignment assignment;
+  assignment.areas.push_back(area);
+  world.obs.time_s = 1.0;
+  world.obs.inbox = {sim::Message{"gcs", "", assignment}};
+  (void)world.planner.Tick(world.obs);
+  const map::MapSet* maps = world.planner.maps();
+  ASSERT_NE(maps, nullptr);
+  ASSERT_EQ(maps->MapCount(), 2u);
+  const map::Submap& submap = maps->submap(1);
+  const map::VoxelMapConfig& config = CaricConfig{}.map;
+  EXPECT_EQ(submap.LayerCount(), map::SubmapGridFrame(part, 2, false, config).dims_voxels.z);
+  EXPECT_NE(submap.LayerCount(), map::SubmapGridFrame(part, false, config).dims_voxels.z);
+  EXPECT_NEAR((submap.entry_exit().entry_W_m - faces.negative_m).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((submap.entry_exit().exit_W_m - faces.positive_m).norm(), 0.0, 1e-9);
+}
 
 // One explorer on a hand-made world: after the assignment it transfers toward the box's entry voxel
 // and, with one wall point sensed, plans around it within a tick.
