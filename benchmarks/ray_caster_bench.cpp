@@ -123,6 +123,17 @@ void BM_FirstHits(benchmark::State& state) {
   SetRate(state, hits.size());
 }
 
+void BM_HitDistances(benchmark::State& state) {
+  const auto scans = LidarScans();
+  std::vector<double> distances(scans.front().size());
+  std::size_t k = 0;
+  for (auto _ : state) {
+    Caster(state.range(0)).HitDistances(scans[k++ % scans.size()], distances);
+    benchmark::DoNotOptimize(distances.data());
+  }
+  SetRate(state, distances.size());
+}
+
 void BM_FirstHitsParallel(benchmark::State& state) {
   const auto scans = LidarScans();
   std::vector<RayHit> hits(scans.front().size());
@@ -146,6 +157,7 @@ void BM_Occluded(benchmark::State& state) {
 }
 
 BENCHMARK(BM_FirstHits)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_HitDistances)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FirstHitsParallel)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_Occluded)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 

@@ -54,26 +54,22 @@ void Lidar::BuildRays(const Mat3& R_world_body, const Vec3& p_world_body, double
 
 void Lidar::Scan(const RayCaster& caster, const Mat3& R_world_body, const Vec3& p_world_body, double time_s,
                  LidarScan& scan) const {
-  // Scratch per thread: a scan's rays and hits are ~0.8 MB, and allocating them anew for every scan
-  // cost a page fault per 4 kB (a third of a mission's wall time went to the kernel).
+  // Scratch per thread: a scan's rays and distances are ~0.5 MB, and allocating them anew for every
+  // scan cost a page fault per 4 kB (a third of a mission's wall time went to the kernel).
   thread_local std::vector<Ray> rays;
-  thread_local std::vector<RayHit> hits;
+  thread_local std::vector<double> distances;
   BuildRays(R_world_body, p_world_body, time_s, rays);
-  hits.resize(rays.size());
-  caster.FirstHits(rays, hits);
+  distances.resize(rays.size());
+  caster.HitDistances(rays, distances);
 
   scan.time_s = time_s;
   scan.origin_W_m = p_world_body + R_world_body * config_.mount_B_m;
   scan.points_W_m.clear();
-  const auto kept = [&](const RayHit& hit) {
-    return hit.hit && hit.distance_m > config_.min_range_m && hit.distance_m < config_.max_range_m;
-  };
-  scan.points_W_m.reserve(static_cast<std::size_t>(std::count_if(hits.begin(), hits.end(), kept)));
+  const auto kept = [&](double d) { return d > config_.min_range_m && d < config_.max_range_m; };
+  scan.points_W_m.reserve(static_cast<std::size_t>(std::count_if(distances.begin(), distances.end(), kept)));
   for (std::size_t i = 0; i < rays.size(); ++i) {
-    const RayHit& hit = hits[i];
-    if (!kept(hit)) continue;
     // The directions are unit vectors (rotated unit beams), so the distance is along them directly.
-    scan.points_W_m.push_back(rays[i].origin_m + hit.distance_m * rays[i].direction);
+    if (kept(distances[i])) scan.points_W_m.push_back(rays[i].origin_m + distances[i] * rays[i].direction);
   }
 }
 

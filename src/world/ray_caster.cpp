@@ -274,6 +274,37 @@ struct RayCaster::Impl {
     for (std::size_t i = 0; i < rays.size(); ++i) hits[i] = FromEmbree(stream[i], rays[i], mesh);
   }
 
+  // At most 16 rays, as one packet.
+  void DistancePacket(std::span<const Ray> rays, std::span<double> distance_m) const {
+    alignas(64) int valid[16];
+    alignas(64) RTCRayHit16 packet;
+    for (std::size_t i = 0; i < 16; ++i) {
+      const RTCRayHit one = i < rays.size() ? ToEmbree(rays[i]) : RTCRayHit{.ray = InactiveRay(), .hit = {}};
+      valid[i] = i < rays.size() && !IsInactive(one.ray) ? -1 : 0;
+      packet.ray.org_x[i] = one.ray.org_x;
+      packet.ray.org_y[i] = one.ray.org_y;
+      packet.ray.org_z[i] = one.ray.org_z;
+      packet.ray.tnear[i] = one.ray.tnear;
+      packet.ray.dir_x[i] = one.ray.dir_x;
+      packet.ray.dir_y[i] = one.ray.dir_y;
+      packet.ray.dir_z[i] = one.ray.dir_z;
+      packet.ray.time[i] = one.ray.time;
+      packet.ray.tfar[i] = one.ray.tfar;
+      packet.ray.mask[i] = one.ray.mask;
+      packet.ray.id[i] = 0;
+      packet.ray.flags[i] = 0;
+      packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
+      packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+    }
+    RTCIntersectContext context = MakeContext(RTC_INTERSECT_CONTEXT_FLAG_COHERENT);
+    rtcIntersect16(valid, scene.get(), &context, &packet);
+    for (std::size_t i = 0; i < rays.size(); ++i) {
+      distance_m[i] = valid[i] != 0 && packet.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID
+                          ? static_cast<double>(packet.ray.tfar[i])
+                          : std::numeric_limits<double>::infinity();
+    }
+  }
+
   void BlockedStream(std::span<const Segment> segments, std::span<std::uint8_t> occluded, double end_margin_m) const {
     std::array<RTCRay, kStreamSize> stream;
     for (std::size_t i = 0; i < segments.size(); ++i) stream[i] = ToEmbree(segments[i], end_margin_m);
@@ -316,6 +347,15 @@ void RayCaster::Occluded(std::span<const Segment> segments, std::span<std::uint8
   ForEachStream(segments.size(), false, [&](std::size_t first, std::size_t count) {
     impl_->BlockedStream(segments.subspan(first, count), occluded.subspan(first, count), end_margin_m);
   });
+}
+
+void RayCaster::HitDistances(std::span<const Ray> rays, std::span<double> distance_m) const {
+  SI_CHECK(rays.size() == distance_m.size(), "one distance per ray");
+  constexpr std::size_t kPacket = 16;
+  for (std::size_t first = 0; first < rays.size(); first += kPacket) {
+    const std::size_t count = std::min(kPacket, rays.size() - first);
+    impl_->DistancePacket(rays.subspan(first, count), distance_m.subspan(first, count));
+  }
 }
 
 void RayCaster::FirstHitsParallel(std::span<const Ray> rays, std::span<RayHit> hits) const {

@@ -67,6 +67,9 @@ class RayCaster {
   void FirstHits(std::span<const Ray> rays, std::span<RayHit> hits) const;
   void Occluded(std::span<const Segment> segments, std::span<std::uint8_t> occluded,
                 double end_margin_m = 0.0) const;
+  // Only the distance of each ray's nearest hit (+inf for none), as FirstHits gives it: no triangle,
+  // no normal. Rays of one origin (a lidar scan) go through Embree in 16-wide packets.
+  void HitDistances(std::span<const Ray> rays, std::span<double> distance_m) const;
   // Same answers as FirstHits, spread over the TBB worker threads.
   void FirstHitsParallel(std::span<const Ray> rays, std::span<RayHit> hits) const;
 

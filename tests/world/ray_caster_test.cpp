@@ -394,6 +394,19 @@ TEST(RayCasterTest, BatchedAndParallelMatchSingleCalls) {
     }
   }
   EXPECT_THROW(caster.FirstHits(scene.rays, std::span(batched).first(3)), std::logic_error);
+
+  // Distances only, in 16-wide packets: the same hits and misses at the same distances. 1003 rays, so
+  // the last packet is partly empty.
+  std::vector<double> distances(scene.rays.size(), -1.0);
+  caster.HitDistances(scene.rays, distances);
+  for (std::size_t i = 0; i < scene.rays.size(); ++i) {
+    if (single[i].hit) {
+      EXPECT_EQ(distances[i], single[i].distance_m) << "ray " << i;
+    } else {
+      EXPECT_EQ(distances[i], std::numeric_limits<double>::infinity()) << "ray " << i;
+    }
+  }
+  EXPECT_THROW(caster.HitDistances(scene.rays, std::span(distances).first(3)), std::logic_error);
 }
 
 // Rays through shared edges and vertices of a grid hit several triangles at the same distance. Any of
