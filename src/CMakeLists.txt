@@ -33,9 +33,13 @@ add_library(si_scenario
   scenario/caric/caric_scenario.cpp
   scenario/builtin/builtin.cpp
   scenario/builtin/solids.cpp
+  scenario/builtin/towers_layout.cpp
   scenario/builtin/towers.cpp
   scenario/builtin/cranes.cpp
-  scenario/builtin/hangar.cpp)
+  scenario/builtin/hangar.cpp
+  scenario/builtin/facade.cpp
+  scenario/builtin/sky_deck.cpp
+  scenario/builtin/towers_dense.cpp)
 add_library(si::scenario ALIAS si_scenario)
 target_link_libraries(si_scenario PUBLIC si::world PRIVATE yaml-cpp tinyxml2::tinyxml2 fmt::fmt si_options)
 

@@ -9,11 +9,13 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <memory>
 #include <ostream>
 #include <set>
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "world/ray_caster.h"
@@ -35,11 +37,12 @@ struct Expectation {
 };
 
 // CARIC's published sizes (caric-benchmark.md section 7) are mbs 3,973 points / 4 boxes, crane
-// 4,935 / 15, hangar 1,615 / 4.
+// 4,935 / 15, hangar 1,615 / 4. towers-dense keeps the towers' boxes and limits.
 const Expectation kExpectations[] = {
     {"towers", 3700, 4300, 4, 2, 3, 1800.0, 2.0, 0.01},
     {"cranes", 4500, 5500, 15, 2, 3, 180.0, 1.5, 0.2},
     {"hangar", 1400, 1800, 4, 1, 2, 180.0, 1.0, 0.01},
+    {"towers-dense", 4300, 5000, 4, 2, 3, 1800.0, 2.0, 0.01},
 };
 
 // gtest prints a parameter that fails by this.
@@ -57,7 +60,8 @@ std::shared_ptr<const Scenario> BuildOrDie(const std::string& name, const Builti
 // back (leaving a solid), -1 for each crossed from its front. The solids are closed and wound outward,
 // so this is the number of solids holding q. Every triangle is tested (no first-hit stepping, which
 // would skip a second face crossed a hair later where two solids' faces meet). The ray rises, so it
-// never meets the ground at z = 0.
+// never meets the ground at z = 0; it grows in x, y and z, so it misses every triangle lying wholly
+// below q in one of them.
 int WindingNumber(const TriangleMesh& mesh, const Vec3& q) {
   const Vec3 direction = Vec3(0.2113, 0.3347, 0.9181).normalized();  // off every axis and face
   int winding = 0;
@@ -65,6 +69,7 @@ int WindingNumber(const TriangleMesh& mesh, const Vec3& q) {
     const Vec3 a = mesh.Vertex(t, 0);
     const Vec3 b = mesh.Vertex(t, 1);
     const Vec3 c = mesh.Vertex(t, 2);
+    if ((a.cwiseMax(b).cwiseMax(c).array() < q.array()).any()) continue;
     if (!IntersectRayTriangle(q, direction, a, b, c)) continue;
     winding += (b - a).cross(c - a).dot(direction) > 0.0 ? 1 : -1;
   }
@@ -200,9 +205,12 @@ TEST_P(BuiltinScenarioTest, NoTwoFacesCoincide) {
     for (const auto& p : f.corners) f.bounds.Extend(p);
     triangles.push_back(f);
   }
+  // Sweep along x: only triangles whose x ranges overlap can overlap (towers-dense has ~69,000).
+  std::sort(triangles.begin(), triangles.end(),
+            [](const Flat& a, const Flat& b) { return a.bounds.min_m.x() < b.bounds.min_m.x(); });
   for (std::size_t i = 0; i < triangles.size(); ++i) {
     const Flat& a = triangles[i];
-    for (std::size_t j = i + 1; j < triangles.size(); ++j) {
+    for (std::size_t j = i + 1; j < triangles.size() && triangles[j].bounds.min_m.x() <= a.bounds.max_m.x(); ++j) {
       const Flat& b = triangles[j];
       if (std::abs(a.normal.dot(b.normal)) < 1.0 - 1e-6) continue;
       if (std::abs(a.normal.dot(b.corners[0] - a.corners[0])) > 1e-3) continue;
@@ -253,11 +261,16 @@ TEST_P(BuiltinScenarioTest, PointSpacingSetsTheDensity) {
   EXPECT_TRUE(BuildOrDie(GetParam().name, {3.0})->mesh() == scenario_->mesh());
 }
 
+// gtest names hold only letters, digits and underscores: towers-dense runs as towers_dense.
 INSTANTIATE_TEST_SUITE_P(All, BuiltinScenarioTest, ::testing::ValuesIn(kExpectations),
-                         [](const ::testing::TestParamInfo<Expectation>& param) { return param.param.name; });
+                         [](const ::testing::TestParamInfo<Expectation>& param) {
+                           std::string name = param.param.name;
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name;
+                         });
 
 TEST(BuiltinScenariosTest, NamesListTowersFirst) {
-  EXPECT_EQ(BuiltinScenarioNames(), (std::vector<std::string>{"towers", "cranes", "hangar"}));
+  EXPECT_EQ(BuiltinScenarioNames(), (std::vector<std::string>{"towers", "cranes", "hangar", "towers-dense"}));
   EXPECT_FALSE(IsBuiltinScenario("mbs"));
   EXPECT_FALSE(IsBuiltinScenario(""));
 }
@@ -303,6 +316,61 @@ TEST(BuiltinScenariosTest, TowersHaveThreeRotatedTowersUnderADeck) {
   EXPECT_GE(bounds.max_m.z(), 55.0);
   EXPECT_LE(bounds.max_m.z(), 60.0);
   EXPECT_GE(bounds.min_m.z(), 0.0);
+}
+
+// towers-dense is towers at the size of CARIC's mbs mesh (67,956 triangles): the same boxes, site and
+// limits, so that missions compare, and every solid closed and wound outward (each directed edge
+// of its triangles met once by its reverse; the ground, the only upward faces at z = 0, left out).
+TEST(BuiltinScenariosTest, TowersDenseIsCaricSizedTowers) {
+  const auto dense = BuildOrDie("towers-dense");
+  const auto towers = BuildOrDie("towers");
+  const TriangleMesh& mesh = dense->mesh();
+  EXPECT_GE(mesh.TriangleCount(), 60000u);
+  EXPECT_TRUE(mesh.Validate("towers-dense").ok());
+  EXPECT_TRUE(dense->boxes() == towers->boxes());
+  EXPECT_TRUE(dense->vehicles() == towers->vehicles());
+  EXPECT_EQ(dense->gcs_position_m(), towers->gcs_position_m());
+  EXPECT_DOUBLE_EQ(dense->time_limit_s(), towers->time_limit_s());
+  EXPECT_DOUBLE_EQ(dense->r_des_mm_per_px(), towers->r_des_mm_per_px());
+  EXPECT_TRUE(dense->spec().camera == towers->spec().camera);
+  EXPECT_TRUE(dense->spec().gimbal == towers->spec().gimbal);
+  EXPECT_TRUE(dense->spec().explorer == towers->spec().explorer);
+  EXPECT_TRUE(dense->spec().photographer == towers->spec().photographer);
+  // The ground is the towers' ground: the same last two triangles.
+  const TriangleMesh& plain = towers->mesh();
+  for (int k = 1; k <= 2; ++k) {
+    for (int c = 0; c < 3; ++c) {
+      EXPECT_EQ(mesh.Vertex(static_cast<std::uint32_t>(mesh.TriangleCount() - k), c),
+                plain.Vertex(static_cast<std::uint32_t>(plain.TriangleCount() - k), c));
+    }
+  }
+
+  std::map<std::pair<std::uint32_t, std::uint32_t>, int> directed_edges;
+  std::size_t ground = 0;
+  for (std::uint32_t t = 0; t < mesh.TriangleCount(); ++t) {
+    const Vec3 a = mesh.Vertex(t, 0);
+    const Vec3 b = mesh.Vertex(t, 1);
+    const Vec3 c = mesh.Vertex(t, 2);
+    if (a.z() == 0.0 && b.z() == 0.0 && c.z() == 0.0 && (b - a).cross(c - a).z() > 0.0) {
+      ++ground;
+      continue;
+    }
+    ASSERT_GT((b - a).cross(c - a).norm(), 0.0) << "degenerate triangle " << t;
+    // Every solid vertex inside a box: the detail keeps within the towers' box margins.
+    for (const Vec3& p : {a, b, c}) {
+      bool in_a_box = false;
+      for (const auto& box : dense->boxes()) in_a_box = in_a_box || box.Contains(p);
+      ASSERT_TRUE(in_a_box) << "vertex at " << p.transpose();
+    }
+    const auto& tri = mesh.triangles[t];
+    for (std::size_t i = 0; i < 3; ++i) ++directed_edges[{tri[i], tri[(i + 1) % 3]}];
+  }
+  EXPECT_EQ(ground, 2u);
+  for (const auto& [edge, count] : directed_edges) {
+    ASSERT_EQ(count, 1) << "edge " << edge.first << "-" << edge.second;
+    const auto reverse = directed_edges.find({edge.second, edge.first});
+    ASSERT_TRUE(reverse != directed_edges.end()) << "open edge " << edge.first << "-" << edge.second;
+  }
 }
 
 }  // namespace

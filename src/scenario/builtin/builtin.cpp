@@ -21,7 +21,7 @@ std::string NameList() {
 }  // namespace
 
 const std::vector<std::string>& BuiltinScenarioNames() {
-  static const std::vector<std::string> names = {"towers", "cranes", "hangar"};
+  static const std::vector<std::string> names = {"towers", "cranes", "hangar", "towers-dense"};
   return names;
 }
 
@@ -41,6 +41,7 @@ Expected<ScenarioSpec> MakeBuiltinScenario(const std::string& name, const Builti
   if (name == "towers") return builtin::MakeTowersScenario(spacing);
   if (name == "cranes") return builtin::MakeCranesScenario(spacing);
   if (name == "hangar") return builtin::MakeHangarScenario(spacing);
+  if (name == "towers-dense") return builtin::MakeTowersDenseScenario(spacing);
   return Error{"unknown built-in scenario '" + name + "'; valid names: " + NameList()};
 }
 

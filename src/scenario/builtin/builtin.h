@@ -1,6 +1,7 @@
 #pragma once
 // The built-in scenarios, generated procedurally in code (deterministic, no data files):
-// `towers` (the default, Marina Bay Sands-like), `cranes`, `hangar`.
+// `towers` (the default, Marina Bay Sands-like), `cranes`, `hangar`, and `towers-dense` (`towers` with
+// CARIC-size detailed geometry, for speed benchmarks).
 
 #include <string>
 #include <vector>

@@ -192,6 +192,13 @@ std::vector<SurfaceSample> Frustum::SampleFaces(double spacing_m, double margin_
   return samples;
 }
 
+Frustum CuboidIn(const Vec3& origin_m, const Mat3& R_world_local, Span x, Span y, Span z) {
+  SI_CHECK(x.hi_m > x.lo_m && y.hi_m > y.lo_m && z.hi_m > z.lo_m, "a cuboid needs spans of positive length");
+  const Vec3 centre(0.5 * (x.lo_m + x.hi_m), 0.5 * (y.lo_m + y.hi_m), 0.5 * (z.lo_m + z.hi_m));
+  const Vec3 size(x.hi_m - x.lo_m, y.hi_m - y.lo_m, z.hi_m - z.lo_m);
+  return Frustum::Cuboid(origin_m + R_world_local * centre, size, R_world_local);
+}
+
 std::vector<Vec3> RegularPolygon(const Vec3& center_m, const Vec3& axis, const Vec3& flat_direction, double radius_m,
                                  int sides) {
   SI_CHECK(sides >= 3, "a polygon needs at least three sides");

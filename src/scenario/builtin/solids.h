@@ -1,7 +1,8 @@
 #pragma once
-// Building blocks shared by the built-in scenario generators (towers.cpp, cranes.cpp, hangar.cpp):
-// a convex solid primitive, the assembly of solids and inspection boxes into the structure mesh and
-// its interest points, and small helpers for spawns and boxes. Internal to src/scenario/builtin.
+// Building blocks shared by the built-in scenario generators (towers.cpp, cranes.cpp, hangar.cpp,
+// towers_dense.cpp): a convex solid primitive, the assembly of solids and inspection boxes into the
+// structure mesh and its interest points, and small helpers for spawns and boxes. Internal to
+// src/scenario/builtin.
 // All lengths are metres in the world frame W (z up, ground at z = 0).
 
 #include <span>
@@ -71,6 +72,16 @@ class Frustum {
   Aabb bounds_;
 };
 
+// A closed interval [lo_m, hi_m] along one axis of a local frame.
+struct Span {
+  double lo_m;
+  double hi_m;
+};
+
+// The cuboid x × y × z of a local frame with origin origin_m and axes the columns of R_world_local
+// (a rotation). Empty or inverted spans are a programmer error (SI_CHECK).
+Frustum CuboidIn(const Vec3& origin_m, const Mat3& R_world_local, Span x, Span y, Span z);
+
 // A regular polygon of `sides` vertices on a circle of radius_m around center_m, in the plane normal
 // to `axis`, counter-clockwise about `axis`. The vertices sit half a step off `flat_direction` (made
 // perpendicular to the axis), so that a flat side faces that direction.
@@ -111,10 +122,11 @@ Vec3 GroundStation(double x_m, double y_m);
 // A spec with the name, source "builtin", limits and the default camera, gimbal and vehicle models.
 ScenarioSpec BuiltinSpec(const std::string& name, double time_limit_s, double r_des_mm_per_px);
 
-// The generators (towers.cpp, cranes.cpp, hangar.cpp). point_spacing_m > 0 overrides the scenario's
+// The generators (towers.cpp, cranes.cpp, hangar.cpp, towers_dense.cpp). point_spacing_m > 0 overrides the scenario's
 // default interest-point spacing; 0 keeps it.
 ScenarioSpec MakeTowersScenario(double point_spacing_m);
 ScenarioSpec MakeCranesScenario(double point_spacing_m);
 ScenarioSpec MakeHangarScenario(double point_spacing_m);
+ScenarioSpec MakeTowersDenseScenario(double point_spacing_m);
 
 }  // namespace si::builtin
