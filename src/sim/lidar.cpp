@@ -61,7 +61,12 @@ void Lidar::Scan(const RayCaster& caster, const Mat3& R_world_body, const Vec3& 
   BuildRays(R_world_body, p_world_body, time_s, rays);
   distances.resize(rays.size());
   caster.HitDistances(rays, distances);
+  Assemble(rays, distances, R_world_body, p_world_body, time_s, scan);
+}
 
+void Lidar::Assemble(std::span<const Ray> rays, std::span<const double> distances, const Mat3& R_world_body,
+                     const Vec3& p_world_body, double time_s, LidarScan& scan) const {
+  SI_CHECK(rays.size() == distances.size(), "one distance per ray");
   scan.time_s = time_s;
   scan.origin_W_m = p_world_body + R_world_body * config_.mount_B_m;
   scan.points_W_m.clear();

@@ -43,6 +43,11 @@ class Lidar {
   void Scan(const RayCaster& caster, const Mat3& R_world_body, const Vec3& p_world_body, double time_s,
             LidarScan& scan) const;
 
+  // The scan of `rays` (BuildRays) whose nearest hits are at `distances_m` (+inf: none), as Scan makes
+  // it: for callers that cast the rays themselves (in parallel pieces).
+  void Assemble(std::span<const Ray> rays, std::span<const double> distances_m, const Mat3& R_world_body,
+                const Vec3& p_world_body, double time_s, LidarScan& scan) const;
+
   [[nodiscard]] const LidarConfig& config() const { return config_; }
   [[nodiscard]] int RaysPerScan() const { return config_.beams * config_.azimuth_samples; }
 

@@ -1,6 +1,7 @@
 #include "sim/mission.h"
 
 #include <tbb/info.h>
+#include <tbb/parallel_invoke.h>
 #include <tbb/task_arena.h>
 
 #include <chrono>
@@ -23,7 +24,14 @@ Expected<MissionResult> RunMission(const Model& model, const PlannerFactory& mak
   tbb::task_arena arena(threads);
   arena.execute([&] {
     for (;;) {
-      Step(model, state, (*planners)->Decide(state));
+      // The first part of a tick reads only the state before it: it runs while the planners decide.
+      Inputs inputs;
+      if (TickNeedsPreparation(state)) {
+        tbb::parallel_invoke([&] { inputs = (*planners)->Decide(state); }, [&] { PrepareTick(model, state); });
+      } else {
+        inputs = (*planners)->Decide(state);
+      }
+      Step(model, state, std::move(inputs));
       recorder.AfterStep(model, state);
       if (state.started() && state.tick - 1 - state.start_tick >= model.limit_ticks) break;
     }

@@ -230,19 +230,26 @@ PointScore CaptureScorer::ScorePointIgnoringOcclusion(const CameraPose& pose, st
 }
 
 ScoreBoard::ScoreBoard(std::size_t vehicles, std::size_t points)
-    : vehicles_(vehicles, std::vector<double>(points, 0.0)), gcs_(points, 0.0) {}
+    : vehicles_(vehicles, std::vector<double>(points, 0.0)), new_since_upload_(vehicles, 0), gcs_(points, 0.0) {}
 
 void ScoreBoard::RecordCapture(std::size_t vehicle, const std::vector<PointScore>& scores) {
   SI_CHECK(vehicle < vehicles_.size(), "a vehicle index");
   std::vector<double>& record = vehicles_[vehicle];
   for (const PointScore& s : scores) {
     SI_CHECK(s.index < record.size(), "an interest point index");
-    record[s.index] = std::max(record[s.index], s.score);
+    if (s.score > record[s.index]) {
+      record[s.index] = s.score;
+      new_since_upload_[vehicle] = 1;
+    }
   }
 }
 
 std::size_t ScoreBoard::Upload(std::size_t vehicle) {
   SI_CHECK(vehicle < vehicles_.size(), "a vehicle index");
+  // The GCS record is the max over every upload, so a vehicle record that has not improved since its
+  // last upload improves nothing (uploads run at 50 Hz, captures at 10 Hz).
+  if (new_since_upload_[vehicle] == 0) return 0;
+  new_since_upload_[vehicle] = 0;
   const std::vector<double>& record = vehicles_[vehicle];
   std::size_t improved = 0;
   for (std::size_t i = 0; i < gcs_.size(); ++i) {

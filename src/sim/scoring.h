@@ -77,6 +77,7 @@ class ScoreBoard {
 
  private:
   std::vector<std::vector<double>> vehicles_;
+  std::vector<std::uint8_t> new_since_upload_;  // per vehicle: its record improved since its last upload
   std::vector<double> gcs_;
 };
 

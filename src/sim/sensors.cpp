@@ -2,12 +2,21 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
+#include <span>
+
 #include "sim/model.h"
 #include "sim/state.h"
 
 namespace si::sim {
+namespace {
 
-void ScanLidars(const Model& model, State& state) {
+// Rays of one parallel piece of a scan (a multiple of the 16-ray packets).
+constexpr std::size_t kLidarPieceRays = 16 * 55;
+
+}  // namespace
+
+void CastLidars(const Model& model, State& state) {
   const double t = TicksToSeconds(state.tick);
   const FaultSchedule& faults = model.config.faults;
   state.scanned.clear();
@@ -19,13 +28,34 @@ void ScanLidars(const Model& model, State& state) {
     }
     state.scanned.push_back(i);
   }
-  for (const std::size_t i : state.scanned) state.mailboxes[i + 1].scans.emplace_back();
-  tbb::parallel_for(std::size_t{0}, state.scanned.size(), [&](std::size_t k) {
-    const std::size_t i = state.scanned[k];
-    const VehicleState& body = state.vehicles[i].body;
-    model.lidar.Scan(*model.caster, body.R_world_body(), body.position_m, t, state.mailboxes[i + 1].scans.back());
+  // Every scan is cast in pieces, so that the workers share the rays evenly whatever the number of
+  // explorers; the pieces write disjoint ranges.
+  for (const std::size_t i : state.scanned) {
+    VehicleSimState& v = state.vehicles[i];
+    model.lidar.BuildRays(v.body.R_world_body(), v.body.position_m, t, v.lidar_rays);
+    v.lidar_distances_m.resize(v.lidar_rays.size());
+    v.lidar_pose = v.body;
+  }
+  const std::size_t rays = static_cast<std::size_t>(model.lidar.RaysPerScan());
+  const std::size_t pieces = (rays + kLidarPieceRays - 1) / kLidarPieceRays;
+  tbb::parallel_for(std::size_t{0}, state.scanned.size() * pieces, [&](std::size_t job) {
+    VehicleSimState& v = state.vehicles[state.scanned[job / pieces]];
+    const std::size_t first = (job % pieces) * kLidarPieceRays;
+    const std::size_t count = std::min(kLidarPieceRays, rays - first);
+    model.caster->HitDistances(std::span<const Ray>(v.lidar_rays).subspan(first, count),
+                               std::span<double>(v.lidar_distances_m).subspan(first, count));
   });
-  state.profile.lidar_rays += state.scanned.size() * static_cast<std::size_t>(model.lidar.RaysPerScan());
+  state.profile.lidar_rays += state.scanned.size() * rays;
+}
+
+void DeliverLidarScans(const Model& model, State& state) {
+  const double t = TicksToSeconds(state.tick);
+  for (const std::size_t i : state.scanned) {
+    const VehicleSimState& v = state.vehicles[i];
+    LidarScan& scan = state.mailboxes[i + 1].scans.emplace_back();
+    model.lidar.Assemble(v.lidar_rays, v.lidar_distances_m, v.lidar_pose.R_world_body(), v.lidar_pose.position_m, t,
+                         scan);
+  }
 }
 
 void RenderDepthImages(const Model& model, State& state) {

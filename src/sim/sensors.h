@@ -9,8 +9,12 @@ namespace si::sim {
 struct Model;
 struct State;
 
-// One scan per alive explorer whose lidar is not stopped by a fault; `state.scanned` lists them.
-void ScanLidars(const Model& model, State& state);
+// The lidar of a tick in two halves. CastLidars casts one scan per alive explorer whose lidar is not
+// stopped by a fault (`state.scanned` lists them), from the pose the vehicle has at the start of the
+// tick, into the vehicle's scratch; it reads nothing a planner changes, so it may run while the
+// planners decide. DeliverLidarScans puts those scans into the vehicles' mailboxes.
+void CastLidars(const Model& model, State& state);
+void DeliverLidarScans(const Model& model, State& state);
 
 // One depth image per alive UAV (only when the mission's depth camera is enabled).
 void RenderDepthImages(const Model& model, State& state);

@@ -34,7 +34,11 @@ struct VehicleSimState {
   Tick gimbal_command_tick = 0;
   bool alive = true;
   VehicleResult result;  // the per-vehicle counters of the result (distance, bytes, boxes, ...)
-  // The captures of this vehicle at the current capture tick (a scratch of Capture).
+  // Scratch of the sensors: this vehicle's lidar rays and their hit distances at the current scan, its
+  // captures at the current capture tick.
+  std::vector<Ray> lidar_rays;
+  std::vector<double> lidar_distances_m;
+  VehicleState lidar_pose;  // the body when the scan was cast
   std::vector<PointScore> captured;
   std::size_t capture_rays = 0;
 };
@@ -49,6 +53,7 @@ struct NodeMailbox {
 struct State {
   Tick tick = 0;         // the next tick Step will simulate (ticks stepped so far)
   Tick start_tick = -1;  // the tick the mission clock started, -1 before
+  Tick prepared_tick = -1;  // the last tick whose first part was done (PrepareTick, sim/step.h)
   std::vector<VehicleSimState> vehicles;  // as Model::vehicles
   std::vector<NodeMailbox> mailboxes;     // as Model::roster (node 0 is the GCS)
   Topology topology;                      // the comm graph, recomputed at 50 Hz
@@ -57,7 +62,7 @@ struct State {
   std::vector<FaultEvent> faults;
   std::vector<std::string> warnings;
   std::size_t comm_bytes = 0;
-  std::vector<std::size_t> scanned;  // vehicles whose lidar scanned in the last step
+  std::vector<std::size_t> scanned;  // vehicles whose lidar scanned at the last lidar tick
   TimeProfile profile;               // wall-clock seconds per part of Step: not deterministic
 
   [[nodiscard]] bool started() const { return start_tick >= 0; }

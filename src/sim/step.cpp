@@ -63,11 +63,28 @@ void ApplyInput(const Model& model, State& state, std::size_t node, NodeInput& i
 
 }  // namespace
 
+bool TickNeedsPreparation(const State& state) {
+  return state.tick % kTopologyPeriodTicks == 0 || state.tick % kLidarPeriodTicks == 0;
+}
+
+void PrepareTick(const Model& model, State& state) {
+  if (state.prepared_tick == state.tick) return;
+  state.prepared_tick = state.tick;
+  auto lap = Clock::now();
+  if (state.tick % kTopologyPeriodTicks == 0) {
+    UpdateTopology(model, state);
+    Lap(lap, state.profile.topology_s);
+  }
+  if (state.tick % kLidarPeriodTicks == 0) {
+    CastLidars(model, state);
+    Lap(lap, state.profile.lidar_s);
+  }
+}
+
 void Step(const Model& model, State& state, Inputs inputs) {
   TimeProfile& profile = state.profile;
+  PrepareTick(model, state);
   auto lap = Clock::now();
-  if (state.tick % kTopologyPeriodTicks == 0) UpdateTopology(model, state);
-  Lap(lap, profile.topology_s);
 
   for (std::size_t n = 0; n < inputs.nodes.size() && n < model.roster.size(); ++n) {
     ApplyInput(model, state, n, inputs.nodes[n]);
@@ -77,10 +94,11 @@ void Step(const Model& model, State& state, Inputs inputs) {
   DetectCollisions(model, state);
   Lap(lap, profile.collision_s);
 
-  state.scanned.clear();
   if (state.tick % kLidarPeriodTicks == 0) {
-    ScanLidars(model, state);
+    DeliverLidarScans(model, state);
     Lap(lap, profile.lidar_s);
+  } else {
+    state.scanned.clear();
   }
   if (model.config.depth_camera.enabled && state.tick % model.depth_period_ticks == 0) {
     RenderDepthImages(model, state);

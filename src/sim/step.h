@@ -1,11 +1,13 @@
 #pragma once
 // sim::Step: one 2.5 ms tick of the simulator. What the planners decided before the tick comes in as
 // Inputs; everything else follows from the model and the state. In order:
-//   1. topology and uploads to the GCS (50 Hz)             message_bus.h
+//   1. on the state at the start of the tick (PrepareTick):
+//      topology and uploads to the GCS (50 Hz)               message_bus.h
+//      the lidar scans (10 Hz), cast from the poses at the start of the tick  sensors.h
 //   2. the inputs: commands accepted or rejected, planner failures, messages routed over the topology
-//   3. controller, gimbal and one physics step; collisions  physics.h
-//   4. lidar (10 Hz) and depth camera; captures and boxes (10 Hz, once the clock runs)  sensors.h
-//   5. faults of the schedule                               faults.h
+//   3. controller, gimbal and one physics step; collisions    physics.h
+//   4. the lidar scans delivered; depth camera; captures and boxes (10 Hz, once the clock runs)
+//   5. faults of the schedule                                 faults.h
 //   6. the mission clock starts at the first take-off (or after the longest wait)
 // Messages routed at a tick are in their recipients' mailboxes for their next planner tick: every
 // message takes at least one tick, whatever the order of the nodes.
@@ -36,6 +38,13 @@ struct NodeInput {
 struct Inputs {
   std::vector<NodeInput> nodes;  // empty (nobody decided anything), or one per roster node
 };
+
+// Part 1 of the tick state.tick. It reads nothing the planners change and writes nothing they read,
+// so a caller may run it while the planners decide; Step does it itself when it was not done.
+void PrepareTick(const Model& model, State& state);
+
+// True if PrepareTick has work at state.tick (a topology or a lidar tick).
+bool TickNeedsPreparation(const State& state);
 
 void Step(const Model& model, State& state, Inputs inputs);
 
