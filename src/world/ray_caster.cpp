@@ -274,27 +274,44 @@ struct RayCaster::Impl {
     for (std::size_t i = 0; i < rays.size(); ++i) hits[i] = FromEmbree(stream[i], rays[i], mesh);
   }
 
-  // At most 16 rays, as one packet.
+  // At most 16 rays, as one packet, written straight into Embree's layout. Every ray is converted as
+  // ToEmbree does (normalised direction, range rounded down to a float), without the intermediate
+  // structs: on lidar scans that conversion cost a fifth as much as the tracing.
   void DistancePacket(std::span<const Ray> rays, std::span<double> distance_m) const {
     alignas(64) int valid[16];
     alignas(64) RTCRayHit16 packet;
+    double last_range_m = std::numeric_limits<double>::quiet_NaN();
+    float last_tfar = 0.0f;
     for (std::size_t i = 0; i < 16; ++i) {
-      const RTCRayHit one = i < rays.size() ? ToEmbree(rays[i]) : RTCRayHit{.ray = InactiveRay(), .hit = {}};
-      valid[i] = i < rays.size() && !IsInactive(one.ray) ? -1 : 0;
-      packet.ray.org_x[i] = one.ray.org_x;
-      packet.ray.org_y[i] = one.ray.org_y;
-      packet.ray.org_z[i] = one.ray.org_z;
-      packet.ray.tnear[i] = one.ray.tnear;
-      packet.ray.dir_x[i] = one.ray.dir_x;
-      packet.ray.dir_y[i] = one.ray.dir_y;
-      packet.ray.dir_z[i] = one.ray.dir_z;
-      packet.ray.time[i] = one.ray.time;
-      packet.ray.tfar[i] = one.ray.tfar;
-      packet.ray.mask[i] = one.ray.mask;
+      valid[i] = 0;
+      packet.ray.tnear[i] = 0.0f;
+      packet.ray.time[i] = 0.0f;
+      packet.ray.mask[i] = std::numeric_limits<unsigned>::max();
       packet.ray.id[i] = 0;
       packet.ray.flags[i] = 0;
       packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
       packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
+      packet.ray.org_x[i] = packet.ray.org_y[i] = packet.ray.org_z[i] = 0.0f;
+      packet.ray.dir_x[i] = 1.0f;
+      packet.ray.dir_y[i] = packet.ray.dir_z[i] = 0.0f;
+      packet.ray.tfar[i] = -1.0f;
+      if (i >= rays.size()) continue;
+      const Ray& ray = rays[i];
+      const double length = ray.direction.norm();
+      if (!(length > 0.0 && std::isfinite(length) && ray.max_distance_m >= 0.0)) continue;
+      if (ray.max_distance_m != last_range_m) {
+        last_range_m = ray.max_distance_m;
+        last_tfar = FloatAtMost(ray.max_distance_m);
+      }
+      const Vec3 direction = ray.direction / length;
+      valid[i] = -1;
+      packet.ray.org_x[i] = static_cast<float>(ray.origin_m.x());
+      packet.ray.org_y[i] = static_cast<float>(ray.origin_m.y());
+      packet.ray.org_z[i] = static_cast<float>(ray.origin_m.z());
+      packet.ray.dir_x[i] = static_cast<float>(direction.x());
+      packet.ray.dir_y[i] = static_cast<float>(direction.y());
+      packet.ray.dir_z[i] = static_cast<float>(direction.z());
+      packet.ray.tfar[i] = last_tfar;
     }
     RTCIntersectContext context = MakeContext(RTC_INTERSECT_CONTEXT_FLAG_COHERENT);
     rtcIntersect16(valid, scene.get(), &context, &packet);
