@@ -3,6 +3,7 @@ add_executable(swarm-inspect
   cli/report_html.cpp
   cli/run_command.cpp
   cli/scenario_commands.cpp
+  cli/strategy_commands.cpp
   cli/score_view_command.cpp
   cli/static_server.cpp
   cli/view_command.cpp

@@ -95,6 +95,7 @@ add_library(si_strategy
   strategy/task_area.cpp
   strategy/caric_config.cpp
   strategy/caric_messages.cpp
+  strategy/caric_strategy.cpp
   strategy/gcs_planner.cpp
   strategy/caric_vehicle_planner.cpp)
 add_library(si::strategy ALIAS si_strategy)
@@ -108,7 +109,8 @@ add_library(si_peers
   peers/tour.cpp
   peers/frontier_explorer.cpp
   peers/racer_cells.cpp
-  peers/racer_planner.cpp)
+  peers/racer_planner.cpp
+  peers/peer_strategies.cpp)
 add_library(si::peers ALIAS si_peers)
 target_link_libraries(si_peers PUBLIC si::search si::sim PRIVATE si_options)
 

@@ -103,6 +103,7 @@ si_add_test(caric_fault_tests
 target_link_libraries(caric_fault_tests PRIVATE si::planners)
 
 si_add_test(planners_tests
+  planners/registry_test.cpp
   planners/waypoints_test.cpp)
 target_link_libraries(planners_tests PRIVATE si::planners)
 

@@ -12,6 +12,7 @@
 #include "run_command.h"
 #include "scenario_commands.h"
 #include "score_view_command.h"
+#include "strategy_commands.h"
 #include "view_command.h"
 
 int main(int argc, char** argv) {
@@ -23,6 +24,7 @@ int main(int argc, char** argv) {
   std::function<int()> action;
   AddRunCommand(app, action);
   AddScenarioCommands(app, action);
+  AddStrategyCommands(app, action);
   AddScoreViewCommand(app, action);
   AddViewCommand(app, action);
   AddBenchCommand(app, action);

@@ -233,7 +233,9 @@ void AddRunCommand(CLI::App& app, std::function<int()>& action) {
       ->capture_default_str();
   run->add_option("--caric", args->caric_dir, "a caric_mission checkout")->check(CLI::ExistingDirectory);
   run->add_option("--fleet", args->fleet, "aEbP, e.g. 2E3P (default: the scenario's vehicles)");
-  run->add_option("--strategy", args->strategy, "planner strategy")
+  std::string strategies = "the planners every node runs (swarm-inspect strategy list):";
+  for (const planners::StrategyRow& row : planners::Strategies()) strategies += "\n  " + std::string(row.name) + ": " + row.summary;
+  run->add_option("--strategy", args->strategy, strategies)
       ->check(CLI::IsMember(planners::StrategyNames()))
       ->capture_default_str();
   run->add_option("--strategy-config", args->strategy_config, "the strategy's YAML file (waypoints: the waypoint list)")

@@ -22,10 +22,6 @@ class HoverPlanner final : public sim::Planner {
   double yaw_rad_ = 0.0;
 };
 
-// A planner that never commands anything (the GCS of strategies that need none).
-class IdlePlanner final : public sim::Planner {
- public:
-  sim::PlannerOutput Tick(const sim::Observation&) override { return {}; }
-};
+using sim::IdlePlanner;
 
 }  // namespace si::planners

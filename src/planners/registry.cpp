@@ -1,110 +1,97 @@
 #include "planners/registry.h"
 
-#include <algorithm>
+#include <array>
 #include <memory>
 
 #include "peers/frontier_explorer.h"
+#include "peers/peer_strategies.h"
 #include "peers/racer_planner.h"
 #include "planners/hover.h"
 #include "planners/waypoints.h"
-#include "strategy/caric_config.h"
-#include "strategy/caric_vehicle_planner.h"
-#include "strategy/gcs_planner.h"
+#include "strategy/caric_strategy.h"
 
 namespace si::planners {
+namespace {
 
-const std::vector<std::string>& StrategyNames() {
-  static const std::vector<std::string> names = {"waypoints", "hover",         "caric",     "caric-reference",
-                                                 "frontier",  "frontier-plus", "racer-plus"};
+using ConfigFile = std::optional<std::filesystem::path>;
+
+StrategyNeeds Nothing() { return {}; }
+
+Expected<sim::PlannerFactory> MakeHover(const ConfigFile&) {
+  return sim::PlannerFactory([](const sim::RosterEntry& node) -> Expected<std::unique_ptr<sim::Planner>> {
+    if (node.role == sim::NodeRole::kGcs) return std::unique_ptr<sim::Planner>(std::make_unique<IdlePlanner>());
+    return std::unique_ptr<sim::Planner>(std::make_unique<HoverPlanner>());
+  });
+}
+
+const std::array<StrategyRow, 7> kStrategies = {{
+    {"waypoints", "fly each vehicle through a list of waypoints (none: hold at the spawn)", "the waypoint list",
+     Nothing, MakeWaypointsFactory},
+    {"hover", "take off and hold 3 m above the spawn", nullptr, Nothing, MakeHover},
+    {"caric", "the paper's cooperative inspection strategy, this project's defaults", "a caric strategy config",
+     Nothing, [](const ConfigFile& f) { return strategy::MakeCaricFactory(strategy::CaricConfig{}, f); }},
+    {"caric-reference", "the paper's strategy with the values of the authors' reference code",
+     "a caric strategy config", Nothing,
+     [](const ConfigFile& f) { return strategy::MakeCaricFactory(strategy::CaricConfig::Reference(), f); }},
+    {"frontier", "FUEL-like frontier exploration, every drone maps with a 4.5 m depth camera and photographs",
+     nullptr, [] { return StrategyNeeds{peers::PeerDepthCamera(false), sim::CommMode::kLineOfSight}; },
+     [](const ConfigFile&) { return Expected<sim::PlannerFactory>(peers::MakeFrontierFactory(peers::FuelConfig())); }},
+    {"frontier-plus", "frontier with the lidar's range on the depth camera and unlimited comm", nullptr,
+     [] { return StrategyNeeds{peers::PeerDepthCamera(true), sim::CommMode::kUnlimited}; },
+     [](const ConfigFile&) {
+       return Expected<sim::PlannerFactory>(peers::MakeFrontierFactory(peers::FuelPlusConfig()));
+     }},
+    {"racer-plus", "RACER-like: frontier-plus with the space split into cells the drones trade", nullptr,
+     [] { return StrategyNeeds{peers::PeerDepthCamera(true), sim::CommMode::kUnlimited}; },
+     [](const ConfigFile&) {
+       return Expected<sim::PlannerFactory>(peers::MakeRacerFactory(peers::RacerPlannerConfig{}));
+     }},
+}};
+
+std::string Known() {
+  std::string names;
+  for (const auto& row : kStrategies) names += (names.empty() ? "" : ", ") + std::string(row.name);
   return names;
 }
 
-Expected<sim::PlannerFactory> MakePlannerFactory(const std::string& strategy,
-                                                 const std::optional<std::filesystem::path>& config_file) {
-  if (strategy == "hover") {
-    if (config_file) return Error{"strategy 'hover' takes no --strategy-config"};
-    return sim::PlannerFactory([](const sim::RosterEntry& node) -> Expected<std::unique_ptr<sim::Planner>> {
-      if (node.role == sim::NodeRole::kGcs) return std::unique_ptr<sim::Planner>(std::make_unique<IdlePlanner>());
-      return std::unique_ptr<sim::Planner>(std::make_unique<HoverPlanner>());
-    });
+}  // namespace
+
+std::span<const StrategyRow> Strategies() { return kStrategies; }
+
+const StrategyRow* FindStrategy(std::string_view name) {
+  for (const auto& row : kStrategies) {
+    if (name == row.name) return &row;
   }
-  if (strategy == "waypoints") {
-    std::shared_ptr<const WaypointPlan> plan;
-    if (config_file) {
-      auto loaded = LoadWaypointPlan(*config_file);
-      if (!loaded) return loaded.error();
-      plan = std::make_shared<const WaypointPlan>(std::move(*loaded));
-    }
-    return sim::PlannerFactory([plan](const sim::RosterEntry& node) -> Expected<std::unique_ptr<sim::Planner>> {
-      if (node.role == sim::NodeRole::kGcs) return std::unique_ptr<sim::Planner>(std::make_unique<IdlePlanner>());
-      WaypointsConfig config;
-      if (!plan) return std::unique_ptr<sim::Planner>(std::make_unique<WaypointsPlanner>(config, nullptr));
-      config.cruise_speed_mps = plan->cruise_speed_mps;
-      const auto it = plan->vehicles.find(node.name);
-      static const std::vector<Waypoint> kNone;
-      return std::unique_ptr<sim::Planner>(
-          std::make_unique<WaypointsPlanner>(config, it == plan->vehicles.end() ? &kNone : &it->second));
-    });
-  }
-  if (strategy == "caric" || strategy == "caric-reference") {
-    strategy::CaricConfig config = strategy == "caric" ? strategy::CaricConfig{} : strategy::CaricConfig::Reference();
-    if (config_file) {
-      auto loaded = strategy::LoadCaricConfig(*config_file);
-      if (!loaded) return loaded.error();
-      config = *loaded;
-    }
-    if (const Status valid = config.Validate(); !valid) return valid.error();
-    return sim::PlannerFactory([config](const sim::RosterEntry& node) -> Expected<std::unique_ptr<sim::Planner>> {
-      if (node.role == sim::NodeRole::kGcs) {
-        return std::unique_ptr<sim::Planner>(std::make_unique<strategy::GcsPlanner>(config));
-      }
-      return std::unique_ptr<sim::Planner>(std::make_unique<strategy::CaricVehiclePlanner>(config, node.name, node.role));
-    });
-  }
-  if (strategy == "frontier" || strategy == "frontier-plus" || strategy == "racer-plus") {
-    return Error{"strategy '" + strategy + "' needs a depth camera: use MakeStrategy"};
-  }
-  std::string names;
-  for (const auto& n : StrategyNames()) names += (names.empty() ? "" : ", ") + n;
-  return Error{"unknown strategy '" + strategy + "' (available: " + names + ")"};
+  return nullptr;
 }
 
-Expected<StrategySetup> MakeStrategy(const std::string& strategy,
-                                     const std::optional<std::filesystem::path>& config_file) {
-  const bool fuel = strategy == "frontier";
-  const bool fuel_plus = strategy == "frontier-plus";
-  const bool racer = strategy == "racer-plus";
-  if (!fuel && !fuel_plus && !racer) {
-    auto factory = MakePlannerFactory(strategy, config_file);
-    if (!factory) return factory.error();
-    return StrategySetup{std::move(*factory), std::nullopt, std::nullopt};
+const std::vector<std::string>& StrategyNames() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> out;
+    for (const auto& row : kStrategies) out.emplace_back(row.name);
+    return out;
+  }();
+  return names;
+}
+
+Expected<StrategySetup> MakeStrategy(const std::string& strategy, const ConfigFile& config_file) {
+  const StrategyRow* row = FindStrategy(strategy);
+  if (row == nullptr) return Error{"unknown strategy '" + strategy + "' (available: " + Known() + ")"};
+  if (config_file && row->config_file == nullptr) return Error{"strategy '" + strategy + "' takes no --strategy-config"};
+  auto factory = row->make(config_file);
+  if (!factory) return factory.error();
+  const StrategyNeeds needs = row->needs();
+  return StrategySetup{std::move(*factory), needs.depth_camera, needs.comm};
+}
+
+Expected<sim::PlannerFactory> MakePlannerFactory(const std::string& strategy, const ConfigFile& config_file) {
+  const StrategyRow* row = FindStrategy(strategy);
+  if (row != nullptr && row->needs().depth_camera) {
+    return Error{"strategy '" + strategy + "' needs a depth camera: use MakeStrategy"};
   }
-  if (config_file) return Error{"strategy '" + strategy + "' takes no --strategy-config"};
-  StrategySetup setup;
-  sim::DepthCameraConfig camera;  // FUEL's depth camera: 80 x 64 deg
-  camera.enabled = true;
-  camera.hfov_deg = 80.0;
-  camera.vfov_deg = 64.0;
-  camera.width_px = 64;
-  camera.height_px = 48;
-  camera.max_range_m = fuel ? 4.5 : 50.0;  // "+": the lidar's range
-  camera.rate_hz = fuel ? 5.0 : 2.0;
-  setup.depth_camera = camera;
-  setup.comm = fuel ? sim::CommMode::kLineOfSight : sim::CommMode::kUnlimited;
-  if (racer) {
-    const peers::RacerPlannerConfig config;
-    setup.factory = [config](const sim::RosterEntry& node) -> Expected<std::unique_ptr<sim::Planner>> {
-      if (node.role == sim::NodeRole::kGcs) return std::unique_ptr<sim::Planner>(std::make_unique<IdlePlanner>());
-      return std::unique_ptr<sim::Planner>(std::make_unique<peers::RacerPlanner>(config, node.name));
-    };
-  } else {
-    const peers::FrontierPlannerConfig config = fuel ? peers::FuelConfig() : peers::FuelPlusConfig();
-    setup.factory = [config](const sim::RosterEntry& node) -> Expected<std::unique_ptr<sim::Planner>> {
-      if (node.role == sim::NodeRole::kGcs) return std::unique_ptr<sim::Planner>(std::make_unique<IdlePlanner>());
-      return std::unique_ptr<sim::Planner>(std::make_unique<peers::FrontierPlanner>(config, node.name));
-    };
-  }
-  return setup;
+  auto setup = MakeStrategy(strategy, config_file);
+  if (!setup) return setup.error();
+  return std::move(setup->factory);
 }
 
 }  // namespace si::planners

@@ -1,9 +1,14 @@
 #pragma once
-// Strategy names -> planner factories. `--strategy NAME [--strategy-config FILE]` resolve here.
+// The strategy table: every strategy a mission can fly, one row each — its name, a one-line summary,
+// what it needs of the mission besides its planners (a depth camera, a comm rule), what its
+// `--strategy-config` file is, and how it makes its planners. `run`, `strategy list` and the bench read
+// it. A new strategy is a folder of its own (its planners, messages and config) plus one row here.
 
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/error.h"
@@ -11,21 +16,39 @@
 
 namespace si::planners {
 
-const std::vector<std::string>& StrategyNames();
-
 // What a strategy needs of the mission besides its planners: the peers carry a depth camera, and the
 // "+" variants assume unlimited communication. `run` applies these and records them in its config.
+struct StrategyNeeds {
+  std::optional<sim::DepthCameraConfig> depth_camera;
+  std::optional<sim::CommMode> comm;
+};
+
+struct StrategyRow {
+  const char* name;
+  const char* summary;
+  const char* config_file;  // what --strategy-config is for this strategy; null: it takes none
+  StrategyNeeds (*needs)();
+  // The planner factory; `config_file` is given only when the strategy takes one.
+  Expected<sim::PlannerFactory> (*make)(const std::optional<std::filesystem::path>& config_file);
+};
+
+std::span<const StrategyRow> Strategies();
+const StrategyRow* FindStrategy(std::string_view name);
+const std::vector<std::string>& StrategyNames();  // in table order
+
 struct StrategySetup {
   sim::PlannerFactory factory;
   std::optional<sim::DepthCameraConfig> depth_camera;
   std::optional<sim::CommMode> comm;
 };
 
+// The factory and the needs of `strategy`. Errors: an unknown name (listing the known ones), a config
+// file for a strategy that takes none, and the config file's own errors (naming the file).
 Expected<StrategySetup> MakeStrategy(const std::string& strategy,
                                      const std::optional<std::filesystem::path>& config_file);
 
-// The factory making every node's planner for `strategy`. `config_file`: the strategy's own YAML
-// (for `waypoints`, the waypoint file); errors name the strategy or the file.
+// The factory alone, for strategies that need nothing of the mission (the others are an error: their
+// planners would run without their sensors).
 Expected<sim::PlannerFactory> MakePlannerFactory(const std::string& strategy,
                                                  const std::optional<std::filesystem::path>& config_file);
 

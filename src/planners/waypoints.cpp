@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "scenario/strict_yaml.h"
 
@@ -208,6 +209,25 @@ sim::PlannerOutput WaypointsPlanner::Tick(const sim::Observation& obs) {
   out.setpoint = setpoint;
   out.gimbal = gimbal;
   return out;
+}
+
+Expected<sim::PlannerFactory> MakeWaypointsFactory(const std::optional<std::filesystem::path>& plan_file) {
+  std::shared_ptr<const WaypointPlan> plan;
+  if (plan_file) {
+    auto loaded = LoadWaypointPlan(*plan_file);
+    if (!loaded) return loaded.error();
+    plan = std::make_shared<const WaypointPlan>(std::move(*loaded));
+  }
+  return sim::PlannerFactory([plan](const sim::RosterEntry& node) -> Expected<std::unique_ptr<sim::Planner>> {
+    if (node.role == sim::NodeRole::kGcs) return std::unique_ptr<sim::Planner>(std::make_unique<sim::IdlePlanner>());
+    WaypointsConfig config;
+    if (!plan) return std::unique_ptr<sim::Planner>(std::make_unique<WaypointsPlanner>(config, nullptr));
+    config.cruise_speed_mps = plan->cruise_speed_mps;
+    const auto it = plan->vehicles.find(node.name);
+    static const std::vector<Waypoint> kNone;
+    return std::unique_ptr<sim::Planner>(
+        std::make_unique<WaypointsPlanner>(config, it == plan->vehicles.end() ? &kNone : &it->second));
+  });
 }
 
 }  // namespace si::planners

@@ -14,10 +14,12 @@
 
 #include <filesystem>
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
+#include "sim/mission.h"
 #include "sim/planner.h"
 
 namespace si::planners {
@@ -46,6 +48,10 @@ struct WaypointsConfig {
 };
 
 Expected<WaypointPlan> LoadWaypointPlan(const std::filesystem::path& path);
+
+// The `waypoints` strategy: every vehicle flies its list from `plan_file` (none, or a vehicle the
+// file does not name: it holds at its spawn); the GCS idles.
+Expected<sim::PlannerFactory> MakeWaypointsFactory(const std::optional<std::filesystem::path>& plan_file);
 
 class WaypointsPlanner final : public sim::Planner {
  public:

@@ -55,4 +55,10 @@ class Planner {
   virtual PlannerOutput Tick(const Observation& observation) = 0;
 };
 
+// A planner that never commands anything (the GCS of strategies that need none).
+class IdlePlanner final : public Planner {
+ public:
+  PlannerOutput Tick(const Observation&) override { return {}; }
+};
+
 }  // namespace si::sim

@@ -1,0 +1,11 @@
+#pragma once
+// `swarm-inspect strategy list`: the strategy table (planners/registry.h).
+
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace si::cli {
+
+void AddStrategyCommands(CLI::App& app, std::function<int()>& action);
+
+}  // namespace si::cli
