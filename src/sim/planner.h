@@ -3,6 +3,8 @@
 // Observation — only what that node senses and hears — and returns a PlannerOutput. A planner never
 // sees the mesh, the interest points or the other vehicles' true states; time comes in the observation.
 
+#include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <optional>
 #include <string>
@@ -39,7 +41,15 @@ struct Observation {
   std::vector<Message> inbox;                       // messages delivered since the last tick
   const std::vector<OrientedBox>* boxes = nullptr;  // the inspection boxes, known to all from the start
   const std::vector<RosterEntry>* roster = nullptr;  // every node of the mission, GCS first
+  // This node's random seed: NodeSeed(mission seed, roster index), the same at every tick. A planner
+  // that randomises seeds its own generator with it, so that `--seed` varies every node's stream and
+  // the same seed repeats the mission bit for bit.
+  std::uint64_t seed = 0;
 };
+
+// A per-node seed from the mission's (SplitMix64 of the two): different for every node and mission
+// seed, and the same on every machine.
+std::uint64_t NodeSeed(std::uint64_t mission_seed, std::size_t node);
 
 struct PlannerOutput {
   std::optional<Setpoint> setpoint;     // none: keep the last one (it times out after 0.1 s)

@@ -93,6 +93,7 @@ Observation PlannerHost::Observe(State& state, std::size_t n) const {
   obs.role = model_.roster[n].role;
   obs.boxes = &model_.scenario->boxes();
   obs.roster = &model_.roster;
+  obs.seed = NodeSeed(model_.config.seed, n);
   if (n > 0) {
     obs.state = state.vehicles[n - 1].body;
     obs.gimbal = state.vehicles[n - 1].gimbal;

@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <map>
+#include <memory>
 #include <stdexcept>
 
 #include "core/file.h"
@@ -217,6 +219,36 @@ TEST(MissionTest, DeterministicAcrossRunsAndThreadCounts) {
   EXPECT_EQ(replays[0], replays[1]);
   EXPECT_EQ(replays[0], replays[2]);
   EXPECT_GT(replays[0].size(), 1000u);
+}
+
+TEST(MissionTest, EveryPlannerGetsItsOwnSeedFromTheMissionSeed) {
+  auto scenario = Wall();
+  const auto seeds_of = [&](std::uint64_t mission_seed) {
+    auto seen = std::make_shared<std::map<std::string, std::uint64_t>>();
+    auto record = [seen](const std::string& name) {
+      return [seen, name](const Observation& o) {
+        (*seen)[name] = o.seed;
+        return PlannerOutput{};
+      };
+    };
+    MissionConfig config;
+    config.seed = mission_seed;
+    config.time_limit_s = 1.0;
+    config.max_wait_for_takeoff_s = 0.5;
+    auto result = RunMission(*scenario, config, Factory(record, record("gcs")));
+    EXPECT_TRUE(result.ok());
+    return *seen;
+  };
+  const auto a = seeds_of(7);
+  ASSERT_EQ(a.size(), 3u);
+  EXPECT_EQ(a.at("gcs"), NodeSeed(7, 0));
+  EXPECT_EQ(a.at("jurong"), NodeSeed(7, 1));
+  EXPECT_EQ(a.at("changi"), NodeSeed(7, 2));
+  EXPECT_NE(a.at("jurong"), a.at("changi"));
+  EXPECT_EQ(seeds_of(7), a);
+  EXPECT_NE(seeds_of(8).at("jurong"), a.at("jurong"));
+  // Pinned, so that a seed gives the same streams on every machine and build.
+  EXPECT_EQ(NodeSeed(0, 0), 0xe220a8397b1dcdafull);
 }
 
 }  // namespace
