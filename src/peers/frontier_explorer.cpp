@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
@@ -331,11 +332,21 @@ sim::PlannerOutput FrontierExplorer::Act(const sim::Observation& obs,
   return out;
 }
 
+std::string FrontierExplorer::Status() const {
+  if (!target_) return "hold";
+  const Vec3& p = target_->viewpoint.position_m;
+  char text[48];
+  std::snprintf(text, sizeof text, "%s (%.0f, %.0f, %.0f)", dwell_since_s_ >= 0 ? "dwell at" : "to viewpoint", p.x(),
+                p.y(), p.z());
+  return text;
+}
+
 sim::PlannerOutput FrontierPlanner::Tick(const sim::Observation& obs) {
   std::vector<sim::Message> outbox;
   explorer_.Sense(obs, outbox);
   sim::PlannerOutput out = explorer_.Act(obs, {});
   out.outbox = std::move(outbox);
+  out.status = explorer_.Status();
   return out;
 }
 

@@ -53,6 +53,8 @@ class FrontierExplorer {
   void Sense(const sim::Observation& obs, std::vector<sim::Message>& outbox);
   // Plans and commands. `prefer`: when set, only clusters it accepts are explored while there are any.
   sim::PlannerOutput Act(const sim::Observation& obs, const std::function<bool(const FrontierCluster&)>& prefer);
+  // What it does, for the replay: "hold", "to viewpoint (x, y, z)" or "dwell at (x, y, z)".
+  [[nodiscard]] std::string Status() const;
 
   [[nodiscard]] const FrontierMap* map() const { return map_.get(); }
   [[nodiscard]] bool done() const { return done_; }

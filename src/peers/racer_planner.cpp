@@ -75,6 +75,7 @@ sim::PlannerOutput RacerPlanner::Tick(const sim::Observation& obs) {
     return cell_of_first >= 0 && ownership_.Owner(static_cast<std::size_t>(cell_of_first)) == self_;
   });
   out.outbox.insert(out.outbox.end(), outbox.begin(), outbox.end());
+  out.status = explorer_.Status();
   return out;
 }
 

@@ -14,6 +14,7 @@ sim::PlannerOutput HoverPlanner::Tick(const sim::Observation& observation) {
   setpoint.yaw_rad = yaw_rad_;
   out.setpoint = setpoint;
   out.gimbal = sim::GimbalCommand{};
+  out.status = "hover above the spawn";
   return out;
 }
 

@@ -186,9 +186,11 @@ sim::PlannerOutput WaypointsPlanner::Tick(const sim::Observation& obs) {
     setpoint.yaw_rad = last.yaw_rad;
     out.setpoint = setpoint;
     out.gimbal = gimbal;
+    out.status = "hold at the last waypoint";
     return out;
   }
   const Waypoint& target = plan_[next_];
+  out.status = "to waypoint " + std::to_string(next_ + 1) + "/" + std::to_string(plan_.size());
   const Vec3 to = target.position_m - p;
   const double distance = to.norm();
   if (distance > config_.velocity_mode_beyond_m) {

@@ -55,6 +55,9 @@ struct PlannerOutput {
   std::optional<Setpoint> setpoint;     // none: keep the last one (it times out after 0.1 s)
   std::optional<GimbalCommand> gimbal;  // none: keep the last one (it times out after 0.1 s)
   std::vector<Message> outbox;          // `from` is filled in by the simulator
+  // A few words on what the planner is doing, e.g. "inspect box 2 layer 5": recorded in the replay
+  // (the first 48 printable ASCII bytes) and shown by the viewer. Empty: the last one stands.
+  std::string status;
 };
 
 class Planner {

@@ -70,6 +70,7 @@ Inputs PlannerHost::Decide(State& state) {
       input.setpoint = out.setpoint;
       input.gimbal = out.gimbal;
       input.outbox = std::move(out.outbox);
+      input.status = std::move(out.status);
     } catch (const std::exception& e) {
       input.failure = e.what();
     } catch (...) {

@@ -24,7 +24,7 @@ ReplayFrame MakeFrame(const State& state, Tick mission_ticks, std::vector<double
   frame.score = state.board.GcsScore();
   for (const VehicleSimState& v : state.vehicles) {
     frame.vehicles.push_back(ReplayVehicle{v.body.position_m, v.body.yaw_rad, v.body.roll_rad, v.body.pitch_rad,
-                                           v.gimbal.pitch_rad, v.gimbal.yaw_rad, v.alive});
+                                           v.gimbal.pitch_rad, v.gimbal.yaw_rad, v.alive, v.status});
   }
   const auto& record = state.board.GcsRecord();
   for (std::size_t p = 0; p < record.size(); ++p) {

@@ -29,6 +29,15 @@ class Encoder {
   std::ofstream& out_;
 };
 
+// At most kMaxStatusBytes, anything outside printable ASCII replaced by '?'.
+std::string SanitizeStatus(const std::string& status) {
+  std::string out = status.substr(0, kMaxStatusBytes);
+  for (char& c : out) {
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) > 0x7e) c = '?';
+  }
+  return out;
+}
+
 class Decoder {
  public:
   Decoder(std::string_view bytes, std::string source) : bytes_(bytes), source_(std::move(source)) {}
@@ -61,8 +70,9 @@ class Decoder {
   void Need(std::size_t n, const char* what) {
     if (bytes_.size() - pos_ < n) Fail(std::string("truncated: expected ") + what);
   }
-  [[noreturn]] void Fail(const std::string& what) const {
-    throw InputError(source_ + ": byte offset " + std::to_string(pos_) + ": " + what);
+  [[noreturn]] void Fail(const std::string& what) const { FailAt(pos_, what); }
+  [[noreturn]] void FailAt(std::size_t offset, const std::string& what) const {
+    throw InputError(source_ + ": byte offset " + std::to_string(offset) + ": " + what);
   }
   [[nodiscard]] std::size_t pos() const { return pos_; }
   [[nodiscard]] bool AtEnd() const { return pos_ == bytes_.size(); }
@@ -133,7 +143,7 @@ Replay Decode(std::string_view bytes, const std::string& source) {
     ReplayFrame f;
     f.time_s = in.Get<double>("the frame time");
     f.score = in.Get<double>("the frame score");
-    const auto n_vehicles = in.Count(in.Get<std::uint16_t>("the vehicle count"), 33, "vehicle");
+    const auto n_vehicles = in.Count(in.Get<std::uint16_t>("the vehicle count"), 34, "vehicle");
     for (std::size_t i = 0; i < n_vehicles; ++i) {
       ReplayVehicle v;
       v.position_m = in.Vec("a vehicle position");
@@ -145,6 +155,18 @@ Replay Decode(std::string_view bytes, const std::string& source) {
       const auto alive = in.Get<std::uint8_t>("an alive flag");
       if (alive > 1) in.Fail("alive flag must be 0 or 1");
       v.alive = alive == 1;
+      const auto length = in.Get<std::uint8_t>("a status length");
+      if (length > kMaxStatusBytes) {
+        in.FailAt(in.pos() - 1, "status length " + std::to_string(length) + " is over " + std::to_string(kMaxStatusBytes));
+      }
+      const std::size_t status_at = in.pos();
+      v.status = std::string(in.Take(length, "a status"));
+      for (std::size_t k = 0; k < v.status.size(); ++k) {
+        const auto c = static_cast<unsigned char>(v.status[k]);
+        if (c < 0x20 || c > 0x7e) {
+          in.FailAt(status_at + k, "status byte " + std::to_string(status_at + k) + " is not printable ASCII");
+        }
+      }
       f.vehicles.push_back(v);
     }
     const auto n_detections = in.Count(in.Get<std::uint32_t>("the detection count"), 8, "detection");
@@ -231,6 +253,9 @@ void ReplayWriter::Write(const ReplayFrame& frame) {
     out.Vec(v.position_m);
     for (double angle : {v.yaw_rad, v.roll_rad, v.pitch_rad, v.gimbal_pitch_rad, v.gimbal_yaw_rad}) out.F32(angle);
     out.Put(static_cast<std::uint8_t>(v.alive ? 1 : 0));
+    const std::string status = SanitizeStatus(v.status);
+    out.Put(static_cast<std::uint8_t>(status.size()));
+    for (const char c : status) out.Put(c);
   }
   out.Put(static_cast<std::uint32_t>(frame.detections.size()));
   for (const auto& d : frame.detections) {

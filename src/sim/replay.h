@@ -16,7 +16,9 @@
 namespace si::sim {
 
 constexpr char kReplayMagic[8] = {'S', 'I', 'R', 'E', 'P', 'L', 'A', 'Y'};
-constexpr std::uint32_t kReplayVersion = 1;
+constexpr std::uint32_t kReplayVersion = 2;
+// A planner status in a frame: at most this many printable ASCII bytes (PlannerOutput::status).
+constexpr std::size_t kMaxStatusBytes = 48;
 
 struct ReplayVehicle {
   Vec3 position_m = Vec3::Zero();
@@ -26,6 +28,7 @@ struct ReplayVehicle {
   double gimbal_pitch_rad = 0.0;
   double gimbal_yaw_rad = 0.0;
   bool alive = true;
+  std::string status;  // what its planner last reported (mode and target), up to kMaxStatusBytes
 };
 
 struct ReplayDetection {

@@ -33,6 +33,7 @@ struct VehicleSimState {
   std::optional<GimbalCommand> gimbal_command;
   Tick gimbal_command_tick = 0;
   bool alive = true;
+  std::string status;    // what its planner last reported (PlannerOutput::status)
   VehicleResult result;  // the per-vehicle counters of the result (distance, bytes, boxes, ...)
   // Scratch of the sensors: this vehicle's lidar rays and their hit distances at the current scan, its
   // captures at the current capture tick.

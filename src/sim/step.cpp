@@ -42,6 +42,7 @@ void ApplyInput(const Model& model, State& state, std::size_t node, NodeInput& i
     }
     return;
   }
+  if (v != nullptr && !input.status.empty()) v->status = std::move(input.status);
   if (v != nullptr && input.setpoint) {
     if (Finite(*input.setpoint)) {
       v->setpoint = input.setpoint;

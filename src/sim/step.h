@@ -30,6 +30,7 @@ struct NodeInput {
   std::optional<Setpoint> setpoint;    // vehicles only; non-finite ones are rejected and counted
   std::optional<GimbalCommand> gimbal;  // vehicles only; likewise
   std::vector<Message> outbox;
+  std::string status;  // empty: unchanged
   // The planner threw this: it is stopped, and its vehicle holds from now on (commands and messages
   // of this input are ignored).
   std::optional<std::string> failure;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "map/box_axes.h"
 #include "search/astar.h"
@@ -1046,7 +1047,24 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
       out.outbox.push_back(sim::Message{"", sim::kBroadcast, intent});
     }
   }
+  out.status = Status();
   return out;
+}
+
+std::string CaricVehiclePlanner::Status() const {
+  static constexpr const char* kPhaseNames[] = {"wait assignment", "transfer",     "wait at entry",
+                                                "explore region",  "deliver cmd",  "inspect",
+                                                "wait team",       "return home",  "home"};
+  std::string status = kPhaseNames[static_cast<int>(phase_)];
+  if (team_ && phase_ != Phase::kWaitAssignment && phase_ != Phase::kReturnHome && phase_ != Phase::kHome) {
+    status += " box " + std::to_string(box_ + 1) + "/" + std::to_string(team_->boxes.size());
+  }
+  if (!path_.empty()) {
+    char to[48];
+    std::snprintf(to, sizeof to, " to (%.0f, %.0f, %.0f)", path_.back().x(), path_.back().y(), path_.back().z());
+    status += to;
+  }
+  return status;
 }
 
 }  // namespace si::strategy

@@ -78,6 +78,8 @@ class CaricVehiclePlanner final : public sim::Planner {
   };
 
   [[nodiscard]] bool IsExplorer() const { return role_ == sim::NodeRole::kExplorer; }
+  // The phase, the box and the goal of the path, for the replay ("inspect box 2/3 to (75, 50, 31)").
+  [[nodiscard]] std::string Status() const;
   void HandleMessage(const sim::Message& m, const sim::Observation& obs, sim::PlannerOutput& out);
   void OnAssignment(const TaskAssignment& assignment, const sim::Observation& obs);
   void Decide(const sim::Observation& obs, sim::PlannerOutput& out);

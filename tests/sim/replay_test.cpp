@@ -13,8 +13,9 @@ ReplayFrame SampleFrame(double t) {
   ReplayFrame f;
   f.time_s = t;
   f.score = 2.5 * t;
-  f.vehicles.push_back({Vec3(1, 2, 3), 0.5, 0.01, -0.02, 0.3, -0.4, true});
-  f.vehicles.push_back({Vec3(4, 5, 0.1), 0, 0, 0, 0, 0, false});
+  f.vehicles.push_back({Vec3(1, 2, 3), 0.5, 0.01, -0.02, 0.3, -0.4, true, "inspect box 2 layer 5"});
+  // Too long and not ASCII: the writer keeps 48 bytes and replaces the others by '?'.
+  f.vehicles.push_back({Vec3(4, 5, 0.1), 0, 0, 0, 0, 0, false, "caf\xc3\xa9 " + std::string(60, 'x')});
   f.detections.push_back({7, 0.75f});
   f.links.emplace_back(0, 2);
   f.lidar_points.emplace_back(9.5f, 1.0f, 2.0f);
@@ -47,6 +48,8 @@ TEST(ReplayTest, WriteThenReadBack) {
   ASSERT_EQ(f.vehicles.size(), 2u);
   EXPECT_NEAR(f.vehicles[0].gimbal_yaw_rad, -0.4, 1e-7);
   EXPECT_FALSE(f.vehicles[1].alive);
+  EXPECT_EQ(f.vehicles[0].status, "inspect box 2 layer 5");
+  EXPECT_EQ(f.vehicles[1].status, "caf?? " + std::string(42, 'x'));
   EXPECT_EQ(f.detections[0].point, 7u);
   EXPECT_EQ(f.links[0], (std::pair<std::uint16_t, std::uint16_t>(0, 2)));
   EXPECT_EQ(f.lidar_points[0], Vec3f(9.5f, 1.0f, 2.0f));
@@ -79,6 +82,22 @@ TEST(ReplayTest, TruncatedOrForeignFilesAreErrors) {
   auto bad_version = ParseReplay(future, "v.replay");
   ASSERT_FALSE(bad_version.ok());
   EXPECT_NE(bad_version.error().message.find("format version 9 is not supported"), std::string::npos);
+
+  // A status byte outside printable ASCII, and a status length over the limit, name their offset.
+  const std::size_t status_at = bytes.find("inspect box");
+  ASSERT_NE(status_at, std::string::npos);
+  std::string control = bytes;
+  control[status_at + 3] = '\n';
+  auto bad_byte = ParseReplay(control, "s.replay");
+  ASSERT_FALSE(bad_byte.ok());
+  EXPECT_NE(bad_byte.error().message.find("status byte " + std::to_string(status_at + 3) + " is not printable"),
+            std::string::npos)
+      << bad_byte.error().message;
+  std::string long_status = bytes;
+  long_status[status_at - 1] = static_cast<char>(49);
+  auto bad_length = ParseReplay(long_status, "l.replay");
+  ASSERT_FALSE(bad_length.ok());
+  EXPECT_NE(bad_length.error().message.find("status length 49 is over 48"), std::string::npos);
 }
 
 TEST(ReplayTest, AbandonedWriterLeavesNoFile) {

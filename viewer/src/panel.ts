@@ -16,6 +16,7 @@ export class Panel {
   private readonly alive: HTMLTableCellElement[] = [];
   private readonly distance: HTMLTableCellElement[] = [];
   private readonly altitude: HTMLTableCellElement[] = [];
+  private readonly doing: HTMLTableCellElement[] = [];
   private readonly rows: HTMLTableRowElement[] = [];
   private shown = -1;
 
@@ -36,9 +37,9 @@ export class Panel {
       <div><span class="label">points captured</span> <span id="captured-readout"></span></div>
       <div><span class="label">time</span> <span id="time-readout"></span></div>
       <table id="vehicle-table"><thead><tr><th></th><th>vehicle</th><th>role</th><th>alive</th>
-        <th>flown m</th><th>alt m</th></tr></thead><tbody></tbody></table>
-      <p class="muted small">Click a row to show that vehicle's camera frustum. The replay records no
-        planner mode, so none is shown.</p>
+        <th>flown m</th><th>alt m</th><th>planner</th></tr></thead><tbody></tbody></table>
+      <p class="muted small">Click a row to show that vehicle's camera frustum. "planner" is what the
+        vehicle's planner last reported of its mode and target.</p>
       <div class="legend"><span class="sw" style="background:#9ea3a8"></span>not yet captured
         <span class="ramp"></span>captured, by quality (0 → 1)</div>`;
     (root.querySelector('#title') as HTMLElement).textContent =
@@ -59,6 +60,9 @@ export class Panel {
       this.alive.push(cell(row));
       this.distance.push(cell(row));
       this.altitude.push(cell(row));
+      const doing = cell(row);
+      doing.classList.add('status');
+      this.doing.push(doing);
       row.addEventListener('click', () => onSelect(i));
       this.rows.push(row);
     });
@@ -86,6 +90,7 @@ export class Panel {
       this.alive[v].classList.toggle('dead', !alive);
       this.distance[v].textContent = this.derived.distance[f * n + v].toFixed(0);
       this.altitude[v].textContent = r.vehicleState[(f * n + v) * 8 + 2].toFixed(1);
+      this.doing[v].textContent = r.statusTexts[r.status[f * n + v]];
     }
   }
 }

@@ -1,7 +1,8 @@
-// Reader for DIR/mission.replay (docs/replay-format.md, version 1). As strict as ParseReplay in
+// Reader for DIR/mission.replay (docs/replay-format.md, version 2). As strict as ParseReplay in
 // src/sim/replay.cpp: every error names the byte offset and what was expected.
 
-export const REPLAY_VERSION = 1;
+export const REPLAY_VERSION = 2;
+export const MAX_STATUS_BYTES = 48;
 const FRAME_TAG = 0x4d415246; // "FRAM"
 const END_TAG = 0x21444e45; // "END!"
 const VEHICLE_FIELDS = [
@@ -52,6 +53,8 @@ export interface Replay {
   // Per frame f, vehicle v: state[(f * N + v) * 8 + k], k = x, y, z, yaw, roll, pitch, gimbal pitch, gimbal yaw.
   vehicleState: Float32Array;
   alive: Uint8Array; // f * N + v
+  status: Uint32Array; // f * N + v: index into statusTexts (what the vehicle's planner reported)
+  statusTexts: string[];
   detectionPoint: Uint32Array;
   detectionScore: Float32Array;
   links: Uint16Array; // pairs; node 0 = GCS, k = vehicle k-1
@@ -257,6 +260,9 @@ export function parseReplay(buffer: ArrayBuffer | Uint8Array, source: string): R
   const frames: Frame[] = [];
   const state = new F32Builder();
   const alive: number[] = [];
+  const status: number[] = [];
+  const statusTexts: string[] = [];
+  const statusIndex = new Map<string, number>();
   const detPoint = new U32Builder();
   const detScore = new F32Builder();
   const links: number[] = [];
@@ -272,7 +278,7 @@ export function parseReplay(buffer: ArrayBuffer | Uint8Array, source: string): R
     const time = r.f64('the frame time');
     const score = r.f64('the frame score');
     if (!Number.isFinite(time) || !Number.isFinite(score)) r.fail('the frame time or score is not finite');
-    const n = r.count(r.u16('the vehicle count'), 33, 'vehicle');
+    const n = r.count(r.u16('the vehicle count'), 34, 'vehicle');
     if (vehicleCount < 0) {
       vehicleCount = n;
       if (n !== header.vehicles.length) {
@@ -291,6 +297,28 @@ export function parseReplay(buffer: ArrayBuffer | Uint8Array, source: string): R
         r.fail('alive flag must be 0 or 1');
       }
       alive.push(a);
+      const length = r.u8('a status length');
+      if (length > MAX_STATUS_BYTES) {
+        r.pos -= 1;
+        r.fail(`status length ${length} is over ${MAX_STATUS_BYTES}`);
+      }
+      const statusAt = r.pos;
+      const bytes = r.take(length, 'a status');
+      let text = '';
+      for (let k = 0; k < bytes.length; k++) {
+        if (bytes[k] < 0x20 || bytes[k] > 0x7e) {
+          r.pos = statusAt + k;
+          r.fail(`status byte ${statusAt + k} is not printable ASCII`);
+        }
+        text += String.fromCharCode(bytes[k]);
+      }
+      let index = statusIndex.get(text);
+      if (index === undefined) {
+        index = statusTexts.length;
+        statusIndex.set(text, index);
+        statusTexts.push(text);
+      }
+      status.push(index);
     }
     const d = r.count(r.u32('the detection count'), 8, 'detection');
     const detectionStart = detPoint.length;
@@ -349,6 +377,8 @@ export function parseReplay(buffer: ArrayBuffer | Uint8Array, source: string): R
     frames,
     vehicleState: state.finish(),
     alive: Uint8Array.from(alive),
+    status: Uint32Array.from(status),
+    statusTexts,
     detectionPoint: detPoint.finish(),
     detectionScore: detScore.finish(),
     links: Uint16Array.from(links),

@@ -64,7 +64,7 @@ try {
 
   check('a real replay parses and matches result.json and scenario info', () => {
     const r = parseReplay(good, 'x.replay');
-    assert.equal(r.version, 1);
+    assert.equal(r.version, 2);
     assert.equal(r.vehicleCount, result.vehicles.length);
     assert.deepEqual(r.header.vehicles.map((v) => v.name), result.vehicles.map((v) => v.name));
     assert.equal(r.triangles.length / 3, info.triangles);
@@ -80,8 +80,8 @@ try {
   });
   check('another version', () => {
     const b = copy();
-    view(b).setUint32(8, 2, true);
-    rejects(b, /^x\.replay: byte offset 12: format version 2 is not supported/);
+    view(b).setUint32(8, 3, true);
+    rejects(b, /^x\.replay: byte offset 12: format version 3 is not supported/);
   });
   check('a header length beyond the file', () => {
     const b = copy();
@@ -97,6 +97,23 @@ try {
     const b = copy();
     view(b).setFloat32(vertexCountAt + 4, NaN, true);
     rejects(b, new RegExp(`^x\\.replay: byte offset ${vertexCountAt + 4}: a vertex is not finite`));
+  });
+  check('planner statuses are read, and a bad status byte names its offset as ParseReplay does', () => {
+    const r = parseReplay(good, 'x.replay');
+    const last = (r.frames.length - 1) * r.vehicleCount;
+    assert.ok(r.statusTexts[r.status[last]].length > 0, 'the explorer reported a status');
+    const text = new TextEncoder().encode(r.statusTexts[r.status[last]]);
+    let at = -1;
+    for (let i = good.length - 1; i >= 0 && at < 0; i--) {
+      if (good[i - 1] === text.length && text.every((c, k) => good[i + k] === c)) at = i;
+    }
+    assert.ok(at > 0, 'the status bytes are in the file');
+    const b = copy();
+    b[at + 1] = 0x0a;
+    rejects(b, new RegExp(`^x\\.replay: byte offset ${at + 1}: status byte ${at + 1} is not printable ASCII`));
+    const c = copy();
+    c[at - 1] = 49;
+    rejects(c, new RegExp(`^x\\.replay: byte offset ${at - 1}: status length 49 is over 48`));
   });
   check('bytes after the end marker', () => {
     const b = new Uint8Array(good.length + 1);

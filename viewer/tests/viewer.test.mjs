@@ -100,6 +100,11 @@ try {
     assert.equal(counts.points, result.max_score);
     const rows = await page.$$eval('#vehicle-table tbody tr', (trs) => trs.map((tr) => tr.cells[1].textContent));
     assert.deepEqual(rows, result.vehicles.map((v) => v.name));
+    // The planner column shows what each vehicle's planner last reported (the waypoints planner
+    // reports its waypoint or its hold).
+    const doing = await page.$$eval('#vehicle-table tbody tr', (trs) => trs.map((tr) => tr.cells[6].textContent));
+    assert.equal(doing.length, result.vehicles.length);
+    for (const text of doing) assert.match(text, /^(to waypoint \d+\/\d+|hold at the last waypoint)$/);
   });
 
   await step('the slider moves the score readout, the colours, the trails and the lidar', async () => {
