@@ -21,8 +21,8 @@
 namespace si {
 namespace {
 
-constexpr std::uint64_t kResultHash = 0xae8d1dbddf033224ull;
-constexpr std::uint64_t kReplayHash = 0x15c3c69703933209ull;
+constexpr std::uint64_t kResultHash = 0x9dd4e0c821365df4ull;
+constexpr std::uint64_t kReplayHash = 0xe60c8d05fd0ce1f9ull;
 
 std::uint64_t Fnv1a64(const std::string& bytes) {
   std::uint64_t h = 0xcbf29ce484222325ull;
