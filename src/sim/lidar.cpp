@@ -24,6 +24,14 @@ Lidar::Lidar(const LidarConfig& config) : config_(config) {
                                       std::sin(elevation));
     }
   }
+  constexpr int kTile = 4;
+  for (int a0 = 0; a0 < config_.azimuth_samples; a0 += kTile) {
+    for (int b0 = 0; b0 < beams; b0 += kTile) {
+      for (int a = a0; a < std::min(a0 + kTile, config_.azimuth_samples); ++a) {
+        for (int b = b0; b < std::min(b0 + kTile, beams); ++b) cast_order_.push_back(static_cast<std::uint32_t>(a * beams + b));
+      }
+    }
+  }
 }
 
 double Lidar::TiltAt(double time_s) const {

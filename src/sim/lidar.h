@@ -3,6 +3,7 @@
 // azimuths, 10 Hz, returns kept for 0.9 m < r < 50 m, on a servo 0.2 m above the body centre tilting
 // about the body x axis in a triangle wave between −90° and +90° at 45°/s (8 s period).
 
+#include <cstdint>
 #include <span>
 #include <vector>
 
@@ -48,12 +49,18 @@ class Lidar {
   void Assemble(std::span<const Ray> rays, std::span<const double> distances_m, const Mat3& R_world_body,
                 const Vec3& p_world_body, double time_s, LidarScan& scan) const;
 
+  // The order in which a scan's rays are best cast: tiles of 4 azimuths x 4 beams, so that each
+  // 16-ray packet is a tight bundle (azimuth-major order would fan a packet over the 30 deg of
+  // elevation). order[k] is the index, in BuildRays' order, of the k-th ray to cast.
+  [[nodiscard]] const std::vector<std::uint32_t>& CastOrder() const { return cast_order_; }
+
   [[nodiscard]] const LidarConfig& config() const { return config_; }
   [[nodiscard]] int RaysPerScan() const { return config_.beams * config_.azimuth_samples; }
 
  private:
   LidarConfig config_;
-  std::vector<Vec3> beam_directions_S_;  // unit vectors in the sensor frame before the servo tilt
+  std::vector<Vec3> beam_directions_S_;
+  std::vector<std::uint32_t> cast_order_;  // unit vectors in the sensor frame before the servo tilt
 };
 
 }  // namespace si::sim

@@ -33,7 +33,10 @@ void CastLidars(const Model& model, State& state) {
   for (const std::size_t i : state.scanned) {
     VehicleSimState& v = state.vehicles[i];
     model.lidar.BuildRays(v.body.R_world_body(), v.body.position_m, t, v.lidar_rays);
-    v.lidar_distances_m.resize(v.lidar_rays.size());
+    const std::vector<std::uint32_t>& order = model.lidar.CastOrder();
+    v.lidar_cast_rays.resize(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) v.lidar_cast_rays[k] = v.lidar_rays[order[k]];
+    v.lidar_cast_distances_m.resize(order.size());
     v.lidar_pose = v.body;
   }
   const std::size_t rays = static_cast<std::size_t>(model.lidar.RaysPerScan());
@@ -42,16 +45,19 @@ void CastLidars(const Model& model, State& state) {
     VehicleSimState& v = state.vehicles[state.scanned[job / pieces]];
     const std::size_t first = (job % pieces) * kLidarPieceRays;
     const std::size_t count = std::min(kLidarPieceRays, rays - first);
-    model.caster->HitDistances(std::span<const Ray>(v.lidar_rays).subspan(first, count),
-                               std::span<double>(v.lidar_distances_m).subspan(first, count));
+    model.caster->HitDistances(std::span<const Ray>(v.lidar_cast_rays).subspan(first, count),
+                               std::span<double>(v.lidar_cast_distances_m).subspan(first, count));
   });
   state.profile.lidar_rays += state.scanned.size() * rays;
 }
 
 void DeliverLidarScans(const Model& model, State& state) {
   const double t = TicksToSeconds(state.tick);
+  const std::vector<std::uint32_t>& order = model.lidar.CastOrder();
   for (const std::size_t i : state.scanned) {
-    const VehicleSimState& v = state.vehicles[i];
+    VehicleSimState& v = state.vehicles[i];
+    v.lidar_distances_m.resize(order.size());
+    for (std::size_t k = 0; k < order.size(); ++k) v.lidar_distances_m[order[k]] = v.lidar_cast_distances_m[k];
     LidarScan& scan = state.mailboxes[i + 1].scans.emplace_back();
     model.lidar.Assemble(v.lidar_rays, v.lidar_distances_m, v.lidar_pose.R_world_body(), v.lidar_pose.position_m, t,
                          scan);
