@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "sim/model.h"
 #include "sim/state.h"
@@ -13,6 +14,23 @@ bool CylindersTouch(const VerticalCylinder& a, const VerticalCylinder& b) {
   const double dz = std::abs(a.center_m.z() - b.center_m.z());
   const double dxy = (a.center_m.head<2>() - b.center_m.head<2>()).norm();
   return dz <= a.half_height_m + b.half_height_m && dxy <= a.radius_m + b.radius_m;
+}
+
+// Distance to the mesh looked up around a body (beyond it, the ball is capped there).
+constexpr double kClearanceLookup_m = 10.0;
+constexpr double kClearanceMargin_m = 1e-3;  // against rounding: the skip must never be wrong
+
+// False only when the body certainly does not touch the structure: it lies inside the ball, free of
+// mesh, found at the last look-up (the whole cylinder is within hypot(r, h) of its centre). Otherwise
+// the exact test must run; when the body is not near anything, a new ball is looked up around it.
+// The ball counts the ground too, which the exact test ignores: the skip stays conservative.
+bool MayTouchStructure(const Model& model, VehicleSimState& v, const VerticalCylinder& body) {
+  const double reach_m = std::hypot(body.radius_m, body.half_height_m) + kClearanceMargin_m;
+  if (v.clear_m > 0.0 && (body.center_m - v.clear_at_m).norm() + reach_m < v.clear_m) return false;
+  const std::optional<double> nearest = model.caster->ClosestDistance(body.center_m, kClearanceLookup_m);
+  v.clear_at_m = body.center_m;
+  v.clear_m = nearest ? *nearest : kClearanceLookup_m;
+  return reach_m >= v.clear_m;
 }
 
 bool Airborne(const VehicleSimState& v) { return v.body.position_m.z() > kAirborneHeight_m + 1e-6; }
@@ -54,7 +72,7 @@ void DetectCollisions(const Model& model, State& state) {
   for (std::size_t i = 0; i < state.vehicles.size(); ++i) {
     if (!state.vehicles[i].alive || !Airborne(state.vehicles[i])) continue;
     const VerticalCylinder body = BodyOf(model, state, i);
-    if (model.caster->Overlaps(body)) {
+    if (MayTouchStructure(model, state.vehicles[i], body) && model.caster->Overlaps(body)) {
       Kill(model, state, i, "structure");
       continue;
     }

@@ -44,6 +44,10 @@ struct VehicleSimState {
   VehicleState lidar_pose;  // the body when the scan was cast
   std::vector<PointScore> captured;
   std::size_t capture_rays = 0;
+  // Collision scratch: at clear_at_m nothing of the mesh was nearer than clear_m (-1: unknown), so a
+  // body that stays well inside that ball cannot touch the structure.
+  Vec3 clear_at_m = Vec3::Zero();
+  double clear_m = -1.0;
 };
 
 // What a node's planner gets at its next tick (sim/planner.h, Observation).

@@ -244,5 +244,22 @@ TEST_F(StepTest, ACollisionWithTheStructureKillsTheVehicle) {
   EXPECT_EQ(state.collisions[0].other, "structure");
 }
 
+// The clearance ball that lets most ticks skip the exact body test must never skip a touch: a body
+// moved toward the wall 1 cm a tick lives exactly as long as the exact test finds it clear.
+TEST_F(StepTest, TheCollisionSkipNeverMissesATouch) {
+  State state = MakeInitialState(*model_);
+  int ticks = 0;
+  for (int k = 0; k < 400 && state.vehicles[0].alive; ++k, ++ticks) {
+    state.vehicles[0].body.position_m = Vec3(7.0 + 0.01 * k, 0.0, 5.0);
+    state.vehicles[0].body.velocity_mps = Vec3::Zero();
+    Step(*model_, state, Inputs{});
+    // Where the step left the body, the exact test decides; the state must agree with it.
+    const bool touches = model_->caster->Overlaps(BodyOf(*model_, state, 0));
+    EXPECT_EQ(state.vehicles[0].alive, !touches) << "tick " << k;
+  }
+  EXPECT_FALSE(state.vehicles[0].alive);
+  EXPECT_GT(ticks, 200);  // it flew ~2.4 m, skipping most exact tests, before touching at x = 10 - r
+}
+
 }  // namespace
 }  // namespace si::sim
