@@ -26,8 +26,8 @@ si::sim::ReplayFrame Frame(double t) {
   si::sim::ReplayFrame f;
   f.time_s = t;
   f.score = 2.5 * t;
-  f.vehicles.push_back({si::Vec3(1, 2, 3), 0.5, 0.01, -0.02, 0.3, -0.4, true});
-  f.vehicles.push_back({si::Vec3(4, 5, 0.1), 0, 0, 0, 0, 0, false});
+  f.vehicles.push_back({si::Vec3(1, 2, 3), 0.5, 0.01, -0.02, 0.3, -0.4, true, "inspect box 1/2 to (3, 4, 5)"});
+  f.vehicles.push_back({si::Vec3(4, 5, 0.1), 0, 0, 0, 0, 0, false, ""});
   f.detections.push_back({7, 0.75f});
   f.links.emplace_back(0, 2);
   f.lidar_points.emplace_back(9.5f, 1.0f, 2.0f);

@@ -89,6 +89,9 @@ Expected<sim::PlannerFactory> MakePlannerFactory(const std::string& strategy, co
   if (row != nullptr && row->needs().depth_camera) {
     return Error{"strategy '" + strategy + "' needs a depth camera: use MakeStrategy"};
   }
+  if (row != nullptr && row->needs().comm) {
+    return Error{"strategy '" + strategy + "' needs its own comm model: use MakeStrategy"};
+  }
   auto setup = MakeStrategy(strategy, config_file);
   if (!setup) return setup.error();
   return std::move(setup->factory);

@@ -48,7 +48,7 @@ Expected<StrategySetup> MakeStrategy(const std::string& strategy,
                                      const std::optional<std::filesystem::path>& config_file);
 
 // The factory alone, for strategies that need nothing of the mission (the others are an error: their
-// planners would run without their sensors).
+// planners would run without their sensors or their comm model).
 Expected<sim::PlannerFactory> MakePlannerFactory(const std::string& strategy,
                                                  const std::optional<std::filesystem::path>& config_file);
 

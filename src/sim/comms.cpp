@@ -40,13 +40,13 @@ bool SegmentTouchesCylinder(const Segment& segment, const VerticalCylinder& body
 
 namespace {
 
-struct Aabb2 {
+struct Bounds {
   Vec3 lo;
   Vec3 hi;
 };
 
-Aabb2 Around(const std::array<Vec3, 6>& a, const std::array<Vec3, 6>& b) {
-  Aabb2 box{a[0], a[0]};
+Bounds Around(const std::array<Vec3, 6>& a, const std::array<Vec3, 6>& b) {
+  Bounds box{a[0], a[0]};
   for (const auto* points : {&a, &b}) {
     for (const Vec3& p : *points) {
       box.lo = box.lo.cwiseMin(p);
@@ -57,7 +57,7 @@ Aabb2 Around(const std::array<Vec3, 6>& a, const std::array<Vec3, 6>& b) {
 }
 
 // True if the cylinder's bounding box meets `box` (closed): only then can it touch a segment inside it.
-bool Reaches(const VerticalCylinder& body, const Aabb2& box) {
+bool Reaches(const VerticalCylinder& body, const Bounds& box) {
   if (body.radius_m <= 0.0) return false;
   const Vec3 half(body.radius_m, body.radius_m, body.half_height_m);
   return ((body.center_m - half).array() <= box.hi.array()).all() &&
@@ -88,7 +88,7 @@ void Topology::Update(const RayCaster& caster, std::span<const CommNode> nodes, 
         const auto pb = AntennaPoints(nodes[j].position_m, nodes[j].antenna_offset_m);
         // Only bodies that reach into the box around both nodes' antenna points can block a segment.
         std::size_t near = 0;
-        const Aabb2 span = Around(pa, pb);
+        const Bounds span = Around(pa, pb);
         for (std::size_t m = 0; m < count_; ++m) {
           if (m != i && m != j && nodes[m].alive && Reaches(nodes[m].body, span)) bodies[near++] = m;
         }

@@ -53,7 +53,7 @@ struct State;
 
 // The faults of the model's schedule at the state's tick (once the mission clock runs): kills take
 // effect here; link cuts and lidar outages are applied where links and scans are made (UpdateTopology,
-// ScanLidars) and only recorded here, when they begin and end.
+// CastLidars) and only recorded here, when they begin and end.
 void ApplyFaults(const Model& model, State& state);
 
 }  // namespace si::sim

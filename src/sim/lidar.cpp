@@ -10,8 +10,8 @@ namespace si::sim {
 Lidar::Lidar(const LidarConfig& config) : config_(config) {
   SI_CHECK(config_.beams >= 1 && config_.azimuth_samples >= 1, "lidar needs at least one beam and one azimuth");
   SI_CHECK(config_.tilt_amplitude_deg > 0.0 && config_.tilt_rate_dps > 0.0, "lidar servo amplitude and rate > 0");
-  // Azimuth-major order (all beams of one azimuth together, as the VLP-16 fires them): neighbouring
-  // rays are close in direction, which the caster's coherent stream API prefers.
+  // Azimuth-major order (all beams of one azimuth together, as the VLP-16 fires them); the rays are
+  // cast in the tiles of CastOrder().
   const int beams = config_.beams;
   beam_directions_S_.reserve(static_cast<std::size_t>(RaysPerScan()));
   for (int a = 0; a < config_.azimuth_samples; ++a) {
@@ -62,8 +62,8 @@ void Lidar::BuildRays(const Mat3& R_world_body, const Vec3& p_world_body, double
 
 void Lidar::Scan(const RayCaster& caster, const Mat3& R_world_body, const Vec3& p_world_body, double time_s,
                  LidarScan& scan) const {
-  // Scratch per thread: a scan's rays and distances are ~0.5 MB, and allocating them anew for every
-  // scan cost a page fault per 4 kB (a third of a mission's wall time went to the kernel).
+  // Scratch per thread (missions cast with the per-vehicle scratch of sim::State instead): allocating
+  // a scan's ~0.5 MB anew for every scan cost a page fault per 4 kB.
   thread_local std::vector<Ray> rays;
   thread_local std::vector<double> distances;
   BuildRays(R_world_body, p_world_body, time_s, rays);

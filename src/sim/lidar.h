@@ -59,7 +59,7 @@ class Lidar {
 
  private:
   LidarConfig config_;
-  std::vector<Vec3> beam_directions_S_;
+  std::vector<Vec3> beam_directions_S_;  // unit vectors in the sensor frame before the servo tilt
   std::vector<std::uint32_t> cast_order_;  // unit vectors in the sensor frame before the servo tilt
 };
 

@@ -20,7 +20,7 @@ struct MissionConfig {
   std::uint64_t seed = 0;
   double time_limit_s = 0.0;  // 0: the scenario's limit
   CommMode comm_mode = CommMode::kLineOfSight;
-  int threads = 0;  // worker threads for sensors; 0: all cores
+  int threads = 0;  // worker threads (sensors, planners, the first part of each tick); 0: all cores
   // The mission clock starts when a UAV is airborne (z > 0.1 m, speed > 0.1 m/s), or after this long.
   double max_wait_for_takeoff_s = 60.0;
   DepthCameraConfig depth_camera;  // off by default; every UAV carries it when enabled

@@ -10,11 +10,13 @@ const char* CommModeName(CommMode mode) { return mode == CommMode::kUnlimited ? 
 
 Expected<std::shared_ptr<const Model>> MakeModel(const Scenario& scenario, const MissionConfig& config,
                                                  std::shared_ptr<const RayCaster> caster) {
-  if (!(config.time_limit_s >= 0.0) || !std::isfinite(config.time_limit_s)) {
-    return Error{"time limit must be a finite number of seconds >= 0"};
+  // Bounded so that every time fits the integer tick clock with room to spare (10^7 s: 116 days).
+  constexpr double kMaxSeconds = 1e7;
+  if (!(config.time_limit_s >= 0.0 && config.time_limit_s <= kMaxSeconds)) {
+    return Error{"time limit must be a number of seconds in [0, 1e7]"};
   }
-  if (!(config.max_wait_for_takeoff_s >= 0.0) || !std::isfinite(config.max_wait_for_takeoff_s)) {
-    return Error{"the wait for take-off must be a finite number of seconds >= 0"};
+  if (!(config.max_wait_for_takeoff_s >= 0.0 && config.max_wait_for_takeoff_s <= kMaxSeconds)) {
+    return Error{"the wait for take-off must be a number of seconds in [0, 1e7]"};
   }
   if (config.depth_camera.enabled && !ValidDepthCamera(config.depth_camera)) {
     return Error{"depth camera: sizes must be 1..4096 px, FOVs in (0, 180) deg, range and rate > 0"};
@@ -26,8 +28,8 @@ Expected<std::shared_ptr<const Model>> MakeModel(const Scenario& scenario, const
     for (const auto& v : spawns) nodes.push_back(v.name);
     if (auto s = ValidateFaults(config.faults, nodes); !s) return Error{"faults: " + s.error().message};
   }
-  if (caster != nullptr && (caster->mesh().triangles.size() != scenario.mesh().triangles.size() ||
-                            caster->mesh().vertices_m.size() != scenario.mesh().vertices_m.size())) {
+  if (caster != nullptr && (caster->mesh().triangles != scenario.mesh().triangles ||
+                            caster->mesh().vertices_m != scenario.mesh().vertices_m)) {
     return Error{"the ray caster given for scenario '" + scenario.name() + "' was built over another mesh"};
   }
 

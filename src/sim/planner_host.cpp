@@ -46,10 +46,19 @@ Inputs PlannerHost::Decide(State& state) {
   due_.clear();
   for (std::size_t n = 0; n < nodes_.size(); ++n) {
     Node& node = nodes_[n];
+    if (node.next_tick == std::numeric_limits<Tick>::max()) {
+      // Stopped for good (its planner threw): nobody will read what still reaches it.
+      state.mailboxes[n] = NodeMailbox{};
+      continue;
+    }
     if (state.tick < node.next_tick) continue;
     node.next_tick += node.period_ticks;
     const VehicleSimState* vehicle = n == 0 ? nullptr : &state.vehicles[n - 1];
-    if (vehicle != nullptr && (!vehicle->alive || !vehicle->result.planner_error.empty())) continue;
+    if (vehicle != nullptr && (!vehicle->alive || !vehicle->result.planner_error.empty())) {
+      node.next_tick = std::numeric_limits<Tick>::max();  // never ticked again
+      state.mailboxes[n] = NodeMailbox{};
+      continue;
+    }
     due_.push_back(n);
   }
   Inputs inputs;
@@ -96,6 +105,7 @@ Observation PlannerHost::Observe(State& state, std::size_t n) const {
   obs.roster = &model_.roster;
   obs.seed = NodeSeed(model_.config.seed, n);
   if (n > 0) {
+    obs.alive = state.vehicles[n - 1].alive;
     obs.state = state.vehicles[n - 1].body;
     obs.gimbal = state.vehicles[n - 1].gimbal;
   } else {

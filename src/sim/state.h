@@ -2,7 +2,8 @@
 // sim::State: everything of a mission that changes as it runs — each vehicle's body, controller,
 // gimbal, last commands and counters; what each node will find at its next planner tick; the comm
 // graph; the score records; the events so far. A plain copyable value: a test can fork a state and
-// step both copies. Only Step (sim/step.h) and the functions it calls change it.
+// step both copies. Step (sim/step.h) and the functions it calls change it; the planner host only
+// empties the mailboxes it hands to the planners (and adds to the profile).
 
 #include <optional>
 #include <vector>

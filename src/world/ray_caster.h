@@ -60,8 +60,8 @@ class RayCaster {
   // True if the segment, shortened by `end_margin_m` at its `to` end, hits the mesh (any hit).
   [[nodiscard]] bool Occluded(const Segment& segment, double end_margin_m = 0.0) const;
 
-  // Batched versions: out[i] answers in[i]. Single thread (the calling one). They use Embree's
-  // coherent stream API (about twice the speed of single calls on lidar scans). Hit/miss and distance
+  // Batched versions: out[i] answers in[i]. Single thread (the calling one). FirstHits and Occluded
+  // use Embree's coherent stream API (about twice the speed of single calls on lidar scans). Hit/miss and distance
   // always agree with the single calls; where a ray passes exactly through an edge shared by two
   // triangles, which of them is reported may differ. Results are deterministic for the same input.
   void FirstHits(std::span<const Ray> rays, std::span<RayHit> hits) const;
