@@ -1,5 +1,7 @@
 #include "planners/hover.h"
 
+#include <memory>
+
 namespace si::planners {
 
 sim::PlannerOutput HoverPlanner::Tick(const sim::Observation& observation) {
@@ -16,6 +18,13 @@ sim::PlannerOutput HoverPlanner::Tick(const sim::Observation& observation) {
   out.gimbal = sim::GimbalCommand{};
   out.status = "hover above the spawn";
   return out;
+}
+
+Expected<sim::PlannerFactory> MakeHoverFactory(const std::optional<std::filesystem::path>&) {
+  return sim::PlannerFactory([](const sim::RosterEntry& node) -> Expected<std::unique_ptr<sim::Planner>> {
+    if (node.role == sim::NodeRole::kGcs) return std::unique_ptr<sim::Planner>(std::make_unique<IdlePlanner>());
+    return std::unique_ptr<sim::Planner>(std::make_unique<HoverPlanner>());
+  });
 }
 
 }  // namespace si::planners

@@ -2,6 +2,11 @@
 // `hover`: every UAV climbs straight up to a fixed height above its spawn and holds there, camera level.
 // The GCS does nothing. The simplest planner that flies, for tests of the simulator.
 
+#include <filesystem>
+#include <optional>
+
+#include "core/error.h"
+#include "sim/mission.h"
 #include "sim/planner.h"
 
 namespace si::planners {
@@ -23,5 +28,9 @@ class HoverPlanner final : public sim::Planner {
 };
 
 using sim::IdlePlanner;
+
+// The `hover` strategy: every vehicle hovers, the GCS idles. It takes no config file (the table refuses
+// one before this is called).
+Expected<sim::PlannerFactory> MakeHoverFactory(const std::optional<std::filesystem::path>& config_file);
 
 }  // namespace si::planners

@@ -17,17 +17,10 @@ using ConfigFile = std::optional<std::filesystem::path>;
 
 StrategyNeeds Nothing() { return {}; }
 
-Expected<sim::PlannerFactory> MakeHover(const ConfigFile&) {
-  return sim::PlannerFactory([](const sim::RosterEntry& node) -> Expected<std::unique_ptr<sim::Planner>> {
-    if (node.role == sim::NodeRole::kGcs) return std::unique_ptr<sim::Planner>(std::make_unique<IdlePlanner>());
-    return std::unique_ptr<sim::Planner>(std::make_unique<HoverPlanner>());
-  });
-}
-
 const std::array<StrategyRow, 7> kStrategies = {{
     {"waypoints", "fly each vehicle through a list of waypoints (none: hold at the spawn)", "the waypoint list",
      Nothing, MakeWaypointsFactory},
-    {"hover", "take off and hold 3 m above the spawn", nullptr, Nothing, MakeHover},
+    {"hover", "take off and hold 3 m above the spawn", nullptr, Nothing, MakeHoverFactory},
     {"caric", "the paper's cooperative inspection strategy, this project's defaults", "a caric strategy config",
      Nothing, [](const ConfigFile& f) { return strategy::MakeCaricFactory(strategy::CaricConfig{}, f); }},
     {"caric-reference", "the paper's strategy with the values of the authors' reference code",
@@ -86,10 +79,11 @@ Expected<StrategySetup> MakeStrategy(const std::string& strategy, const ConfigFi
 
 Expected<sim::PlannerFactory> MakePlannerFactory(const std::string& strategy, const ConfigFile& config_file) {
   const StrategyRow* row = FindStrategy(strategy);
-  if (row != nullptr && row->needs().depth_camera) {
+  const StrategyNeeds needs = row != nullptr ? row->needs() : StrategyNeeds{};
+  if (needs.depth_camera) {
     return Error{"strategy '" + strategy + "' needs a depth camera: use MakeStrategy"};
   }
-  if (row != nullptr && row->needs().comm) {
+  if (needs.comm) {
     return Error{"strategy '" + strategy + "' needs its own comm model: use MakeStrategy"};
   }
   auto setup = MakeStrategy(strategy, config_file);
