@@ -42,6 +42,7 @@ ScanInsertStats MapSet::InsertScan(std::span<const Vec3> points_W, const Vec3& o
     }
     bool inside_any = false;
     const auto insert = [&](std::uint16_t id, VoxelMap& m) {
+      if (!m.InWorldBounds(p)) return;  // the cheap test first: most points miss most submaps
       std::array<VoxelIndex, 8> hits;
       const int n = m.HitVoxels(p, hits);
       if (n > 0) inside_any = true;
@@ -64,14 +65,9 @@ std::size_t MapSet::CarveScan(std::span<const Vec3> points_W, const Vec3& origin
                               std::vector<MapVoxel>* newly_seen) {
   VoxelMap& m = map(map_id);
   std::vector<VoxelIndex> seen;
-  VoxelIndex previous{-1, -1, -1};
-  for (const Vec3& p : points_W) {
-    const VoxelIndex v = m.IndexOf(p);
-    if (v == previous) continue;
-    previous = v;
-    m.CarveRay(origin_W, p, &seen);
-  }
+  m.CarveScan(origin_W, points_W, &seen);
   if (newly_seen != nullptr) {
+    newly_seen->reserve(newly_seen->size() + seen.size());
     for (const VoxelIndex& v : seen) newly_seen->push_back({map_id, v, VoxelEvent::kSeenFree});
   }
   return seen.size();

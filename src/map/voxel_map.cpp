@@ -82,9 +82,26 @@ VoxelMap::VoxelMap(const VoxelMapConfig& config, const GridFrame& frame)
   SI_CHECK(config.Validate().ok(), "invalid VoxelMapConfig");
   SI_CHECK(ValidDims(frame.dims_voxels), "grid dims must be in [1, kMaxVoxelsPerAxis]");
   SI_CHECK(IsRotation(frame.R_world_map, 1e-4), "R_world_map must be a rotation");  // OrientedBox::Validate's tolerance
+  world_bounds_ = ComputeWorldBounds();
   flags_.assign(
       static_cast<std::size_t>(dims().x) * static_cast<std::size_t>(dims().y) * static_cast<std::size_t>(dims().z), 0);
   MarkGround();
+}
+
+Aabb VoxelMap::ComputeWorldBounds() const {
+  // The eight grid corners bound the grid; the padding covers the rounding of VoxelCoordinate, so that
+  // a point this box leaves out is outside the map for Locate and HitVoxels too.
+  Aabb b;
+  const Vec3 extent_M(dims().x * voxel_size_m(), dims().y * voxel_size_m(), dims().z * voxel_size_m());
+  for (int corner = 0; corner < 8; ++corner) {
+    const Vec3 c_M((corner & 1) != 0 ? extent_M.x() : 0.0, (corner & 2) != 0 ? extent_M.y() : 0.0,
+                   (corner & 4) != 0 ? extent_M.z() : 0.0);
+    b.Extend(ToWorld(c_M));
+  }
+  const double pad_m = 1e-6 * (1.0 + extent_M.norm() + frame_.p_world_map_m.cwiseAbs().maxCoeff());
+  b.min_m -= Vec3::Constant(pad_m);
+  b.max_m += Vec3::Constant(pad_m);
+  return b;
 }
 
 VoxelMap VoxelMap::Global(const VoxelMapConfig& config) { return VoxelMap(config, GlobalGridFrame(config)); }
@@ -104,10 +121,8 @@ std::uint8_t VoxelMap::Flags(const VoxelIndex& v) const {
   return flags_[Linear(v)];
 }
 
-bool VoxelMap::MarkOccupied(const VoxelIndex& v) {
-  SI_CHECK(Contains(v), "voxel index outside the map");
-  std::uint8_t& flags = flags_[Linear(v)];
-  if ((flags & kOccupied) != 0) return false;
+void VoxelMap::MarkFreeVoxelOccupied(const VoxelIndex& v, std::size_t i) {
+  std::uint8_t& flags = flags_[i];
   flags = static_cast<std::uint8_t>((flags | kOccupied) & ~kInteresting);
   for (const VoxelIndex& offset : FaceNeighbours()) {
     const VoxelIndex n = v + offset;
@@ -115,7 +130,6 @@ bool VoxelMap::MarkOccupied(const VoxelIndex& v) {
     std::uint8_t& neighbour = flags_[Linear(n)];
     if ((neighbour & (kOccupied | kVisited)) == 0) neighbour |= kInteresting;
   }
-  return true;
 }
 
 void VoxelMap::MarkVisited(const VoxelIndex& v) {
@@ -132,12 +146,37 @@ bool VoxelMap::MarkSeen(const VoxelIndex& v) {
   return true;
 }
 
+std::array<double, 3> VoxelMap::VoxelCoordinates(const Vec3& p_W) const {
+  return {VoxelCoordinate(p_W, 0), VoxelCoordinate(p_W, 1), VoxelCoordinate(p_W, 2)};
+}
+
 int VoxelMap::CarveRay(const Vec3& origin_W, const Vec3& point_W, std::vector<VoxelIndex>* newly_seen) {
+  return CarveSegment(VoxelCoordinates(origin_W), VoxelCoordinates(point_W), newly_seen);
+}
+
+int VoxelMap::CarveScan(const Vec3& origin_W, std::span<const Vec3> points_W, std::vector<VoxelIndex>* newly_seen) {
+  const std::array<double, 3> a = VoxelCoordinates(origin_W);
+  int marked = 0;
+  VoxelIndex previous{-1, -1, -1};
+  for (const Vec3& p : points_W) {
+    const std::array<double, 3> b = VoxelCoordinates(p);
+    const VoxelIndex v{FloorToIndex(b[0]), FloorToIndex(b[1]), FloorToIndex(b[2])};  // IndexOf(p)
+    if (v == previous) continue;
+    previous = v;
+    // A segment whose bounding box misses the grid's crosses no voxel (the cheap test first).
+    if ((origin_W.cwiseMax(p).array() < world_bounds_.min_m.array()).any() ||
+        (origin_W.cwiseMin(p).array() > world_bounds_.max_m.array()).any()) {
+      continue;
+    }
+    marked += CarveSegment(a, b, newly_seen);
+  }
+  return marked;
+}
+
+int VoxelMap::CarveSegment(const std::array<double, 3>& a, const std::array<double, 3>& b,
+                           std::vector<VoxelIndex>* newly_seen) {
   // Amanatides & Woo's traversal in voxel coordinates, on the part of the segment inside the grid
   // [0, dims] (slab clipping).
-  const std::array<double, 3> a{VoxelCoordinate(origin_W, 0), VoxelCoordinate(origin_W, 1),
-                                VoxelCoordinate(origin_W, 2)};
-  const std::array<double, 3> b{VoxelCoordinate(point_W, 0), VoxelCoordinate(point_W, 1), VoxelCoordinate(point_W, 2)};
   const std::array<int, 3> dim{dims().x, dims().y, dims().z};
   std::array<double, 3> d{};
   double t_enter = 0.0;
@@ -178,21 +217,34 @@ int VoxelMap::CarveRay(const Vec3& origin_W, const Vec3& point_W, std::vector<Vo
       t_delta[i] = std::numeric_limits<double>::infinity();
     }
   }
+  // The walk keeps the voxel's position in flags_ beside its index: one step along an axis moves it by
+  // that axis's stride.
+  const std::array<std::ptrdiff_t, 3> stride{1, static_cast<std::ptrdiff_t>(dim[0]),
+                                             static_cast<std::ptrdiff_t>(dim[0]) * dim[1]};
+  std::ptrdiff_t linear = static_cast<std::ptrdiff_t>(Linear({v[0], v[1], v[2]}));
+  std::uint8_t* const flags = flags_.data();
   int marked = 0;
   // A segment crosses at most one voxel per step and dims x + y + z voxels in all inside the grid; the
   // bound only guards against rounding.
   const int max_steps = dim[0] + dim[1] + dim[2] + 3;
+  // The walk stays inside the grid, so it can only meet the hit voxel if that is inside too.
+  const bool hit_inside = hit[0] >= 0 && hit[1] >= 0 && hit[2] >= 0 && hit[0] < dim[0] && hit[1] < dim[1] &&
+                          hit[2] < dim[2];
+  const std::ptrdiff_t hit_linear =
+      hit_inside ? static_cast<std::ptrdiff_t>(Linear({hit[0], hit[1], hit[2]})) : std::ptrdiff_t{-1};
   for (int n = 0; n < max_steps; ++n) {
-    if (v == hit) break;
-    const VoxelIndex idx{v[0], v[1], v[2]};
-    if (MarkSeen(idx)) {
+    if (linear == hit_linear) break;
+    std::uint8_t& f = flags[linear];
+    if ((f & kSeen) == 0) {
+      f |= kSeen;
       ++marked;
-      if (newly_seen != nullptr) newly_seen->push_back(idx);
+      if (newly_seen != nullptr) newly_seen->push_back({v[0], v[1], v[2]});
     }
     const std::size_t axis = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
     if (t_max[axis] >= t_leave) break;
     v[axis] += step[axis];
     if (v[axis] < 0 || v[axis] >= dim[axis]) break;
+    linear += step[axis] * stride[axis];
     t_max[axis] += t_delta[axis];
   }
   return marked;

@@ -15,9 +15,11 @@
 #include <span>
 #include <vector>
 
+#include "core/check.h"
 #include "core/error.h"
 #include "core/math.h"
 #include "map/voxel_index.h"
+#include "world/mesh.h"
 
 namespace si::map {
 
@@ -95,6 +97,12 @@ class VoxelMap {
   [[nodiscard]] bool Contains(const VoxelIndex& v) const {
     return v.x >= 0 && v.y >= 0 && v.z >= 0 && v.x < dims().x && v.y < dims().y && v.z < dims().z;
   }
+  // A world-axis-aligned box around the grid (padded for rounding): a point outside it is outside the
+  // map (Locate and HitVoxels find nothing); a point inside may still be outside a rotated grid.
+  [[nodiscard]] const Aabb& world_bounds() const { return world_bounds_; }
+  [[nodiscard]] bool InWorldBounds(const Vec3& p_W) const {
+    return (p_W.array() >= world_bounds_.min_m.array()).all() && (p_W.array() <= world_bounds_.max_m.array()).all();
+  }
   // The voxel containing p; it may lie outside the map (check with Contains). Far or non-finite points
   // give an index clamped to ±2^30, still outside.
   [[nodiscard]] VoxelIndex IndexOf(const Vec3& p_W) const;
@@ -128,7 +136,13 @@ class VoxelMap {
   // neighbours inside the map that is free and not visited interesting. Returns true if v was free; an
   // already occupied voxel (ground included) changes nothing, so the result does not depend on the
   // order in which voxels become occupied.
-  bool MarkOccupied(const VoxelIndex& v);
+  bool MarkOccupied(const VoxelIndex& v) {
+    SI_CHECK(Contains(v), "voxel index outside the map");
+    const std::size_t i = Linear(v);
+    if ((flags_[i] & kOccupied) != 0) return false;  // the common case of a scan: inline
+    MarkFreeVoxelOccupied(v, i);
+    return true;
+  }
   // A vehicle entered v: visited, no longer interesting.
   void MarkVisited(const VoxelIndex& v);
   // v was observed free (a ray crossed it, or a vehicle is in it). Returns true if it was not seen
@@ -140,6 +154,9 @@ class VoxelMap {
   // outside the map is ignored. Newly seen voxels are appended to `newly_seen` (may be null) in order
   // from the origin; returns how many there were.
   int CarveRay(const Vec3& origin_W, const Vec3& point_W, std::vector<VoxelIndex>* newly_seen);
+  // CarveRay from one origin to each point in turn, skipping a point in the same voxel as the previous
+  // one (which can only leave a voxel unseen, never mark one wrongly). Returns how many were newly seen.
+  int CarveScan(const Vec3& origin_W, std::span<const Vec3> points_W, std::vector<VoxelIndex>* newly_seen);
 
   // Inserts one lidar point (no drone filter). Returns true if it fell inside the map; appends its
   // voxel to `newly_occupied` (may be null) if that voxel went from free to occupied.
@@ -175,6 +192,12 @@ class VoxelMap {
             R_map_world_(axis, 2) * (p_W.z() - o.z())) *
            inverse_voxel_size_per_m_;
   }
+  [[nodiscard]] std::array<double, 3> VoxelCoordinates(const Vec3& p_W) const;
+  // CarveRay between two points given in voxel coordinates.
+  int CarveSegment(const std::array<double, 3>& a, const std::array<double, 3>& b, std::vector<VoxelIndex>* newly_seen);
+  [[nodiscard]] Aabb ComputeWorldBounds() const;
+  // MarkOccupied's rule for a free voxel v at flags_[i].
+  void MarkFreeVoxelOccupied(const VoxelIndex& v, std::size_t i);
   [[nodiscard]] std::uint8_t Flags(const VoxelIndex& v) const;
   [[nodiscard]] std::vector<VoxelIndex> VoxelsWith(std::uint8_t flag) const;
   void MarkGround();
@@ -183,6 +206,7 @@ class VoxelMap {
   GridFrame frame_;
   Mat3 R_map_world_;                 // R_world_map transposed
   double inverse_voxel_size_per_m_;  // 1 / voxel_size_m
+  Aabb world_bounds_;
   std::vector<std::uint8_t> flags_;  // one byte of kOccupied | kInteresting | kVisited | kSeen per voxel, x fastest
 };
 

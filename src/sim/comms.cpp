@@ -71,65 +71,78 @@ void Topology::Update(const RayCaster& caster, std::span<const CommNode> nodes, 
     count_ = nodes.size();
     links_.assign(count_ * count_, 0);
     hints_.assign(count_ * count_, 0);
+    pairs_.clear();
+    for (std::size_t i = 0; i < count_; ++i) {
+      for (std::size_t j = i + 1; j < count_; ++j) pairs_.emplace_back(i, j);
+    }
+    pair_rays_.assign(pairs_.size(), 0);
+  }
+  // One thread: a parallel loop over the pairs of a 2E3P fleet (15) at 50 Hz made the whole mission
+  // 20% slower on two cores (waking the other worker costs more than the pairs).
+  std::vector<std::size_t> bodies(count_);
+  for (std::size_t p = 0; p < pairs_.size(); ++p) {
+    pair_rays_[p] = UpdatePair(caster, nodes, unlimited, pairs_[p].first, pairs_[p].second, bodies);
   }
   last_rays_ = 0;
+  for (const std::size_t rays : pair_rays_) last_rays_ += rays;
+}
+
+std::size_t Topology::UpdatePair(const RayCaster& caster, std::span<const CommNode> nodes, bool unlimited,
+                                 std::size_t i, std::size_t j, std::vector<std::size_t>& bodies) {
   std::array<Segment, kSegmentsPerPair> candidates;
   std::array<std::uint8_t, kSegmentsPerPair> index;
   std::array<std::uint8_t, kSegmentsPerPair> occluded;
-  std::vector<std::size_t> bodies(count_);
-  for (std::size_t i = 0; i < count_; ++i) {
-    for (std::size_t j = i + 1; j < count_; ++j) {
-      const std::size_t pair = i * count_ + j;
-      const bool was_linked = links_[pair] != 0;
-      bool linked = false;
-      if (nodes[i].alive && nodes[j].alive) {
-        linked = unlimited;
-        const auto pa = AntennaPoints(nodes[i].position_m, nodes[i].antenna_offset_m);
-        const auto pb = AntennaPoints(nodes[j].position_m, nodes[j].antenna_offset_m);
-        // Only bodies that reach into the box around both nodes' antenna points can block a segment.
-        std::size_t near = 0;
-        const Bounds span = Around(pa, pb);
-        for (std::size_t m = 0; m < count_; ++m) {
-          if (m != i && m != j && nodes[m].alive && Reaches(nodes[m].body, span)) bodies[near++] = m;
+  std::size_t rays = 0;
+  const std::size_t pair = i * count_ + j;
+  const bool was_linked = links_[pair] != 0;
+  bool linked = false;
+  if (nodes[i].alive && nodes[j].alive) {
+    linked = unlimited;
+    const auto pa = AntennaPoints(nodes[i].position_m, nodes[i].antenna_offset_m);
+    const auto pb = AntennaPoints(nodes[j].position_m, nodes[j].antenna_offset_m);
+    // Only bodies that reach into the box around both nodes' antenna points can block a segment.
+    std::size_t near = 0;
+    const Bounds span = Around(pa, pb);
+    for (std::size_t m = 0; m < count_; ++m) {
+      if (m != i && m != j && nodes[m].alive && Reaches(nodes[m].body, span)) bodies[near++] = m;
+    }
+    // The segments not blocked by those bodies, the last clear one first: a link that held at the
+    // last update usually holds through the same segment, at the cost of one ray.
+    std::size_t n = 0;
+    for (std::size_t s = 0; s < kSegmentsPerPair && !linked; ++s) {
+      const std::uint8_t k = static_cast<std::uint8_t>((hints_[pair] + s) % kSegmentsPerPair);
+      const Segment segment{pa[k / 6], pb[k % 6]};
+      bool blocked = false;
+      for (std::size_t b = 0; b < near && !blocked; ++b) blocked = SegmentTouchesCylinder(segment, nodes[bodies[b]].body);
+      if (blocked) continue;
+      candidates[n] = segment;
+      index[n++] = k;
+    }
+    if (!linked && n > 0) {
+      if (was_linked) {
+        // One ray at a time, stopping at the first clear one.
+        for (std::size_t c = 0; c < n && !linked; ++c) {
+          ++rays;
+          if (!caster.Occluded(candidates[c])) {
+            linked = true;
+            hints_[pair] = index[c];
+          }
         }
-        // The segments not blocked by those bodies, the last clear one first: a link that held at the
-        // last update usually holds through the same segment, at the cost of one ray.
-        std::size_t n = 0;
-        for (std::size_t s = 0; s < kSegmentsPerPair && !linked; ++s) {
-          const std::uint8_t k = static_cast<std::uint8_t>((hints_[pair] + s) % kSegmentsPerPair);
-          const Segment segment{pa[k / 6], pb[k % 6]};
-          bool blocked = false;
-          for (std::size_t b = 0; b < near && !blocked; ++b) blocked = SegmentTouchesCylinder(segment, nodes[bodies[b]].body);
-          if (blocked) continue;
-          candidates[n] = segment;
-          index[n++] = k;
-        }
-        if (!linked && n > 0) {
-          if (was_linked) {
-            // One ray at a time, stopping at the first clear one.
-            for (std::size_t c = 0; c < n && !linked; ++c) {
-              ++last_rays_;
-              if (!caster.Occluded(candidates[c])) {
-                linked = true;
-                hints_[pair] = index[c];
-              }
-            }
-          } else {
-            // Probably still blocked: every segment is needed to show it, cast as one coherent batch.
-            last_rays_ += n;
-            caster.Occluded(std::span<const Segment>(candidates.data(), n), std::span<std::uint8_t>(occluded.data(), n));
-            for (std::size_t c = 0; c < n && !linked; ++c) {
-              if (occluded[c] == 0) {
-                linked = true;
-                hints_[pair] = index[c];
-              }
-            }
+      } else {
+        // Probably still blocked: every segment is needed to show it, cast as one coherent batch.
+        rays += n;
+        caster.Occluded(std::span<const Segment>(candidates.data(), n), std::span<std::uint8_t>(occluded.data(), n));
+        for (std::size_t c = 0; c < n && !linked; ++c) {
+          if (occluded[c] == 0) {
+            linked = true;
+            hints_[pair] = index[c];
           }
         }
       }
-      links_[pair] = links_[j * count_ + i] = linked ? 1 : 0;
     }
   }
+  links_[pair] = links_[j * count_ + i] = linked ? 1 : 0;
+  return rays;
 }
 
 std::vector<std::pair<std::uint16_t, std::uint16_t>> Topology::Pairs() const {

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "world/ray_caster.h"
@@ -41,10 +42,15 @@ class Topology {
 
  private:
   static constexpr std::size_t kSegmentsPerPair = 36;
+  // Pair (i, j), i < j; returns the rays cast. `bodies`: scratch of size() entries.
+  std::size_t UpdatePair(const RayCaster& caster, std::span<const CommNode> nodes, bool unlimited, std::size_t i,
+                         std::size_t j, std::vector<std::size_t>& bodies);
   std::size_t count_ = 0;
   std::vector<std::uint8_t> links_;
   std::vector<std::uint8_t> hints_;  // per pair: the segment (6 u + v) that was clear last time
   std::size_t last_rays_ = 0;
+  std::vector<std::pair<std::size_t, std::size_t>> pairs_;  // every (i, j), i < j, in order
+  std::vector<std::size_t> pair_rays_;                      // rays of each pair at the last update
 };
 
 }  // namespace si::sim

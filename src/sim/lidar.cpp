@@ -32,6 +32,12 @@ Lidar::Lidar(const LidarConfig& config) : config_(config) {
       }
     }
   }
+  cast_position_.resize(cast_order_.size());
+  cast_directions_S_.reserve(cast_order_.size());
+  for (std::size_t k = 0; k < cast_order_.size(); ++k) {
+    cast_position_[cast_order_[k]] = static_cast<std::uint32_t>(k);
+    cast_directions_S_.push_back(beam_directions_S_[cast_order_[k]]);
+  }
 }
 
 double Lidar::TiltAt(double time_s) const {
@@ -48,16 +54,29 @@ double Lidar::TiltAt(double time_s) const {
   return DegToRad(tilt_deg);
 }
 
-void Lidar::BuildRays(const Mat3& R_world_body, const Vec3& p_world_body, double time_s, std::vector<Ray>& rays) const {
-  // The servo turns the sensor about the body x axis; the sensor sits at mount_B in the body frame.
-  const Mat3 R_world_sensor = R_world_body * Eigen::AngleAxisd(TiltAt(time_s), Vec3::UnitX()).toRotationMatrix();
-  const Vec3 origin_W = p_world_body + R_world_body * config_.mount_B_m;
-  rays.resize(beam_directions_S_.size());
+namespace {
+
+// The rays of `directions_S` from a body pose: the servo turns the sensor about the body x axis; the
+// sensor sits at mount_B in the body frame.
+void RaysFrom(const std::vector<Vec3>& directions_S, double tilt_rad, const LidarConfig& config,
+              const Mat3& R_world_body, const Vec3& p_world_body, std::vector<Ray>& rays) {
+  const Mat3 R_world_sensor = R_world_body * Eigen::AngleAxisd(tilt_rad, Vec3::UnitX()).toRotationMatrix();
+  const Vec3 origin_W = p_world_body + R_world_body * config.mount_B_m;
+  rays.resize(directions_S.size());
   for (std::size_t i = 0; i < rays.size(); ++i) {
-    rays[i] = {.origin_m = origin_W,
-               .direction = R_world_sensor * beam_directions_S_[i],
-               .max_distance_m = config_.max_range_m};
+    rays[i] = {.origin_m = origin_W, .direction = R_world_sensor * directions_S[i], .max_distance_m = config.max_range_m};
   }
+}
+
+}  // namespace
+
+void Lidar::BuildRays(const Mat3& R_world_body, const Vec3& p_world_body, double time_s, std::vector<Ray>& rays) const {
+  RaysFrom(beam_directions_S_, TiltAt(time_s), config_, R_world_body, p_world_body, rays);
+}
+
+void Lidar::BuildCastRays(const Mat3& R_world_body, const Vec3& p_world_body, double time_s,
+                          std::vector<Ray>& rays) const {
+  RaysFrom(cast_directions_S_, TiltAt(time_s), config_, R_world_body, p_world_body, rays);
 }
 
 void Lidar::Scan(const RayCaster& caster, const Mat3& R_world_body, const Vec3& p_world_body, double time_s,
@@ -66,23 +85,24 @@ void Lidar::Scan(const RayCaster& caster, const Mat3& R_world_body, const Vec3& 
   // a scan's ~0.5 MB anew for every scan cost a page fault per 4 kB.
   thread_local std::vector<Ray> rays;
   thread_local std::vector<double> distances;
-  BuildRays(R_world_body, p_world_body, time_s, rays);
+  BuildCastRays(R_world_body, p_world_body, time_s, rays);
   distances.resize(rays.size());
   caster.HitDistances(rays, distances);
-  Assemble(rays, distances, R_world_body, p_world_body, time_s, scan);
+  AssembleCast(rays, distances, R_world_body, p_world_body, time_s, scan);
 }
 
-void Lidar::Assemble(std::span<const Ray> rays, std::span<const double> distances, const Mat3& R_world_body,
-                     const Vec3& p_world_body, double time_s, LidarScan& scan) const {
-  SI_CHECK(rays.size() == distances.size(), "one distance per ray");
+void Lidar::AssembleCast(std::span<const Ray> cast_rays, std::span<const double> cast_distances_m,
+                         const Mat3& R_world_body, const Vec3& p_world_body, double time_s, LidarScan& scan) const {
+  SI_CHECK(cast_rays.size() == cast_position_.size() && cast_distances_m.size() == cast_position_.size(),
+           "one ray and one distance per beam, in cast order");
   scan.time_s = time_s;
   scan.origin_W_m = p_world_body + R_world_body * config_.mount_B_m;
   scan.points_W_m.clear();
   const auto kept = [&](double d) { return d > config_.min_range_m && d < config_.max_range_m; };
-  scan.points_W_m.reserve(static_cast<std::size_t>(std::count_if(distances.begin(), distances.end(), kept)));
-  for (std::size_t i = 0; i < rays.size(); ++i) {
-    // The directions are unit vectors (rotated unit beams), so the distance is along them directly.
-    if (kept(distances[i])) scan.points_W_m.push_back(rays[i].origin_m + distances[i] * rays[i].direction);
+  scan.points_W_m.reserve(static_cast<std::size_t>(std::count_if(cast_distances_m.begin(), cast_distances_m.end(), kept)));
+  for (const std::uint32_t k : cast_position_) {
+    const double d = cast_distances_m[k];
+    if (kept(d)) scan.points_W_m.push_back(cast_rays[k].origin_m + d * cast_rays[k].direction);
   }
 }
 

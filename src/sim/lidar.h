@@ -40,14 +40,18 @@ class Lidar {
   // The beam rays of one scan from a body pose (R_world_body, p_world_body) at time t.
   void BuildRays(const Mat3& R_world_body, const Vec3& p_world_body, double time_s, std::vector<Ray>& rays) const;
 
+  // The same rays in CastOrder(): ray k is BuildRays' ray CastOrder()[k], bit for bit.
+  void BuildCastRays(const Mat3& R_world_body, const Vec3& p_world_body, double time_s, std::vector<Ray>& rays) const;
+
   // Casts one scan (single thread) and keeps returns in (min_range, max_range).
   void Scan(const RayCaster& caster, const Mat3& R_world_body, const Vec3& p_world_body, double time_s,
             LidarScan& scan) const;
 
-  // The scan of `rays` (BuildRays) whose nearest hits are at `distances_m` (+inf: none), as Scan makes
-  // it: for callers that cast the rays themselves (in parallel pieces).
-  void Assemble(std::span<const Ray> rays, std::span<const double> distances_m, const Mat3& R_world_body,
-                const Vec3& p_world_body, double time_s, LidarScan& scan) const;
+  // The scan of `cast_rays` (BuildCastRays) whose nearest hits are at `cast_distances_m` (+inf: none),
+  // as Scan makes it, points in BuildRays' order: for callers that cast the rays themselves (in
+  // parallel pieces).
+  void AssembleCast(std::span<const Ray> cast_rays, std::span<const double> cast_distances_m, const Mat3& R_world_body,
+                    const Vec3& p_world_body, double time_s, LidarScan& scan) const;
 
   // The order in which a scan's rays are best cast: tiles of 4 azimuths x 4 beams, so that each
   // 16-ray packet is a tight bundle (azimuth-major order would fan a packet over the 30 deg of
@@ -60,7 +64,9 @@ class Lidar {
  private:
   LidarConfig config_;
   std::vector<Vec3> beam_directions_S_;  // unit vectors in the sensor frame before the servo tilt
-  std::vector<std::uint32_t> cast_order_;  // unit vectors in the sensor frame before the servo tilt
+  std::vector<Vec3> cast_directions_S_;  // the same in cast order
+  std::vector<std::uint32_t> cast_order_;     // cast position -> index in BuildRays' order
+  std::vector<std::uint32_t> cast_position_;  // the inverse: index in BuildRays' order -> cast position
 };
 
 }  // namespace si::sim

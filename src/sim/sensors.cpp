@@ -32,11 +32,8 @@ void CastLidars(const Model& model, State& state) {
   // explorers; the pieces write disjoint ranges.
   for (const std::size_t i : state.scanned) {
     VehicleSimState& v = state.vehicles[i];
-    model.lidar.BuildRays(v.body.R_world_body(), v.body.position_m, t, v.lidar_rays);
-    const std::vector<std::uint32_t>& order = model.lidar.CastOrder();
-    v.lidar_cast_rays.resize(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) v.lidar_cast_rays[k] = v.lidar_rays[order[k]];
-    v.lidar_cast_distances_m.resize(order.size());
+    model.lidar.BuildCastRays(v.body.R_world_body(), v.body.position_m, t, v.lidar_cast_rays);
+    v.lidar_cast_distances_m.resize(v.lidar_cast_rays.size());
     v.lidar_pose = v.body;
   }
   const std::size_t rays = static_cast<std::size_t>(model.lidar.RaysPerScan());
@@ -53,14 +50,11 @@ void CastLidars(const Model& model, State& state) {
 
 void DeliverLidarScans(const Model& model, State& state) {
   const double t = TicksToSeconds(state.tick);
-  const std::vector<std::uint32_t>& order = model.lidar.CastOrder();
   for (const std::size_t i : state.scanned) {
-    VehicleSimState& v = state.vehicles[i];
-    v.lidar_distances_m.resize(order.size());
-    for (std::size_t k = 0; k < order.size(); ++k) v.lidar_distances_m[order[k]] = v.lidar_cast_distances_m[k];
+    const VehicleSimState& v = state.vehicles[i];
     LidarScan& scan = state.mailboxes[i + 1].scans.emplace_back();
-    model.lidar.Assemble(v.lidar_rays, v.lidar_distances_m, v.lidar_pose.R_world_body(), v.lidar_pose.position_m, t,
-                         scan);
+    model.lidar.AssembleCast(v.lidar_cast_rays, v.lidar_cast_distances_m, v.lidar_pose.R_world_body(),
+                             v.lidar_pose.position_m, t, scan);
   }
 }
 

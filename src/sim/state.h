@@ -38,10 +38,8 @@ struct VehicleSimState {
   VehicleResult result;  // the per-vehicle counters of the result (distance, bytes, boxes, ...)
   // Scratch of the sensors: this vehicle's lidar rays and their hit distances at the current scan, its
   // captures at the current capture tick.
-  std::vector<Ray> lidar_rays;                // in the lidar's order (BuildRays)
-  std::vector<Ray> lidar_cast_rays;           // the same in Lidar::CastOrder
+  std::vector<Ray> lidar_cast_rays;           // the scan's rays in Lidar::CastOrder (BuildCastRays)
   std::vector<double> lidar_cast_distances_m;  // their hit distances, in that order
-  std::vector<double> lidar_distances_m;      // the hit distances in the lidar's order
   VehicleState lidar_pose;  // the body when the scan was cast
   std::vector<PointScore> captured;
   std::size_t capture_rays = 0;

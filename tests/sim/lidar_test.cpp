@@ -96,6 +96,31 @@ TEST(LidarRays, PatternFollowsTheSpec) {
   EXPECT_NEAR(std::atan2(rays[16].direction.y(), rays[16].direction.x()), DegToRad(360.0 / 440.0), 1e-12);
 }
 
+// The rays cast in tiles are BuildRays' rays, bit for bit, permuted by CastOrder (a permutation).
+TEST(LidarRays, CastRaysAreTheBeamRaysInCastOrder) {
+  const Lidar lidar;
+  std::vector<Ray> rays;
+  std::vector<Ray> cast;
+  const Mat3 R = Eigen::AngleAxisd(0.3, Vec3(0.2, 0.5, 1.0).normalized()).toRotationMatrix();
+  lidar.BuildRays(R, Vec3(4, -2, 7), 1.3, rays);
+  lidar.BuildCastRays(R, Vec3(4, -2, 7), 1.3, cast);
+  const std::vector<std::uint32_t>& order = lidar.CastOrder();
+  ASSERT_EQ(cast.size(), rays.size());
+  ASSERT_EQ(order.size(), rays.size());
+  std::vector<bool> used(rays.size(), false);
+  for (std::size_t k = 0; k < cast.size(); ++k) {
+    ASSERT_LT(order[k], rays.size());
+    EXPECT_FALSE(used[order[k]]);
+    used[order[k]] = true;
+    EXPECT_EQ(cast[k].direction, rays[order[k]].direction);
+    EXPECT_EQ(cast[k].origin_m, rays[order[k]].origin_m);
+  }
+  // The first tile: azimuths 0-3 x beams 0-3.
+  EXPECT_EQ(order[0], 0u);
+  EXPECT_EQ(order[1], 1u);
+  EXPECT_EQ(order[4], 16u);
+}
+
 // At tilt +90° (t = 2 s), Rx(90°)·(x, y, z) = (x, −z, y): the sensor's z axis becomes the body's −y,
 // the scan plane becomes vertical (the x–z plane), and the +15° beam at azimuth 0 points to
 // (cos 15°, −sin 15°, 0).
