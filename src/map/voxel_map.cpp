@@ -12,11 +12,18 @@ namespace {
 
 constexpr double kIndexLimit = 1 << 30;
 
+// std::floor(v) as an int for |v| < 2^31, exactly, without the libm call that the baseline x86-64
+// target makes of std::floor (truncation rounds towards zero: one down for negative non-integers).
+int FloorInt(double v) {
+  const int i = static_cast<int>(v);
+  return v < i ? i - 1 : i;
+}
+
 // floor(v) as an int, clamped so that far or non-finite values never overflow (NaN gives -2^30).
 int FloorToIndex(double v) {
   if (!(v > -kIndexLimit)) return -static_cast<int>(kIndexLimit);
   if (!(v < kIndexLimit)) return static_cast<int>(kIndexLimit);
-  return static_cast<int>(std::floor(v));
+  return FloorInt(v);
 }
 
 // Voxels needed to cover `length_m` (a whole number of voxels up to rounding noise is not rounded up).
@@ -202,8 +209,8 @@ int VoxelMap::CarveSegment(const std::array<double, 3>& a, const std::array<doub
   std::array<int, 3> hit{};
   for (std::size_t i = 0; i < 3; ++i) {
     const double p = a[i] + t_enter * d[i];
-    v[i] = std::clamp(static_cast<int>(std::floor(p)), 0, dim[i] - 1);
-    hit[i] = static_cast<int>(std::floor(std::clamp(b[i], -2.0, dim[i] + 1.0)));
+    v[i] = std::clamp(FloorInt(p), 0, dim[i] - 1);  // p is inside the grid up to rounding
+    hit[i] = FloorInt(std::clamp(b[i], -2.0, dim[i] + 1.0));
     if (d[i] > 0.0) {
       step[i] = 1;
       t_max[i] = (v[i] + 1 - a[i]) / d[i];

@@ -280,22 +280,25 @@ struct RayCaster::Impl {
   void DistancePacket(std::span<const Ray> rays, std::span<double> distance_m) const {
     alignas(64) int valid[16];
     alignas(64) RTCRayHit16 packet;
+    // Every lane starts as an unused one (constant fills, vectorised); then the rays fill theirs.
+    std::fill_n(valid, 16, 0);
+    std::fill_n(packet.ray.tnear, 16, 0.0f);
+    std::fill_n(packet.ray.time, 16, 0.0f);
+    std::fill_n(packet.ray.mask, 16, std::numeric_limits<unsigned>::max());
+    std::fill_n(packet.ray.id, 16, 0u);
+    std::fill_n(packet.ray.flags, 16, 0u);
+    std::fill_n(packet.hit.geomID, 16, RTC_INVALID_GEOMETRY_ID);
+    std::fill_n(packet.hit.instID[0], 16, RTC_INVALID_GEOMETRY_ID);
+    std::fill_n(packet.ray.org_x, 16, 0.0f);
+    std::fill_n(packet.ray.org_y, 16, 0.0f);
+    std::fill_n(packet.ray.org_z, 16, 0.0f);
+    std::fill_n(packet.ray.dir_x, 16, 1.0f);
+    std::fill_n(packet.ray.dir_y, 16, 0.0f);
+    std::fill_n(packet.ray.dir_z, 16, 0.0f);
+    std::fill_n(packet.ray.tfar, 16, -1.0f);
     double last_range_m = std::numeric_limits<double>::quiet_NaN();
     float last_tfar = 0.0f;
-    for (std::size_t i = 0; i < 16; ++i) {
-      valid[i] = 0;
-      packet.ray.tnear[i] = 0.0f;
-      packet.ray.time[i] = 0.0f;
-      packet.ray.mask[i] = std::numeric_limits<unsigned>::max();
-      packet.ray.id[i] = 0;
-      packet.ray.flags[i] = 0;
-      packet.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-      packet.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
-      packet.ray.org_x[i] = packet.ray.org_y[i] = packet.ray.org_z[i] = 0.0f;
-      packet.ray.dir_x[i] = 1.0f;
-      packet.ray.dir_y[i] = packet.ray.dir_z[i] = 0.0f;
-      packet.ray.tfar[i] = -1.0f;
-      if (i >= rays.size()) continue;
+    for (std::size_t i = 0; i < rays.size(); ++i) {
       const Ray& ray = rays[i];
       const double length = ray.direction.norm();
       if (!(length > 0.0 && std::isfinite(length) && ray.max_distance_m >= 0.0)) continue;
