@@ -101,8 +101,10 @@ struct MapUpdateSection {
   friend bool operator==(const MapUpdateSection&, const MapUpdateSection&) = default;
 };
 
-// Explorer -> follower: the voxel events of log entries [begin_entry, end_entry).
+// Explorer -> follower: the voxel events of log entries [begin_entry, end_entry). A message as it is
+// (sim/messages.h): its type name and its size on the wire.
 struct MapUpdate {
+  static constexpr const char* kTypeName = "map.update";
   std::uint32_t begin_entry = 0;
   std::uint32_t end_entry = 0;
   std::vector<MapUpdateSection> sections;  // ascending (map_id, event), none empty
@@ -119,9 +121,11 @@ struct MapUpdate {
   friend bool operator==(const MapUpdate&, const MapUpdate&) = default;
 };
 
-// Follower -> explorer: "I have applied your log up to here".
+// Follower -> explorer: "I have applied your log up to here" (a whole update, never part of one).
 struct MapUpdateAck {
+  static constexpr const char* kTypeName = "map.update_ack";
   std::uint32_t through_entry = 0;
+  [[nodiscard]] std::size_t EncodedSizeBytes() const { return kMapUpdateAckBytes; }
 };
 
 // The explorer's side: the log of its newly occupied voxels and each follower's acknowledgement.

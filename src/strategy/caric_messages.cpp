@@ -11,7 +11,6 @@ std::size_t PositionReport::EncodedSizeBytes() const { return 3 * kFloat + 3 * k
 std::size_t StatusFlag::EncodedSizeBytes() const { return 4 + 8; }
 std::size_t RosterReport::EncodedSizeBytes() const { return 1 + 3 * kFloat; }
 
-std::size_t MapVoxels::EncodedSizeBytes() const { return 4 + 4 + 2 + 1 + 4 + voxels.size() * 3 * 2; }
 std::size_t MotionIntent::EncodedSizeBytes() const { return 2 * 3 * kFloat; }
 std::size_t TeamCommand::EncodedSizeBytes() const { return 1 + 4 + 4 + 4 + 3 * kFloat; }
 

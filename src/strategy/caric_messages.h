@@ -38,20 +38,9 @@ struct RosterReport {
 
 // GCS -> everyone: the teams and their task areas is strategy::TaskAssignment (task_area.h).
 
-// Explorer -> followers: the voxels of one map that became occupied (kind 0) or were seen free (kind 1)
-// since the last update. `sequence` is the end of the explorer's log range [begin_entry, sequence) that
-// these voxels are part of (map/map_update.h); `map_id` names the map (0 global, i >= 1 the team's
-// i-th submap). One message per section of an update; the follower acknowledges `sequence`
-// (StatusFlag).
-struct MapVoxels {
-  static constexpr const char* kTypeName = "caric.map_voxels";
-  std::uint32_t sequence = 0;
-  std::uint32_t begin_entry = 0;
-  std::uint16_t map_id = 0;
-  std::uint8_t kind = 0;
-  std::vector<std::array<std::int16_t, 3>> voxels;
-  [[nodiscard]] std::size_t EncodedSizeBytes() const;
-};
+// Explorer -> a follower: map::MapUpdate (map/map_update.h), everything of its log the follower has
+// not acknowledged, in one message; the follower applies it whole and acknowledges it with a
+// map::MapUpdateAck, or not at all when a section names a submap it does not have yet.
 
 // Every vehicle, 10 Hz: the centres of the voxel it is in and of the one it goes to next (collision
 // avoidance).

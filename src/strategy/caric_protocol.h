@@ -7,7 +7,7 @@ namespace si::strategy {
 
 enum CaricFlag : std::uint32_t {
   kFlagAssignmentAck = 1,  // vehicle -> GCS: I have the TaskAssignment
-  kFlagMapAck = 2,         // follower -> explorer: I applied your map log up to `value`
+  // 2 was the map acknowledgement, now a map::MapUpdateAck
   kFlagCommandAck = 3,     // follower -> explorer: got TeamCommand, value = kind * 1000 + box
   kFlagRegionDone = 4,     // photographer -> explorer: done with my region of box `value`
 };

@@ -453,10 +453,7 @@ void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Obse
   }
   if (const auto* f = msg.payload.As<msg::StatusFlag>()) {
     if (!IsExplorer()) return;
-    if (f->code == kFlagMapAck) {
-      if (f->value >= 0 && f->value <= share_.LogSize())
-        share_.Acknowledge(msg.from, static_cast<std::uint32_t>(f->value));
-    } else if (f->code == kFlagCommandAck) {
+    if (f->code == kFlagCommandAck) {
       const auto it = pending_.find(msg.from);
       if (it != pending_.end() && AckValue(it->second) == f->value) {
         acked_.push_back(msg.from + ":" + std::to_string(f->value));
@@ -467,22 +464,15 @@ void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Obse
     }
     return;
   }
-  if (const auto* v = msg.payload.As<msg::MapVoxels>()) {
+  if (const auto* a = msg.payload.As<map::MapUpdateAck>()) {
+    if (IsExplorer() && a->through_entry <= share_.LogSize()) share_.Acknowledge(msg.from, a->through_entry);
+    return;
+  }
+  if (const auto* u = msg.payload.As<map::MapUpdate>()) {
     if (IsExplorer() || !maps_ || !team_ || msg.from != team_->team.leader) return;
-    if (v->map_id >= maps_->MapCount()) return;
-    VoxelMap& m = maps_->map(v->map_id);
-    const bool seen_free = v->kind == static_cast<std::uint8_t>(map::VoxelEvent::kSeenFree);
-    for (const auto& a : v->voxels) {
-      const VoxelIndex idx{a[0], a[1], a[2]};
-      if (!m.Contains(idx)) continue;
-      if (seen_free) {
-        m.MarkSeen(idx);
-      } else {
-        m.MarkOccupied(idx);
-      }
-    }
-    if (v->begin_entry <= map_acknowledged_ && v->sequence > map_acknowledged_) {
-      map_acknowledged_ = v->sequence;
+    // Cumulative from what the follower acknowledged: applied whole, it brings the follower to its end.
+    if (u->Apply(*maps_) && u->begin_entry <= map_acknowledged_ && u->end_entry > map_acknowledged_) {
+      map_acknowledged_ = u->end_entry;
     }
     return;
   }
@@ -999,21 +989,8 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
       for (const std::string& member : team_->team.photographers) {
         const auto it = others_.find(member);
         if (it == others_.end() || now_s_ - it->second.heard_s > kHeardRecently_s) continue;
-        const std::optional<map::MapUpdate> update = share_.MakeUpdate(member);
-        if (!update) continue;
-        for (const map::MapUpdateSection& s : update->sections) {
-          msg::MapVoxels v;
-          v.sequence = update->end_entry;
-          v.begin_entry = update->begin_entry;
-          v.map_id = s.map_id;
-          v.kind = static_cast<std::uint8_t>(s.event);
-          v.voxels.reserve(s.voxels.size());
-          for (const VoxelIndex& x : s.voxels) {
-            v.voxels.push_back(
-                {static_cast<std::int16_t>(x.x), static_cast<std::int16_t>(x.y), static_cast<std::int16_t>(x.z)});
-          }
-          out.outbox.push_back(sim::Message{"", member, std::move(v)});
-        }
+        std::optional<map::MapUpdate> update = share_.MakeUpdate(member);
+        if (update) out.outbox.push_back(sim::Message{"", member, std::move(*update)});
       }
     }
     // Unacknowledged commands, every tick to the members heard recently.
@@ -1026,7 +1003,7 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
   if (maps_ && !IsExplorer() && team_ && map_acknowledged_ > 0 && now_s_ - last_share_s_ >= config_.replan_period_s) {
     last_share_s_ = now_s_;
     out.outbox.push_back(
-        sim::Message{"", team_->team.leader, msg::StatusFlag{kFlagMapAck, static_cast<std::int64_t>(map_acknowledged_)}});
+        sim::Message{"", team_->team.leader, map::MapUpdateAck{map_acknowledged_}});
   }
 
   Decide(obs, out);

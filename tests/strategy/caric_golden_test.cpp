@@ -21,7 +21,7 @@
 namespace si {
 namespace {
 
-constexpr std::uint64_t kResultHash = 0x9dd4e0c821365df4ull;
+constexpr std::uint64_t kResultHash = 0xe90f472164c3b88bull;
 constexpr std::uint64_t kReplayHash = 0xe60c8d05fd0ce1f9ull;
 
 std::uint64_t Fnv1a64(const std::string& bytes) {

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <optional>
 
 #include "strategy/caric_config.h"
 #include "strategy/caric_protocol.h"
@@ -272,6 +273,53 @@ TEST(CaricExplorer, ABlindExplorerHoldsUntilItsLidarIsBack) {
   static_cast<void>(planner.Tick(obs));
   obs.time_s = 9.6;
   EXPECT_GT(heading_x(planner.Tick(obs)), 0.5);
+}
+
+// A follower applies its explorer's map update whole and acknowledges it with its end; an update with a
+// section for a submap it does not have (its task area came later than the explorer's) is applied
+// where it can be but not acknowledged, so that the explorer sends those voxels again.
+TEST(CaricPhotographer, AcknowledgesOnlyWholeMapUpdates) {
+  const std::vector<sim::RosterEntry> roster = {
+      {"gcs", sim::NodeRole::kGcs}, {"e1", sim::NodeRole::kExplorer}, {"p1", sim::NodeRole::kPhotographer}};
+  const std::vector<OrientedBox> boxes = {Box(Vec3(30, 0, 10), Vec3(10, 10, 20))};
+  CaricVehiclePlanner planner{CaricConfig{}, "p1", sim::NodeRole::kPhotographer};
+  sim::Observation obs;
+  obs.name = "p1";
+  obs.role = sim::NodeRole::kPhotographer;
+  obs.roster = &roster;
+  obs.boxes = &boxes;
+  obs.state.position_m = Vec3(2, 0, 5);
+  static_cast<void>(planner.Tick(obs));
+  const std::vector<RosterVehicle> heard = {{"e1", Role::kExplorer, Vec3(0, 0, 5)},
+                                            {"p1", Role::kPhotographer, Vec3(2, 0, 5)}};
+  obs.time_s = 0.1;
+  obs.inbox = {sim::Message{"gcs", "", MakeTaskAssignment(heard, boxes, Vec3(0, 0, 0), TaskAreaConfig{})}};
+  static_cast<void>(planner.Tick(obs));
+  ASSERT_NE(planner.maps(), nullptr);
+  ASSERT_EQ(planner.maps()->MapCount(), 2u);  // the global map and the box's submap
+
+  const auto acknowledged = [](const sim::PlannerOutput& out) -> std::optional<std::uint32_t> {
+    for (const auto& m : out.outbox) {
+      if (const auto* a = m.payload.As<map::MapUpdateAck>()) return a->through_entry;
+    }
+    return std::nullopt;
+  };
+  map::MapUpdate update;
+  update.begin_entry = 0;
+  update.end_entry = 2;
+  update.sections = {{map::kGlobalMapId, map::VoxelEvent::kOccupied, {{90, 80, 4}}},
+                     {7, map::VoxelEvent::kOccupied, {{1, 1, 1}}}};  // no submap 7 here
+  obs.time_s = 1.0;
+  obs.inbox = {sim::Message{"e1", "p1", update}};
+  EXPECT_FALSE(acknowledged(planner.Tick(obs)).has_value());
+  EXPECT_TRUE(planner.maps()->global().IsOccupied({90, 80, 4}));  // the part it could apply
+
+  update.sections.pop_back();
+  obs.time_s = 2.0;
+  obs.inbox = {sim::Message{"e1", "p1", update}};
+  const std::optional<std::uint32_t> ack = acknowledged(planner.Tick(obs));
+  ASSERT_TRUE(ack.has_value());
+  EXPECT_EQ(*ack, 2u);
 }
 
 }  // namespace
