@@ -74,7 +74,7 @@ add_library(si_planners
   planners/registry.cpp
   planners/waypoints.cpp)
 add_library(si::planners ALIAS si_planners)
-target_link_libraries(si_planners PUBLIC si::sim si::strategy si::peers PRIVATE yaml-cpp si_options)
+target_link_libraries(si_planners PUBLIC si::sim si::strategy si::peers si::coverage PRIVATE yaml-cpp si_options)
 
 add_library(si_map
   map/voxel_map.cpp
@@ -113,6 +113,17 @@ add_library(si_peers
   peers/peer_strategies.cpp)
 add_library(si::peers ALIAS si_peers)
 target_link_libraries(si_peers PUBLIC si::search si::sim PRIVATE si_options)
+
+add_library(si_coverage
+  coverage/coverage_config.cpp
+  coverage/coverage_map.cpp
+  coverage/mapping_route.cpp
+  coverage/view_planning.cpp
+  coverage/tour_split.cpp
+  coverage/coverage_planner.cpp
+  coverage/coverage_strategy.cpp)
+add_library(si::coverage ALIAS si_coverage)
+target_link_libraries(si_coverage PUBLIC si::search si::sim PRIVATE si::peers yaml-cpp si_options)
 
 add_library(si_bench
   bench/suite.cpp

@@ -3,6 +3,7 @@
 #include <array>
 #include <memory>
 
+#include "coverage/coverage_strategy.h"
 #include "peers/frontier_explorer.h"
 #include "peers/peer_strategies.h"
 #include "peers/racer_planner.h"
@@ -17,7 +18,7 @@ using ConfigFile = std::optional<std::filesystem::path>;
 
 StrategyNeeds Nothing() { return {}; }
 
-const std::array<StrategyRow, 7> kStrategies = {{
+const std::array<StrategyRow, 8> kStrategies = {{
     {"waypoints", "fly each vehicle through a list of waypoints (none: hold at the spawn)", "the waypoint list",
      Nothing, MakeWaypointsFactory},
     {"hover", "take off and hold 3 m above the spawn", nullptr, Nothing, MakeHoverFactory},
@@ -39,6 +40,8 @@ const std::array<StrategyRow, 7> kStrategies = {{
      [](const ConfigFile&) {
        return Expected<sim::PlannerFactory>(peers::MakeRacerFactory(peers::RacerPlannerConfig{}));
      }},
+    {"coverage", "map from outside, then every drone tours a set cover of views of the mapped surface (in progress)",
+     "a coverage strategy config", Nothing, coverage::MakeCoverageFactory},
 }};
 
 std::string Known() {

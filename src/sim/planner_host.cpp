@@ -103,6 +103,7 @@ Observation PlannerHost::Observe(State& state, std::size_t n) const {
   obs.role = model_.roster[n].role;
   obs.boxes = &model_.scenario->boxes();
   obs.roster = &model_.roster;
+  obs.r_des_mm_per_px = model_.scenario->r_des_mm_per_px();
   obs.seed = NodeSeed(model_.config.seed, n);
   if (n > 0) {
     obs.alive = state.vehicles[n - 1].alive;

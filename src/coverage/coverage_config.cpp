@@ -1,0 +1,96 @@
+#include "coverage/coverage_config.h"
+
+#include <cmath>
+
+#include "scenario/strict_yaml.h"
+
+namespace si::coverage {
+namespace {
+
+int ReadInt(StrictYamlMap& m, const std::string& key, int fallback) {
+  const double v = m.Number(key, false, fallback);
+  if (std::floor(v) != v || std::abs(v) > 1e9)
+    throw m.Fail(m.Required(key), "key '" + m.Join(key) + "': expected an integer");
+  return static_cast<int>(v);
+}
+
+CoverageConfig ParseNode(const YAML::Node& root, const std::string& file) {
+  StrictYamlMap m(root, file, "");
+  CoverageConfig c;
+  c.voxel_size_m = m.Number("voxel_size_m", false, c.voxel_size_m);
+  c.map_margin_m = m.Number("map_margin_m", false, c.map_margin_m);
+  c.map_top_margin_m = m.Number("map_top_margin_m", false, c.map_top_margin_m);
+  c.box_margin_m = m.Number("box_margin_m", false, c.box_margin_m);
+  c.clearance_voxels = ReadInt(m, "clearance_voxels", c.clearance_voxels);
+  c.carve_ray_stride = ReadInt(m, "carve_ray_stride", c.carve_ray_stride);
+  c.min_altitude_m = m.Number("min_altitude_m", false, c.min_altitude_m);
+  c.orbit_distance_m = m.Number("orbit_distance_m", false, c.orbit_distance_m);
+  c.orbit_layer_spacing_m = m.Number("orbit_layer_spacing_m", false, c.orbit_layer_spacing_m);
+  c.mapping_speed_mps = m.Number("mapping_speed_mps", false, c.mapping_speed_mps);
+  c.mapping_time_share = m.Number("mapping_time_share", false, c.mapping_time_share);
+  c.standoff_share = m.Number("standoff_share", false, c.standoff_share);
+  c.max_view_depth_share = m.Number("max_view_depth_share", false, c.max_view_depth_share);
+  c.min_view_depth_m = m.Number("min_view_depth_m", false, c.min_view_depth_m);
+  c.max_incidence_deg = m.Number("max_incidence_deg", false, c.max_incidence_deg);
+  c.fov_margin_deg = m.Number("fov_margin_deg", false, c.fov_margin_deg);
+  c.candidate_stride_voxels = ReadInt(m, "candidate_stride_voxels", c.candidate_stride_voxels);
+  c.min_new_coverage = ReadInt(m, "min_new_coverage", c.min_new_coverage);
+  c.transit_speed_mps = m.Number("transit_speed_mps", false, c.transit_speed_mps);
+  c.view_speed_mps = m.Number("view_speed_mps", false, c.view_speed_mps);
+  c.dwell_s = m.Number("dwell_s", false, c.dwell_s);
+  c.settle_speed_mps = m.Number("settle_speed_mps", false, c.settle_speed_mps);
+  c.aim_tolerance_rad = m.Number("aim_tolerance_rad", false, c.aim_tolerance_rad);
+  c.home_margin_s = m.Number("home_margin_s", false, c.home_margin_s);
+  c.separation_m = m.Number("separation_m", false, c.separation_m);
+  c.replan_period_s = m.Number("replan_period_s", false, c.replan_period_s);
+  c.give_up_stop_s = m.Number("give_up_stop_s", false, c.give_up_stop_s);
+  c.tour_repeat_period_s = m.Number("tour_repeat_period_s", false, c.tour_repeat_period_s);
+  c.rendezvous_timeout_s = m.Number("rendezvous_timeout_s", false, c.rendezvous_timeout_s);
+  c.astar.max_expansions = ReadInt(m, "astar_max_expansions", c.astar.max_expansions);
+  m.Finish();
+  return c;
+}
+
+}  // namespace
+
+Status CoverageConfig::Validate() const {
+  const auto fail = [](const std::string& what) -> Status { return Error{"coverage config: " + what}; };
+  const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
+  if (!(voxel_size_m >= 0.25 && voxel_size_m <= 5.0)) return fail("voxel_size_m must be in [0.25, 5]");
+  if (!positive(map_margin_m) || !positive(map_top_margin_m)) return fail("map margins must be > 0");
+  if (!(box_margin_m >= 0.0 && std::isfinite(box_margin_m))) return fail("box_margin_m must be >= 0");
+  if (clearance_voxels < 0 || clearance_voxels > 4) return fail("clearance_voxels must be in [0, 4]");
+  if (carve_ray_stride < 1 || carve_ray_stride > 64) return fail("carve_ray_stride must be in [1, 64]");
+  if (!(min_altitude_m >= 0.5 && std::isfinite(min_altitude_m))) return fail("min_altitude_m must be >= 0.5");
+  if (!positive(orbit_distance_m) || !positive(orbit_layer_spacing_m)) return fail("orbit distances must be > 0");
+  if (!positive(mapping_speed_mps) || !positive(transit_speed_mps) || !positive(view_speed_mps))
+    return fail("speeds must be > 0");
+  if (!(mapping_time_share > 0.0 && mapping_time_share < 1.0)) return fail("mapping_time_share must be in (0, 1)");
+  if (!(standoff_share > 0.1 && standoff_share <= 1.5)) return fail("standoff_share must be in (0.1, 1.5]");
+  if (!(max_view_depth_share >= standoff_share && max_view_depth_share <= 2.0))
+    return fail("max_view_depth_share must be in [standoff_share, 2]");
+  if (!positive(min_view_depth_m)) return fail("min_view_depth_m must be > 0");
+  if (!(max_incidence_deg > 0.0 && max_incidence_deg < 90.0)) return fail("max_incidence_deg must be in (0, 90)");
+  if (!(fov_margin_deg >= 0.0 && fov_margin_deg < 30.0)) return fail("fov_margin_deg must be in [0, 30)");
+  if (candidate_stride_voxels < 1 || candidate_stride_voxels > 16) return fail("candidate_stride_voxels must be in [1, 16]");
+  if (min_new_coverage < 1) return fail("min_new_coverage must be >= 1");
+  if (!(dwell_s >= 0.0 && std::isfinite(dwell_s))) return fail("dwell_s must be >= 0");
+  if (!positive(settle_speed_mps) || !positive(aim_tolerance_rad)) return fail("settle and aim tolerances must be > 0");
+  if (!(home_margin_s >= 0.0 && std::isfinite(home_margin_s))) return fail("home_margin_s must be >= 0");
+  if (!positive(separation_m)) return fail("separation_m must be > 0");
+  if (!positive(replan_period_s) || !positive(give_up_stop_s) || !positive(tour_repeat_period_s) ||
+      !positive(rendezvous_timeout_s))
+    return fail("periods must be > 0");
+  if (const Status a = astar.Validate(); !a) return fail(a.error().message);
+  return Ok{};
+}
+
+Expected<CoverageConfig> LoadCoverageConfig(const std::filesystem::path& path) {
+  return Capture([&] { return ParseNode(LoadYamlFile(path.string()), path.string()); });
+}
+
+Expected<CoverageConfig> ParseCoverageConfig(const std::string& yaml_text, const std::string& file_name) {
+  return Capture([&] { return ParseNode(ParseYamlText(yaml_text, file_name), file_name); });
+}
+
+}  // namespace si::coverage

@@ -1,0 +1,67 @@
+#pragma once
+// Every parameter of the `coverage` strategy, with units in the names, and its strict YAML file
+// (`--strategy-config`). Distances that depend on the inspection's desired resolution are shares of the
+// depth at which a frontal view gets exactly r_des: d_1 = r_des / 0.2719 m per mm/px
+// (coverage-strategy.md: 7.36 m at 2 mm/px).
+
+#include <filesystem>
+#include <string>
+
+#include "core/error.h"
+#include "search/astar.h"
+
+namespace si::coverage {
+
+struct CoverageConfig {
+  // --- The map every vehicle keeps (explorers build it, the others receive it) ---
+  double voxel_size_m = 1.0;
+  double map_margin_m = 60.0;      // the map: the boxes' bounding box grown by this horizontally
+  double map_top_margin_m = 25.0;  // ... and by this above
+  // Within this distance of a box, space nobody has seen free is blocked; farther out it is free unless
+  // mapped occupied (the structure lies in the boxes).
+  double box_margin_m = 4.0;
+  int clearance_voxels = 2;  // paths keep this many voxels (Chebyshev) from occupied ones
+  int carve_ray_stride = 2;  // every n-th lidar return carves its free space
+  double min_altitude_m = 2.0;
+
+  // --- Mapping from outside (explorers) ---
+  double orbit_distance_m = 12.0;  // the route runs this far outside each box's footprint
+  double orbit_layer_spacing_m = 25.0;
+  double mapping_speed_mps = 4.0;
+  double mapping_time_share = 0.35;  // mapping ends at this share of the time limit at the latest
+
+  // --- Views ---
+  double standoff_share = 0.85;       // the view distance, a share of d_1
+  double max_view_depth_share = 1.2;  // a surface voxel counts as seen up to this share of d_1
+  double min_view_depth_m = 1.5;
+  double max_incidence_deg = 65.0;  // between the view ray and the surface normal
+  double fov_margin_deg = 6.0;      // inside the 80 x 60 deg field of view by this much
+  int candidate_stride_voxels = 2;  // one candidate view per this many surface voxels along each axis
+  int min_new_coverage = 3;         // a view must see this many not yet covered surface voxels
+
+  // --- Flying ---
+  double transit_speed_mps = 3.0;
+  double view_speed_mps = 1.0;   // the last metres before a view
+  double dwell_s = 0.25;         // held at a view, aimed, before going on
+  double settle_speed_mps = 0.4;  // a view counts as reached below this speed
+  double aim_tolerance_rad = 0.06;
+  double home_margin_s = 25.0;  // head home when the way home would take less than this to spare
+  double separation_m = 4.0;    // a vehicle that comes this close to a higher-priority one holds
+  double replan_period_s = 1.0;
+  double give_up_stop_s = 25.0;  // a view not reached in this long is dropped
+  double tour_repeat_period_s = 1.0;
+  double rendezvous_timeout_s = 60.0;  // an explorer looks this long for teammates without their tour
+  search::AStarConfig astar = [] {
+    search::AStarConfig a;
+    a.max_expansions = 30000;
+    a.allow_corner_cutting = false;
+    return a;
+  }();
+
+  [[nodiscard]] Status Validate() const;
+};
+
+Expected<CoverageConfig> LoadCoverageConfig(const std::filesystem::path& path);
+Expected<CoverageConfig> ParseCoverageConfig(const std::string& yaml_text, const std::string& file_name);
+
+}  // namespace si::coverage

@@ -1,0 +1,136 @@
+#include "coverage/coverage_map.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace si::coverage {
+
+map::VoxelMapConfig CoverageVoxelConfig(const CoverageConfig& config, std::span<const OrientedBox> boxes) {
+  Vec3 lo = Vec3::Constant(1e18);
+  Vec3 hi = Vec3::Constant(-1e18);
+  for (const OrientedBox& box : boxes) {
+    for (const Vec3& c : box.Corners()) {
+      lo = lo.cwiseMin(c);
+      hi = hi.cwiseMax(c);
+    }
+  }
+  if (boxes.empty()) {
+    lo = Vec3::Zero();
+    hi = Vec3::Zero();
+  }
+  map::VoxelMapConfig m;
+  m.voxel_size_m = config.voxel_size_m;
+  // The origin on whole voxels of the world, so that maps over the same boxes agree exactly.
+  const double s = config.voxel_size_m;
+  m.global_min_W_m = Vec3(std::floor((lo.x() - config.map_margin_m) / s) * s,
+                          std::floor((lo.y() - config.map_margin_m) / s) * s, 0.0);
+  m.global_max_W_m = Vec3(std::ceil((hi.x() + config.map_margin_m) / s) * s,
+                          std::ceil((hi.y() + config.map_margin_m) / s) * s,
+                          std::ceil((std::max(hi.z(), 0.0) + config.map_top_margin_m) / s) * s);
+  m.ground_clearance_m = 0.0;  // the ground is below the minimum altitude anyway
+  m.drone_filter_half_size_m = 1.0;
+  m.drone_filter_shape = map::DroneFilterShape::kSphere;
+  return m;
+}
+
+CoverageMap::CoverageMap(const CoverageConfig& config, std::span<const OrientedBox> boxes)
+    : config_(config), maps_(CoverageVoxelConfig(config, boxes)) {
+  const map::VoxelMap& m = voxels();
+  roi_.assign(m.VoxelCount(), 0);
+  near_.assign(m.VoxelCount(), 0);
+  min_z_index_ = static_cast<int>(std::ceil(config.min_altitude_m / config.voxel_size_m - 0.5));
+  const VoxelIndex d = m.dims();
+  for (const OrientedBox& box : boxes) {
+    Vec3 lo = Vec3::Constant(1e18);
+    Vec3 hi = Vec3::Constant(-1e18);
+    for (const Vec3& c : box.Corners()) {
+      lo = lo.cwiseMin(c);
+      hi = hi.cwiseMax(c);
+    }
+    const VoxelIndex a = m.IndexOf(lo - Vec3::Constant(config.box_margin_m + config.voxel_size_m));
+    const VoxelIndex b = m.IndexOf(hi + Vec3::Constant(config.box_margin_m + config.voxel_size_m));
+    for (int z = std::max(0, a.z); z <= std::min(d.z - 1, b.z); ++z) {
+      for (int y = std::max(0, a.y); y <= std::min(d.y - 1, b.y); ++y) {
+        for (int x = std::max(0, a.x); x <= std::min(d.x - 1, b.x); ++x) {
+          if (box.Contains(m.CenterOf({x, y, z}), config.box_margin_m)) roi_[Linear({x, y, z})] = 1;
+        }
+      }
+    }
+  }
+}
+
+void CoverageMap::Occupied(const VoxelIndex& v) {
+  const int c = config_.clearance_voxels;
+  const VoxelIndex d = voxels().dims();
+  for (int z = std::max(0, v.z - c); z <= std::min(d.z - 1, v.z + c); ++z) {
+    for (int y = std::max(0, v.y - c); y <= std::min(d.y - 1, v.y + c); ++y) {
+      for (int x = std::max(0, v.x - c); x <= std::min(d.x - 1, v.x + c); ++x) near_[Linear({x, y, z})] = 1;
+    }
+  }
+}
+
+void CoverageMap::InsertScan(std::span<const Vec3> points_W, const Vec3& origin_W, const Vec3& own_W,
+                             std::span<const Vec3> others_W, std::vector<map::MapVoxel>* events) {
+  std::vector<map::MapVoxel> fresh;
+  maps_.InsertScan(points_W, own_W, others_W, &fresh);
+  for (const map::MapVoxel& e : fresh) Occupied(e.voxel);
+  std::vector<Vec3> carved;
+  carved.reserve(points_W.size() / static_cast<std::size_t>(config_.carve_ray_stride) + 1);
+  for (std::size_t i = 0; i < points_W.size(); i += static_cast<std::size_t>(config_.carve_ray_stride))
+    carved.push_back(points_W[i]);
+  const std::size_t occupied_count = fresh.size();
+  maps_.CarveScan(carved, origin_W, map::kGlobalMapId, &fresh);
+  if (events == nullptr) return;
+  events->insert(events->end(), fresh.begin(), fresh.begin() + static_cast<std::ptrdiff_t>(occupied_count));
+  // Seen-free space matters to the others only near the boxes (elsewhere unseen space is free).
+  for (std::size_t i = occupied_count; i < fresh.size(); ++i) {
+    if (NearBox(fresh[i].voxel)) events->push_back(fresh[i]);
+  }
+}
+
+bool CoverageMap::Apply(const map::MapUpdate& update) {
+  const bool whole = update.Apply(maps_);
+  for (const map::MapUpdateSection& s : update.sections) {
+    if (s.map_id != map::kGlobalMapId || s.event != map::VoxelEvent::kOccupied) continue;
+    for (const VoxelIndex& v : s.voxels) Occupied(v);
+  }
+  return whole;
+}
+
+void CoverageMap::MarkSeen(const Vec3& p_W) {
+  const VoxelIndex v = voxels().IndexOf(p_W);
+  if (voxels().Contains(v)) maps_.global().MarkSeen(v);
+}
+
+bool CoverageMap::Flyable(const VoxelIndex& v) const {
+  const map::VoxelMap& m = voxels();
+  if (!m.Contains(v) || v.z < min_z_index_) return false;
+  const std::size_t i = Linear(v);
+  if (near_[i] != 0 || m.IsOccupied(v)) return false;
+  return roi_[i] == 0 || m.IsSeen(v);
+}
+
+bool CoverageMap::SegmentFlyable(const Vec3& a_W, const Vec3& b_W) const {
+  const double length = (b_W - a_W).norm();
+  const int steps = std::max(1, static_cast<int>(std::ceil(length / (0.25 * config_.voxel_size_m))));
+  for (int k = 0; k <= steps; ++k) {
+    if (!Flyable(voxels().IndexOf(a_W + (b_W - a_W) * (static_cast<double>(k) / steps)))) return false;
+  }
+  return true;
+}
+
+bool CoverageMap::SegmentClearOfOccupied(const Vec3& a_W, const Vec3& b_W) const {
+  const map::VoxelMap& m = voxels();
+  const VoxelIndex va = m.IndexOf(a_W);
+  const VoxelIndex vb = m.IndexOf(b_W);
+  const double length = (b_W - a_W).norm();
+  const int steps = std::max(1, static_cast<int>(std::ceil(length / (0.5 * config_.voxel_size_m))));
+  for (int k = 1; k < steps; ++k) {
+    const VoxelIndex v = m.IndexOf(a_W + (b_W - a_W) * (static_cast<double>(k) / steps));
+    if (v == va || v == vb || !m.Contains(v)) continue;
+    if (m.IsOccupied(v)) return false;
+  }
+  return true;
+}
+
+}  // namespace si::coverage

@@ -1,0 +1,66 @@
+#pragma once
+// The map every `coverage` vehicle keeps: occupied and seen-free voxels (map::MapSet's global map, so
+// that an explorer shares it with map::MapUpdate), laid over the boxes' bounding box grown by the
+// config's margins. Explorers build it from their lidar, the others from the updates they receive.
+//
+// Where a vehicle may fly (Flyable): not occupied, no occupied voxel within `clearance_voxels`
+// (Chebyshev), above the minimum altitude, and, near a box (within box_margin_m of one), seen free by
+// a lidar ray. Far from the boxes unseen space counts as free: the structure lies in the boxes, and
+// what the lidar did map out there (occupied) is kept clear of all the same.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "coverage/coverage_config.h"
+#include "map/map_update.h"
+#include "world/oriented_box.h"
+
+namespace si::coverage {
+
+using map::VoxelIndex;
+
+class CoverageMap {
+ public:
+  // The frame depends only on the boxes and the config, so every vehicle's map has the same indices.
+  CoverageMap(const CoverageConfig& config, std::span<const OrientedBox> boxes);
+
+  [[nodiscard]] const map::VoxelMap& voxels() const { return maps_.global(); }
+  [[nodiscard]] const map::MapSet& maps() const { return maps_; }
+
+  // Explorer: one lidar scan (drone filter around `own` and `others`); the voxel events it caused are
+  // appended to `events` (for map::MapShareTracker).
+  void InsertScan(std::span<const Vec3> points_W, const Vec3& origin_W, const Vec3& own_W,
+                  std::span<const Vec3> others_W, std::vector<map::MapVoxel>* events);
+  // Follower: an explorer's update. False if it was not applied whole (it must not be acknowledged).
+  bool Apply(const map::MapUpdate& update);
+  // A vehicle is where it is: its voxel is free space.
+  void MarkSeen(const Vec3& p_W);
+
+  [[nodiscard]] bool Flyable(const VoxelIndex& v) const;
+  [[nodiscard]] bool NearBox(const VoxelIndex& v) const { return roi_[Linear(v)] != 0; }
+  [[nodiscard]] bool NearObstacle(const VoxelIndex& v) const { return near_[Linear(v)] != 0; }
+  // True if every point of the segment (sampled every quarter voxel) lies in a flyable voxel.
+  [[nodiscard]] bool SegmentFlyable(const Vec3& a_W, const Vec3& b_W) const;
+  // True if the segment from a to b crosses no occupied voxel (ends excluded): line of sight on the map.
+  [[nodiscard]] bool SegmentClearOfOccupied(const Vec3& a_W, const Vec3& b_W) const;
+
+ private:
+  [[nodiscard]] std::size_t Linear(const VoxelIndex& v) const {
+    const VoxelIndex& d = voxels().dims();
+    return static_cast<std::size_t>(v.x) +
+           static_cast<std::size_t>(d.x) * (static_cast<std::size_t>(v.y) + static_cast<std::size_t>(d.y) * v.z);
+  }
+  void Occupied(const VoxelIndex& v);  // keeps near_ up to date
+
+  CoverageConfig config_;
+  map::MapSet maps_;
+  std::vector<std::uint8_t> roi_;   // 1: within box_margin_m of a box
+  std::vector<std::uint8_t> near_;  // 1: an occupied voxel within clearance_voxels
+  int min_z_index_ = 0;             // voxels below this layer are under the minimum altitude
+};
+
+// The map config of `config` over `boxes` (exposed for tests).
+map::VoxelMapConfig CoverageVoxelConfig(const CoverageConfig& config, std::span<const OrientedBox> boxes);
+
+}  // namespace si::coverage

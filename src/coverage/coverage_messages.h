@@ -1,0 +1,43 @@
+#pragma once
+// The `coverage` strategy's messages (the simulator moves them as opaque payloads, sim/messages.h).
+// Map updates are map::MapUpdate / map::MapUpdateAck themselves.
+
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "core/math.h"
+
+namespace si::coverage::msg {
+
+// Every vehicle, 2 Hz: where it is and what it does (CoveragePlanner::Phase).
+struct Beacon {
+  static constexpr const char* kTypeName = "coverage.beacon";
+  Vec3 position_m = Vec3::Zero();
+  std::uint8_t phase = 0;
+  [[nodiscard]] std::size_t EncodedSizeBytes() const { return 3 * 4 + 1; }
+};
+
+// One view: where to hold and what to aim the camera at.
+struct Stop {
+  Vec3 position_m = Vec3::Zero();
+  Vec3 target_m = Vec3::Zero();
+};
+
+// Explorer -> a teammate: the views it is to fly, in order. It may start once it has applied the
+// explorer's map up to `map_entries` (the paths between views run through that map).
+struct Tour {
+  static constexpr const char* kTypeName = "coverage.tour";
+  std::uint32_t id = 0;
+  std::uint32_t map_entries = 0;
+  std::vector<Stop> stops;
+  [[nodiscard]] std::size_t EncodedSizeBytes() const { return 4 + 4 + 4 + stops.size() * 6 * 4; }
+};
+
+struct TourAck {
+  static constexpr const char* kTypeName = "coverage.tour_ack";
+  std::uint32_t id = 0;
+  [[nodiscard]] std::size_t EncodedSizeBytes() const { return 4; }
+};
+
+}  // namespace si::coverage::msg

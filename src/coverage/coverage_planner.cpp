@@ -1,0 +1,504 @@
+#include "coverage/coverage_planner.h"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "coverage/tour_split.h"
+#include "coverage/view_planning.h"
+#include "search/astar.h"
+
+namespace si::coverage {
+namespace {
+
+constexpr double kFrontalMmPerPxPerM = 0.2719;  // caric-benchmark.md section 5
+constexpr double kBeaconPeriod_s = 0.5;
+constexpr double kHeardRecently_s = 1.5;
+constexpr double kDecelerationMps2 = 1.2;
+constexpr double kGimbalPitchLimit_rad = 80.0 * kPi / 180.0;
+constexpr double kCameraBelowBody_m = 0.3;
+
+double Wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+}  // namespace
+
+CoveragePlanner::CoveragePlanner(const CoverageConfig& config, std::string name, sim::NodeRole role)
+    : config_(config), name_(std::move(name)), role_(role) {}
+
+void CoveragePlanner::Init(const sim::Observation& obs) {
+  boxes_ = obs.boxes != nullptr ? *obs.boxes : std::vector<OrientedBox>{};
+  map_ = std::make_unique<CoverageMap>(config_, boxes_);
+  if (obs.r_des_mm_per_px > 0.0) d1_m_ = obs.r_des_mm_per_px / kFrontalMmPerPxPerM;
+  start_m_ = obs.state.position_m;
+  std::vector<std::string> explorers;
+  std::vector<std::string> photographers;
+  if (obs.roster != nullptr) {
+    for (std::size_t i = 0; i < obs.roster->size(); ++i) {
+      const sim::RosterEntry& e = (*obs.roster)[i];
+      if (e.name == name_) roster_index_ = i;
+      roster_index_of_[e.name] = i;
+      if (e.role == sim::NodeRole::kExplorer) explorers.push_back(e.name);
+      if (e.role == sim::NodeRole::kPhotographer) photographers.push_back(e.name);
+    }
+  }
+  home_m_ = start_m_ + Vec3(0, 0, 4.0 + 2.5 * static_cast<double>(roster_index_ > 0 ? roster_index_ - 1 : 0));
+  if (explorers.empty()) {
+    phase_ = Phase::kIdle;  // nobody maps: nothing can be flown safely
+    return;
+  }
+  const std::size_t e_count = explorers.size();
+  if (IsExplorer()) {
+    const std::size_t e = static_cast<std::size_t>(
+        std::find(explorers.begin(), explorers.end(), name_) - explorers.begin());
+    for (std::size_t j = 0; j < photographers.size(); ++j) {
+      if (j % e_count == e) members_.push_back(photographers[j]);
+    }
+    std::vector<BoxCluster> all =
+        ShareBoxes(boxes_, static_cast<int>(e_count), 2.0 * config_.orbit_distance_m)[e];
+    std::vector<int> mine(all.size());
+    for (std::size_t k = 0; k < mine.size(); ++k) mine[k] = static_cast<int>(k);
+    // Nearest cluster first, then the nearest to the last.
+    Vec3 from = start_m_;
+    while (!mine.empty()) {
+      std::size_t best = 0;
+      double best_d = 1e18;
+      for (std::size_t k = 0; k < mine.size(); ++k) {
+        const BoxCluster& c = all[static_cast<std::size_t>(mine[k])];
+        const double d = (0.5 * (c.min_m + c.max_m) - from).head<2>().norm();
+        if (d < best_d) {
+          best_d = d;
+          best = k;
+        }
+      }
+      const BoxCluster& c = all[static_cast<std::size_t>(mine[best])];
+      clusters_.push_back(c);
+      const std::vector<Vec3> loop =
+          OrbitRoute(c, config_.orbit_distance_m, config_.orbit_layer_spacing_m, config_.min_altitude_m + 2.0, from);
+      route_.insert(route_.end(), loop.begin(), loop.end());
+      if (!loop.empty()) from = loop.back();
+      mine.erase(mine.begin() + static_cast<std::ptrdiff_t>(best));
+    }
+    phase_ = Phase::kTakeoff;
+  } else {
+    const std::size_t j = static_cast<std::size_t>(
+        std::find(photographers.begin(), photographers.end(), name_) - photographers.begin());
+    leader_ = explorers[j % e_count];
+    phase_ = Phase::kWait;
+  }
+  phase_started_s_ = now_s_;
+}
+
+sim::PlannerOutput CoveragePlanner::Tick(const sim::Observation& obs) {
+  sim::PlannerOutput out;
+  now_s_ = obs.time_s;
+  position_m_ = obs.state.position_m;
+  velocity_mps_ = obs.state.velocity_mps;
+  yaw_rad_ = obs.state.yaw_rad;
+  if (phase_ == Phase::kStart) Init(obs);
+  if (!obs.alive) return out;
+  for (const sim::Message& m : obs.inbox) HandleMessage(m, out);
+  if (IsExplorer()) {
+    const std::vector<Vec3> others = OthersNear(kHeardRecently_s);
+    std::vector<map::MapVoxel> events;
+    for (const sim::LidarScan& scan : obs.scans)
+      map_->InsertScan(scan.points_W_m, scan.origin_W_m, position_m_, others, &events);
+    share_.Record(events);
+  }
+  if (phase_ != Phase::kWait) map_->MarkSeen(position_m_);
+  Share(out);
+  Decide(obs, out);
+  KeepSeparation(out);
+  std::ostringstream status;
+  static constexpr const char* kNames[] = {"start", "wait", "takeoff", "map", "plan", "deliver", "tour", "home", "idle"};
+  status << kNames[static_cast<int>(phase_)];
+  if (phase_ == Phase::kMap) status << " " << route_i_ << "/" << route_.size();
+  if (phase_ == Phase::kTour) status << " view " << stop_i_ + 1 << "/" << stops_.size();
+  out.status = status.str();
+  return out;
+}
+
+void CoveragePlanner::HandleMessage(const sim::Message& m, sim::PlannerOutput& out) {
+  if (const auto* b = m.payload.As<msg::Beacon>()) {
+    others_[m.from] = Other{b->position_m, now_s_};
+    return;
+  }
+  if (const auto* u = m.payload.As<map::MapUpdate>()) {
+    if (IsExplorer() || m.from != leader_) return;
+    if (map_->Apply(*u) && u->begin_entry <= map_acknowledged_ && u->end_entry > map_acknowledged_)
+      map_acknowledged_ = u->end_entry;
+    return;
+  }
+  if (const auto* a = m.payload.As<map::MapUpdateAck>()) {
+    if (IsExplorer() && a->through_entry <= share_.LogSize()) share_.Acknowledge(m.from, a->through_entry);
+    return;
+  }
+  if (const auto* t = m.payload.As<msg::Tour>()) {
+    if (IsExplorer() || m.from != leader_) return;
+    if (!tour_ || t->id > tour_->id) tour_ = *t;
+    out.outbox.push_back(sim::Message{"", m.from, msg::TourAck{t->id}});
+    return;
+  }
+  if (const auto* a = m.payload.As<msg::TourAck>()) {
+    const auto it = tours_.find(m.from);
+    if (it != tours_.end() && it->second.id == a->id) tours_.erase(it);
+  }
+}
+
+void CoveragePlanner::Share(sim::PlannerOutput& out) {
+  if (now_s_ - last_beacon_s_ >= kBeaconPeriod_s) {
+    last_beacon_s_ = now_s_;
+    out.outbox.push_back(sim::Message{"", sim::kBroadcast, msg::Beacon{position_m_, static_cast<std::uint8_t>(phase_)}});
+  }
+  if (now_s_ - last_share_s_ < config_.tour_repeat_period_s) return;
+  last_share_s_ = now_s_;
+  if (IsExplorer()) {
+    for (const std::string& member : members_) {
+      const auto it = others_.find(member);
+      if (it == others_.end() || now_s_ - it->second.heard_s > kHeardRecently_s) continue;
+      std::optional<map::MapUpdate> update = share_.MakeUpdate(member);
+      if (update) out.outbox.push_back(sim::Message{"", member, std::move(*update)});
+      const auto tour = tours_.find(member);
+      if (tour != tours_.end()) out.outbox.push_back(sim::Message{"", member, tour->second});
+    }
+  } else if (map_acknowledged_ > 0) {
+    out.outbox.push_back(sim::Message{"", leader_, map::MapUpdateAck{map_acknowledged_}});
+  }
+}
+
+std::vector<Vec3> CoveragePlanner::OthersNear(double within_s) const {
+  std::vector<Vec3> out;
+  for (const auto& [name, o] : others_) {
+    if (now_s_ - o.heard_s <= within_s) out.push_back(o.position_m);
+  }
+  return out;
+}
+
+bool CoveragePlanner::TimeToGoHome(const sim::Observation& obs) const {
+  if (!(obs.time_limit_s > 0.0) || obs.mission_time_s <= 0.0) return false;
+  const double eta_s = 1.5 * (position_m_ - home_m_).norm() / config_.transit_speed_mps + config_.home_margin_s;
+  return obs.mission_time_s + eta_s >= obs.time_limit_s;
+}
+
+void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& out) {
+  const bool airborne = phase_ == Phase::kTakeoff || phase_ == Phase::kMap || phase_ == Phase::kPlan ||
+                        phase_ == Phase::kDeliver || phase_ == Phase::kTour;
+  if (airborne && TimeToGoHome(obs)) {
+    phase_ = Phase::kHome;
+    phase_started_s_ = now_s_;
+  }
+  const auto enter = [&](Phase p) {
+    phase_ = p;
+    phase_started_s_ = now_s_;
+    path_.clear();
+    failed_plans_ = 0;
+  };
+  switch (phase_) {
+    case Phase::kStart:
+    case Phase::kIdle:
+      if (position_m_.z() > 0.5) Hold(out);
+      return;
+    case Phase::kWait:
+      if (tour_ && map_acknowledged_ >= tour_->map_entries && !TimeToGoHome(obs)) {
+        stops_ = tour_->stops;
+        enter(Phase::kTakeoff);
+      }
+      return;
+    case Phase::kTakeoff: {
+      sim::Setpoint s;
+      s.position_m = Vec3(start_m_.x(), start_m_.y(), home_m_.z());
+      s.yaw_rad = yaw_rad_;
+      out.setpoint = s;
+      if (std::abs(position_m_.z() - home_m_.z()) < 0.5) {
+        enter(IsExplorer() ? Phase::kMap : Phase::kTour);
+        stop_i_ = 0;
+        stop_started_s_ = now_s_;
+      }
+      return;
+    }
+    case Phase::kMap: {
+      const bool out_of_time = obs.mission_time_s >= config_.mapping_time_share * obs.time_limit_s;
+      if (route_i_ >= route_.size() || out_of_time) {
+        enter(Phase::kPlan);
+        Hold(out);
+        return;
+      }
+      const Vec3 goal = route_[route_i_];
+      // The camera on the structure meanwhile: the nearest cluster's centre at this height.
+      const BoxCluster* nearest = nullptr;
+      double best = 1e18;
+      for (const BoxCluster& c : clusters_) {
+        const double d = (0.5 * (c.min_m + c.max_m) - position_m_).head<2>().norm();
+        if (d < best) {
+          best = d;
+          nearest = &c;
+        }
+      }
+      if (nearest != nullptr) {
+        const Vec3 centre = 0.5 * (nearest->min_m + nearest->max_m);
+        look_at_m_ = Vec3(centre.x(), centre.y(), std::clamp(position_m_.z(), nearest->min_m.z(), nearest->max_m.z()));
+      }
+      if (FlyTo(goal, config_.mapping_speed_mps, out, 2.0) || failed_plans_ > 5) {
+        ++route_i_;
+        path_.clear();
+        failed_plans_ = 0;
+      }
+      if (nearest != nullptr && out.setpoint) Aim(look_at_m_, out);
+      return;
+    }
+    case Phase::kPlan:
+      PlanViews();
+      enter(tours_.empty() ? Phase::kTour : Phase::kDeliver);
+      stop_i_ = 0;
+      stop_started_s_ = now_s_;
+      Hold(out);
+      return;
+    case Phase::kDeliver: {
+      if (tours_.empty() || now_s_ - phase_started_s_ > config_.rendezvous_timeout_s) {
+        enter(Phase::kTour);
+        stop_started_s_ = now_s_;
+        Hold(out);
+        return;
+      }
+      const std::string& member = tours_.begin()->first;
+      const auto it = others_.find(member);
+      if (it != others_.end() && now_s_ - it->second.heard_s <= kHeardRecently_s) {
+        Hold(out);  // in sight: the tour and the map go out every period until acknowledged
+        return;
+      }
+      const Vec3 toward = it != others_.end() ? it->second.position_m : start_m_;
+      if (!FlyTo(toward + Vec3(0, 0, 10.0), config_.transit_speed_mps, out, 2.0) && failed_plans_ > 5) {
+        tours_.erase(tours_.begin());  // unreachable: that teammate keeps waiting
+        failed_plans_ = 0;
+      }
+      return;
+    }
+    case Phase::kTour: {
+      if (stop_i_ >= stops_.size()) {
+        enter(Phase::kHome);
+        Hold(out);
+        return;
+      }
+      const msg::Stop& stop = stops_[stop_i_];
+      const auto next = [&] {
+        ++stop_i_;
+        stop_started_s_ = now_s_;
+        dwell_since_s_.reset();
+        path_.clear();
+        failed_plans_ = 0;
+      };
+      if (now_s_ - stop_started_s_ > config_.give_up_stop_s) {
+        next();
+        Hold(out);
+        return;
+      }
+      const bool there = FlyTo(stop.position_m, config_.transit_speed_mps, out);
+      if ((stop.position_m - position_m_).norm() < 6.0) Aim(stop.target_m, out);
+      if (there && velocity_mps_.norm() < config_.settle_speed_mps && Aimed(stop.target_m, obs)) {
+        if (!dwell_since_s_) dwell_since_s_ = now_s_;
+        if (now_s_ - *dwell_since_s_ >= config_.dwell_s) next();
+      }
+      return;
+    }
+    case Phase::kHome:
+      if (FlyTo(home_m_, config_.transit_speed_mps, out)) enter(Phase::kIdle);
+      return;
+  }
+}
+
+void CoveragePlanner::PlanViews() {
+  std::vector<OrientedBox> mine;
+  for (const BoxCluster& c : clusters_) {
+    for (const int b : c.boxes) mine.push_back(boxes_[static_cast<std::size_t>(b)]);
+  }
+  const std::vector<SurfaceVoxel> surface = ExtractSurface(*map_, mine);
+  ViewParams p;
+  p.standoff_m = config_.standoff_share * d1_m_;
+  p.max_depth_m = config_.max_view_depth_share * d1_m_;
+  p.min_depth_m = config_.min_view_depth_m;
+  p.max_incidence_rad = DegToRad(config_.max_incidence_deg);
+  p.half_hfov_rad = DegToRad(40.0 - config_.fov_margin_deg);
+  p.half_vfov_rad = DegToRad(30.0 - config_.fov_margin_deg);
+  p.max_pitch_rad = kGimbalPitchLimit_rad;
+  p.candidate_stride_voxels = config_.candidate_stride_voxels;
+  p.min_new_coverage = config_.min_new_coverage;
+  const std::vector<View> candidates = CandidateViews(*map_, surface, p);
+  const std::vector<int> chosen = GreedyCover(candidates, static_cast<int>(surface.size()), p.min_new_coverage);
+  std::vector<Vec3> stop_positions;
+  std::vector<msg::Stop> all;
+  for (const int c : chosen) {
+    const View& v = candidates[static_cast<std::size_t>(c)];
+    stop_positions.push_back(v.position_m);
+    all.push_back(msg::Stop{v.position_m, v.target_m});
+  }
+  std::vector<Vec3> starts = {position_m_};
+  for (const std::string& m : members_) {
+    const auto it = others_.find(m);
+    starts.push_back(it != others_.end() ? it->second.position_m : position_m_);
+  }
+  const TourCost cost{config_.transit_speed_mps, 3.0};
+  const std::vector<std::vector<int>> pieces =
+      SplitTour(position_m_, stop_positions, static_cast<int>(starts.size()), cost);
+  const std::vector<int> assignment = AssignPieces(starts, stop_positions, pieces, cost);
+  const auto stops_of = [&](std::size_t member) {
+    std::vector<msg::Stop> s;
+    for (const int i : pieces[static_cast<std::size_t>(assignment[member])]) s.push_back(all[static_cast<std::size_t>(i)]);
+    return s;
+  };
+  stops_ = stops_of(0);
+  for (std::size_t k = 0; k < members_.size(); ++k) {
+    msg::Tour tour;
+    tour.id = 1;
+    tour.map_entries = share_.LogSize();
+    tour.stops = stops_of(k + 1);
+    tours_[members_[k]] = std::move(tour);
+  }
+}
+
+bool CoveragePlanner::FlyTo(const Vec3& goal, double speed_mps, sim::PlannerOutput& out, double tolerance_m) {
+  if ((goal - position_m_).norm() < tolerance_m) {
+    sim::Setpoint s;
+    s.position_m = goal;
+    s.yaw_rad = yaw_rad_;
+    out.setpoint = s;
+    return true;
+  }
+  if (path_.empty() || (goal - path_goal_m_).norm() > 0.3 || now_s_ - last_plan_s_ >= config_.replan_period_s) {
+    if (!PlanPath(goal)) {
+      ++failed_plans_;
+      path_.clear();
+      Hold(out);
+      return false;
+    }
+  }
+  Follow(speed_mps, out);
+  return false;
+}
+
+bool CoveragePlanner::PlanPath(const Vec3& goal) {
+  last_plan_s_ = now_s_;
+  path_goal_m_ = goal;
+  const map::VoxelMap& m = map_->voxels();
+  const auto nearest_flyable = [&](const Vec3& p, int radius) -> std::optional<VoxelIndex> {
+    const VoxelIndex c = m.IndexOf(p);
+    if (map_->Flyable(c)) return c;
+    std::optional<VoxelIndex> best;
+    double best_d = 1e18;
+    for (int dz = -radius; dz <= radius; ++dz) {
+      for (int dy = -radius; dy <= radius; ++dy) {
+        for (int dx = -radius; dx <= radius; ++dx) {
+          const VoxelIndex v = c + VoxelIndex{dx, dy, dz};
+          if (!map_->Flyable(v)) continue;
+          const double d = (m.CenterOf(v) - p).squaredNorm();
+          if (d < best_d) {
+            best_d = d;
+            best = v;
+          }
+        }
+      }
+    }
+    return best;
+  };
+  const std::optional<VoxelIndex> start = nearest_flyable(position_m_, 2);
+  const std::optional<VoxelIndex> target = nearest_flyable(goal, 2);
+  if (!start || !target) return false;
+  std::vector<VoxelIndex> obstacles;
+  for (const auto& [name, o] : others_) {
+    if (now_s_ - o.heard_s > kHeardRecently_s) continue;
+    const VoxelIndex v = m.IndexOf(o.position_m);
+    obstacles.push_back(v);
+    for (const VoxelIndex& d : map::FaceNeighbours()) obstacles.push_back(v + d);
+  }
+  const VoxelIndex d = m.dims();
+  search::GridView view{{{0, 0, 0}, {d.x - 1, d.y - 1, d.z - 1}}, [this](const VoxelIndex& v) { return !map_->Flyable(v); }};
+  const search::AStarResult r = search::FindPath(view, *start, *target, obstacles, config_.astar);
+  if (r.status != search::SearchStatus::kFound) return false;
+  // Shortcut the voxel path where a straight segment stays in flyable space.
+  std::vector<Vec3> points;
+  for (const VoxelIndex& v : r.path) points.push_back(m.CenterOf(v));
+  if (map_->Flyable(*target) && m.IndexOf(goal) == *target) points.back() = goal;
+  path_.clear();
+  Vec3 anchor = position_m_;
+  std::size_t i = 0;
+  while (i < points.size()) {
+    std::size_t j = points.size() - 1;
+    while (j > i && !map_->SegmentFlyable(anchor, points[j])) --j;
+    path_.push_back(points[j]);
+    anchor = points[j];
+    i = j + 1;
+  }
+  path_i_ = 0;
+  return !path_.empty();
+}
+
+void CoveragePlanner::Follow(double speed_mps, sim::PlannerOutput& out) {
+  while (path_i_ + 1 < path_.size() && (path_[path_i_] - position_m_).norm() < 1.0) ++path_i_;
+  const Vec3 target = path_[path_i_];
+  const Vec3 to = target - position_m_;
+  const double distance = to.norm();
+  double remaining = distance;
+  for (std::size_t k = path_i_ + 1; k < path_.size(); ++k) remaining += (path_[k] - path_[k - 1]).norm();
+  sim::Setpoint s;
+  s.yaw_rad = yaw_rad_;
+  if (remaining < 1.5 || distance < 1e-6) {
+    s.position_m = path_.back();  // the last metre on a position setpoint
+    out.setpoint = s;
+    return;
+  }
+  double v = std::min(speed_mps, std::sqrt(2.0 * kDecelerationMps2 * remaining));
+  if (path_i_ + 1 < path_.size() && distance < 3.0) {
+    const Vec3 next = path_[path_i_ + 1] - target;
+    const double cosine = next.norm() > 1e-6 ? to.normalized().dot(next.normalized()) : 1.0;
+    v = std::min(v, std::max(1.0, speed_mps * 0.5 * (1.0 + cosine)));
+  }
+  s.position_m = Vec3::Zero();  // velocity mode: the direction is recomputed toward the target each tick
+  s.velocity_mps = to / distance * v;
+  if (std::hypot(to.x(), to.y()) > 0.5) s.yaw_rad = std::atan2(to.y(), to.x());
+  out.setpoint = s;
+}
+
+void CoveragePlanner::KeepSeparation(sim::PlannerOutput& out) const {
+  if (!out.setpoint || phase_ == Phase::kWait || phase_ == Phase::kTakeoff) return;
+  const bool velocity_mode = out.setpoint->position_m.norm() < 0.01;
+  const Vec3 heading = velocity_mode ? out.setpoint->velocity_mps : Vec3(out.setpoint->position_m - position_m_);
+  for (const auto& [name, o] : others_) {
+    if (now_s_ - o.heard_s > kHeardRecently_s) continue;
+    const auto it = roster_index_of_.find(name);
+    if (it == roster_index_of_.end() || it->second >= roster_index_) continue;
+    const Vec3 to = o.position_m - position_m_;
+    if (to.norm() < config_.separation_m && heading.dot(to) > 0.0) {
+      const double yaw = out.setpoint->yaw_rad;
+      Hold(out);
+      out.setpoint->yaw_rad = yaw;
+      return;
+    }
+  }
+}
+
+void CoveragePlanner::Hold(sim::PlannerOutput& out) const {
+  sim::Setpoint s;
+  s.position_m = position_m_;
+  s.yaw_rad = yaw_rad_;
+  out.setpoint = s;
+}
+
+void CoveragePlanner::Aim(const Vec3& target_m, sim::PlannerOutput& out) const {
+  const Vec3 camera = position_m_ - Vec3(0, 0, kCameraBelowBody_m);
+  const Vec3 d = target_m - camera;
+  const double horizontal = std::hypot(d.x(), d.y());
+  sim::GimbalCommand g;
+  g.pitch = std::clamp(std::atan2(-d.z(), horizontal), -kGimbalPitchLimit_rad, kGimbalPitchLimit_rad);
+  g.yaw = 0.0;
+  out.gimbal = g;
+  if (out.setpoint && horizontal > 0.3) out.setpoint->yaw_rad = std::atan2(d.y(), d.x());
+}
+
+bool CoveragePlanner::Aimed(const Vec3& target_m, const sim::Observation& obs) const {
+  const Vec3 d = target_m - (position_m_ - Vec3(0, 0, kCameraBelowBody_m));
+  const double horizontal = std::hypot(d.x(), d.y());
+  const double pitch = std::clamp(std::atan2(-d.z(), horizontal), -kGimbalPitchLimit_rad, kGimbalPitchLimit_rad);
+  const double yaw_error = horizontal > 0.3 ? Wrap(std::atan2(d.y(), d.x()) - yaw_rad_) : 0.0;
+  return std::abs(yaw_error) < config_.aim_tolerance_rad && std::abs(obs.gimbal.pitch_rad - pitch) < config_.aim_tolerance_rad &&
+         std::abs(obs.gimbal.yaw_rad) < config_.aim_tolerance_rad;
+}
+
+}  // namespace si::coverage

@@ -1,0 +1,112 @@
+#pragma once
+// The `coverage` strategy's vehicle planner (explorers and photographers; the GCS runs an idle one).
+//
+// Teams, from the roster alone: photographer j (in roster order) joins explorer j mod E. Explorers
+// share the box clusters (mapping_route.h), and each team inspects its explorer's clusters.
+//   explorer:     Takeoff -> Map (loops around its clusters, camera on the structure)
+//                 -> Plan (surface, views, set cover, one tour cut among the team)
+//                 -> Deliver (to each teammate its tour and the map, flying to it if needed)
+//                 -> Tour -> Home
+//   photographer: Wait (on the ground until it has its tour and the map it was planned on)
+//                 -> Takeoff -> Tour -> Home
+// Everyone heads Home (above its spawn, stacked by roster index) when the way there would leave less
+// than home_margin_s, and flies only through the map's flyable voxels (coverage_map.h).
+
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "coverage/coverage_config.h"
+#include "coverage/coverage_map.h"
+#include "coverage/coverage_messages.h"
+#include "coverage/mapping_route.h"
+#include "sim/planner.h"
+
+namespace si::coverage {
+
+class CoveragePlanner final : public sim::Planner {
+ public:
+  enum class Phase : std::uint8_t { kStart, kWait, kTakeoff, kMap, kPlan, kDeliver, kTour, kHome, kIdle };
+
+  CoveragePlanner(const CoverageConfig& config, std::string name, sim::NodeRole role);
+  sim::PlannerOutput Tick(const sim::Observation& obs) override;
+
+  [[nodiscard]] Phase phase() const { return phase_; }
+  [[nodiscard]] const CoverageMap* map() const { return map_.get(); }
+  [[nodiscard]] const std::vector<msg::Stop>& stops() const { return stops_; }
+
+ private:
+  struct Other {
+    Vec3 position_m = Vec3::Zero();
+    double heard_s = -1e9;
+  };
+
+  void Init(const sim::Observation& obs);
+  void HandleMessage(const sim::Message& m, sim::PlannerOutput& out);
+  void Share(sim::PlannerOutput& out);
+  void Decide(const sim::Observation& obs, sim::PlannerOutput& out);
+  void PlanViews();
+  // Flies toward `goal` through the map (A*, replanned every replan_period_s); true when there.
+  bool FlyTo(const Vec3& goal, double speed_mps, sim::PlannerOutput& out, double tolerance_m = 0.6);
+  bool PlanPath(const Vec3& goal);
+  void Follow(double speed_mps, sim::PlannerOutput& out);
+  void Hold(sim::PlannerOutput& out) const;
+  // Holds instead of closing in on a higher-priority (earlier in the roster) vehicle nearer than
+  // separation_m.
+  void KeepSeparation(sim::PlannerOutput& out) const;
+  void Aim(const Vec3& target_m, sim::PlannerOutput& out) const;
+  [[nodiscard]] bool Aimed(const Vec3& target_m, const sim::Observation& obs) const;
+  [[nodiscard]] bool TimeToGoHome(const sim::Observation& obs) const;
+  [[nodiscard]] bool IsExplorer() const { return role_ == sim::NodeRole::kExplorer; }
+  [[nodiscard]] std::vector<Vec3> OthersNear(double within_s) const;
+
+  CoverageConfig config_;
+  std::string name_;
+  sim::NodeRole role_;
+  Phase phase_ = Phase::kStart;
+  double now_s_ = 0.0;
+  Vec3 position_m_ = Vec3::Zero();
+  Vec3 velocity_mps_ = Vec3::Zero();
+  double yaw_rad_ = 0.0;
+
+  std::unique_ptr<CoverageMap> map_;
+  std::vector<OrientedBox> boxes_;
+  std::size_t roster_index_ = 0;
+  std::string leader_;                // photographer: its explorer
+  std::vector<std::string> members_;  // explorer: its photographers
+  std::vector<BoxCluster> clusters_;  // explorer: its own clusters
+  double d1_m_ = 7.36;                // the depth of q_res = 1 for a frontal view
+  Vec3 start_m_ = Vec3::Zero();
+  Vec3 home_m_ = Vec3::Zero();
+
+  std::vector<Vec3> route_;  // explorer: the mapping loops
+  std::size_t route_i_ = 0;
+  Vec3 look_at_m_ = Vec3::Zero();
+
+  std::vector<Vec3> path_;  // through flyable space, ending at path_goal_m_
+  std::size_t path_i_ = 0;
+  Vec3 path_goal_m_ = Vec3::Constant(1e18);
+  double last_plan_s_ = -1e9;
+  int failed_plans_ = 0;
+
+  std::vector<msg::Stop> stops_;
+  std::size_t stop_i_ = 0;
+  double stop_started_s_ = 0.0;
+  std::optional<double> dwell_since_s_;
+  double phase_started_s_ = 0.0;
+
+  std::map<std::string, Other> others_;
+  std::map<std::string, std::size_t> roster_index_of_;
+  double last_beacon_s_ = -1e9;
+  double last_share_s_ = -1e9;
+  // explorer
+  map::MapShareTracker share_;
+  std::map<std::string, msg::Tour> tours_;  // to each member, until acknowledged
+  // photographer
+  std::uint32_t map_acknowledged_ = 0;
+  std::optional<msg::Tour> tour_;
+};
+
+}  // namespace si::coverage

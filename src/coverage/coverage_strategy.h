@@ -1,0 +1,16 @@
+#pragma once
+// The `coverage` strategy as the strategy table (planners/registry.h) makes it: an idle GCS and one
+// CoveragePlanner per vehicle, from the defaults or the strategy's YAML file.
+
+#include <filesystem>
+#include <optional>
+
+#include "core/error.h"
+#include "sim/mission.h"
+
+namespace si::coverage {
+
+// `config_file` replaces the defaults (strict YAML, coverage_config.h); errors name the file and field.
+Expected<sim::PlannerFactory> MakeCoverageFactory(const std::optional<std::filesystem::path>& config_file);
+
+}  // namespace si::coverage
