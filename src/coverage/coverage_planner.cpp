@@ -53,8 +53,10 @@ void CoveragePlanner::Init(const sim::Observation& obs) {
     for (std::size_t j = 0; j < photographers.size(); ++j) {
       if (j % e_count == e) members_.push_back(photographers[j]);
     }
-    std::vector<BoxCluster> all =
-        ShareBoxes(boxes_, static_cast<int>(e_count), 2.0 * config_.orbit_distance_m)[e];
+    // Each team's share of the boxes is its size.
+    std::vector<double> team_sizes(e_count, 1.0);
+    for (std::size_t j = 0; j < photographers.size(); ++j) team_sizes[j % e_count] += 1.0;
+    std::vector<BoxCluster> all = ShareBoxes(boxes_, team_sizes, 2.0 * config_.orbit_distance_m)[e];
     std::vector<int> mine(all.size());
     for (std::size_t k = 0; k < mine.size(); ++k) mine[k] = static_cast<int>(k);
     // Nearest cluster first, then the nearest to the last.
@@ -175,7 +177,7 @@ std::vector<Vec3> CoveragePlanner::OthersNear(double within_s) const {
 
 bool CoveragePlanner::TimeToGoHome(const sim::Observation& obs) const {
   if (!(obs.time_limit_s > 0.0) || obs.mission_time_s <= 0.0) return false;
-  const double eta_s = 1.5 * (position_m_ - home_m_).norm() / config_.transit_speed_mps + config_.home_margin_s;
+  const double eta_s = 2.0 * (position_m_ - home_m_).norm() / config_.transit_speed_mps + config_.home_margin_s;
   return obs.mission_time_s + eta_s >= obs.time_limit_s;
 }
 
@@ -194,8 +196,14 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
   };
   switch (phase_) {
     case Phase::kStart:
+      return;
     case Phase::kIdle:
-      if (position_m_.z() > 0.5) Hold(out);
+      if (position_m_.z() > 0.5) {
+        sim::Setpoint s;
+        s.position_m = home_m_;  // a fixed point: holding wherever it is each tick would let it drift
+        s.yaw_rad = yaw_rad_;
+        out.setpoint = s;
+      }
       return;
     case Phase::kWait:
       if (tour_ && map_acknowledged_ >= tour_->map_entries && !TimeToGoHome(obs)) {
@@ -362,13 +370,22 @@ bool CoveragePlanner::FlyTo(const Vec3& goal, double speed_mps, sim::PlannerOutp
     out.setpoint = s;
     return true;
   }
-  if (path_.empty() || (goal - path_goal_m_).norm() > 0.3 || now_s_ - last_plan_s_ >= config_.replan_period_s) {
+  // A new plan for a new goal, when the way ahead is no longer flyable (the map grew), and now and then
+  // for a shorter way through what was mapped since; after a failed search, not before a period.
+  const bool new_goal = (goal - path_goal_m_).norm() > 0.3;
+  const bool due = now_s_ - last_plan_s_ >= config_.replan_period_s;
+  const bool stale = now_s_ - last_plan_s_ >= 5.0 * config_.replan_period_s;
+  if (new_goal || (path_.empty() && due) || (!path_.empty() && (stale || (due && !PathAheadFlyable())))) {
     if (!PlanPath(goal)) {
       ++failed_plans_;
       path_.clear();
       Hold(out);
       return false;
     }
+  }
+  if (path_.empty()) {
+    Hold(out);
+    return false;
   }
   Follow(speed_mps, out);
   return false;
@@ -428,6 +445,16 @@ bool CoveragePlanner::PlanPath(const Vec3& goal) {
   }
   path_i_ = 0;
   return !path_.empty();
+}
+
+bool CoveragePlanner::PathAheadFlyable() const {
+  Vec3 from = position_m_;
+  for (std::size_t k = path_i_; k < path_.size() && k < path_i_ + 3; ++k) {
+    // The vehicle's own voxel may be near an obstacle it is leaving: check from the first waypoint on.
+    if (k > path_i_ && !map_->SegmentFlyable(from, path_[k])) return false;
+    from = path_[k];
+  }
+  return true;
 }
 
 void CoveragePlanner::Follow(double speed_mps, sim::PlannerOutput& out) {

@@ -51,6 +51,7 @@ class CoveragePlanner final : public sim::Planner {
   // Flies toward `goal` through the map (A*, replanned every replan_period_s); true when there.
   bool FlyTo(const Vec3& goal, double speed_mps, sim::PlannerOutput& out, double tolerance_m = 0.6);
   bool PlanPath(const Vec3& goal);
+  [[nodiscard]] bool PathAheadFlyable() const;
   void Follow(double speed_mps, sim::PlannerOutput& out);
   void Hold(sim::PlannerOutput& out) const;
   // Holds instead of closing in on a higher-priority (earlier in the roster) vehicle nearer than

@@ -49,8 +49,8 @@ std::vector<BoxCluster> ClusterBoxes(std::span<const OrientedBox> boxes, double 
   return clusters;
 }
 
-std::vector<std::vector<int>> ShareClusters(std::span<const BoxCluster> clusters, int explorers) {
-  std::vector<std::vector<int>> out(static_cast<std::size_t>(std::max(explorers, 0)));
+std::vector<std::vector<int>> ShareClusters(std::span<const BoxCluster> clusters, std::span<const double> weights) {
+  std::vector<std::vector<int>> out(weights.size());
   if (out.empty() || clusters.empty()) return out;
   Vec3 lo = Vec3::Constant(1e18);
   Vec3 hi = Vec3::Constant(-1e18);
@@ -68,16 +68,18 @@ std::vector<std::vector<int>> ShareClusters(std::span<const BoxCluster> clusters
   });
   double total = 0.0;
   for (const BoxCluster& c : clusters) total += c.area_m2;
+  double weight_sum = 0.0;
+  for (const double w : weights) weight_sum += w;
   double running = 0.0;
   std::size_t e = 0;
+  double share_end = total * weights[0] / weight_sum;  // where explorer e's run ends
   for (std::size_t k = 0; k < order.size(); ++k) {
     const BoxCluster& c = clusters[static_cast<std::size_t>(order[k])];
-    // Move to the next explorer when this cluster's middle lies past the current share, as long as
-    // the clusters left can still give every later explorer one.
+    // Move to the next explorer when this cluster's middle lies past the current run's end.
     const double middle = running + 0.5 * c.area_m2;
-    while (e + 1 < out.size() && middle > total * static_cast<double>(e + 1) / static_cast<double>(out.size()) &&
-           !out[e].empty()) {
+    while (e + 1 < out.size() && middle > share_end && !out[e].empty()) {
       ++e;
+      share_end += total * weights[e] / weight_sum;
     }
     out[e].push_back(order[k]);
     running += c.area_m2;
@@ -85,10 +87,10 @@ std::vector<std::vector<int>> ShareClusters(std::span<const BoxCluster> clusters
   return out;
 }
 
-std::vector<std::vector<BoxCluster>> ShareBoxes(std::span<const OrientedBox> boxes, int explorers,
+std::vector<std::vector<BoxCluster>> ShareBoxes(std::span<const OrientedBox> boxes, std::span<const double> weights,
                                                 double join_distance_m) {
   const std::vector<BoxCluster> singles = ClusterBoxes(boxes, -1.0);  // no gap is below -1: one box each
-  const std::vector<std::vector<int>> shares = ShareClusters(singles, explorers);
+  const std::vector<std::vector<int>> shares = ShareClusters(singles, weights);
   std::vector<std::vector<BoxCluster>> out;
   for (const std::vector<int>& share : shares) {
     std::vector<OrientedBox> mine;

@@ -24,14 +24,15 @@ struct BoxCluster {
 // linkage). Clusters in the order of their first box.
 std::vector<BoxCluster> ClusterBoxes(std::span<const OrientedBox> boxes, double join_distance_m);
 
-// Clusters sorted along the wider horizontal axis of their centres and cut into `explorers` runs of
-// about equal area; result[e]: explorer e's cluster indices. An explorer gets none only when there are
-// fewer clusters than explorers.
-std::vector<std::vector<int>> ShareClusters(std::span<const BoxCluster> clusters, int explorers);
+// Clusters sorted along the wider horizontal axis of their centres and cut into one run per explorer,
+// run e holding about weights[e] / sum of the area (a team's share of the work: its size);
+// result[e]: explorer e's cluster indices. An explorer gets none only when there are fewer clusters
+// than explorers. Weights must be > 0.
+std::vector<std::vector<int>> ShareClusters(std::span<const BoxCluster> clusters, std::span<const double> weights);
 
 // The explorers' work: the boxes, each a cluster of its own, shared as ShareClusters does; then each
 // explorer's boxes clustered again (join_distance_m). result[e]: explorer e's clusters.
-std::vector<std::vector<BoxCluster>> ShareBoxes(std::span<const OrientedBox> boxes, int explorers,
+std::vector<std::vector<BoxCluster>> ShareBoxes(std::span<const OrientedBox> boxes, std::span<const double> weights,
                                                 double join_distance_m);
 
 // The loop around a cluster: the footprint grown by `distance_m`, eight points a layer (corners and
