@@ -115,6 +115,18 @@ si_add_test(peers_tests
   peers/peer_mission_test.cpp)
 target_link_libraries(peers_tests PRIVATE si::peers si::planners)
 
+si_add_test(coverage_tests
+  coverage/coverage_map_test.cpp
+  coverage/mapping_route_test.cpp
+  coverage/tour_split_test.cpp
+  coverage/view_planning_test.cpp)
+target_link_libraries(coverage_tests PRIVATE si::coverage)
+
+# The coverage strategy's missions with their quality bars: towers 2E3P 900 s, cranes and hangar 180 s.
+si_add_test(coverage_mission_tests
+  coverage/coverage_mission_test.cpp)
+target_link_libraries(coverage_mission_tests PRIVATE si::planners)
+
 si_add_test(bench_tests
   bench/suite_test.cpp
   bench/report_test.cpp)
@@ -128,7 +140,7 @@ add_dependencies(bench_quick_tests swarm-inspect)
 target_link_libraries(bench_quick_tests PRIVATE nlohmann_json::nlohmann_json)
 set_tests_properties(bench_quick_tests PROPERTIES TIMEOUT 400)
 
-si_label_tests(mission caric_fleet_tests caric_fault_tests bench_quick_tests)
+si_label_tests(mission caric_fleet_tests caric_fault_tests bench_quick_tests coverage_mission_tests)
 
 # The web viewer in Debian's headless Chromium (viewer/tests/viewer.test.mjs): needs node, viewer/
 # node_modules and viewer/dist (make build does both) and /usr/bin/chromium (scripts/install-deps.sh).

@@ -41,6 +41,7 @@ CoverageConfig ParseNode(const YAML::Node& root, const std::string& file) {
   c.settle_speed_mps = m.Number("settle_speed_mps", false, c.settle_speed_mps);
   c.aim_tolerance_rad = m.Number("aim_tolerance_rad", false, c.aim_tolerance_rad);
   c.home_margin_s = m.Number("home_margin_s", false, c.home_margin_s);
+  c.home_margin_share = m.Number("home_margin_share", false, c.home_margin_share);
   c.separation_m = m.Number("separation_m", false, c.separation_m);
   c.replan_period_s = m.Number("replan_period_s", false, c.replan_period_s);
   c.give_up_stop_s = m.Number("give_up_stop_s", false, c.give_up_stop_s);
@@ -77,6 +78,7 @@ Status CoverageConfig::Validate() const {
   if (!(dwell_s >= 0.0 && std::isfinite(dwell_s))) return fail("dwell_s must be >= 0");
   if (!positive(settle_speed_mps) || !positive(aim_tolerance_rad)) return fail("settle and aim tolerances must be > 0");
   if (!(home_margin_s >= 0.0 && std::isfinite(home_margin_s))) return fail("home_margin_s must be >= 0");
+  if (!(home_margin_share >= 0.0 && home_margin_share < 0.5)) return fail("home_margin_share must be in [0, 0.5)");
   if (!positive(separation_m)) return fail("separation_m must be > 0");
   if (!positive(replan_period_s) || !positive(give_up_stop_s) || !positive(tour_repeat_period_s) ||
       !positive(rendezvous_timeout_s))

@@ -27,7 +27,7 @@ struct CoverageConfig {
   // --- Mapping from outside (explorers) ---
   double orbit_distance_m = 12.0;  // the route runs this far outside each box's footprint
   double orbit_layer_spacing_m = 25.0;
-  double mapping_speed_mps = 5.0;
+  double mapping_speed_mps = 4.0;
   double mapping_time_share = 0.35;  // mapping ends at this share of the time limit at the latest
 
   // --- Views ---
@@ -45,7 +45,10 @@ struct CoverageConfig {
   double dwell_s = 0.25;         // held at a view, aimed, before going on
   double settle_speed_mps = 0.4;  // a view counts as reached below this speed
   double aim_tolerance_rad = 0.06;
-  double home_margin_s = 30.0;  // head home when the way home would take less than this to spare
+  // Head home when the way there would leave less than home_margin_s + home_margin_share x the time
+  // limit to spare.
+  double home_margin_s = 20.0;
+  double home_margin_share = 0.02;
   double separation_m = 4.0;    // a vehicle that comes this close to a higher-priority one holds
   double replan_period_s = 1.0;
   double give_up_stop_s = 25.0;  // a view not reached in this long is dropped

@@ -177,7 +177,10 @@ std::vector<Vec3> CoveragePlanner::OthersNear(double within_s) const {
 
 bool CoveragePlanner::TimeToGoHome(const sim::Observation& obs) const {
   if (!(obs.time_limit_s > 0.0) || obs.mission_time_s <= 0.0) return false;
-  const double eta_s = 2.0 * (position_m_ - home_m_).norm() / config_.transit_speed_mps + config_.home_margin_s;
+  // The way home at two thirds of the transit speed (turns, slowing down, waiting for others), and a
+  // margin that grows with the mission (longer missions spread further out).
+  const double eta_s = 1.5 * (position_m_ - home_m_).norm() / config_.transit_speed_mps + config_.home_margin_s +
+                       config_.home_margin_share * obs.time_limit_s;
   return obs.mission_time_s + eta_s >= obs.time_limit_s;
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // Sharing one team's views among its members: one open tour through every view (nearest neighbour,
-// improved by 2-opt), cut into consecutive pieces of about equal cost, and the assignment of pieces to
+// improved by 2-opt and or-opt), cut into consecutive pieces of about equal cost, and the assignment of pieces to
 // members that minimises the longest member's time (its flight to the piece included). Costs are
 // seconds: straight-line distance over the speed plus a dwell per view.
 
@@ -15,6 +15,10 @@ struct TourCost {
   double speed_mps = 3.0;
   double dwell_s = 1.0;  // per stop: slowing down, aiming, holding
 };
+
+// 2-opt and or-opt (single stops moved) in turn on an open tour from `start` until neither shortens it.
+// Never returns a longer tour.
+std::vector<int> ImproveTour(const Vec3& start, std::span<const Vec3> stops, std::vector<int> order);
 
 // The cost of flying from `from` through stops[order[0]], stops[order[1]], ...
 double PathCost(const Vec3& from, std::span<const Vec3> stops, std::span<const int> order, const TourCost& cost);

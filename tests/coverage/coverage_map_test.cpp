@@ -1,0 +1,85 @@
+// Where a coverage vehicle may fly, and the map reaching a follower whole through map::MapUpdate.
+
+#include <gtest/gtest.h>
+
+#include "coverage/coverage_config.h"
+#include "coverage/coverage_map.h"
+
+namespace si::coverage {
+namespace {
+
+struct World {
+  CoverageConfig config;
+  std::vector<OrientedBox> boxes = {OrientedBox{Vec3(30, 0, 10), Vec3(10, 10, 20), Mat3::Identity()}};
+};
+
+TEST(CoverageMap, UnseenSpaceIsBlockedOnlyNearTheBoxes) {
+  World w;
+  CoverageMap map(w.config, w.boxes);
+  const map::VoxelMap& m = map.voxels();
+  EXPECT_FALSE(map.Flyable(m.IndexOf(Vec3(23.5, 0.5, 10.5))));  // 1.5 m outside the box: unseen
+  EXPECT_TRUE(map.Flyable(m.IndexOf(Vec3(0.5, 0.5, 10.5))));    // 25 m away: free until mapped
+  EXPECT_FALSE(map.Flyable(m.IndexOf(Vec3(0.5, 0.5, 1.5))));    // under the minimum altitude
+  // A ray from (10, 0, 10) to a wall point inside the box: what it crossed is seen free.
+  const std::vector<Vec3> wall = {Vec3(27.5, 0.5, 10.5)};
+  map.InsertScan(wall, Vec3(10.2, 0.5, 10.5), Vec3(10.2, 0.5, 10.3), {}, nullptr);
+  EXPECT_TRUE(m.IsOccupied(m.IndexOf(wall[0])));
+  EXPECT_TRUE(map.Flyable(m.IndexOf(Vec3(22.5, 0.5, 10.5))));   // seen, 5 voxels before the wall
+  EXPECT_FALSE(map.Flyable(m.IndexOf(Vec3(25.5, 0.5, 10.5))));  // seen but 2 voxels from the wall
+  EXPECT_FALSE(map.Flyable(m.IndexOf(Vec3(25.5, 2.5, 12.5))));  // unseen near the box
+  EXPECT_TRUE(map.SegmentFlyable(Vec3(12, 0.5, 10.5), Vec3(23, 0.5, 10.5)));
+  EXPECT_FALSE(map.SegmentFlyable(Vec3(12, 0.5, 10.5), Vec3(26, 0.5, 10.5)));
+  EXPECT_FALSE(map.SegmentClearOfOccupied(Vec3(20, 0.5, 10.5), Vec3(35, 0.5, 10.5)));  // through the wall
+  EXPECT_TRUE(map.SegmentClearOfOccupied(Vec3(20, 0.5, 10.5), Vec3(27.5, 0.5, 10.5)));  // up to it
+}
+
+TEST(CoverageMap, AFollowerThatAppliedTheUpdatesFliesWhereTheExplorerDoes) {
+  World w;
+  CoverageMap explorer(w.config, w.boxes);
+  CoverageMap follower(w.config, w.boxes);
+  map::MapShareTracker share;
+  std::vector<Vec3> scan;
+  for (double y = -4.5; y <= 4.5; y += 0.5) {
+    for (double z = 2.5; z <= 18; z += 0.5) scan.emplace_back(25.2, y, z);
+  }
+  std::vector<map::MapVoxel> events;
+  explorer.InsertScan(scan, Vec3(8, 0, 10), Vec3(8, 0, 9.8), {}, &events);
+  share.Record(events);
+  const auto update = share.MakeUpdate("p1");
+  ASSERT_TRUE(update.has_value());
+  EXPECT_TRUE(follower.Apply(*update));
+  const map::VoxelIndex d = explorer.voxels().dims();
+  int differ = 0;
+  int flyable_near_box = 0;
+  for (int z = 0; z < d.z; ++z) {
+    for (int y = 0; y < d.y; ++y) {
+      for (int x = 0; x < d.x; ++x) {
+        const map::VoxelIndex v{x, y, z};
+        differ += explorer.Flyable(v) != follower.Flyable(v) ? 1 : 0;
+        flyable_near_box += explorer.NearBox(v) && explorer.Flyable(v) ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_EQ(differ, 0);
+  EXPECT_GT(flyable_near_box, 50);  // the update did carry seen space near the box
+}
+
+TEST(CoverageConfigTest, YamlIsStrictAndChecked) {
+  const auto ok = ParseCoverageConfig("transit_speed_mps: 4.5\nclearance_voxels: 3\n", "c.yaml");
+  ASSERT_TRUE(ok.ok()) << ok.error().message;
+  EXPECT_EQ(ok->transit_speed_mps, 4.5);
+  EXPECT_EQ(ok->clearance_voxels, 3);
+  const auto unknown = ParseCoverageConfig("transit_speed: 4.5\n", "c.yaml");
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_NE(unknown.error().message.find("transit_speed"), std::string::npos);
+  EXPECT_NE(unknown.error().message.find("c.yaml"), std::string::npos);
+  const auto fraction = ParseCoverageConfig("clearance_voxels: 1.5\n", "c.yaml");
+  ASSERT_FALSE(fraction.ok());
+  CoverageConfig bad;
+  bad.mapping_time_share = 1.0;
+  EXPECT_FALSE(bad.Validate().ok());
+  EXPECT_TRUE(CoverageConfig{}.Validate().ok());
+}
+
+}  // namespace
+}  // namespace si::coverage
