@@ -15,13 +15,14 @@ namespace {
 Suite PaperSuite() {
   Suite s;
   s.name = "paper";
-  // The paper's figures: 900 s missions on mbs (here `towers`).
+  // The paper's figures: 900 s missions on mbs (here `towers`), with the peers and `coverage` beside
+  // `caric`.
   s.experiments = {
-      {"single-uav", "towers", true, 900.0, {"1E0P"}, {"caric", "frontier", "frontier-plus"}},
-      {"multi-uav", "towers", false, 900.0, {"2E3P"}, {"caric", "racer-plus"}},
-      {"ablation", "towers", false, 900.0, {"1E0P", "1E1P", "1E2P", "2E1P", "2E2P", "2E3P"}, {"caric"}},
-      {"cranes", "cranes", false, 0.0, {""}, {"caric"}},
-      {"hangar", "hangar", false, 0.0, {""}, {"caric"}},
+      {"single-uav", "towers", true, 900.0, {"1E0P"}, {"caric", "frontier", "frontier-plus", "coverage"}},
+      {"multi-uav", "towers", false, 900.0, {"2E3P"}, {"caric", "racer-plus", "frontier-plus", "coverage"}},
+      {"ablation", "towers", false, 900.0, {"1E0P", "1E1P", "1E2P", "2E1P", "2E2P", "2E3P"}, {"caric", "coverage"}},
+      {"cranes", "cranes", false, 0.0, {""}, {"caric", "racer-plus", "coverage"}},
+      {"hangar", "hangar", false, 0.0, {""}, {"caric", "racer-plus", "coverage"}},
   };
   return s;
 }
