@@ -28,6 +28,8 @@ CoverageConfig ParseNode(const YAML::Node& root, const std::string& file) {
   c.orbit_layer_spacing_m = m.Number("orbit_layer_spacing_m", false, c.orbit_layer_spacing_m);
   c.mapping_speed_mps = m.Number("mapping_speed_mps", false, c.mapping_speed_mps);
   c.mapping_time_share = m.Number("mapping_time_share", false, c.mapping_time_share);
+  c.early_plan_after_loops = ReadInt(m, "early_plan_after_loops", c.early_plan_after_loops);
+  c.early_plan_time_share = m.Number("early_plan_time_share", false, c.early_plan_time_share);
   c.standoff_share = m.Number("standoff_share", false, c.standoff_share);
   c.max_view_depth_share = m.Number("max_view_depth_share", false, c.max_view_depth_share);
   c.min_view_depth_m = m.Number("min_view_depth_m", false, c.min_view_depth_m);
@@ -67,6 +69,9 @@ Status CoverageConfig::Validate() const {
   if (!positive(mapping_speed_mps) || !positive(transit_speed_mps) || !positive(view_speed_mps))
     return fail("speeds must be > 0");
   if (!(mapping_time_share > 0.0 && mapping_time_share < 1.0)) return fail("mapping_time_share must be in (0, 1)");
+  if (early_plan_after_loops < 0 || early_plan_after_loops > 100) return fail("early_plan_after_loops must be in [0, 100]");
+  if (!(early_plan_time_share >= 0.0 && early_plan_time_share < 1.0))
+    return fail("early_plan_time_share must be in [0, 1)");
   if (!(standoff_share > 0.1 && standoff_share <= 1.5)) return fail("standoff_share must be in (0.1, 1.5]");
   if (!(max_view_depth_share >= standoff_share && max_view_depth_share <= 2.0))
     return fail("max_view_depth_share must be in [standoff_share, 2]");

@@ -29,6 +29,10 @@ struct CoverageConfig {
   double orbit_layer_spacing_m = 25.0;
   double mapping_speed_mps = 4.0;
   double mapping_time_share = 0.35;  // mapping ends at this share of the time limit at the latest
+  // An explorer with teammates plans a first set of views for them after this many loops of its route
+  // (0: only once mapping is done), hands them out and maps on; the final plan covers what is left.
+  int early_plan_after_loops = 1;
+  double early_plan_time_share = 0.15;  // ... or at this share of the time limit, whichever comes first
 
   // --- Views ---
   double standoff_share = 0.85;       // the view distance, a share of d_1

@@ -76,6 +76,8 @@ void CoveragePlanner::Init(const sim::Observation& obs) {
       clusters_.push_back(c);
       const std::vector<Vec3> loop =
           OrbitRoute(c, config_.orbit_distance_m, config_.orbit_layer_spacing_m, config_.min_altitude_m + 2.0, from);
+      // OrbitRoute's layers are closed loops of nine points each.
+      for (std::size_t k = 9; k <= loop.size(); k += 9) loop_ends_.push_back(route_.size() + k);
       route_.insert(route_.end(), loop.begin(), loop.end());
       if (!loop.empty()) from = loop.back();
       mine.erase(mine.begin() + static_cast<std::ptrdiff_t>(best));
@@ -136,7 +138,12 @@ void CoveragePlanner::HandleMessage(const sim::Message& m, sim::PlannerOutput& o
   }
   if (const auto* t = m.payload.As<msg::Tour>()) {
     if (IsExplorer() || m.from != leader_) return;
-    if (!tour_ || t->id > tour_->id) tour_ = *t;
+    if (t->id > last_tour_id_) {  // repeats of a tour already taken change nothing
+      if (!have_tour_) first_map_entries_ = t->map_entries;
+      have_tour_ = true;
+      last_tour_id_ = t->id;
+      stops_.insert(stops_.end(), t->stops.begin(), t->stops.end());
+    }
     out.outbox.push_back(sim::Message{"", m.from, msg::TourAck{t->id}});
     return;
   }
@@ -190,6 +197,7 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
   if (airborne && TimeToGoHome(obs)) {
     phase_ = Phase::kHome;
     phase_started_s_ = now_s_;
+    out_of_time_ = true;  // for good: the estimate falls on the way home, and must not send it back out
   }
   const auto enter = [&](Phase p) {
     phase_ = p;
@@ -201,6 +209,12 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
     case Phase::kStart:
       return;
     case Phase::kIdle:
+      if (stop_i_ < stops_.size() && !out_of_time_ && !TimeToGoHome(obs)) {  // views handed out since
+        enter(Phase::kTour);
+        stop_started_s_ = now_s_;
+        Hold(out);
+        return;
+      }
       if (position_m_.z() > 0.5) {
         sim::Setpoint s;
         s.position_m = home_m_;  // a fixed point: holding wherever it is each tick would let it drift
@@ -209,10 +223,7 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       }
       return;
     case Phase::kWait:
-      if (tour_ && map_acknowledged_ >= tour_->map_entries && !TimeToGoHome(obs)) {
-        stops_ = tour_->stops;
-        enter(Phase::kTakeoff);
-      }
+      if (have_tour_ && map_acknowledged_ >= first_map_entries_ && !TimeToGoHome(obs)) enter(Phase::kTakeoff);
       return;
     case Phase::kTakeoff: {
       sim::Setpoint s;
@@ -229,6 +240,18 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
     case Phase::kMap: {
       const bool out_of_time = obs.mission_time_s >= config_.mapping_time_share * obs.time_limit_s;
       if (route_i_ >= route_.size() || out_of_time) {
+        final_plan_ = true;
+        enter(Phase::kPlan);
+        Hold(out);
+        return;
+      }
+      const std::size_t early = static_cast<std::size_t>(config_.early_plan_after_loops);
+      const bool loops_done = early > 0 && early <= loop_ends_.size() && route_i_ >= loop_ends_[early - 1];
+      const bool early_time = config_.early_plan_time_share > 0.0 &&
+                              obs.mission_time_s >= config_.early_plan_time_share * obs.time_limit_s;
+      if (!early_planned_ && !members_.empty() && early > 0 && (loops_done || early_time)) {
+        early_planned_ = true;
+        final_plan_ = false;
         enter(Phase::kPlan);
         Hold(out);
         return;
@@ -257,15 +280,18 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       return;
     }
     case Phase::kPlan:
-      PlanViews();
-      enter(tours_.empty() ? Phase::kTour : Phase::kDeliver);
-      stop_i_ = 0;
+      PlanViews(final_plan_);
+      if (!tours_.empty()) {
+        enter(Phase::kDeliver);
+      } else {
+        enter(final_plan_ ? Phase::kTour : Phase::kMap);
+      }
       stop_started_s_ = now_s_;
       Hold(out);
       return;
     case Phase::kDeliver: {
       if (tours_.empty() || now_s_ - phase_started_s_ > config_.rendezvous_timeout_s) {
-        enter(Phase::kTour);
+        enter(final_plan_ ? Phase::kTour : Phase::kMap);  // after an early plan: on with the mapping
         stop_started_s_ = now_s_;
         Hold(out);
         return;
@@ -311,17 +337,27 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       return;
     }
     case Phase::kHome:
+      if (stop_i_ < stops_.size() && !out_of_time_ && !TimeToGoHome(obs)) {
+        enter(Phase::kTour);
+        stop_started_s_ = now_s_;
+        Hold(out);
+        return;
+      }
       if (FlyTo(home_m_, config_.transit_speed_mps, out)) enter(Phase::kIdle);
       return;
   }
 }
 
-void CoveragePlanner::PlanViews() {
+void CoveragePlanner::PlanViews(bool final) {
+  ++plans_;
   std::vector<OrientedBox> mine;
   for (const BoxCluster& c : clusters_) {
     for (const int b : c.boxes) mine.push_back(boxes_[static_cast<std::size_t>(b)]);
   }
-  const std::vector<SurfaceVoxel> surface = ExtractSurface(*map_, mine);
+  std::vector<SurfaceVoxel> surface;
+  for (const SurfaceVoxel& v : ExtractSurface(*map_, mine)) {
+    if (!std::binary_search(covered_.begin(), covered_.end(), v.voxel)) surface.push_back(v);
+  }
   ViewParams p;
   p.standoff_m = config_.standoff_share * d1_m_;
   p.max_depth_m = config_.max_view_depth_share * d1_m_;
@@ -340,28 +376,39 @@ void CoveragePlanner::PlanViews() {
     const View& v = candidates[static_cast<std::size_t>(c)];
     stop_positions.push_back(v.position_m);
     all.push_back(msg::Stop{v.position_m, v.target_m});
+    for (const int j : v.covers) covered_.push_back(surface[static_cast<std::size_t>(j)].voxel);
   }
-  std::vector<Vec3> starts = {position_m_};
+  std::sort(covered_.begin(), covered_.end());
+  covered_.erase(std::unique(covered_.begin(), covered_.end()), covered_.end());
+  // The team: the explorer itself only in the final plan (before it, it is still mapping).
+  std::vector<Vec3> starts;
+  if (final) starts.push_back(position_m_);
   for (const std::string& m : members_) {
     const auto it = others_.find(m);
     starts.push_back(it != others_.end() ? it->second.position_m : position_m_);
   }
+  if (starts.empty()) return;
   const TourCost cost{config_.transit_speed_mps, 3.0};
-  const std::vector<std::vector<int>> pieces =
-      SplitTour(position_m_, stop_positions, static_cast<int>(starts.size()), cost);
+  const Vec3 from = final ? position_m_ : starts.front();
+  const std::vector<std::vector<int>> pieces = SplitTour(from, stop_positions, static_cast<int>(starts.size()), cost);
   const std::vector<int> assignment = AssignPieces(starts, stop_positions, pieces, cost);
   const auto stops_of = [&](std::size_t member) {
     std::vector<msg::Stop> s;
     for (const int i : pieces[static_cast<std::size_t>(assignment[member])]) s.push_back(all[static_cast<std::size_t>(i)]);
     return s;
   };
-  stops_ = stops_of(0);
+  const std::size_t first_member = final ? 1 : 0;
+  if (final) {
+    const std::vector<msg::Stop> own = stops_of(0);
+    stops_.insert(stops_.end(), own.begin(), own.end());
+  }
   for (std::size_t k = 0; k < members_.size(); ++k) {
-    msg::Tour tour;
-    tour.id = 1;
+    std::vector<msg::Stop> add = stops_of(k + first_member);
+    if (add.empty()) continue;
+    msg::Tour& tour = tours_[members_[k]];  // a tour not yet acknowledged is resent with the new views
+    tour.id = plans_;
     tour.map_entries = share_.LogSize();
-    tour.stops = stops_of(k + 1);
-    tours_[members_[k]] = std::move(tour);
+    tour.stops.insert(tour.stops.end(), add.begin(), add.end());
   }
 }
 

@@ -47,7 +47,9 @@ class CoveragePlanner final : public sim::Planner {
   void HandleMessage(const sim::Message& m, sim::PlannerOutput& out);
   void Share(sim::PlannerOutput& out);
   void Decide(const sim::Observation& obs, sim::PlannerOutput& out);
-  void PlanViews();
+  // Views of the surface mapped so far that no earlier plan covers, shared among the team (`final`:
+  // the explorer too; else its teammates only, while it maps on).
+  void PlanViews(bool final);
   // Flies toward `goal` through the map (A*, replanned every replan_period_s); true when there.
   bool FlyTo(const Vec3& goal, double speed_mps, sim::PlannerOutput& out, double tolerance_m = 0.6);
   bool PlanPath(const Vec3& goal);
@@ -84,6 +86,11 @@ class CoveragePlanner final : public sim::Planner {
 
   std::vector<Vec3> route_;  // explorer: the mapping loops
   std::size_t route_i_ = 0;
+  std::vector<std::size_t> loop_ends_;  // route_ index after each loop
+  bool early_planned_ = false;
+  bool final_plan_ = false;  // the plan being delivered is the last one
+  std::uint32_t plans_ = 0;
+  std::vector<VoxelIndex> covered_;  // surface voxels earlier plans' views cover (sorted)
   Vec3 look_at_m_ = Vec3::Zero();
 
   std::vector<Vec3> path_;  // through flyable space, ending at path_goal_m_
@@ -97,6 +104,7 @@ class CoveragePlanner final : public sim::Planner {
   double stop_started_s_ = 0.0;
   std::optional<double> dwell_since_s_;
   double phase_started_s_ = 0.0;
+  bool out_of_time_ = false;  // on the way home because the time is up
 
   std::map<std::string, Other> others_;
   std::map<std::string, std::size_t> roster_index_of_;
@@ -107,7 +115,9 @@ class CoveragePlanner final : public sim::Planner {
   std::map<std::string, msg::Tour> tours_;  // to each member, until acknowledged
   // photographer
   std::uint32_t map_acknowledged_ = 0;
-  std::optional<msg::Tour> tour_;
+  bool have_tour_ = false;
+  std::uint32_t last_tour_id_ = 0;      // the newest tour appended to stops_
+  std::uint32_t first_map_entries_ = 0;  // the map the first tour was planned on
 };
 
 }  // namespace si::coverage
