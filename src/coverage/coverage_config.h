@@ -31,7 +31,7 @@ struct CoverageConfig {
   double mapping_time_share = 0.35;  // mapping ends at this share of the time limit at the latest
   // An explorer with teammates plans a first set of views for them after this many loops of its route
   // (0: only once mapping is done), hands them out and maps on; the final plan covers what is left.
-  int early_plan_after_loops = 1;
+  int early_plan_after_loops = 3;
   double early_plan_time_share = 0.15;  // ... or at this share of the time limit, whichever comes first
 
   // --- Views ---
@@ -53,7 +53,14 @@ struct CoverageConfig {
   // limit to spare.
   double home_margin_s = 20.0;
   double home_margin_share = 0.02;
-  double separation_m = 4.0;    // a vehicle that comes this close to a higher-priority one holds
+  // Upload visits: a vehicle touring that has not heard the GCS (so not uploaded) for this long flies
+  // back to where it last did, if that is within upload_visit_max_m, then goes on (0: never).
+  double upload_period_s = 150.0;
+  double upload_visit_max_m = 80.0;
+  // A photographer without views yet follows its explorer at this distance (0: waits on the ground),
+  // so that it hears the map as it grows and is at hand when its first views come.
+  double follow_distance_m = 8.0;
+  double separation_m = 6.0;    // a vehicle that comes this close to a higher-priority one holds
   double replan_period_s = 1.0;
   double give_up_stop_s = 25.0;  // a view not reached in this long is dropped
   double tour_repeat_period_s = 1.0;

@@ -10,12 +10,14 @@
 
 namespace si::coverage::msg {
 
-// Every vehicle, 2 Hz: where it is and what it does (CoveragePlanner::Phase).
+// Every vehicle, 5 Hz, and the GCS, 1 Hz: where it is, how it moves, what it does
+// (CoveragePlanner::Phase).
 struct Beacon {
   static constexpr const char* kTypeName = "coverage.beacon";
   Vec3 position_m = Vec3::Zero();
+  Vec3 velocity_mps = Vec3::Zero();
   std::uint8_t phase = 0;
-  [[nodiscard]] std::size_t EncodedSizeBytes() const { return 3 * 4 + 1; }
+  [[nodiscard]] std::size_t EncodedSizeBytes() const { return 6 * 4 + 1; }
 };
 
 // One view: where to hold and what to aim the camera at.

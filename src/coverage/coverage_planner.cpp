@@ -12,7 +12,7 @@ namespace si::coverage {
 namespace {
 
 constexpr double kFrontalMmPerPxPerM = 0.2719;  // caric-benchmark.md section 5
-constexpr double kBeaconPeriod_s = 0.5;
+constexpr double kBeaconPeriod_s = 0.2;
 constexpr double kHeardRecently_s = 1.5;
 constexpr double kDecelerationMps2 = 1.2;
 constexpr double kGimbalPitchLimit_rad = 80.0 * kPi / 180.0;
@@ -21,6 +21,12 @@ constexpr double kCameraBelowBody_m = 0.3;
 double Wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
 }  // namespace
+
+sim::PlannerOutput CoverageGcsPlanner::Tick(const sim::Observation& obs) {
+  sim::PlannerOutput out;
+  out.outbox.push_back(sim::Message{"", sim::kBroadcast, msg::Beacon{obs.state.position_m, Vec3::Zero(), 0}});
+  return out;
+}
 
 CoveragePlanner::CoveragePlanner(const CoverageConfig& config, std::string name, sim::NodeRole role)
     : config_(config), name_(std::move(name)), role_(role) {}
@@ -36,6 +42,7 @@ void CoveragePlanner::Init(const sim::Observation& obs) {
     for (std::size_t i = 0; i < obs.roster->size(); ++i) {
       const sim::RosterEntry& e = (*obs.roster)[i];
       if (e.name == name_) roster_index_ = i;
+      if (e.role == sim::NodeRole::kGcs) gcs_name_ = e.name;
       roster_index_of_[e.name] = i;
       if (e.role == sim::NodeRole::kExplorer) explorers.push_back(e.name);
       if (e.role == sim::NodeRole::kPhotographer) photographers.push_back(e.name);
@@ -113,7 +120,8 @@ sim::PlannerOutput CoveragePlanner::Tick(const sim::Observation& obs) {
   Decide(obs, out);
   KeepSeparation(out);
   std::ostringstream status;
-  static constexpr const char* kNames[] = {"start", "wait", "takeoff", "map", "plan", "deliver", "tour", "home", "idle"};
+  static constexpr const char* kNames[] = {"start", "wait", "takeoff", "map",    "plan",  "deliver",
+                                           "tour",  "home", "idle",    "upload", "follow"};
   status << kNames[static_cast<int>(phase_)];
   if (phase_ == Phase::kMap) status << " " << route_i_ << "/" << route_.size();
   if (phase_ == Phase::kTour) status << " view " << stop_i_ + 1 << "/" << stops_.size();
@@ -123,7 +131,12 @@ sim::PlannerOutput CoveragePlanner::Tick(const sim::Observation& obs) {
 
 void CoveragePlanner::HandleMessage(const sim::Message& m, sim::PlannerOutput& out) {
   if (const auto* b = m.payload.As<msg::Beacon>()) {
-    others_[m.from] = Other{b->position_m, now_s_};
+    if (m.from == gcs_name_) {
+      gcs_heard_s_ = now_s_;
+      gcs_heard_at_m_ = position_m_;
+      return;
+    }
+    others_[m.from] = Other{b->position_m, b->velocity_mps, now_s_};
     return;
   }
   if (const auto* u = m.payload.As<map::MapUpdate>()) {
@@ -156,7 +169,7 @@ void CoveragePlanner::HandleMessage(const sim::Message& m, sim::PlannerOutput& o
 void CoveragePlanner::Share(sim::PlannerOutput& out) {
   if (now_s_ - last_beacon_s_ >= kBeaconPeriod_s) {
     last_beacon_s_ = now_s_;
-    out.outbox.push_back(sim::Message{"", sim::kBroadcast, msg::Beacon{position_m_, static_cast<std::uint8_t>(phase_)}});
+    out.outbox.push_back(sim::Message{"", sim::kBroadcast, msg::Beacon{position_m_, velocity_mps_, static_cast<std::uint8_t>(phase_)}});
   }
   if (now_s_ - last_share_s_ < config_.tour_repeat_period_s) return;
   last_share_s_ = now_s_;
@@ -193,7 +206,8 @@ bool CoveragePlanner::TimeToGoHome(const sim::Observation& obs) const {
 
 void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& out) {
   const bool airborne = phase_ == Phase::kTakeoff || phase_ == Phase::kMap || phase_ == Phase::kPlan ||
-                        phase_ == Phase::kDeliver || phase_ == Phase::kTour;
+                        phase_ == Phase::kDeliver || phase_ == Phase::kTour || phase_ == Phase::kUpload ||
+                        phase_ == Phase::kFollow;
   if (airborne && TimeToGoHome(obs)) {
     phase_ = Phase::kHome;
     phase_started_s_ = now_s_;
@@ -222,16 +236,49 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
         out.setpoint = s;
       }
       return;
-    case Phase::kWait:
-      if (have_tour_ && map_acknowledged_ >= first_map_entries_ && !TimeToGoHome(obs)) enter(Phase::kTakeoff);
+    case Phase::kWait: {
+      const auto leader = others_.find(leader_);
+      const bool leader_heard = leader != others_.end() && now_s_ - leader->second.heard_s <= kHeardRecently_s;
+      const bool ready = have_tour_ && map_acknowledged_ >= first_map_entries_;
+      if ((ready || (config_.follow_distance_m > 0.0 && leader_heard && map_acknowledged_ > 0)) && !TimeToGoHome(obs))
+        enter(Phase::kTakeoff);
       return;
+    }
+    case Phase::kFollow: {
+      if (have_tour_ && map_acknowledged_ >= first_map_entries_) {
+        enter(Phase::kTour);
+        stop_i_ = 0;
+        stop_started_s_ = now_s_;
+        Hold(out);
+        return;
+      }
+      const auto leader = others_.find(leader_);
+      if (leader == others_.end() || now_s_ - leader->second.heard_s > 10.0) {
+        if (follow_goal_m_.x() < 1e17) {
+          FlyTo(follow_goal_m_, config_.transit_speed_mps, out, 1.0);  // where it was last seen near
+        } else {
+          Hold(out);
+        }
+        return;
+      }
+      // A point follow_distance_m from the explorer on this side, moved only when the explorer has moved
+      // well away from it (each move is a new search).
+      const Vec3 e = leader->second.position_m;
+      Vec3 away = position_m_ - e;
+      if (away.norm() < 1e-6) away = Vec3::UnitX();
+      const Vec3 goal = e + away.normalized() * config_.follow_distance_m;
+      if ((goal - follow_goal_m_).norm() > 0.5 * config_.follow_distance_m) follow_goal_m_ = goal;
+      FlyTo(follow_goal_m_, config_.transit_speed_mps, out, 2.0);
+      return;
+    }
     case Phase::kTakeoff: {
       sim::Setpoint s;
       s.position_m = Vec3(start_m_.x(), start_m_.y(), home_m_.z());
       s.yaw_rad = yaw_rad_;
       out.setpoint = s;
       if (std::abs(position_m_.z() - home_m_.z()) < 0.5) {
-        enter(IsExplorer() ? Phase::kMap : Phase::kTour);
+        const bool ready = have_tour_ && map_acknowledged_ >= first_map_entries_;
+        enter(IsExplorer() ? Phase::kMap : (ready ? Phase::kTour : Phase::kFollow));
         stop_i_ = 0;
         stop_started_s_ = now_s_;
       }
@@ -315,6 +362,13 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
         Hold(out);
         return;
       }
+      if (config_.upload_period_s > 0.0 && gcs_heard_at_m_ && now_s_ - gcs_heard_s_ > config_.upload_period_s &&
+          now_s_ - phase_started_s_ > config_.upload_period_s &&
+          (*gcs_heard_at_m_ - position_m_).norm() <= config_.upload_visit_max_m) {
+        enter(Phase::kUpload);
+        Hold(out);
+        return;
+      }
       const msg::Stop& stop = stops_[stop_i_];
       const auto next = [&] {
         ++stop_i_;
@@ -333,6 +387,17 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       if (there && velocity_mps_.norm() < config_.settle_speed_mps && Aimed(stop.target_m, obs)) {
         if (!dwell_since_s_) dwell_since_s_ = now_s_;
         if (now_s_ - *dwell_since_s_ >= config_.dwell_s) next();
+      }
+      return;
+    }
+    case Phase::kUpload: {
+      // Back on the tour once the GCS is heard again (uploaded), or at the spot without it.
+      const bool heard = now_s_ - gcs_heard_s_ < 1.5;
+      if (heard || FlyTo(*gcs_heard_at_m_, config_.transit_speed_mps, out, 1.0) ||
+          now_s_ - phase_started_s_ > config_.give_up_stop_s) {
+        enter(Phase::kTour);
+        stop_started_s_ = now_s_;
+        Hold(out);
       }
       return;
     }
@@ -537,13 +602,32 @@ void CoveragePlanner::KeepSeparation(sim::PlannerOutput& out) const {
   if (!out.setpoint || phase_ == Phase::kWait || phase_ == Phase::kTakeoff) return;
   const bool velocity_mode = out.setpoint->position_m.norm() < 0.01;
   const Vec3 heading = velocity_mode ? out.setpoint->velocity_mps : Vec3(out.setpoint->position_m - position_m_);
+  const double yaw = out.setpoint->yaw_rad;
   for (const auto& [name, o] : others_) {
-    if (now_s_ - o.heard_s > kHeardRecently_s) continue;
+    const double age_s = now_s_ - o.heard_s;
+    if (age_s > kHeardRecently_s) continue;
     const auto it = roster_index_of_.find(name);
-    if (it == roster_index_of_.end() || it->second >= roster_index_) continue;
-    const Vec3 to = o.position_m - position_m_;
-    if (to.norm() < config_.separation_m && heading.dot(to) > 0.0) {
-      const double yaw = out.setpoint->yaw_rad;
+    if (it == roster_index_of_.end()) continue;
+    const Vec3 to = o.position_m + o.velocity_mps * age_s - position_m_;
+    const double d = to.norm();
+    if (d >= config_.separation_m || d < 1e-6) continue;
+    if (it->second < roster_index_) {
+      // Give way: back off from it at 1.5 m/s if that is flyable, else hold.
+      const Vec3 away = -to / d;
+      const Vec3 back = position_m_ + away * 1.5;
+      if (map_->SegmentFlyable(position_m_ + away * 0.5, back)) {
+        sim::Setpoint s;
+        s.position_m = Vec3::Zero();
+        s.velocity_mps = away * 1.5;
+        s.yaw_rad = yaw;
+        out.setpoint = s;
+      } else {
+        Hold(out);
+        out.setpoint->yaw_rad = yaw;
+      }
+      return;
+    }
+    if (heading.dot(to) > 0.0 && d < 0.6 * config_.separation_m) {
       Hold(out);
       out.setpoint->yaw_rad = yaw;
       return;

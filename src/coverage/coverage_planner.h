@@ -7,8 +7,11 @@
 //                 -> Plan (surface, views, set cover, one tour cut among the team)
 //                 -> Deliver (to each teammate its tour and the map, flying to it if needed)
 //                 -> Tour -> Home
-//   photographer: Wait (on the ground until it has its tour and the map it was planned on)
-//                 -> Takeoff -> Tour -> Home
+//   photographer: Wait (on the ground until its explorer is heard) -> Takeoff -> Follow (its explorer,
+//                 follow_distance_m away, until it has its tour and the map it was planned on)
+//                 -> Tour -> Home
+// While touring, a vehicle that has not heard the GCS (the GCS planner's beacon: a link, so an upload)
+// for upload_period_s flies back to where it last did (Upload), then goes on.
 // Everyone heads Home (above its spawn, stacked by roster index) when the way there would leave less
 // than home_margin_s, and flies only through the map's flyable voxels (coverage_map.h).
 
@@ -26,9 +29,18 @@
 
 namespace si::coverage {
 
+// The GCS: a beacon every second, so that the vehicles know when they are in its sight (and so upload).
+class CoverageGcsPlanner final : public sim::Planner {
+ public:
+  [[nodiscard]] double TickPeriod_s() const override { return 1.0; }
+  sim::PlannerOutput Tick(const sim::Observation& obs) override;
+};
+
 class CoveragePlanner final : public sim::Planner {
  public:
-  enum class Phase : std::uint8_t { kStart, kWait, kTakeoff, kMap, kPlan, kDeliver, kTour, kHome, kIdle };
+  enum class Phase : std::uint8_t {
+    kStart, kWait, kTakeoff, kMap, kPlan, kDeliver, kTour, kHome, kIdle, kUpload, kFollow
+  };
 
   CoveragePlanner(const CoverageConfig& config, std::string name, sim::NodeRole role);
   sim::PlannerOutput Tick(const sim::Observation& obs) override;
@@ -40,6 +52,7 @@ class CoveragePlanner final : public sim::Planner {
  private:
   struct Other {
     Vec3 position_m = Vec3::Zero();
+    Vec3 velocity_mps = Vec3::Zero();
     double heard_s = -1e9;
   };
 
@@ -56,8 +69,9 @@ class CoveragePlanner final : public sim::Planner {
   [[nodiscard]] bool PathAheadFlyable() const;
   void Follow(double speed_mps, sim::PlannerOutput& out);
   void Hold(sim::PlannerOutput& out) const;
-  // Holds instead of closing in on a higher-priority (earlier in the roster) vehicle nearer than
-  // separation_m.
+  // Within separation_m of another vehicle (its beacon extrapolated): a vehicle later in the roster
+  // backs away (or holds where backing away is not flyable); the earlier one holds only when it is
+  // heading for the other and within 60% of the distance.
   void KeepSeparation(sim::PlannerOutput& out) const;
   void Aim(const Vec3& target_m, sim::PlannerOutput& out) const;
   [[nodiscard]] bool Aimed(const Vec3& target_m, const sim::Observation& obs) const;
@@ -92,6 +106,7 @@ class CoveragePlanner final : public sim::Planner {
   std::uint32_t plans_ = 0;
   std::vector<VoxelIndex> covered_;  // surface voxels earlier plans' views cover (sorted)
   Vec3 look_at_m_ = Vec3::Zero();
+  Vec3 follow_goal_m_ = Vec3::Constant(1e18);
 
   std::vector<Vec3> path_;  // through flyable space, ending at path_goal_m_
   std::size_t path_i_ = 0;
@@ -106,6 +121,9 @@ class CoveragePlanner final : public sim::Planner {
   double phase_started_s_ = 0.0;
   bool out_of_time_ = false;  // on the way home because the time is up
 
+  std::string gcs_name_;
+  double gcs_heard_s_ = -1e9;            // the last time a GCS beacon came in: the last upload
+  std::optional<Vec3> gcs_heard_at_m_;  // where this vehicle was then
   std::map<std::string, Other> others_;
   std::map<std::string, std::size_t> roster_index_of_;
   double last_beacon_s_ = -1e9;

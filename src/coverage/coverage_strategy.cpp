@@ -15,7 +15,7 @@ Expected<sim::PlannerFactory> MakeCoverageFactory(const std::optional<std::files
   }
   if (const Status valid = config.Validate(); !valid) return valid.error();
   return sim::PlannerFactory([config](const sim::RosterEntry& node) -> Expected<std::unique_ptr<sim::Planner>> {
-    if (node.role == sim::NodeRole::kGcs) return std::unique_ptr<sim::Planner>(std::make_unique<sim::IdlePlanner>());
+    if (node.role == sim::NodeRole::kGcs) return std::unique_ptr<sim::Planner>(std::make_unique<CoverageGcsPlanner>());
     return std::unique_ptr<sim::Planner>(std::make_unique<CoveragePlanner>(config, node.name, node.role));
   });
 }
