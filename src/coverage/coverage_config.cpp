@@ -47,6 +47,7 @@ CoverageConfig ParseNode(const YAML::Node& root, const std::string& file) {
   c.upload_period_s = m.Number("upload_period_s", false, c.upload_period_s);
   c.upload_visit_max_m = m.Number("upload_visit_max_m", false, c.upload_visit_max_m);
   c.follow_distance_m = m.Number("follow_distance_m", false, c.follow_distance_m);
+  c.teammate_lost_after_s = m.Number("teammate_lost_after_s", false, c.teammate_lost_after_s);
   c.separation_m = m.Number("separation_m", false, c.separation_m);
   c.replan_period_s = m.Number("replan_period_s", false, c.replan_period_s);
   c.give_up_stop_s = m.Number("give_up_stop_s", false, c.give_up_stop_s);
@@ -88,6 +89,7 @@ Status CoverageConfig::Validate() const {
   if (!(home_margin_s >= 0.0 && std::isfinite(home_margin_s))) return fail("home_margin_s must be >= 0");
   if (!(home_margin_share >= 0.0 && home_margin_share < 0.5)) return fail("home_margin_share must be in [0, 0.5)");
   if (!positive(separation_m)) return fail("separation_m must be > 0");
+  if (!positive(teammate_lost_after_s)) return fail("teammate_lost_after_s must be > 0");
   if (!(follow_distance_m == 0.0 || (follow_distance_m >= separation_m && follow_distance_m <= 50.0)))
     return fail("follow_distance_m must be 0 or in [separation_m, 50]");
   if (!(upload_period_s >= 0.0 && std::isfinite(upload_period_s)) || !(upload_visit_max_m >= 0.0 && std::isfinite(upload_visit_max_m)))

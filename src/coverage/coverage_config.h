@@ -60,6 +60,9 @@ struct CoverageConfig {
   // A photographer without views yet follows its explorer at this distance (0: waits on the ground),
   // so that it hears the map as it grows and is at hand when its first views come.
   double follow_distance_m = 8.0;
+  // An explorer takes over the views a teammate has not done when it has not heard it for this long
+  // while the teammate was touring (its own views first).
+  double teammate_lost_after_s = 90.0;
   double separation_m = 6.0;    // a vehicle that comes this close to a higher-priority one holds
   double replan_period_s = 1.0;
   double give_up_stop_s = 25.0;  // a view not reached in this long is dropped

@@ -17,7 +17,8 @@ struct Beacon {
   Vec3 position_m = Vec3::Zero();
   Vec3 velocity_mps = Vec3::Zero();
   std::uint8_t phase = 0;
-  [[nodiscard]] std::size_t EncodedSizeBytes() const { return 6 * 4 + 1; }
+  std::uint16_t views_done = 0;  // of its tour (its explorer takes the rest over if it is lost)
+  [[nodiscard]] std::size_t EncodedSizeBytes() const { return 6 * 4 + 1 + 2; }
 };
 
 // One view: where to hold and what to aim the camera at.

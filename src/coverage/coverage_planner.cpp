@@ -136,7 +136,7 @@ void CoveragePlanner::HandleMessage(const sim::Message& m, sim::PlannerOutput& o
       gcs_heard_at_m_ = position_m_;
       return;
     }
-    others_[m.from] = Other{b->position_m, b->velocity_mps, now_s_};
+    others_[m.from] = Other{b->position_m, b->velocity_mps, now_s_, b->phase, b->views_done};
     return;
   }
   if (const auto* u = m.payload.As<map::MapUpdate>()) {
@@ -169,7 +169,8 @@ void CoveragePlanner::HandleMessage(const sim::Message& m, sim::PlannerOutput& o
 void CoveragePlanner::Share(sim::PlannerOutput& out) {
   if (now_s_ - last_beacon_s_ >= kBeaconPeriod_s) {
     last_beacon_s_ = now_s_;
-    out.outbox.push_back(sim::Message{"", sim::kBroadcast, msg::Beacon{position_m_, velocity_mps_, static_cast<std::uint8_t>(phase_)}});
+    out.outbox.push_back(sim::Message{"", sim::kBroadcast, msg::Beacon{position_m_, velocity_mps_, static_cast<std::uint8_t>(phase_),
+                                static_cast<std::uint16_t>(std::min<std::size_t>(stop_i_, 65535))}});
   }
   if (now_s_ - last_share_s_ < config_.tour_repeat_period_s) return;
   last_share_s_ = now_s_;
@@ -357,6 +358,7 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       return;
     }
     case Phase::kTour: {
+      if (IsExplorer() && final_plan_) TakeOverLostTeammates();
       if (stop_i_ >= stops_.size()) {
         enter(Phase::kHome);
         Hold(out);
@@ -474,6 +476,23 @@ void CoveragePlanner::PlanViews(bool final) {
     tour.id = plans_;
     tour.map_entries = share_.LogSize();
     tour.stops.insert(tour.stops.end(), add.begin(), add.end());
+    std::vector<msg::Stop>& given = given_[members_[k]];
+    given.insert(given.end(), add.begin(), add.end());
+  }
+}
+
+void CoveragePlanner::TakeOverLostTeammates() {
+  for (const std::string& m : members_) {
+    if (taken_over_[m]) continue;
+    const auto it = others_.find(m);
+    const auto given = given_.find(m);
+    if (it == others_.end() || given == given_.end()) continue;
+    const bool was_touring = it->second.phase == static_cast<std::uint8_t>(Phase::kTour) ||
+                             it->second.phase == static_cast<std::uint8_t>(Phase::kUpload);
+    if (!was_touring || now_s_ - it->second.heard_s < config_.teammate_lost_after_s) continue;
+    taken_over_[m] = true;
+    const std::size_t done = std::min<std::size_t>(it->second.views_done, given->second.size());
+    stops_.insert(stops_.end(), given->second.begin() + static_cast<std::ptrdiff_t>(done), given->second.end());
   }
 }
 

@@ -54,6 +54,8 @@ class CoveragePlanner final : public sim::Planner {
     Vec3 position_m = Vec3::Zero();
     Vec3 velocity_mps = Vec3::Zero();
     double heard_s = -1e9;
+    std::uint8_t phase = 0;
+    std::uint16_t views_done = 0;
   };
 
   void Init(const sim::Observation& obs);
@@ -131,6 +133,9 @@ class CoveragePlanner final : public sim::Planner {
   // explorer
   map::MapShareTracker share_;
   std::map<std::string, msg::Tour> tours_;  // to each member, until acknowledged
+  std::map<std::string, std::vector<msg::Stop>> given_;  // every view handed to each member, in order
+  std::map<std::string, bool> taken_over_;               // members whose rest this explorer flies
+  void TakeOverLostTeammates();
   // photographer
   std::uint32_t map_acknowledged_ = 0;
   bool have_tour_ = false;
