@@ -7,13 +7,6 @@
 namespace si::coverage {
 namespace {
 
-int ReadInt(StrictYamlMap& m, const std::string& key, int fallback) {
-  const double v = m.Number(key, false, fallback);
-  if (std::floor(v) != v || std::abs(v) > 1e9)
-    throw m.Fail(m.Required(key), "key '" + m.Join(key) + "': expected an integer");
-  return static_cast<int>(v);
-}
-
 CoverageConfig ParseNode(const YAML::Node& root, const std::string& file) {
   StrictYamlMap m(root, file, "");
   CoverageConfig c;
@@ -21,22 +14,22 @@ CoverageConfig ParseNode(const YAML::Node& root, const std::string& file) {
   c.map_margin_m = m.Number("map_margin_m", false, c.map_margin_m);
   c.map_top_margin_m = m.Number("map_top_margin_m", false, c.map_top_margin_m);
   c.box_margin_m = m.Number("box_margin_m", false, c.box_margin_m);
-  c.clearance_voxels = ReadInt(m, "clearance_voxels", c.clearance_voxels);
-  c.carve_ray_stride = ReadInt(m, "carve_ray_stride", c.carve_ray_stride);
+  c.clearance_voxels = m.Integer("clearance_voxels", c.clearance_voxels);
+  c.carve_ray_stride = m.Integer("carve_ray_stride", c.carve_ray_stride);
   c.min_altitude_m = m.Number("min_altitude_m", false, c.min_altitude_m);
   c.orbit_distance_m = m.Number("orbit_distance_m", false, c.orbit_distance_m);
   c.orbit_layer_spacing_m = m.Number("orbit_layer_spacing_m", false, c.orbit_layer_spacing_m);
   c.mapping_speed_mps = m.Number("mapping_speed_mps", false, c.mapping_speed_mps);
   c.mapping_time_share = m.Number("mapping_time_share", false, c.mapping_time_share);
-  c.early_plan_after_loops = ReadInt(m, "early_plan_after_loops", c.early_plan_after_loops);
+  c.early_plan_after_loops = m.Integer("early_plan_after_loops", c.early_plan_after_loops);
   c.early_plan_time_share = m.Number("early_plan_time_share", false, c.early_plan_time_share);
   c.standoff_share = m.Number("standoff_share", false, c.standoff_share);
   c.max_view_depth_share = m.Number("max_view_depth_share", false, c.max_view_depth_share);
   c.min_view_depth_m = m.Number("min_view_depth_m", false, c.min_view_depth_m);
   c.max_incidence_deg = m.Number("max_incidence_deg", false, c.max_incidence_deg);
   c.fov_margin_deg = m.Number("fov_margin_deg", false, c.fov_margin_deg);
-  c.candidate_stride_voxels = ReadInt(m, "candidate_stride_voxels", c.candidate_stride_voxels);
-  c.min_new_coverage = ReadInt(m, "min_new_coverage", c.min_new_coverage);
+  c.candidate_stride_voxels = m.Integer("candidate_stride_voxels", c.candidate_stride_voxels);
+  c.min_new_coverage = m.Integer("min_new_coverage", c.min_new_coverage);
   c.transit_speed_mps = m.Number("transit_speed_mps", false, c.transit_speed_mps);
   c.view_speed_mps = m.Number("view_speed_mps", false, c.view_speed_mps);
   c.dwell_s = m.Number("dwell_s", false, c.dwell_s);
@@ -53,7 +46,7 @@ CoverageConfig ParseNode(const YAML::Node& root, const std::string& file) {
   c.give_up_stop_s = m.Number("give_up_stop_s", false, c.give_up_stop_s);
   c.tour_repeat_period_s = m.Number("tour_repeat_period_s", false, c.tour_repeat_period_s);
   c.rendezvous_timeout_s = m.Number("rendezvous_timeout_s", false, c.rendezvous_timeout_s);
-  c.astar.max_expansions = ReadInt(m, "astar_max_expansions", c.astar.max_expansions);
+  c.astar.max_expansions = m.Integer("astar_max_expansions", c.astar.max_expansions);
   m.Finish();
   return c;
 }

@@ -31,6 +31,12 @@ double StrictYamlMap::Number(const std::string& key, bool required, double fallb
   return ToNumber(value, Join(key));
 }
 
+int StrictYamlMap::Integer(const std::string& key, int fallback) {
+  const double v = Number(key, false, fallback);
+  if (std::floor(v) != v || std::abs(v) > 1e9) throw Fail(Required(key), "key '" + Join(key) + "': expected an integer");
+  return static_cast<int>(v);
+}
+
 Vec3 StrictYamlMap::Vector(const std::string& key, bool required, const Vec3& fallback) {
   YAML::Node value = required ? Required(key) : Optional(key);
   if (!value) return fallback;

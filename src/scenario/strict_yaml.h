@@ -23,6 +23,8 @@ class StrictYamlMap {
   YAML::Node Optional(const std::string& key);
 
   double Number(const std::string& key, bool required, double fallback);
+  // An optional whole number with |value| <= 1e9 (else an error naming the key), or the fallback.
+  int Integer(const std::string& key, int fallback);
   Vec3 Vector(const std::string& key, bool required, const Vec3& fallback);
   std::string String(const std::string& key, bool required, const std::string& fallback);
   bool Bool(const std::string& key, bool fallback);

@@ -8,13 +8,6 @@
 namespace si::strategy {
 namespace {
 
-int ReadInt(StrictYamlMap& m, const std::string& key, int fallback) {
-  const double v = m.Number(key, false, fallback);
-  if (std::floor(v) != v || std::abs(v) > 1e9)
-    throw m.Fail(m.Required(key), "key '" + m.Join(key) + "': expected an integer");
-  return static_cast<int>(v);
-}
-
 std::string ReadChoice(StrictYamlMap& m, const std::string& key, const std::string& fallback,
                        std::initializer_list<const char*> choices) {
   const std::string v = m.String(key, false, fallback);
@@ -42,7 +35,7 @@ CaricConfig ParseNode(const YAML::Node& root, const std::string& file) {
         ReadChoice(m, "drone_filter_shape",
                    c.map.drone_filter_shape == map::DroneFilterShape::kCube ? "cube" : "sphere", {"cube", "sphere"});
     c.map.drone_filter_shape = shape == "cube" ? map::DroneFilterShape::kCube : map::DroneFilterShape::kSphere;
-    c.map.submap_padding_voxels = ReadInt(m, "submap_padding_voxels", c.map.submap_padding_voxels);
+    c.map.submap_padding_voxels = m.Integer("submap_padding_voxels", c.map.submap_padding_voxels);
     c.map.hit_margin_m = m.Number("hit_margin_m", false, c.map.hit_margin_m);
     m.Finish();
   }
@@ -67,12 +60,12 @@ CaricConfig ParseNode(const YAML::Node& root, const std::string& file) {
         ReadChoice(m, "heuristic", c.astar.heuristic == search::AStarHeuristic::kOctile ? "octile" : "manhattan",
                    {"octile", "manhattan"});
     c.astar.heuristic = h == "octile" ? search::AStarHeuristic::kOctile : search::AStarHeuristic::kManhattan;
-    c.astar.max_expansions = ReadInt(m, "max_expansions", c.astar.max_expansions);
+    c.astar.max_expansions = m.Integer("max_expansions", c.astar.max_expansions);
     c.astar.allow_corner_cutting = m.Bool("allow_corner_cutting", c.astar.allow_corner_cutting);
     m.Finish();
   }
-  c.transfer_max_expansions = ReadInt(top, "transfer_max_expansions", c.transfer_max_expansions);
-  c.return_home_max_expansions = ReadInt(top, "return_home_max_expansions", c.return_home_max_expansions);
+  c.transfer_max_expansions = top.Integer("transfer_max_expansions", c.transfer_max_expansions);
+  c.return_home_max_expansions = top.Integer("return_home_max_expansions", c.return_home_max_expansions);
   c.layer_search.allow_corner_cutting = top.Bool("layer_allow_corner_cutting", c.layer_search.allow_corner_cutting);
   c.explorer_region_weight = top.Number("explorer_region_weight", false, c.explorer_region_weight);
   {
@@ -99,9 +92,9 @@ CaricConfig ParseNode(const YAML::Node& root, const std::string& file) {
     c.entry_order.origin =
         origin == "nearest_voxel" ? search::EntryOrigin::kNearestVoxel : search::EntryOrigin::kMinCorner;
   }
-  c.entry_order.max_ring = ReadInt(top, "entry_max_ring", c.entry_order.max_ring);
-  c.entry_max_layers = ReadInt(top, "entry_max_layers", c.entry_max_layers);
-  c.layer_stride = ReadInt(top, "layer_stride", c.layer_stride);
+  c.entry_order.max_ring = top.Integer("entry_max_ring", c.entry_order.max_ring);
+  c.entry_max_layers = top.Integer("entry_max_layers", c.entry_max_layers);
+  c.layer_stride = top.Integer("layer_stride", c.layer_stride);
   c.gimbal_aim_tolerance_rad = top.Number("gimbal_aim_tolerance_rad", false, c.gimbal_aim_tolerance_rad);
   c.gimbal_visit_timeout_s = top.Number("gimbal_visit_timeout_s", false, c.gimbal_visit_timeout_s);
   c.gimbal_pitch_limit_rad = top.Number("gimbal_pitch_limit_rad", false, c.gimbal_pitch_limit_rad);
@@ -110,7 +103,7 @@ CaricConfig ParseNode(const YAML::Node& root, const std::string& file) {
   c.velocity_mode_beyond_m = top.Number("velocity_mode_beyond_m", false, c.velocity_mode_beyond_m);
   c.replan_period_s = top.Number("replan_period_s", false, c.replan_period_s);
   c.intent_period_s = top.Number("intent_period_s", false, c.intent_period_s);
-  c.follow_distance_voxels = ReadInt(top, "follow_distance_voxels", c.follow_distance_voxels);
+  c.follow_distance_voxels = top.Integer("follow_distance_voxels", c.follow_distance_voxels);
   {
     const std::string rule = ReadChoice(
         top, "yield_rule", c.yield_rule == YieldRule::kPriority ? "priority" : "block_all", {"priority", "block_all"});
