@@ -1,7 +1,7 @@
 # libFuzzer targets, one per parser (configure with the `fuzz` preset; `make fuzz` runs them). Each
 # target is fuzz_<name>, built from <name>.cpp; make_seeds writes the generated seed corpora.
-set(SI_FUZZ_TARGETS stl obj pcd box_yaml launch_xml world_xml scenario_yaml caric_config faults_yaml replay
-                    number_list)
+set(SI_FUZZ_TARGETS stl obj pcd box_yaml launch_xml world_xml scenario_yaml caric_config coverage_config faults_yaml
+                    replay number_list)
 
 add_custom_target(si_fuzz)
 
@@ -13,7 +13,7 @@ add_dependencies(si_fuzz make_seeds)
 
 foreach(name IN LISTS SI_FUZZ_TARGETS)
   add_executable(fuzz_${name} ${name}.cpp)
-  target_link_libraries(fuzz_${name} PRIVATE si::strategy si::sim si_options)
+  target_link_libraries(fuzz_${name} PRIVATE si::strategy si::coverage si::sim si_options)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
   add_dependencies(si_fuzz fuzz_${name})

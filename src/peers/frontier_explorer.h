@@ -81,7 +81,6 @@ class FrontierExplorer {
   std::string name_;
   std::unique_ptr<FrontierMap> map_;
   search::AStarConfig astar_;
-  std::size_t own_log_begin_ = 0;            // map log entries before this one were shared or received
   std::vector<MapChange> own_changes_;       // this vehicle's own sensing, in order
   std::map<std::string, std::size_t> sent_;  // per peer: own_changes_ already sent
   std::map<std::string, Vec3> peer_positions_;
