@@ -3,21 +3,19 @@
 #include <algorithm>
 #include <cmath>
 
+#include "coverage/mapping_route.h"
+
 namespace si::coverage {
 
 map::VoxelMapConfig CoverageVoxelConfig(const CoverageConfig& config, std::span<const OrientedBox> boxes) {
-  Vec3 lo = Vec3::Constant(1e18);
-  Vec3 hi = Vec3::Constant(-1e18);
+  Aabb all;
   for (const OrientedBox& box : boxes) {
-    for (const Vec3& c : box.Corners()) {
-      lo = lo.cwiseMin(c);
-      hi = hi.cwiseMax(c);
-    }
+    const Aabb b = WorldBounds(box);
+    all.Extend(b.min_m);
+    all.Extend(b.max_m);
   }
-  if (boxes.empty()) {
-    lo = Vec3::Zero();
-    hi = Vec3::Zero();
-  }
+  const Vec3 lo = boxes.empty() ? Vec3::Zero() : all.min_m;
+  const Vec3 hi = boxes.empty() ? Vec3::Zero() : all.max_m;
   map::VoxelMapConfig m;
   m.voxel_size_m = config.voxel_size_m;
   // The origin on whole voxels of the world, so that maps over the same boxes agree exactly.
@@ -41,14 +39,9 @@ CoverageMap::CoverageMap(const CoverageConfig& config, std::span<const OrientedB
   min_z_index_ = static_cast<int>(std::ceil(config.min_altitude_m / config.voxel_size_m - 0.5));
   const VoxelIndex d = m.dims();
   for (const OrientedBox& box : boxes) {
-    Vec3 lo = Vec3::Constant(1e18);
-    Vec3 hi = Vec3::Constant(-1e18);
-    for (const Vec3& c : box.Corners()) {
-      lo = lo.cwiseMin(c);
-      hi = hi.cwiseMax(c);
-    }
-    const VoxelIndex a = m.IndexOf(lo - Vec3::Constant(config.box_margin_m + config.voxel_size_m));
-    const VoxelIndex b = m.IndexOf(hi + Vec3::Constant(config.box_margin_m + config.voxel_size_m));
+    const Aabb bounds = WorldBounds(box);
+    const VoxelIndex a = m.IndexOf(bounds.min_m - Vec3::Constant(config.box_margin_m + config.voxel_size_m));
+    const VoxelIndex b = m.IndexOf(bounds.max_m + Vec3::Constant(config.box_margin_m + config.voxel_size_m));
     for (int z = std::max(0, a.z); z <= std::min(d.z - 1, b.z); ++z) {
       for (int y = std::max(0, a.y); y <= std::min(d.y - 1, b.y); ++y) {
         for (int x = std::max(0, a.x); x <= std::min(d.x - 1, b.x); ++x) {

@@ -219,6 +219,7 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
     phase_started_s_ = now_s_;
     path_.clear();
     failed_plans_ = 0;
+    if (p == Phase::kTour) stop_started_s_ = now_s_;  // the current view's clock starts again
   };
   switch (phase_) {
     case Phase::kStart:
@@ -226,7 +227,6 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
     case Phase::kIdle:
       if (stop_i_ < stops_.size() && !out_of_time_ && !TimeToGoHome(obs)) {  // views handed out since
         enter(Phase::kTour);
-        stop_started_s_ = now_s_;
         Hold(out);
         return;
       }
@@ -249,7 +249,6 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       if (have_tour_ && map_acknowledged_ >= first_map_entries_) {
         enter(Phase::kTour);
         stop_i_ = 0;
-        stop_started_s_ = now_s_;
         Hold(out);
         return;
       }
@@ -281,7 +280,6 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
         const bool ready = have_tour_ && map_acknowledged_ >= first_map_entries_;
         enter(IsExplorer() ? Phase::kMap : (ready ? Phase::kTour : Phase::kFollow));
         stop_i_ = 0;
-        stop_started_s_ = now_s_;
       }
       return;
     }
@@ -334,13 +332,11 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       } else {
         enter(final_plan_ ? Phase::kTour : Phase::kMap);
       }
-      stop_started_s_ = now_s_;
       Hold(out);
       return;
     case Phase::kDeliver: {
       if (tours_.empty() || now_s_ - phase_started_s_ > config_.rendezvous_timeout_s) {
         enter(final_plan_ ? Phase::kTour : Phase::kMap);  // after an early plan: on with the mapping
-        stop_started_s_ = now_s_;
         Hold(out);
         return;
       }
@@ -398,7 +394,6 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       if (heard || FlyTo(*gcs_heard_at_m_, config_.transit_speed_mps, out, 1.0) ||
           now_s_ - phase_started_s_ > config_.give_up_stop_s) {
         enter(Phase::kTour);
-        stop_started_s_ = now_s_;
         Hold(out);
       }
       return;
@@ -406,7 +401,6 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
     case Phase::kHome:
       if (stop_i_ < stops_.size() && !out_of_time_ && !TimeToGoHome(obs)) {
         enter(Phase::kTour);
-        stop_started_s_ = now_s_;
         Hold(out);
         return;
       }
@@ -661,23 +655,29 @@ void CoveragePlanner::Hold(sim::PlannerOutput& out) const {
   out.setpoint = s;
 }
 
-void CoveragePlanner::Aim(const Vec3& target_m, sim::PlannerOutput& out) const {
-  const Vec3 camera = position_m_ - Vec3(0, 0, kCameraBelowBody_m);
-  const Vec3 d = target_m - camera;
+CoveragePlanner::AimAngles CoveragePlanner::AimAt(const Vec3& target_m) const {
+  const Vec3 d = target_m - (position_m_ - Vec3(0, 0, kCameraBelowBody_m));
   const double horizontal = std::hypot(d.x(), d.y());
+  AimAngles a;
+  a.pitch_rad = std::clamp(std::atan2(-d.z(), horizontal), -kGimbalPitchLimit_rad, kGimbalPitchLimit_rad);
+  if (horizontal > 0.3) a.body_yaw_rad = std::atan2(d.y(), d.x());
+  return a;
+}
+
+void CoveragePlanner::Aim(const Vec3& target_m, sim::PlannerOutput& out) const {
+  const AimAngles a = AimAt(target_m);
   sim::GimbalCommand g;
-  g.pitch = std::clamp(std::atan2(-d.z(), horizontal), -kGimbalPitchLimit_rad, kGimbalPitchLimit_rad);
+  g.pitch = a.pitch_rad;
   g.yaw = 0.0;
   out.gimbal = g;
-  if (out.setpoint && horizontal > 0.3) out.setpoint->yaw_rad = std::atan2(d.y(), d.x());
+  if (out.setpoint && a.body_yaw_rad) out.setpoint->yaw_rad = *a.body_yaw_rad;
 }
 
 bool CoveragePlanner::Aimed(const Vec3& target_m, const sim::Observation& obs) const {
-  const Vec3 d = target_m - (position_m_ - Vec3(0, 0, kCameraBelowBody_m));
-  const double horizontal = std::hypot(d.x(), d.y());
-  const double pitch = std::clamp(std::atan2(-d.z(), horizontal), -kGimbalPitchLimit_rad, kGimbalPitchLimit_rad);
-  const double yaw_error = horizontal > 0.3 ? Wrap(std::atan2(d.y(), d.x()) - yaw_rad_) : 0.0;
-  return std::abs(yaw_error) < config_.aim_tolerance_rad && std::abs(obs.gimbal.pitch_rad - pitch) < config_.aim_tolerance_rad &&
+  const AimAngles a = AimAt(target_m);
+  const double yaw_error = a.body_yaw_rad ? Wrap(*a.body_yaw_rad - yaw_rad_) : 0.0;
+  return std::abs(yaw_error) < config_.aim_tolerance_rad &&
+         std::abs(obs.gimbal.pitch_rad - a.pitch_rad) < config_.aim_tolerance_rad &&
          std::abs(obs.gimbal.yaw_rad) < config_.aim_tolerance_rad;
 }
 

@@ -75,6 +75,13 @@ class CoveragePlanner final : public sim::Planner {
   // backs away (or holds where backing away is not flyable); the earlier one holds only when it is
   // heading for the other and within 60% of the distance.
   void KeepSeparation(sim::PlannerOutput& out) const;
+  // The camera aimed at a target: the body turned toward it (none when it is straight above or
+  // below), the gimbal pitched to it within its limit, the gimbal yaw at 0.
+  struct AimAngles {
+    double pitch_rad = 0.0;
+    std::optional<double> body_yaw_rad;
+  };
+  [[nodiscard]] AimAngles AimAt(const Vec3& target_m) const;
   void Aim(const Vec3& target_m, sim::PlannerOutput& out) const;
   [[nodiscard]] bool Aimed(const Vec3& target_m, const sim::Observation& obs) const;
   [[nodiscard]] bool TimeToGoHome(const sim::Observation& obs) const;

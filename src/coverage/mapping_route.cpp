@@ -14,17 +14,20 @@ double Gap(const BoxCluster& a, const BoxCluster& b) {
 
 }  // namespace
 
+Aabb WorldBounds(const OrientedBox& box) {
+  Aabb b;
+  for (const Vec3& c : box.Corners()) b.Extend(c);
+  return b;
+}
+
 std::vector<BoxCluster> ClusterBoxes(std::span<const OrientedBox> boxes, double join_distance_m) {
   std::vector<BoxCluster> clusters;
   for (std::size_t i = 0; i < boxes.size(); ++i) {
     BoxCluster c;
     c.boxes = {static_cast<int>(i)};
-    c.min_m = Vec3::Constant(1e18);
-    c.max_m = Vec3::Constant(-1e18);
-    for (const Vec3& p : boxes[i].Corners()) {
-      c.min_m = c.min_m.cwiseMin(p);
-      c.max_m = c.max_m.cwiseMax(p);
-    }
+    const Aabb bounds = WorldBounds(boxes[i]);
+    c.min_m = bounds.min_m;
+    c.max_m = bounds.max_m;
     const Vec3& s = boxes[i].size_m;
     c.area_m2 = 2.0 * (s.x() * s.y() + s.y() * s.z() + s.x() * s.z());
     clusters.push_back(std::move(c));

@@ -9,9 +9,13 @@
 #include <vector>
 
 #include "core/math.h"
+#include "world/mesh.h"
 #include "world/oriented_box.h"
 
 namespace si::coverage {
+
+// The world-axis bounding box of an oriented box (of its eight corners).
+Aabb WorldBounds(const OrientedBox& box);
 
 struct BoxCluster {
   std::vector<int> boxes;  // ascending

@@ -71,20 +71,14 @@ void Topology::Update(const RayCaster& caster, std::span<const CommNode> nodes, 
     count_ = nodes.size();
     links_.assign(count_ * count_, 0);
     hints_.assign(count_ * count_, 0);
-    pairs_.clear();
-    for (std::size_t i = 0; i < count_; ++i) {
-      for (std::size_t j = i + 1; j < count_; ++j) pairs_.emplace_back(i, j);
-    }
-    pair_rays_.assign(pairs_.size(), 0);
   }
   // One thread: a parallel loop over the pairs of a 2E3P fleet (15) at 50 Hz made the whole mission
   // 20% slower on two cores (waking the other worker costs more than the pairs).
-  std::vector<std::size_t> bodies(count_);
-  for (std::size_t p = 0; p < pairs_.size(); ++p) {
-    pair_rays_[p] = UpdatePair(caster, nodes, unlimited, pairs_[p].first, pairs_[p].second, bodies);
-  }
+  bodies_.resize(count_);
   last_rays_ = 0;
-  for (const std::size_t rays : pair_rays_) last_rays_ += rays;
+  for (std::size_t i = 0; i < count_; ++i) {
+    for (std::size_t j = i + 1; j < count_; ++j) last_rays_ += UpdatePair(caster, nodes, unlimited, i, j, bodies_);
+  }
 }
 
 std::size_t Topology::UpdatePair(const RayCaster& caster, std::span<const CommNode> nodes, bool unlimited,

@@ -6,7 +6,6 @@
 
 #include <array>
 #include <span>
-#include <utility>
 #include <vector>
 
 #include "world/ray_caster.h"
@@ -49,8 +48,7 @@ class Topology {
   std::vector<std::uint8_t> links_;
   std::vector<std::uint8_t> hints_;  // per pair: the segment (6 u + v) that was clear last time
   std::size_t last_rays_ = 0;
-  std::vector<std::pair<std::size_t, std::size_t>> pairs_;  // every (i, j), i < j, in order
-  std::vector<std::size_t> pair_rays_;                      // rays of each pair at the last update
+  std::vector<std::size_t> bodies_;  // scratch of UpdatePair: the bodies near a pair
 };
 
 }  // namespace si::sim
