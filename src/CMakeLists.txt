@@ -120,6 +120,7 @@ add_library(si_coverage
   coverage/mapping_route.cpp
   coverage/view_planning.cpp
   coverage/tour_split.cpp
+  coverage/tour_update.cpp
   coverage/coverage_planner.cpp
   coverage/coverage_strategy.cpp)
 add_library(si::coverage ALIAS si_coverage)

@@ -119,6 +119,7 @@ si_add_test(coverage_tests
   coverage/coverage_map_test.cpp
   coverage/mapping_route_test.cpp
   coverage/tour_split_test.cpp
+  coverage/tour_update_test.cpp
   coverage/view_planning_test.cpp)
 target_link_libraries(coverage_tests PRIVATE si::coverage)
 

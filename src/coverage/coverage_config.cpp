@@ -23,6 +23,8 @@ CoverageConfig ParseNode(const YAML::Node& root, const std::string& file) {
   c.mapping_time_share = m.Number("mapping_time_share", false, c.mapping_time_share);
   c.early_plan_after_loops = m.Integer("early_plan_after_loops", c.early_plan_after_loops);
   c.early_plan_time_share = m.Number("early_plan_time_share", false, c.early_plan_time_share);
+  c.plan_period_s = m.Number("plan_period_s", false, c.plan_period_s);
+  c.replan_tours = m.Bool("replan_tours", c.replan_tours);
   c.standoff_share = m.Number("standoff_share", false, c.standoff_share);
   c.max_view_depth_share = m.Number("max_view_depth_share", false, c.max_view_depth_share);
   c.min_view_depth_m = m.Number("min_view_depth_m", false, c.min_view_depth_m);
@@ -69,6 +71,7 @@ Status CoverageConfig::Validate() const {
   if (early_plan_after_loops < 0 || early_plan_after_loops > 100) return fail("early_plan_after_loops must be in [0, 100]");
   if (!(early_plan_time_share >= 0.0 && early_plan_time_share < 1.0))
     return fail("early_plan_time_share must be in [0, 1)");
+  if (!(plan_period_s >= 0.0 && plan_period_s <= 1e5)) return fail("plan_period_s must be in [0, 100000]");
   if (!(standoff_share > 0.1 && standoff_share <= 1.5)) return fail("standoff_share must be in (0.1, 1.5]");
   if (!(max_view_depth_share >= standoff_share && max_view_depth_share <= 2.0))
     return fail("max_view_depth_share must be in [standoff_share, 2]");

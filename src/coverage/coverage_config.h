@@ -27,12 +27,17 @@ struct CoverageConfig {
   // --- Mapping from outside (explorers) ---
   double orbit_distance_m = 12.0;  // the route runs this far outside each box's footprint
   double orbit_layer_spacing_m = 25.0;
-  double mapping_speed_mps = 4.0;
+  double mapping_speed_mps = 6.0;
   double mapping_time_share = 0.35;  // mapping ends at this share of the time limit at the latest
   // An explorer with teammates plans a first set of views for them after this many loops of its route
   // (0: only once mapping is done), hands them out and maps on; the final plan covers what is left.
   int early_plan_after_loops = 3;
   double early_plan_time_share = 0.15;  // ... or at this share of the time limit, whichever comes first
+  // After the first plan, while it maps: a new plan for the teammates in sight this often (0: none).
+  double plan_period_s = 60.0;
+  // Each plan shares the views not yet done again, with the new ones (false: it appends the new views
+  // to what each one holds).
+  bool replan_tours = true;
 
   // --- Views ---
   double standoff_share = 0.85;       // the view distance, a share of d_1
@@ -44,10 +49,11 @@ struct CoverageConfig {
   int min_new_coverage = 3;         // a view must see this many not yet covered surface voxels
 
   // --- Flying ---
-  double transit_speed_mps = 3.0;
+  double transit_speed_mps = 4.5;
   double view_speed_mps = 1.0;   // the last metres before a view
-  double dwell_s = 0.25;         // held at a view, aimed, before going on
-  double settle_speed_mps = 0.4;  // a view counts as reached below this speed
+  double dwell_s = 0.1;          // held at a view, aimed, before going on (one capture period)
+  // A view counts as reached below this speed, and below 90% of the blur-free speed at the stand-off.
+  double settle_speed_mps = 1.0;
   double aim_tolerance_rad = 0.06;
   // Head home when the way there would leave less than home_margin_s + home_margin_share x the time
   // limit to spare.

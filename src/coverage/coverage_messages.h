@@ -18,7 +18,8 @@ struct Beacon {
   Vec3 velocity_mps = Vec3::Zero();
   std::uint8_t phase = 0;
   std::uint16_t views_done = 0;  // of its tour (its explorer takes the rest over if it is lost)
-  [[nodiscard]] std::size_t EncodedSizeBytes() const { return 6 * 4 + 1 + 2; }
+  std::uint16_t views_left = 0;  // ... and how many it has still to do
+  [[nodiscard]] std::size_t EncodedSizeBytes() const { return 6 * 4 + 1 + 2 + 2; }
 };
 
 // One view: where to hold and what to aim the camera at.
@@ -27,20 +28,26 @@ struct Stop {
   Vec3 target_m = Vec3::Zero();
 };
 
-// Explorer -> a teammate: the views it is to fly, in order. It may start once it has applied the
-// explorer's map up to `map_entries` (the paths between views run through that map).
+// Explorer -> a teammate: the views it is to fly from its `from_view`-th on (the count of views it had
+// done when the explorer last heard it), in order; a newer tour replaces what an older one left
+// (ApplyTour, tour_update.h). It may start once it has applied the explorer's map up to
+// `map_entries` (the paths between views run through that map).
 struct Tour {
   static constexpr const char* kTypeName = "coverage.tour";
   std::uint32_t id = 0;
   std::uint32_t map_entries = 0;
+  std::uint32_t from_view = 0;
   std::vector<Stop> stops;
-  [[nodiscard]] std::size_t EncodedSizeBytes() const { return 4 + 4 + 4 + stops.size() * 6 * 4; }
+  [[nodiscard]] std::size_t EncodedSizeBytes() const { return 4 + 4 + 4 + 4 + stops.size() * 6 * 4; }
 };
 
+// A teammate -> its explorer, for each copy of a tour it receives: the tour's id and how many views it
+// had done when it applied it (so that the explorer can apply the tour as it did, ApplyTour).
 struct TourAck {
   static constexpr const char* kTypeName = "coverage.tour_ack";
   std::uint32_t id = 0;
-  [[nodiscard]] std::size_t EncodedSizeBytes() const { return 4; }
+  std::uint32_t done_when_applied = 0;
+  [[nodiscard]] std::size_t EncodedSizeBytes() const { return 8; }
 };
 
 }  // namespace si::coverage::msg

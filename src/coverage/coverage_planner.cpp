@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <cstdio>
+#include <cstdlib>
 
 #include "coverage/tour_split.h"
+#include "coverage/tour_update.h"
 #include "coverage/view_planning.h"
 #include "search/astar.h"
 
@@ -17,6 +20,9 @@ constexpr double kHeardRecently_s = 1.5;
 constexpr double kDecelerationMps2 = 1.2;
 constexpr double kGimbalPitchLimit_rad = 80.0 * kPi / 180.0;
 constexpr double kCameraBelowBody_m = 0.3;
+constexpr std::uint16_t kWorthSharing = 6;
+constexpr double kBlurFreeSpeedPerDepth = 0.272;  // 1/s: coverage-strategy.md, "Blur"
+constexpr double kGiveWayPatience_s = 4.0;  // held for a vehicle that should give way, before backing off too  // an explorer with this many views left has some to share
 
 double Wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
@@ -117,8 +123,10 @@ sim::PlannerOutput CoveragePlanner::Tick(const sim::Observation& obs) {
   }
   if (phase_ != Phase::kWait) map_->MarkSeen(position_m_);
   Share(out);
+  held_ = false;
   Decide(obs, out);
   KeepSeparation(out);
+  if (!held_) hold_m_.reset();
   std::ostringstream status;
   static constexpr const char* kNames[] = {"start", "wait", "takeoff", "map",    "plan",  "deliver",
                                            "tour",  "home", "idle",    "upload", "follow"};
@@ -136,7 +144,7 @@ void CoveragePlanner::HandleMessage(const sim::Message& m, sim::PlannerOutput& o
       gcs_heard_at_m_ = position_m_;
       return;
     }
-    others_[m.from] = Other{b->position_m, b->velocity_mps, now_s_, b->phase, b->views_done};
+    others_[m.from] = Other{b->position_m, b->velocity_mps, now_s_, b->phase, b->views_done, b->views_left};
     return;
   }
   if (const auto* u = m.payload.As<map::MapUpdate>()) {
@@ -155,14 +163,26 @@ void CoveragePlanner::HandleMessage(const sim::Message& m, sim::PlannerOutput& o
       if (!have_tour_) first_map_entries_ = t->map_entries;
       have_tour_ = true;
       last_tour_id_ = t->id;
-      stops_.insert(stops_.end(), t->stops.begin(), t->stops.end());
+      applied_done_ = static_cast<std::uint32_t>(std::min(stop_i_, stops_.size()));
+      const std::optional<msg::Stop> current =
+          stop_i_ < stops_.size() ? std::optional<msg::Stop>(stops_[stop_i_]) : std::nullopt;
+      stops_ = ApplyTour(stops_, stop_i_, t->from_view, t->stops);
+      if (stop_i_ < stops_.size() && (!current || !SameStop(*current, stops_[stop_i_]))) {
+        stop_started_s_ = now_s_;  // another view next: its clock starts now
+        dwell_since_s_.reset();
+        path_.clear();
+      }
     }
-    out.outbox.push_back(sim::Message{"", m.from, msg::TourAck{t->id}});
+    if (t->id == last_tour_id_) out.outbox.push_back(sim::Message{"", m.from, msg::TourAck{t->id, applied_done_}});
     return;
   }
   if (const auto* a = m.payload.As<msg::TourAck>()) {
     const auto it = tours_.find(m.from);
-    if (it != tours_.end() && it->second.id == a->id) tours_.erase(it);
+    if (it != tours_.end() && it->second.id == a->id) {
+      std::vector<msg::Stop>& given = given_[m.from];
+      given = ApplyTour(given, a->done_when_applied, it->second.from_view, it->second.stops);
+      tours_.erase(it);
+    }
   }
 }
 
@@ -170,7 +190,8 @@ void CoveragePlanner::Share(sim::PlannerOutput& out) {
   if (now_s_ - last_beacon_s_ >= kBeaconPeriod_s) {
     last_beacon_s_ = now_s_;
     out.outbox.push_back(sim::Message{"", sim::kBroadcast, msg::Beacon{position_m_, velocity_mps_, static_cast<std::uint8_t>(phase_),
-                                static_cast<std::uint16_t>(std::min<std::size_t>(stop_i_, 65535))}});
+                                static_cast<std::uint16_t>(std::min<std::size_t>(stop_i_, 65535)),
+                                static_cast<std::uint16_t>(std::min<std::size_t>(stops_.size() - std::min(stop_i_, stops_.size()), 65535))}});
   }
   if (now_s_ - last_share_s_ < config_.tour_repeat_period_s) return;
   last_share_s_ = now_s_;
@@ -186,6 +207,14 @@ void CoveragePlanner::Share(sim::PlannerOutput& out) {
   } else if (map_acknowledged_ > 0) {
     out.outbox.push_back(sim::Message{"", leader_, map::MapUpdateAck{map_acknowledged_}});
   }
+}
+
+bool CoveragePlanner::LeaderHasWork(double heard_within_s) const {
+  const auto it = others_.find(leader_);
+  if (it == others_.end() || now_s_ - it->second.heard_s > heard_within_s) return false;
+  const auto phase = static_cast<Phase>(it->second.phase);
+  const bool mapping = phase == Phase::kTakeoff || phase == Phase::kMap || phase == Phase::kPlan || phase == Phase::kDeliver;
+  return mapping || ((phase == Phase::kTour || phase == Phase::kUpload) && it->second.views_left >= kWorthSharing);
 }
 
 std::vector<Vec3> CoveragePlanner::OthersNear(double within_s) const {
@@ -246,13 +275,17 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       return;
     }
     case Phase::kFollow: {
-      if (have_tour_ && map_acknowledged_ >= first_map_entries_) {
+      if (have_tour_ && map_acknowledged_ >= first_map_entries_ && stop_i_ < stops_.size()) {
         enter(Phase::kTour);
-        stop_i_ = 0;
         Hold(out);
         return;
       }
       const auto leader = others_.find(leader_);
+      if (have_tour_ && !LeaderHasWork(kHeardRecently_s)) {
+        enter(Phase::kHome);  // its explorer neither maps nor has views left to share
+        Hold(out);
+        return;
+      }
       if (leader == others_.end() || now_s_ - leader->second.heard_s > 10.0) {
         if (follow_goal_m_.x() < 1e17) {
           FlyTo(follow_goal_m_, config_.transit_speed_mps, out, 1.0);  // where it was last seen near
@@ -279,7 +312,6 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       if (std::abs(position_m_.z() - home_m_.z()) < 0.5) {
         const bool ready = have_tour_ && map_acknowledged_ >= first_map_entries_;
         enter(IsExplorer() ? Phase::kMap : (ready ? Phase::kTour : Phase::kFollow));
-        stop_i_ = 0;
       }
       return;
     }
@@ -287,6 +319,7 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       const bool out_of_time = obs.mission_time_s >= config_.mapping_time_share * obs.time_limit_s;
       if (route_i_ >= route_.size() || out_of_time) {
         final_plan_ = true;
+        last_view_plan_s_ = now_s_;
         enter(Phase::kPlan);
         Hold(out);
         return;
@@ -298,9 +331,14 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       if (!early_planned_ && !members_.empty() && early > 0 && (loops_done || early_time)) {
         early_planned_ = true;
         final_plan_ = false;
+        last_view_plan_s_ = now_s_;
         enter(Phase::kPlan);
         Hold(out);
         return;
+      }
+      if (early_planned_ && config_.plan_period_s > 0.0 && now_s_ - last_view_plan_s_ >= config_.plan_period_s) {
+        last_view_plan_s_ = now_s_;
+        PlanViews(false, false);  // for the teammates in sight; their tours go out with the map while it maps on
       }
       const Vec3 goal = route_[route_i_];
       // The camera on the structure meanwhile: the nearest cluster's centre at this height.
@@ -326,7 +364,7 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       return;
     }
     case Phase::kPlan:
-      PlanViews(final_plan_);
+      PlanViews(final_plan_, true);
       if (!tours_.empty()) {
         enter(Phase::kDeliver);
       } else {
@@ -336,6 +374,9 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       return;
     case Phase::kDeliver: {
       if (tours_.empty() || now_s_ - phase_started_s_ > config_.rendezvous_timeout_s) {
+        if (final_plan_) {
+          while (!tours_.empty()) GiveUpDelivery(tours_.begin()->first);
+        }
         enter(final_plan_ ? Phase::kTour : Phase::kMap);  // after an early plan: on with the mapping
         Hold(out);
         return;
@@ -348,15 +389,36 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       }
       const Vec3 toward = it != others_.end() ? it->second.position_m : start_m_;
       if (!FlyTo(toward + Vec3(0, 0, 10.0), config_.transit_speed_mps, out, 2.0) && failed_plans_ > 5) {
-        tours_.erase(tours_.begin());  // unreachable: that teammate keeps waiting
+        if (final_plan_) {
+          GiveUpDelivery(member);  // unreachable: that teammate flies what it holds
+        } else {
+          tours_.erase(tours_.begin());
+        }
         failed_plans_ = 0;
       }
       return;
     }
     case Phase::kTour: {
-      if (IsExplorer() && final_plan_) TakeOverLostTeammates();
+      if (IsExplorer() && final_plan_) {
+        TakeOverLostTeammates();
+        // Now and then, and whenever a teammate in sight has run out of views: everything not yet done
+        // is shared again among those in sight (the lidar maps on meanwhile: new surface joins in).
+        bool idle_member = false;
+        for (const std::string& m : members_) {
+          const auto it = others_.find(m);
+          idle_member = idle_member || (it != others_.end() && now_s_ - it->second.heard_s <= kHeardRecently_s &&
+                                        it->second.phase == static_cast<std::uint8_t>(Phase::kFollow) &&
+                                        tours_.count(m) == 0);
+        }
+        const bool due = config_.plan_period_s > 0.0 && now_s_ - last_view_plan_s_ >= config_.plan_period_s;
+        if (config_.replan_tours && (due || (idle_member && now_s_ - last_view_plan_s_ >= 5.0))) {
+          last_view_plan_s_ = now_s_;
+          PlanViews(true, false);
+        }
+      }
       if (stop_i_ >= stops_.size()) {
-        enter(Phase::kHome);
+        // Out of views while its explorer still maps or has views left: back with it for the next plan.
+        enter(!IsExplorer() && LeaderHasWork(30.0) ? Phase::kFollow : Phase::kHome);
         Hold(out);
         return;
       }
@@ -382,7 +444,11 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       }
       const bool there = FlyTo(stop.position_m, config_.transit_speed_mps, out);
       if ((stop.position_m - position_m_).norm() < 6.0) Aim(stop.target_m, out);
-      if (there && velocity_mps_.norm() < config_.settle_speed_mps && Aimed(stop.target_m, obs)) {
+      // Slow enough for a sharp capture at the stand-off (q_blur = 1 up to 0.272 d per second, with a
+      // margin), and one capture period held: captures are automatic.
+      const double settle_mps =
+          std::min(config_.settle_speed_mps, 0.9 * kBlurFreeSpeedPerDepth * config_.standoff_share * d1_m_);
+      if (there && velocity_mps_.norm() < settle_mps && Aimed(stop.target_m, obs)) {
         if (!dwell_since_s_) dwell_since_s_ = now_s_;
         if (now_s_ - *dwell_since_s_ >= config_.dwell_s) next();
       }
@@ -409,8 +475,7 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
   }
 }
 
-void CoveragePlanner::PlanViews(bool final) {
-  ++plans_;
+std::vector<msg::Stop> CoveragePlanner::NewViews() {
   std::vector<OrientedBox> mine;
   for (const BoxCluster& c : clusters_) {
     for (const int b : c.boxes) mine.push_back(boxes_[static_cast<std::size_t>(b)]);
@@ -431,48 +496,116 @@ void CoveragePlanner::PlanViews(bool final) {
   p.min_new_coverage = config_.min_new_coverage;
   const std::vector<View> candidates = CandidateViews(*map_, surface, p);
   const std::vector<int> chosen = GreedyCover(candidates, static_cast<int>(surface.size()), p.min_new_coverage);
-  std::vector<Vec3> stop_positions;
-  std::vector<msg::Stop> all;
+  std::vector<msg::Stop> views;
   for (const int c : chosen) {
     const View& v = candidates[static_cast<std::size_t>(c)];
-    stop_positions.push_back(v.position_m);
-    all.push_back(msg::Stop{v.position_m, v.target_m});
+    views.push_back(msg::Stop{v.position_m, v.target_m});
     for (const int j : v.covers) covered_.push_back(surface[static_cast<std::size_t>(j)].voxel);
   }
   std::sort(covered_.begin(), covered_.end());
   covered_.erase(std::unique(covered_.begin(), covered_.end()), covered_.end());
-  // The team: the explorer itself only in the final plan (before it, it is still mapping).
-  std::vector<Vec3> starts;
-  if (final) starts.push_back(position_m_);
+  return views;
+}
+
+std::size_t CoveragePlanner::ViewsDone(const std::string& member) const {
+  const auto it = others_.find(member);
+  const auto given = given_.find(member);
+  if (it == others_.end() || given == given_.end()) return 0;
+  return std::min<std::size_t>(it->second.views_done, given->second.size());
+}
+
+void CoveragePlanner::PlanViews(bool with_self, bool everyone) {
+  ++plans_;
+  // Who shares this plan: the explorer itself once it has stopped mapping (`with_self`), and every
+  // teammate (`everyone`: the explorer flies to those out of sight to deliver) or those in sight. With
+  // re-planning, their views not yet done join the new ones and everything is shared again; without
+  // it, the new views are appended to what each one holds.
+  std::vector<std::string> sharing;
   for (const std::string& m : members_) {
+    const auto it = others_.find(m);
+    const bool in_sight = it != others_.end() && now_s_ - it->second.heard_s <= kHeardRecently_s;
+    // A teammate whose last tour is not yet acknowledged may or may not fly it: what it holds is not
+    // known, so it keeps that tour.
+    if (config_.replan_tours && tours_.count(m) != 0) continue;
+    if (everyone || in_sight) sharing.push_back(m);
+  }
+  if (!with_self && sharing.empty()) {
+    --plans_;
+    return;  // nobody to hand views to: the surface stays for the next plan
+  }
+  std::vector<msg::Stop> pool = NewViews();
+  if (config_.replan_tours) {
+    if (with_self) pool.insert(pool.end(), stops_.begin() + static_cast<std::ptrdiff_t>(std::min(stop_i_, stops_.size())), stops_.end());
+    for (const std::string& m : sharing) {
+      const auto given = given_.find(m);
+      if (given == given_.end()) continue;
+      pool.insert(pool.end(), given->second.begin() + static_cast<std::ptrdiff_t>(ViewsDone(m)), given->second.end());
+    }
+  }
+  std::vector<Vec3> starts;
+  if (with_self) starts.push_back(position_m_);
+  for (const std::string& m : sharing) {
     const auto it = others_.find(m);
     starts.push_back(it != others_.end() ? it->second.position_m : position_m_);
   }
   if (starts.empty()) return;
+  std::vector<Vec3> stop_positions;
+  for (const msg::Stop& v : pool) stop_positions.push_back(v.position_m);
   const TourCost cost{config_.transit_speed_mps, 3.0};
-  const Vec3 from = final ? position_m_ : starts.front();
+  const Vec3 from = with_self ? position_m_ : starts.front();
   const std::vector<std::vector<int>> pieces = SplitTour(from, stop_positions, static_cast<int>(starts.size()), cost);
   const std::vector<int> assignment = AssignPieces(starts, stop_positions, pieces, cost);
   const auto stops_of = [&](std::size_t member) {
     std::vector<msg::Stop> s;
-    for (const int i : pieces[static_cast<std::size_t>(assignment[member])]) s.push_back(all[static_cast<std::size_t>(i)]);
+    for (const int i : pieces[static_cast<std::size_t>(assignment[member])]) s.push_back(pool[static_cast<std::size_t>(i)]);
     return s;
   };
-  const std::size_t first_member = final ? 1 : 0;
-  if (final) {
+  const std::size_t first_member = with_self ? 1 : 0;
+  if (std::getenv("SI_COV_DEBUG")) {
+    std::fprintf(stderr, "%.1f %s plan %u final=%d pool=%zu sharing=%zu:", now_s_, name_.c_str(), plans_, with_self ? 1 : 0, pool.size(), sharing.size());
+    for (std::size_t k = 0; k < starts.size(); ++k) std::fprintf(stderr, " %zu", pieces[static_cast<std::size_t>(assignment[k])].size());
+    std::fprintf(stderr, "\n");
+  }
+  if (with_self) {
     const std::vector<msg::Stop> own = stops_of(0);
+    if (config_.replan_tours) stops_.resize(std::min(stop_i_, stops_.size()));
     stops_.insert(stops_.end(), own.begin(), own.end());
   }
-  for (std::size_t k = 0; k < members_.size(); ++k) {
+  for (std::size_t k = 0; k < sharing.size(); ++k) {
+    const std::string& member = sharing[k];
     std::vector<msg::Stop> add = stops_of(k + first_member);
-    if (add.empty()) continue;
-    msg::Tour& tour = tours_[members_[k]];  // a tour not yet acknowledged is resent with the new views
+    const auto pending = tours_.find(member);
+    if (!config_.replan_tours && pending != tours_.end()) {
+      // Not yet acknowledged: resent with the new views after its own.
+      pending->second.id = plans_;
+      pending->second.map_entries = share_.LogSize();
+      pending->second.stops.insert(pending->second.stops.end(), add.begin(), add.end());
+      continue;
+    }
+    if (!config_.replan_tours && add.empty()) continue;
+    msg::Tour tour;
     tour.id = plans_;
     tour.map_entries = share_.LogSize();
-    tour.stops.insert(tour.stops.end(), add.begin(), add.end());
-    std::vector<msg::Stop>& given = given_[members_[k]];
-    given.insert(given.end(), add.begin(), add.end());
+    const auto given = given_.find(member);
+    const std::size_t held = given != given_.end() ? given->second.size() : 0;
+    tour.from_view = static_cast<std::uint32_t>(config_.replan_tours ? ViewsDone(member) : held);
+    tour.stops = std::move(add);
+    tours_[member] = std::move(tour);
   }
+}
+
+void CoveragePlanner::GiveUpDelivery(const std::string& member) {
+  const auto tour = tours_.find(member);
+  if (tour == tours_.end()) return;
+  const auto given = given_.find(member);
+  const std::size_t done = ViewsDone(member);
+  for (const msg::Stop& s : tour->second.stops) {
+    const bool held = given != given_.end() &&
+                      std::any_of(given->second.begin() + static_cast<std::ptrdiff_t>(done), given->second.end(),
+                                  [&](const msg::Stop& h) { return SameStop(h, s); });
+    if (!held) stops_.push_back(s);
+  }
+  tours_.erase(tour);
 }
 
 void CoveragePlanner::TakeOverLostTeammates() {
@@ -611,8 +744,33 @@ void CoveragePlanner::Follow(double speed_mps, sim::PlannerOutput& out) {
   out.setpoint = s;
 }
 
-void CoveragePlanner::KeepSeparation(sim::PlannerOutput& out) const {
-  if (!out.setpoint || phase_ == Phase::kWait || phase_ == Phase::kTakeoff) return;
+bool CoveragePlanner::BackAway(const Vec3& away, double yaw_rad, sim::PlannerOutput& out) const {
+  // Straight away from it, else turned 45 and 90 degrees either way, else up or down: the first step of
+  // 1.5 m that stays in flyable space.
+  const Vec3 flat = Vec3(away.x(), away.y(), 0.0).norm() > 1e-6 ? Vec3(away.x(), away.y(), 0.0).normalized() : Vec3::UnitX();
+  const auto turned = [&](double deg) {
+    const double a = DegToRad(deg);
+    return Vec3(flat.x() * std::cos(a) - flat.y() * std::sin(a), flat.x() * std::sin(a) + flat.y() * std::cos(a), 0.0);
+  };
+  const Vec3 candidates[] = {away, turned(45), turned(-45), turned(90), turned(-90), Vec3::UnitZ(), -Vec3::UnitZ()};
+  for (const Vec3& c : candidates) {
+    const Vec3 d = c.normalized();
+    if (!map_->SegmentFlyable(position_m_ + d * 0.5, position_m_ + d * 1.5)) continue;
+    sim::Setpoint s;
+    s.position_m = Vec3::Zero();
+    s.velocity_mps = d * 1.5;
+    s.yaw_rad = yaw_rad;
+    out.setpoint = s;
+    return true;
+  }
+  return false;
+}
+
+void CoveragePlanner::KeepSeparation(sim::PlannerOutput& out) {
+  if (!out.setpoint || phase_ == Phase::kWait || phase_ == Phase::kTakeoff) {
+    gave_way_since_s_.reset();
+    return;
+  }
   const bool velocity_mode = out.setpoint->position_m.norm() < 0.01;
   const Vec3 heading = velocity_mode ? out.setpoint->velocity_mps : Vec3(out.setpoint->position_m - position_m_);
   const double yaw = out.setpoint->yaw_rad;
@@ -625,32 +783,30 @@ void CoveragePlanner::KeepSeparation(sim::PlannerOutput& out) const {
     const double d = to.norm();
     if (d >= config_.separation_m || d < 1e-6) continue;
     if (it->second < roster_index_) {
-      // Give way: back off from it at 1.5 m/s if that is flyable, else hold.
-      const Vec3 away = -to / d;
-      const Vec3 back = position_m_ + away * 1.5;
-      if (map_->SegmentFlyable(position_m_ + away * 0.5, back)) {
-        sim::Setpoint s;
-        s.position_m = Vec3::Zero();
-        s.velocity_mps = away * 1.5;
-        s.yaw_rad = yaw;
-        out.setpoint = s;
-      } else {
+      // Give way: back off from it if any way back is flyable, else hold.
+      if (!BackAway(-to / d, yaw, out)) {
         Hold(out);
         out.setpoint->yaw_rad = yaw;
       }
       return;
     }
     if (heading.dot(to) > 0.0 && d < 0.6 * config_.separation_m) {
+      // Wait for it to give way; if it has not after a while (it may have no way back), back off too.
+      if (!gave_way_since_s_) gave_way_since_s_ = now_s_;
+      if (now_s_ - *gave_way_since_s_ > kGiveWayPatience_s && BackAway(-to / d, yaw, out)) return;
       Hold(out);
       out.setpoint->yaw_rad = yaw;
       return;
     }
   }
+  gave_way_since_s_.reset();
 }
 
-void CoveragePlanner::Hold(sim::PlannerOutput& out) const {
+void CoveragePlanner::Hold(sim::PlannerOutput& out) {
+  if (!hold_m_ || (*hold_m_ - position_m_).norm() > 1.0) hold_m_ = position_m_;
+  held_ = true;
   sim::Setpoint s;
-  s.position_m = position_m_;
+  s.position_m = *hold_m_;
   s.yaw_rad = yaw_rad_;
   out.setpoint = s;
 }

@@ -56,25 +56,39 @@ class CoveragePlanner final : public sim::Planner {
     double heard_s = -1e9;
     std::uint8_t phase = 0;
     std::uint16_t views_done = 0;
+    std::uint16_t views_left = 0;
   };
 
   void Init(const sim::Observation& obs);
   void HandleMessage(const sim::Message& m, sim::PlannerOutput& out);
   void Share(sim::PlannerOutput& out);
   void Decide(const sim::Observation& obs, sim::PlannerOutput& out);
-  // Views of the surface mapped so far that no earlier plan covers, shared among the team (`final`:
-  // the explorer too; else its teammates only, while it maps on).
-  void PlanViews(bool final);
+  // New views of the surface mapped so far, with (re-planning) the views not yet done of those who share
+  // the plan, shared among them: the explorer too once it has stopped mapping (`with_self`), and every
+  // teammate (`everyone`, delivered by flying to it) or only those in sight.
+  void PlanViews(bool with_self, bool everyone);
+  // Its explorer was heard that recently, and maps or has views left to share.
+  [[nodiscard]] bool LeaderHasWork(double heard_within_s) const;
+  // The views of the surface mapped so far that no earlier plan covers (set cover); marks them covered.
+  std::vector<msg::Stop> NewViews();
+  // How many of the views handed to a teammate it has done, as last heard.
+  [[nodiscard]] std::size_t ViewsDone(const std::string& member) const;
+  // A tour that could not be delivered: the explorer flies its new views itself (after the final plan).
+  void GiveUpDelivery(const std::string& member);
   // Flies toward `goal` through the map (A*, replanned every replan_period_s); true when there.
   bool FlyTo(const Vec3& goal, double speed_mps, sim::PlannerOutput& out, double tolerance_m = 0.6);
   bool PlanPath(const Vec3& goal);
   [[nodiscard]] bool PathAheadFlyable() const;
   void Follow(double speed_mps, sim::PlannerOutput& out);
-  void Hold(sim::PlannerOutput& out) const;
+  // Holds still: at the point where this run of holding ticks began (a hold at each tick's own position
+  // would let the vehicle creep on at its residual speed).
+  void Hold(sim::PlannerOutput& out);
   // Within separation_m of another vehicle (its beacon extrapolated): a vehicle later in the roster
-  // backs away (or holds where backing away is not flyable); the earlier one holds only when it is
-  // heading for the other and within 60% of the distance.
-  void KeepSeparation(sim::PlannerOutput& out) const;
+  // backs away (or holds where no way back is flyable); the earlier one holds when it is heading for
+  // the other and within 60% of the distance, and backs away too after kGiveWayPatience_s of that.
+  void KeepSeparation(sim::PlannerOutput& out);
+  // A 1.5 m/s step away (or the nearest flyable direction to it); false when none is flyable.
+  bool BackAway(const Vec3& away, double yaw_rad, sim::PlannerOutput& out) const;
   // The camera aimed at a target: the body turned toward it (none when it is straight above or
   // below), the gimbal pitched to it within its limit, the gimbal yaw at 0.
   struct AimAngles {
@@ -113,9 +127,13 @@ class CoveragePlanner final : public sim::Planner {
   bool early_planned_ = false;
   bool final_plan_ = false;  // the plan being delivered is the last one
   std::uint32_t plans_ = 0;
+  double last_view_plan_s_ = -1e9;
   std::vector<VoxelIndex> covered_;  // surface voxels earlier plans' views cover (sorted)
   Vec3 look_at_m_ = Vec3::Zero();
   Vec3 follow_goal_m_ = Vec3::Constant(1e18);
+  std::optional<Vec3> hold_m_;  // where the current run of holding ticks holds
+  bool held_ = false;           // this tick held
+  std::optional<double> gave_way_since_s_;  // held for a vehicle that ought to give way, since
 
   std::vector<Vec3> path_;  // through flyable space, ending at path_goal_m_
   std::size_t path_i_ = 0;
@@ -140,13 +158,15 @@ class CoveragePlanner final : public sim::Planner {
   // explorer
   map::MapShareTracker share_;
   std::map<std::string, msg::Tour> tours_;  // to each member, until acknowledged
-  std::map<std::string, std::vector<msg::Stop>> given_;  // every view handed to each member, in order
+  // Each member's views as it holds them (its tours as acknowledged, applied as it applied them).
+  std::map<std::string, std::vector<msg::Stop>> given_;
   std::map<std::string, bool> taken_over_;               // members whose rest this explorer flies
   void TakeOverLostTeammates();
   // photographer
   std::uint32_t map_acknowledged_ = 0;
   bool have_tour_ = false;
-  std::uint32_t last_tour_id_ = 0;      // the newest tour appended to stops_
+  std::uint32_t last_tour_id_ = 0;      // the newest tour applied to stops_
+  std::uint32_t applied_done_ = 0;      // views done when it was applied
   std::uint32_t first_map_entries_ = 0;  // the map the first tour was planned on
 };
 
