@@ -32,8 +32,9 @@ CoverageConfig ParseNode(const YAML::Node& root, const std::string& file) {
   c.fov_margin_deg = m.Number("fov_margin_deg", false, c.fov_margin_deg);
   c.candidate_stride_voxels = m.Integer("candidate_stride_voxels", c.candidate_stride_voxels);
   c.min_new_coverage = m.Integer("min_new_coverage", c.min_new_coverage);
+  c.main_view_share = m.Number("main_view_share", false, c.main_view_share);
   c.transit_speed_mps = m.Number("transit_speed_mps", false, c.transit_speed_mps);
-  c.view_speed_mps = m.Number("view_speed_mps", false, c.view_speed_mps);
+  c.braking_mps2 = m.Number("braking_mps2", false, c.braking_mps2);
   c.dwell_s = m.Number("dwell_s", false, c.dwell_s);
   c.settle_speed_mps = m.Number("settle_speed_mps", false, c.settle_speed_mps);
   c.aim_tolerance_rad = m.Number("aim_tolerance_rad", false, c.aim_tolerance_rad);
@@ -65,12 +66,13 @@ Status CoverageConfig::Validate() const {
   if (carve_ray_stride < 1 || carve_ray_stride > 64) return fail("carve_ray_stride must be in [1, 64]");
   if (!(min_altitude_m >= 0.5 && std::isfinite(min_altitude_m))) return fail("min_altitude_m must be >= 0.5");
   if (!positive(orbit_distance_m) || !positive(orbit_layer_spacing_m)) return fail("orbit distances must be > 0");
-  if (!positive(mapping_speed_mps) || !positive(transit_speed_mps) || !positive(view_speed_mps))
+  if (!positive(mapping_speed_mps) || !positive(transit_speed_mps) || !positive(braking_mps2))
     return fail("speeds must be > 0");
   if (!(mapping_time_share > 0.0 && mapping_time_share < 1.0)) return fail("mapping_time_share must be in (0, 1)");
   if (early_plan_after_loops < 0 || early_plan_after_loops > 100) return fail("early_plan_after_loops must be in [0, 100]");
   if (!(early_plan_time_share >= 0.0 && early_plan_time_share < 1.0))
     return fail("early_plan_time_share must be in [0, 1)");
+  if (!(main_view_share >= 0.0 && main_view_share <= 1.0)) return fail("main_view_share must be in [0, 1]");
   if (!(plan_period_s >= 0.0 && plan_period_s <= 1e5)) return fail("plan_period_s must be in [0, 100000]");
   if (!(standoff_share > 0.1 && standoff_share <= 1.5)) return fail("standoff_share must be in (0.1, 1.5]");
   if (!(max_view_depth_share >= standoff_share && max_view_depth_share <= 2.0))

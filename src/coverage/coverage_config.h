@@ -47,20 +47,24 @@ struct CoverageConfig {
   double fov_margin_deg = 6.0;      // inside the 80 x 60 deg field of view by this much
   int candidate_stride_voxels = 2;  // one candidate view per this many surface voxels along each axis
   int min_new_coverage = 3;         // a view must see this many not yet covered surface voxels
+  // ... and this share of its footprint at the stand-off to be planned at once; views below it wait in
+  // a reserve that plans draw on while the team has time to spare.
+  double main_view_share = 0.1;
 
   // --- Flying ---
   double transit_speed_mps = 4.5;
-  double view_speed_mps = 1.0;   // the last metres before a view
+  double braking_mps2 = 2.5;  // the speed along a path is what allows stopping at its end at this rate
   double dwell_s = 0.1;          // held at a view, aimed, before going on (one capture period)
   // A view counts as reached below this speed, and below 90% of the blur-free speed at the stand-off.
   double settle_speed_mps = 1.0;
   double aim_tolerance_rad = 0.06;
   // Head home when the way there would leave less than home_margin_s + home_margin_share x the time
   // limit to spare.
-  double home_margin_s = 20.0;
+  double home_margin_s = 8.0;
   double home_margin_share = 0.02;
   // Upload visits: a vehicle touring that has not heard the GCS (so not uploaded) for this long flies
-  // back to where it last did, if that is within upload_visit_max_m, then goes on (0: never).
+  // to the nearest place it has heard the GCS from, if that is within upload_visit_max_m, then goes on
+  // (0: never).
   double upload_period_s = 150.0;
   double upload_visit_max_m = 80.0;
   // A photographer without views yet follows its explorer at this distance (0: waits on the ground),

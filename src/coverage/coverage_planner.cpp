@@ -17,11 +17,13 @@ namespace {
 constexpr double kFrontalMmPerPxPerM = 0.2719;  // caric-benchmark.md section 5
 constexpr double kBeaconPeriod_s = 0.2;
 constexpr double kHeardRecently_s = 1.5;
-constexpr double kDecelerationMps2 = 1.2;
 constexpr double kGimbalPitchLimit_rad = 80.0 * kPi / 180.0;
 constexpr double kCameraBelowBody_m = 0.3;
 constexpr std::uint16_t kWorthSharing = 6;
 constexpr double kBlurFreeSpeedPerDepth = 0.272;  // 1/s: coverage-strategy.md, "Blur"
+constexpr double kHeardPointSpacing_m = 3.0;  // places the GCS was heard from, kept this far apart
+constexpr double kDefaultViewTime_s = 4.0;  // a view's share of a tour, until one's own pace is known
+constexpr double kHomeAllowance_s = 60.0;   // ... and the way home, when planning reserve views
 constexpr double kGiveWayPatience_s = 4.0;  // held for a vehicle that should give way, before backing off too  // an explorer with this many views left has some to share
 
 double Wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
@@ -107,7 +109,10 @@ void CoveragePlanner::Init(const sim::Observation& obs) {
 
 sim::PlannerOutput CoveragePlanner::Tick(const sim::Observation& obs) {
   sim::PlannerOutput out;
+  last_tick_s_ = now_s_;
   now_s_ = obs.time_s;
+  mission_time_s_ = obs.mission_time_s;
+  time_limit_s_ = obs.time_limit_s;
   position_m_ = obs.state.position_m;
   velocity_mps_ = obs.state.velocity_mps;
   yaw_rad_ = obs.state.yaw_rad;
@@ -141,7 +146,9 @@ void CoveragePlanner::HandleMessage(const sim::Message& m, sim::PlannerOutput& o
   if (const auto* b = m.payload.As<msg::Beacon>()) {
     if (m.from == gcs_name_) {
       gcs_heard_s_ = now_s_;
-      gcs_heard_at_m_ = position_m_;
+      const bool known = std::any_of(gcs_heard_points_.begin(), gcs_heard_points_.end(),
+                                     [&](const Vec3& p) { return (p - position_m_).norm() < kHeardPointSpacing_m; });
+      if (!known) gcs_heard_points_.push_back(position_m_);
       return;
     }
     others_[m.from] = Other{b->position_m, b->velocity_mps, now_s_, b->phase, b->views_done, b->views_left};
@@ -422,15 +429,23 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
         Hold(out);
         return;
       }
-      if (config_.upload_period_s > 0.0 && gcs_heard_at_m_ && now_s_ - gcs_heard_s_ > config_.upload_period_s &&
-          now_s_ - phase_started_s_ > config_.upload_period_s &&
-          (*gcs_heard_at_m_ - position_m_).norm() <= config_.upload_visit_max_m) {
-        enter(Phase::kUpload);
-        Hold(out);
-        return;
+      if (config_.upload_period_s > 0.0 && !gcs_heard_points_.empty() && now_s_ - gcs_heard_s_ > config_.upload_period_s &&
+          now_s_ - phase_started_s_ > config_.upload_period_s) {
+        // The nearest place it has heard the GCS from.
+        const Vec3 nearest = *std::min_element(gcs_heard_points_.begin(), gcs_heard_points_.end(), [&](const Vec3& a, const Vec3& b) {
+          return (a - position_m_).squaredNorm() < (b - position_m_).squaredNorm();
+        });
+        if ((nearest - position_m_).norm() <= config_.upload_visit_max_m) {
+          upload_goal_m_ = nearest;
+          enter(Phase::kUpload);
+          Hold(out);
+          return;
+        }
       }
       const msg::Stop& stop = stops_[stop_i_];
+      tour_time_s_ += now_s_ - last_tick_s_;
       const auto next = [&] {
+        ++tour_views_;
         ++stop_i_;
         stop_started_s_ = now_s_;
         dwell_since_s_.reset();
@@ -438,6 +453,7 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
         failed_plans_ = 0;
       };
       if (now_s_ - stop_started_s_ > config_.give_up_stop_s) {
+        if (std::getenv("SI_COV_DEBUG")) std::fprintf(stderr, "%.1f %s gives up view %zu at %.1f %.1f %.1f (from %.1f %.1f %.1f)\n", now_s_, name_.c_str(), stop_i_, stop.position_m.x(), stop.position_m.y(), stop.position_m.z(), position_m_.x(), position_m_.y(), position_m_.z());
         next();
         Hold(out);
         return;
@@ -457,7 +473,7 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
     case Phase::kUpload: {
       // Back on the tour once the GCS is heard again (uploaded), or at the spot without it.
       const bool heard = now_s_ - gcs_heard_s_ < 1.5;
-      if (heard || FlyTo(*gcs_heard_at_m_, config_.transit_speed_mps, out, 1.0) ||
+      if (heard || FlyTo(upload_goal_m_, config_.transit_speed_mps, out, 1.0) ||
           now_s_ - phase_started_s_ > config_.give_up_stop_s) {
         enter(Phase::kTour);
         Hold(out);
@@ -480,9 +496,9 @@ std::vector<msg::Stop> CoveragePlanner::NewViews() {
   for (const BoxCluster& c : clusters_) {
     for (const int b : c.boxes) mine.push_back(boxes_[static_cast<std::size_t>(b)]);
   }
-  std::vector<SurfaceVoxel> surface;
+  std::vector<SurfaceVoxel> fresh;
   for (const SurfaceVoxel& v : ExtractSurface(*map_, mine)) {
-    if (!std::binary_search(covered_.begin(), covered_.end(), v.voxel)) surface.push_back(v);
+    if (!std::binary_search(covered_.begin(), covered_.end(), v.voxel)) fresh.push_back(v);
   }
   ViewParams p;
   p.standoff_m = config_.standoff_share * d1_m_;
@@ -494,16 +510,44 @@ std::vector<msg::Stop> CoveragePlanner::NewViews() {
   p.max_pitch_rad = kGimbalPitchLimit_rad;
   p.candidate_stride_voxels = config_.candidate_stride_voxels;
   p.min_new_coverage = config_.min_new_coverage;
+  // Surface mapped since the last plan that the views planned before see already (it lies next to what
+  // they were planned for) needs no view of its own.
+  const std::vector<char> seen = SeenByAny(*map_, fresh, planned_views_, p);
+  std::vector<SurfaceVoxel> surface;
+  for (std::size_t i = 0; i < fresh.size(); ++i) {
+    if (seen[i] != 0) {
+      covered_.push_back(fresh[i].voxel);
+    } else {
+      surface.push_back(fresh[i]);
+    }
+  }
   const std::vector<View> candidates = CandidateViews(*map_, surface, p);
   const std::vector<int> chosen = GreedyCover(candidates, static_cast<int>(surface.size()), p.min_new_coverage);
+  // A view whose new surface is a small share of its footprint at the stand-off waits in the reserve
+  // until the team has time for it.
+  const double footprint_voxels = 1.678 * 1.155 * p.standoff_m * p.standoff_m / (config_.voxel_size_m * config_.voxel_size_m);
+  const double main_gain = config_.main_view_share * footprint_voxels;
+  std::vector<char> taken(surface.size(), 0);
   std::vector<msg::Stop> views;
   for (const int c : chosen) {
     const View& v = candidates[static_cast<std::size_t>(c)];
-    views.push_back(msg::Stop{v.position_m, v.target_m});
-    for (const int j : v.covers) covered_.push_back(surface[static_cast<std::size_t>(j)].voxel);
+    int gain = 0;
+    for (const int j : v.covers) {
+      gain += taken[static_cast<std::size_t>(j)] == 0 ? 1 : 0;
+      taken[static_cast<std::size_t>(j)] = 1;
+      covered_.push_back(surface[static_cast<std::size_t>(j)].voxel);
+    }
+    planned_views_.emplace_back(v.position_m, v.target_m);
+    if (gain >= main_gain) {
+      views.push_back(msg::Stop{v.position_m, v.target_m});
+    } else {
+      reserve_.push_back({msg::Stop{v.position_m, v.target_m}, gain});
+    }
   }
+  std::stable_sort(reserve_.begin(), reserve_.end(), [](const Reserved& a, const Reserved& b) { return a.gain > b.gain; });
   std::sort(covered_.begin(), covered_.end());
   covered_.erase(std::unique(covered_.begin(), covered_.end()), covered_.end());
+  if (std::getenv("SI_COV_DEBUG")) std::fprintf(stderr, "%.1f %s new views: fresh %zu unseen %zu candidates %zu chosen %zu\n", now_s_, name_.c_str(), fresh.size(), surface.size(), candidates.size(), views.size());
   return views;
 }
 
@@ -534,12 +578,25 @@ void CoveragePlanner::PlanViews(bool with_self, bool everyone) {
     return;  // nobody to hand views to: the surface stays for the next plan
   }
   std::vector<msg::Stop> pool = NewViews();
+  const std::size_t fresh_views = pool.size();
   if (config_.replan_tours) {
     if (with_self) pool.insert(pool.end(), stops_.begin() + static_cast<std::ptrdiff_t>(std::min(stop_i_, stops_.size())), stops_.end());
     for (const std::string& m : sharing) {
       const auto given = given_.find(m);
       if (given == given_.end()) continue;
       pool.insert(pool.end(), given->second.begin() + static_cast<std::ptrdiff_t>(ViewsDone(m)), given->second.end());
+    }
+  }
+  // Reserve views while the pool leaves those sharing it time: each view at the explorer's own pace so
+  // far (kDefaultViewTime_s until it has one), before the way home.
+  if (time_limit_s_ > 0.0 && !reserve_.empty()) {
+    const double sharers = static_cast<double>(sharing.size() + (with_self ? 1 : 0));
+    const double pace_s = tour_views_ >= 10 ? tour_time_s_ / static_cast<double>(tour_views_) : kDefaultViewTime_s;
+    const double left_s = time_limit_s_ - mission_time_s_ - config_.home_margin_s - config_.home_margin_share * time_limit_s_ -
+                          kHomeAllowance_s;
+    while (!reserve_.empty() && static_cast<double>(pool.size() + 1) * pace_s <= sharers * left_s) {
+      pool.push_back(reserve_.front().stop);
+      reserve_.erase(reserve_.begin());
     }
   }
   std::vector<Vec3> starts;
@@ -562,7 +619,7 @@ void CoveragePlanner::PlanViews(bool with_self, bool everyone) {
   };
   const std::size_t first_member = with_self ? 1 : 0;
   if (std::getenv("SI_COV_DEBUG")) {
-    std::fprintf(stderr, "%.1f %s plan %u final=%d pool=%zu sharing=%zu:", now_s_, name_.c_str(), plans_, with_self ? 1 : 0, pool.size(), sharing.size());
+    std::fprintf(stderr, "%.1f %s plan %u final=%d pool=%zu (new %zu, reserve left %zu) sharing=%zu:", now_s_, name_.c_str(), plans_, with_self ? 1 : 0, pool.size(), fresh_views, reserve_.size(), sharing.size());
     for (std::size_t k = 0; k < starts.size(); ++k) std::fprintf(stderr, " %zu", pieces[static_cast<std::size_t>(assignment[k])].size());
     std::fprintf(stderr, "\n");
   }
@@ -732,7 +789,7 @@ void CoveragePlanner::Follow(double speed_mps, sim::PlannerOutput& out) {
     out.setpoint = s;
     return;
   }
-  double v = std::min(speed_mps, std::sqrt(2.0 * kDecelerationMps2 * remaining));
+  double v = std::min(speed_mps, std::sqrt(2.0 * config_.braking_mps2 * remaining));
   if (path_i_ + 1 < path_.size() && distance < 3.0) {
     const Vec3 next = path_[path_i_ + 1] - target;
     const double cosine = next.norm() > 1e-6 ? to.normalized().dot(next.normalized()) : 1.0;

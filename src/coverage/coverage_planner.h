@@ -11,7 +11,7 @@
 //                 follow_distance_m away, until it has its tour and the map it was planned on)
 //                 -> Tour -> Home
 // While touring, a vehicle that has not heard the GCS (the GCS planner's beacon: a link, so an upload)
-// for upload_period_s flies back to where it last did (Upload), then goes on.
+// for upload_period_s flies to the nearest place it has heard it from (Upload), then goes on.
 // Everyone heads Home (above its spawn, stacked by roster index) when the way there would leave less
 // than home_margin_s, and flies only through the map's flyable voxels (coverage_map.h).
 
@@ -129,6 +129,17 @@ class CoveragePlanner final : public sim::Planner {
   std::uint32_t plans_ = 0;
   double last_view_plan_s_ = -1e9;
   std::vector<VoxelIndex> covered_;  // surface voxels earlier plans' views cover (sorted)
+  std::vector<std::pair<Vec3, Vec3>> planned_views_;  // every view planned so far: position, aim point
+  struct Reserved {
+    msg::Stop stop;
+    int gain = 0;  // surface voxels it sees that no other planned view does
+  };
+  std::vector<Reserved> reserve_;  // views of little new surface, best first, until there is time for them
+  double tour_time_s_ = 0.0;       // time spent touring, and views reached or given up: its own pace
+  std::size_t tour_views_ = 0;
+  double last_tick_s_ = 0.0;
+  double mission_time_s_ = 0.0;
+  double time_limit_s_ = 0.0;
   Vec3 look_at_m_ = Vec3::Zero();
   Vec3 follow_goal_m_ = Vec3::Constant(1e18);
   std::optional<Vec3> hold_m_;  // where the current run of holding ticks holds
@@ -150,7 +161,8 @@ class CoveragePlanner final : public sim::Planner {
 
   std::string gcs_name_;
   double gcs_heard_s_ = -1e9;            // the last time a GCS beacon came in: the last upload
-  std::optional<Vec3> gcs_heard_at_m_;  // where this vehicle was then
+  std::vector<Vec3> gcs_heard_points_;  // where this vehicle has heard it from (kHeardPointSpacing_m apart)
+  Vec3 upload_goal_m_ = Vec3::Zero();    // the nearest of them, for an upload visit
   std::map<std::string, Other> others_;
   std::map<std::string, std::size_t> roster_index_of_;
   double last_beacon_s_ = -1e9;

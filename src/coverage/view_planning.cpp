@@ -55,18 +55,59 @@ bool InView(const Vec3& camera_m, const ViewFrame& f, const SurfaceVoxel& s, con
   return -rel.dot(s.normal) / distance >= std::cos(p.max_incidence_rad);
 }
 
+namespace {
+
+using Key = std::tuple<int, int, int>;
+
+// Surface voxels bucketed in cubes of the maximum depth, for the coverage queries.
+class SurfaceIndex {
+ public:
+  SurfaceIndex(std::span<const SurfaceVoxel> surface, double cell_m) : surface_(surface), cell_m_(cell_m) {
+    for (std::size_t i = 0; i < surface.size(); ++i) buckets_[KeyOf(surface[i].center_m)].push_back(static_cast<int>(i));
+  }
+
+  [[nodiscard]] Key KeyOf(const Vec3& x) const {
+    return Key{static_cast<int>(std::floor(x.x() / cell_m_)), static_cast<int>(std::floor(x.y() / cell_m_)),
+               static_cast<int>(std::floor(x.z() / cell_m_))};
+  }
+
+  // The surface indices a camera at `position` aimed at `target` sees (field of view, depth, incidence,
+  // line of sight on the map to the voxel's outer face), ascending.
+  [[nodiscard]] std::vector<int> Seen(const CoverageMap& map, const Vec3& position, const Vec3& target,
+                                      const ViewParams& p) const {
+    std::vector<int> seen;
+    const ViewFrame frame = MakeViewFrame(target - position, p.max_pitch_rad);
+    const double half_voxel = 0.5 * map.voxels().voxel_size_m();
+    const Key c = KeyOf(position);
+    for (int dz = -1; dz <= 1; ++dz) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          const auto it = buckets_.find(Key{std::get<0>(c) + dx, std::get<1>(c) + dy, std::get<2>(c) + dz});
+          if (it == buckets_.end()) continue;
+          for (const int j : it->second) {
+            const SurfaceVoxel& t = surface_[static_cast<std::size_t>(j)];
+            if (!InView(position, frame, t, p)) continue;
+            if (!map.SegmentClearOfOccupied(position, t.center_m + t.normal * half_voxel)) continue;
+            seen.push_back(j);
+          }
+        }
+      }
+    }
+    std::sort(seen.begin(), seen.end());
+    return seen;
+  }
+
+ private:
+  std::span<const SurfaceVoxel> surface_;
+  double cell_m_;
+  std::map<Key, std::vector<int>> buckets_;
+};
+
+}  // namespace
+
 std::vector<View> CandidateViews(const CoverageMap& map, std::span<const SurfaceVoxel> surface, const ViewParams& p) {
   const map::VoxelMap& m = map.voxels();
-  // Surface voxels bucketed in cubes of the maximum depth, for the coverage queries.
-  const double cell_m = p.max_depth_m;
-  using Key = std::tuple<int, int, int>;
-  const auto key_of = [&](const Vec3& x) {
-    return Key{static_cast<int>(std::floor(x.x() / cell_m)), static_cast<int>(std::floor(x.y() / cell_m)),
-               static_cast<int>(std::floor(x.z() / cell_m))};
-  };
-  std::map<Key, std::vector<int>> buckets;
-  for (std::size_t i = 0; i < surface.size(); ++i) buckets[key_of(surface[i].center_m)].push_back(static_cast<int>(i));
-
+  const SurfaceIndex index(surface, p.max_depth_m);
   std::vector<View> out;
   std::map<Key, bool> used_cells;
   const int s = p.candidate_stride_voxels;
@@ -83,28 +124,23 @@ std::vector<View> CandidateViews(const CoverageMap& map, std::span<const Surface
       View view;
       view.position_m = position;
       view.target_m = target;
-      const ViewFrame frame = MakeViewFrame(target - position, p.max_pitch_rad);
-      const Key c = key_of(position);
-      for (int dz = -1; dz <= 1; ++dz) {
-        for (int dy = -1; dy <= 1; ++dy) {
-          for (int dx = -1; dx <= 1; ++dx) {
-            const auto it = buckets.find(Key{std::get<0>(c) + dx, std::get<1>(c) + dy, std::get<2>(c) + dz});
-            if (it == buckets.end()) continue;
-            for (const int j : it->second) {
-              const SurfaceVoxel& t = surface[static_cast<std::size_t>(j)];
-              if (!InView(position, frame, t, p)) continue;
-              if (!map.SegmentClearOfOccupied(position, t.center_m + t.normal * (0.5 * m.voxel_size_m()))) continue;
-              view.covers.push_back(j);
-            }
-          }
-        }
-      }
-      std::sort(view.covers.begin(), view.covers.end());
+      view.covers = index.Seen(map, position, target, p);
       if (!view.covers.empty()) out.push_back(std::move(view));
       break;
     }
   }
   return out;
+}
+
+std::vector<char> SeenByAny(const CoverageMap& map, std::span<const SurfaceVoxel> surface,
+                            std::span<const std::pair<Vec3, Vec3>> views, const ViewParams& p) {
+  std::vector<char> seen(surface.size(), 0);
+  if (surface.empty()) return seen;
+  const SurfaceIndex index(surface, p.max_depth_m);
+  for (const auto& [position, target] : views) {
+    for (const int j : index.Seen(map, position, target, p)) seen[static_cast<std::size_t>(j)] = 1;
+  }
+  return seen;
 }
 
 std::vector<int> GreedyCover(std::span<const View> candidates, int surface_count, int min_new_coverage) {

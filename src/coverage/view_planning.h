@@ -5,6 +5,7 @@
 // fields of view with line of sight on the map.
 
 #include <span>
+#include <utility>
 #include <vector>
 
 #include "coverage/coverage_map.h"
@@ -56,6 +57,11 @@ struct View {
 // One candidate per cell of candidate_stride_voxels^3 (its first surface voxel): at the stand-off along
 // the normal (or nearer, 0.8 and 0.6 of it, if that spot is not flyable), aimed at the voxel.
 std::vector<View> CandidateViews(const CoverageMap& map, std::span<const SurfaceVoxel> surface, const ViewParams& p);
+
+// For each surface voxel: whether one of `views` (position, aim point) sees it, by the candidates' rule.
+// Used to leave out of a new plan the surface that views planned earlier see already.
+std::vector<char> SeenByAny(const CoverageMap& map, std::span<const SurfaceVoxel> surface,
+                            std::span<const std::pair<Vec3, Vec3>> views, const ViewParams& p);
 
 // Greedy set cover: repeatedly the candidate seeing the most not yet covered surface voxels (ties: the
 // lower index) while that is at least min_new_coverage. Returns the chosen candidates' indices in the
