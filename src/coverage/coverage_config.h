@@ -32,7 +32,7 @@ struct CoverageConfig {
   // An explorer with teammates plans a first set of views for them after this many loops of its route
   // (0: only once mapping is done), hands them out and maps on; the final plan covers what is left.
   int early_plan_after_loops = 3;
-  double early_plan_time_share = 0.15;  // ... or at this share of the time limit, whichever comes first
+  double early_plan_time_share = 0.08;  // ... or at this share of the time limit, whichever comes first
   // After the first plan, while it maps: a new plan for the teammates in sight this often (0: none).
   double plan_period_s = 60.0;
   // Each plan shares the views not yet done again, with the new ones (false: it appends the new views

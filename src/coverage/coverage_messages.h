@@ -19,7 +19,10 @@ struct Beacon {
   std::uint8_t phase = 0;
   std::uint16_t views_done = 0;  // of its tour (its explorer takes the rest over if it is lost)
   std::uint16_t views_left = 0;  // ... and how many it has still to do
-  [[nodiscard]] std::size_t EncodedSizeBytes() const { return 6 * 4 + 1 + 2 + 2; }
+  static constexpr std::uint8_t kNone = 255;
+  std::uint8_t leader = kNone;       // a photographer: its explorer's roster index
+  std::uint8_t lost_leader = kNone;  // ... and that of an explorer it left because it fell silent nearby
+  [[nodiscard]] std::size_t EncodedSizeBytes() const { return 6 * 4 + 1 + 2 + 2 + 2; }
 };
 
 // One view: where to hold and what to aim the camera at.

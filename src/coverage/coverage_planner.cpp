@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
-#include <cstdio>
-#include <cstdlib>
 
 #include "coverage/tour_split.h"
 #include "coverage/tour_update.h"
@@ -24,6 +22,8 @@ constexpr double kBlurFreeSpeedPerDepth = 0.272;  // 1/s: coverage-strategy.md, 
 constexpr double kHeardPointSpacing_m = 3.0;  // places the GCS was heard from, kept this far apart
 constexpr double kDefaultViewTime_s = 4.0;  // a view's share of a tour, until one's own pace is known
 constexpr double kHomeAllowance_s = 60.0;   // ... and the way home, when planning reserve views
+constexpr double kAdoptedMappingShare = 0.7;  // of the time limit: the deadline for adopted boxes
+constexpr std::uint8_t kNoLeader = msg::Beacon::kNone;
 constexpr double kGiveWayPatience_s = 4.0;  // held for a vehicle that should give way, before backing off too  // an explorer with this many views left has some to share
 
 double Wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
@@ -62,6 +62,7 @@ void CoveragePlanner::Init(const sim::Observation& obs) {
     return;
   }
   const std::size_t e_count = explorers.size();
+  explorers_ = explorers;
   if (IsExplorer()) {
     const std::size_t e = static_cast<std::size_t>(
         std::find(explorers.begin(), explorers.end(), name_) - explorers.begin());
@@ -71,32 +72,8 @@ void CoveragePlanner::Init(const sim::Observation& obs) {
     // Each team's share of the boxes is its size.
     std::vector<double> team_sizes(e_count, 1.0);
     for (std::size_t j = 0; j < photographers.size(); ++j) team_sizes[j % e_count] += 1.0;
-    std::vector<BoxCluster> all = ShareBoxes(boxes_, team_sizes, 2.0 * config_.orbit_distance_m)[e];
-    std::vector<int> mine(all.size());
-    for (std::size_t k = 0; k < mine.size(); ++k) mine[k] = static_cast<int>(k);
-    // Nearest cluster first, then the nearest to the last.
-    Vec3 from = start_m_;
-    while (!mine.empty()) {
-      std::size_t best = 0;
-      double best_d = 1e18;
-      for (std::size_t k = 0; k < mine.size(); ++k) {
-        const BoxCluster& c = all[static_cast<std::size_t>(mine[k])];
-        const double d = (0.5 * (c.min_m + c.max_m) - from).head<2>().norm();
-        if (d < best_d) {
-          best_d = d;
-          best = k;
-        }
-      }
-      const BoxCluster& c = all[static_cast<std::size_t>(mine[best])];
-      clusters_.push_back(c);
-      const std::vector<Vec3> loop =
-          OrbitRoute(c, config_.orbit_distance_m, config_.orbit_layer_spacing_m, config_.min_altitude_m + 2.0, from);
-      // OrbitRoute's layers are closed loops of nine points each.
-      for (std::size_t k = 9; k <= loop.size(); k += 9) loop_ends_.push_back(route_.size() + k);
-      route_.insert(route_.end(), loop.begin(), loop.end());
-      if (!loop.empty()) from = loop.back();
-      mine.erase(mine.begin() + static_cast<std::ptrdiff_t>(best));
-    }
+    shares_ = ShareBoxes(boxes_, team_sizes, 2.0 * config_.orbit_distance_m);
+    AddToRoute(shares_[e]);
     phase_ = Phase::kTakeoff;
   } else {
     const std::size_t j = static_cast<std::size_t>(
@@ -105,6 +82,109 @@ void CoveragePlanner::Init(const sim::Observation& obs) {
     phase_ = Phase::kWait;
   }
   phase_started_s_ = now_s_;
+}
+
+void CoveragePlanner::AddToRoute(const std::vector<BoxCluster>& all) {
+  std::vector<int> mine(all.size());
+  for (std::size_t k = 0; k < mine.size(); ++k) mine[k] = static_cast<int>(k);
+  // Nearest cluster first, then the nearest to the last.
+  Vec3 from = route_.empty() ? position_m_ : route_.back();
+  while (!mine.empty()) {
+    std::size_t best = 0;
+    double best_d = 1e18;
+    for (std::size_t k = 0; k < mine.size(); ++k) {
+      const BoxCluster& c = all[static_cast<std::size_t>(mine[k])];
+      const double d = (0.5 * (c.min_m + c.max_m) - from).head<2>().norm();
+      if (d < best_d) {
+        best_d = d;
+        best = k;
+      }
+    }
+    const BoxCluster& c = all[static_cast<std::size_t>(mine[best])];
+    clusters_.push_back(c);
+    const std::vector<Vec3> loop =
+        OrbitRoute(c, config_.orbit_distance_m, config_.orbit_layer_spacing_m, config_.min_altitude_m + 2.0, from);
+    // OrbitRoute's layers are closed loops of nine points each.
+    for (std::size_t k = 9; k <= loop.size(); k += 9) loop_ends_.push_back(route_.size() + k);
+    route_.insert(route_.end(), loop.begin(), loop.end());
+    if (!loop.empty()) from = loop.back();
+    mine.erase(mine.begin() + static_cast<std::ptrdiff_t>(best));
+  }
+}
+
+void CoveragePlanner::Adopt(std::size_t lost_explorer) {
+  if (lost_explorer >= shares_.size() || adopted_.count(lost_explorer) != 0) return;
+  if (explorers_[lost_explorer] == name_) return;
+  adopted_.insert(lost_explorer);
+  AddToRoute(shares_[lost_explorer]);
+  if (phase_ != Phase::kMap && phase_ != Phase::kTakeoff && phase_ != Phase::kStart) {
+    // Its mapping is done: back to mapping the lost explorer's boxes, then a final plan again.
+    final_plan_ = false;
+    phase_ = Phase::kMap;
+    phase_started_s_ = now_s_;
+    path_.clear();
+  }
+}
+
+std::uint8_t CoveragePlanner::LeaderIndex() const {
+  const auto it = roster_index_of_.find(leader_);
+  return leader_.empty() || it == roster_index_of_.end() ? kNoLeader : static_cast<std::uint8_t>(it->second);
+}
+
+void CoveragePlanner::ChooseLeader() {
+  if (explorers_.empty()) return;
+  const bool out_of_views = stop_i_ >= stops_.size();
+  if (!out_of_views || phase_ == Phase::kStart || out_of_time_) return;
+  // An explorer helps another once its own mapping and views are done (and its team has none in sight).
+  if (IsExplorer() && !(final_plan_ && (phase_ == Phase::kHome || phase_ == Phase::kIdle || phase_ == Phase::kFollow)))
+    return;
+  const auto leader = others_.find(leader_);
+  const double silent_s = leader != others_.end() ? now_s_ - leader->second.heard_s : now_s_;
+  const bool helping_none = IsExplorer() && leader_.empty();
+  // Lost: not heard for long while this vehicle kept near it (following it) and is near where it was
+  // last heard (a live explorer there would be heard).
+  const bool near_it = phase_ == Phase::kFollow;
+  const bool near_last_heard = leader != others_.end() &&
+                               (leader->second.position_m - position_m_).norm() < 2.0 * config_.follow_distance_m + 5.0;
+  const bool lost = near_it && near_last_heard && silent_s > config_.teammate_lost_after_s;
+  const bool idle = helping_none || (leader != others_.end() && silent_s <= kHeardRecently_s && !LeaderHasWork(kHeardRecently_s) &&
+                                     (phase_ == Phase::kFollow || phase_ == Phase::kHome || phase_ == Phase::kIdle));
+  if (!lost && !idle) return;
+  // Another explorer with work: the one heard most recently with the most views left.
+  std::string best;
+  double best_rank = -1e18;
+  for (const std::string& e : explorers_) {
+    if (e == leader_ || e == name_) continue;
+    const auto it = others_.find(e);
+    if (it == others_.end()) continue;
+    const double age_s = now_s_ - it->second.heard_s;
+    if (idle && age_s > kHeardRecently_s) continue;
+    const auto phase = static_cast<Phase>(it->second.phase);
+    const bool mapping = phase == Phase::kTakeoff || phase == Phase::kMap || phase == Phase::kPlan || phase == Phase::kDeliver;
+    if (!mapping && it->second.views_left < kWorthSharing) continue;
+    const double rank = -age_s + 0.01 * it->second.views_left;
+    if (rank > best_rank) {
+      best_rank = rank;
+      best = e;
+    }
+  }
+  if (best.empty()) return;
+  if (lost) lost_leader_ = static_cast<std::uint8_t>(roster_index_of_[leader_]);
+  leader_ = best;
+  // A new explorer's tours and map log start from nothing.
+  stops_.clear();
+  stop_i_ = 0;
+  last_tour_id_ = 0;
+  applied_done_ = 0;
+  have_tour_ = false;
+  map_acknowledged_ = 0;
+  first_map_entries_ = 0;
+  follow_goal_m_ = Vec3::Constant(1e18);
+  if (phase_ != Phase::kWait) {
+    phase_ = Phase::kFollow;
+    phase_started_s_ = now_s_;
+    path_.clear();
+  }
 }
 
 sim::PlannerOutput CoveragePlanner::Tick(const sim::Observation& obs) {
@@ -127,6 +207,7 @@ sim::PlannerOutput CoveragePlanner::Tick(const sim::Observation& obs) {
     share_.Record(events);
   }
   if (phase_ != Phase::kWait) map_->MarkSeen(position_m_);
+  ChooseLeader();
   Share(out);
   held_ = false;
   Decide(obs, out);
@@ -152,10 +233,33 @@ void CoveragePlanner::HandleMessage(const sim::Message& m, sim::PlannerOutput& o
       return;
     }
     others_[m.from] = Other{b->position_m, b->velocity_mps, now_s_, b->phase, b->views_done, b->views_left};
+    if (IsExplorer() && b->leader != kNoLeader) {
+      const auto member = std::find(members_.begin(), members_.end(), m.from);
+      const bool mine = b->leader == roster_index_;
+      if (mine && member == members_.end()) {
+        members_.push_back(m.from);  // it joins this team, its tours and map from nothing
+        given_.erase(m.from);
+        tours_.erase(m.from);
+        share_.Forget(m.from);
+      } else if (!mine && member != members_.end()) {
+        members_.erase(member);  // it has left for another explorer (with nothing left to do here)
+        tours_.erase(m.from);
+      }
+      if (mine && b->lost_leader != kNoLeader) {
+        const auto e = std::find_if(explorers_.begin(), explorers_.end(), [&](const std::string& n) {
+          const auto it = roster_index_of_.find(n);
+          return it != roster_index_of_.end() && it->second == b->lost_leader;
+        });
+        // Unless this explorer has heard the lost one since (it only flew out of that teammate's sight).
+        const auto heard = e != explorers_.end() ? others_.find(*e) : others_.end();
+        const bool heard_lately = heard != others_.end() && now_s_ - heard->second.heard_s < config_.teammate_lost_after_s;
+        if (e != explorers_.end() && !heard_lately) Adopt(static_cast<std::size_t>(e - explorers_.begin()));
+      }
+    }
     return;
   }
   if (const auto* u = m.payload.As<map::MapUpdate>()) {
-    if (IsExplorer() || m.from != leader_) return;
+    if (leader_.empty() || m.from != leader_) return;
     if (map_->Apply(*u) && u->begin_entry <= map_acknowledged_ && u->end_entry > map_acknowledged_)
       map_acknowledged_ = u->end_entry;
     return;
@@ -165,7 +269,7 @@ void CoveragePlanner::HandleMessage(const sim::Message& m, sim::PlannerOutput& o
     return;
   }
   if (const auto* t = m.payload.As<msg::Tour>()) {
-    if (IsExplorer() || m.from != leader_) return;
+    if (leader_.empty() || m.from != leader_) return;
     if (t->id > last_tour_id_) {  // repeats of a tour already taken change nothing
       if (!have_tour_) first_map_entries_ = t->map_entries;
       have_tour_ = true;
@@ -198,7 +302,8 @@ void CoveragePlanner::Share(sim::PlannerOutput& out) {
     last_beacon_s_ = now_s_;
     out.outbox.push_back(sim::Message{"", sim::kBroadcast, msg::Beacon{position_m_, velocity_mps_, static_cast<std::uint8_t>(phase_),
                                 static_cast<std::uint16_t>(std::min<std::size_t>(stop_i_, 65535)),
-                                static_cast<std::uint16_t>(std::min<std::size_t>(stops_.size() - std::min(stop_i_, stops_.size()), 65535))}});
+                                static_cast<std::uint16_t>(std::min<std::size_t>(stops_.size() - std::min(stop_i_, stops_.size()), 65535)),
+                                LeaderIndex(), lost_leader_}});
   }
   if (now_s_ - last_share_s_ < config_.tour_repeat_period_s) return;
   last_share_s_ = now_s_;
@@ -211,7 +316,8 @@ void CoveragePlanner::Share(sim::PlannerOutput& out) {
       const auto tour = tours_.find(member);
       if (tour != tours_.end()) out.outbox.push_back(sim::Message{"", member, tour->second});
     }
-  } else if (map_acknowledged_ > 0) {
+  }
+  if (!leader_.empty() && map_acknowledged_ > 0) {
     out.outbox.push_back(sim::Message{"", leader_, map::MapUpdateAck{map_acknowledged_}});
   }
 }
@@ -288,12 +394,15 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
         return;
       }
       const auto leader = others_.find(leader_);
-      if (have_tour_ && !LeaderHasWork(kHeardRecently_s)) {
+      const bool leader_heard = leader != others_.end() && now_s_ - leader->second.heard_s <= kHeardRecently_s;
+      if (have_tour_ && leader_heard && !LeaderHasWork(kHeardRecently_s)) {
         enter(Phase::kHome);  // its explorer neither maps nor has views left to share
         Hold(out);
         return;
       }
       if (leader == others_.end() || now_s_ - leader->second.heard_s > 10.0) {
+        // Where it was last seen near (or, for an explorer just joined, where it was last heard).
+        if (follow_goal_m_.x() > 1e17 && leader != others_.end()) follow_goal_m_ = leader->second.position_m;
         if (follow_goal_m_.x() < 1e17) {
           FlyTo(follow_goal_m_, config_.transit_speed_mps, out, 1.0);  // where it was last seen near
         } else {
@@ -308,7 +417,7 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       if (away.norm() < 1e-6) away = Vec3::UnitX();
       const Vec3 goal = e + away.normalized() * config_.follow_distance_m;
       if ((goal - follow_goal_m_).norm() > 0.5 * config_.follow_distance_m) follow_goal_m_ = goal;
-      FlyTo(follow_goal_m_, config_.transit_speed_mps, out, 2.0);
+      FlyTo(follow_goal_m_, std::max(config_.transit_speed_mps, config_.mapping_speed_mps), out, 2.0);  // it maps at that speed
       return;
     }
     case Phase::kTakeoff: {
@@ -323,7 +432,9 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       return;
     }
     case Phase::kMap: {
-      const bool out_of_time = obs.mission_time_s >= config_.mapping_time_share * obs.time_limit_s;
+      // A lost explorer's boxes, adopted, may be mapped later.
+      const double share = adopted_.empty() ? config_.mapping_time_share : std::max(config_.mapping_time_share, kAdoptedMappingShare);
+      const bool out_of_time = obs.mission_time_s >= share * obs.time_limit_s;
       if (route_i_ >= route_.size() || out_of_time) {
         final_plan_ = true;
         last_view_plan_s_ = now_s_;
@@ -371,7 +482,10 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       return;
     }
     case Phase::kPlan:
-      PlanViews(final_plan_, true);
+      // Everyone shares the first plan and the first final one (delivered by flying to each); a final
+      // plan after adopting a lost explorer's boxes, those in sight.
+      PlanViews(final_plan_, !final_plan_ || !final_planned_);
+      if (final_plan_) final_planned_ = true;
       if (!tours_.empty()) {
         enter(Phase::kDeliver);
       } else {
@@ -406,7 +520,7 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       return;
     }
     case Phase::kTour: {
-      if (IsExplorer() && final_plan_) {
+      if (IsExplorer() && final_plan_ && leader_.empty()) {
         TakeOverLostTeammates();
         // Now and then, and whenever a teammate in sight has run out of views: everything not yet done
         // is shared again among those in sight (the lidar maps on meanwhile: new surface joins in).
@@ -417,6 +531,14 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
                                         it->second.phase == static_cast<std::uint8_t>(Phase::kFollow) &&
                                         tours_.count(m) == 0);
         }
+        // Out of views itself while a teammate in sight has some: share again now.
+        bool member_busy = false;
+        for (const std::string& m : members_) {
+          const auto it = others_.find(m);
+          member_busy = member_busy || (it != others_.end() && now_s_ - it->second.heard_s <= kHeardRecently_s &&
+                                        it->second.views_left >= kWorthSharing && tours_.count(m) == 0);
+        }
+        idle_member = idle_member || (stop_i_ >= stops_.size() && member_busy);
         const bool due = config_.plan_period_s > 0.0 && now_s_ - last_view_plan_s_ >= config_.plan_period_s;
         if (config_.replan_tours && (due || (idle_member && now_s_ - last_view_plan_s_ >= 5.0))) {
           last_view_plan_s_ = now_s_;
@@ -425,7 +547,7 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       }
       if (stop_i_ >= stops_.size()) {
         // Out of views while its explorer still maps or has views left: back with it for the next plan.
-        enter(!IsExplorer() && LeaderHasWork(30.0) ? Phase::kFollow : Phase::kHome);
+        enter(!leader_.empty() && LeaderHasWork(30.0) ? Phase::kFollow : Phase::kHome);
         Hold(out);
         return;
       }
@@ -453,7 +575,6 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
         failed_plans_ = 0;
       };
       if (now_s_ - stop_started_s_ > config_.give_up_stop_s) {
-        if (std::getenv("SI_COV_DEBUG")) std::fprintf(stderr, "%.1f %s gives up view %zu at %.1f %.1f %.1f (from %.1f %.1f %.1f)\n", now_s_, name_.c_str(), stop_i_, stop.position_m.x(), stop.position_m.y(), stop.position_m.z(), position_m_.x(), position_m_.y(), position_m_.z());
         next();
         Hold(out);
         return;
@@ -547,7 +668,6 @@ std::vector<msg::Stop> CoveragePlanner::NewViews() {
   std::stable_sort(reserve_.begin(), reserve_.end(), [](const Reserved& a, const Reserved& b) { return a.gain > b.gain; });
   std::sort(covered_.begin(), covered_.end());
   covered_.erase(std::unique(covered_.begin(), covered_.end()), covered_.end());
-  if (std::getenv("SI_COV_DEBUG")) std::fprintf(stderr, "%.1f %s new views: fresh %zu unseen %zu candidates %zu chosen %zu\n", now_s_, name_.c_str(), fresh.size(), surface.size(), candidates.size(), views.size());
   return views;
 }
 
@@ -578,7 +698,6 @@ void CoveragePlanner::PlanViews(bool with_self, bool everyone) {
     return;  // nobody to hand views to: the surface stays for the next plan
   }
   std::vector<msg::Stop> pool = NewViews();
-  const std::size_t fresh_views = pool.size();
   if (config_.replan_tours) {
     if (with_self) pool.insert(pool.end(), stops_.begin() + static_cast<std::ptrdiff_t>(std::min(stop_i_, stops_.size())), stops_.end());
     for (const std::string& m : sharing) {
@@ -618,11 +737,6 @@ void CoveragePlanner::PlanViews(bool with_self, bool everyone) {
     return s;
   };
   const std::size_t first_member = with_self ? 1 : 0;
-  if (std::getenv("SI_COV_DEBUG")) {
-    std::fprintf(stderr, "%.1f %s plan %u final=%d pool=%zu (new %zu, reserve left %zu) sharing=%zu:", now_s_, name_.c_str(), plans_, with_self ? 1 : 0, pool.size(), fresh_views, reserve_.size(), sharing.size());
-    for (std::size_t k = 0; k < starts.size(); ++k) std::fprintf(stderr, " %zu", pieces[static_cast<std::size_t>(assignment[k])].size());
-    std::fprintf(stderr, "\n");
-  }
   if (with_self) {
     const std::vector<msg::Stop> own = stops_of(0);
     if (config_.replan_tours) stops_.resize(std::min(stop_i_, stops_.size()));

@@ -18,6 +18,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -60,6 +61,14 @@ class CoveragePlanner final : public sim::Planner {
   };
 
   void Init(const sim::Observation& obs);
+  // Appends a loop around each cluster to the mapping route (nearest first) and the clusters to its own.
+  void AddToRoute(const std::vector<BoxCluster>& clusters);
+  // An explorer takes on the boxes of explorer `lost_explorer` (index in explorers_), mapping them next.
+  void Adopt(std::size_t lost_explorer);
+  // A photographer out of views whose explorer fell silent nearby, or has nothing left, joins the
+  // explorer with work it heard most recently.
+  void ChooseLeader();
+  [[nodiscard]] std::uint8_t LeaderIndex() const;  // the roster index of leader_ (Beacon::kNone: none)
   void HandleMessage(const sim::Message& m, sim::PlannerOutput& out);
   void Share(sim::PlannerOutput& out);
   void Decide(const sim::Observation& obs, sim::PlannerOutput& out);
@@ -114,9 +123,13 @@ class CoveragePlanner final : public sim::Planner {
   std::unique_ptr<CoverageMap> map_;
   std::vector<OrientedBox> boxes_;
   std::size_t roster_index_ = 0;
-  std::string leader_;                // photographer: its explorer
+  std::string leader_;  // photographer: its explorer; explorer: the one it helps once its own work is done
   std::vector<std::string> members_;  // explorer: its photographers
   std::vector<BoxCluster> clusters_;  // explorer: its own clusters
+  std::vector<std::string> explorers_;                // in roster order
+  std::vector<std::vector<BoxCluster>> shares_;      // every explorer's clusters
+  std::set<std::size_t> adopted_;                     // lost explorers whose clusters this one took on
+  std::uint8_t lost_leader_ = msg::Beacon::kNone;     // photographer: an explorer it left as lost
   double d1_m_ = 7.36;                // the depth of q_res = 1 for a frontal view
   Vec3 start_m_ = Vec3::Zero();
   Vec3 home_m_ = Vec3::Zero();
@@ -126,6 +139,7 @@ class CoveragePlanner final : public sim::Planner {
   std::vector<std::size_t> loop_ends_;  // route_ index after each loop
   bool early_planned_ = false;
   bool final_plan_ = false;  // the plan being delivered is the last one
+  bool final_planned_ = false;  // a final plan has been made
   std::uint32_t plans_ = 0;
   double last_view_plan_s_ = -1e9;
   std::vector<VoxelIndex> covered_;  // surface voxels earlier plans' views cover (sorted)

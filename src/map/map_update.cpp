@@ -143,4 +143,9 @@ void MapShareTracker::Acknowledge(std::string_view follower, std::uint32_t throu
   if (through_entry > it->second) it->second = through_entry;
 }
 
+void MapShareTracker::Forget(std::string_view follower) {
+  const auto it = acknowledged_.find(follower);
+  if (it != acknowledged_.end()) acknowledged_.erase(it);
+}
+
 }  // namespace si::map

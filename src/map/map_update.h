@@ -141,6 +141,8 @@ class MapShareTracker {
   [[nodiscard]] std::optional<MapUpdate> MakeUpdate(std::string_view follower) const;
   // Keeps the largest acknowledgement; through_entry <= LogSize() (SI_CHECK).
   void Acknowledge(std::string_view follower, std::uint32_t through_entry);
+  // Starts the follower again from nothing (it has joined anew; its next update is the whole log).
+  void Forget(std::string_view follower);
 
  private:
   std::vector<MapVoxel> log_;
