@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <cmath>
 #include <random>
 
@@ -126,6 +128,38 @@ TEST(CoverageViews, LazyGreedyChoosesExactlyAsThePlainGreedy) {
     const int min_gain = 1 + static_cast<int>(rng() % 3);
     EXPECT_EQ(GreedyCover(c, elements, min_gain), PlainGreedy(c, elements, min_gain)) << "trial " << trial;
   }
+}
+
+TEST(CoverageViews, SurfaceSeenByPlannedViewsIsWhatTheirCandidatesCover) {
+  CoverageConfig config;
+  const std::vector<OrientedBox> boxes = {OrientedBox{Vec3(20.5, 0, 8), Vec3(3, 12, 12), Mat3::Identity()}};
+  CoverageMap map(config, boxes);
+  std::vector<Vec3> wall;
+  for (double y = -4.9; y <= 4.9; y += 0.25) {
+    for (double z = 3.1; z <= 12.9; z += 0.25) wall.emplace_back(20.2, y, z);
+  }
+  const Vec3 sensor(5, 0, 8);
+  map.InsertScan(wall, sensor, sensor, {}, nullptr);
+  const std::vector<SurfaceVoxel> surface = ExtractSurface(map, boxes);
+  ViewParams p;
+  const std::vector<View> candidates = CandidateViews(map, surface, p);
+  ASSERT_GE(candidates.size(), 2u);
+  // One planned view sees exactly what it covers as a candidate; none sees nothing.
+  const View& v = candidates.front();
+  const std::vector<std::pair<Vec3, Vec3>> one = {{v.position_m, v.target_m}};
+  const std::vector<char> seen = SeenByAny(map, surface, one, p);
+  std::vector<int> seen_indices;
+  for (std::size_t i = 0; i < seen.size(); ++i) {
+    if (seen[i] != 0) seen_indices.push_back(static_cast<int>(i));
+  }
+  EXPECT_EQ(seen_indices, v.covers);
+  EXPECT_LT(seen_indices.size(), surface.size());  // not the whole wall from one view
+  const std::vector<char> none = SeenByAny(map, surface, {}, p);
+  EXPECT_EQ(std::count(none.begin(), none.end(), 1), 0);
+  // A view turned away from the wall sees none of it.
+  const std::vector<std::pair<Vec3, Vec3>> away = {{v.position_m, v.position_m - Vec3(5, 0, 0)}};
+  const std::vector<char> behind = SeenByAny(map, surface, away, p);
+  EXPECT_EQ(std::count(behind.begin(), behind.end(), 1), 0);
 }
 
 }  // namespace
