@@ -36,6 +36,7 @@ add_library(si_scenario
   scenario/builtin/towers_layout.cpp
   scenario/builtin/towers.cpp
   scenario/builtin/cranes.cpp
+  scenario/builtin/random_structure.cpp
   scenario/builtin/hangar.cpp
   scenario/builtin/facade.cpp
   scenario/builtin/sky_deck.cpp

@@ -41,7 +41,8 @@ si_add_test(scenario_tests
 # The built-in generators and their sanity checks take a few seconds: a test target of their own so
 # that CTest runs it beside the others.
 si_add_test(builtin_tests
-  scenario/builtin_test.cpp)
+  scenario/builtin_test.cpp
+  scenario/random_structure_test.cpp)
 
 si_add_test(cli_tests
   cli/cli_test.cpp

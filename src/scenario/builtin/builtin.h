@@ -1,7 +1,8 @@
 #pragma once
 // The built-in scenarios, generated procedurally in code (deterministic, no data files):
 // `towers` (the default, Marina Bay Sands-like), `cranes`, `hangar`, and `towers-dense` (`towers` with
-// CARIC-size detailed geometry, for speed benchmarks).
+// CARIC-size detailed geometry, for speed benchmarks), and `random:<seed>`, a structure drawn from the
+// seed (random_structure.cpp; not in BuiltinScenarioNames, a family rather than a name).
 
 #include <string>
 #include <vector>

@@ -5,6 +5,7 @@
 // src/scenario/builtin.
 // All lengths are metres in the world frame W (z up, ground at z = 0).
 
+#include <cstdint>
 #include <span>
 #include <string>
 #include <vector>
@@ -128,5 +129,7 @@ ScenarioSpec MakeTowersScenario(double point_spacing_m);
 ScenarioSpec MakeCranesScenario(double point_spacing_m);
 ScenarioSpec MakeHangarScenario(double point_spacing_m);
 ScenarioSpec MakeTowersDenseScenario(double point_spacing_m);
+// random_structure.cpp: `random:<seed>`.
+ScenarioSpec MakeRandomScenario(std::uint64_t seed, double point_spacing_m);
 
 }  // namespace si::builtin
