@@ -15,6 +15,7 @@ CoverageConfig ParseNode(const YAML::Node& root, const std::string& file) {
   c.map_top_margin_m = m.Number("map_top_margin_m", false, c.map_top_margin_m);
   c.box_margin_m = m.Number("box_margin_m", false, c.box_margin_m);
   c.clearance_voxels = m.Integer("clearance_voxels", c.clearance_voxels);
+  c.unknown_clearance_voxels = m.Integer("unknown_clearance_voxels", c.unknown_clearance_voxels);
   c.carve_ray_stride = m.Integer("carve_ray_stride", c.carve_ray_stride);
   c.min_altitude_m = m.Number("min_altitude_m", false, c.min_altitude_m);
   c.orbit_distance_m = m.Number("orbit_distance_m", false, c.orbit_distance_m);
@@ -63,6 +64,8 @@ Status CoverageConfig::Validate() const {
   if (!positive(map_margin_m) || !positive(map_top_margin_m)) return fail("map margins must be > 0");
   if (!(box_margin_m >= 0.0 && std::isfinite(box_margin_m))) return fail("box_margin_m must be >= 0");
   if (clearance_voxels < 0 || clearance_voxels > 4) return fail("clearance_voxels must be in [0, 4]");
+  if (unknown_clearance_voxels < 0 || unknown_clearance_voxels > 2)
+    return fail("unknown_clearance_voxels must be in [0, 2]");
   if (carve_ray_stride < 1 || carve_ray_stride > 64) return fail("carve_ray_stride must be in [1, 64]");
   if (!(min_altitude_m >= 0.5 && std::isfinite(min_altitude_m))) return fail("min_altitude_m must be >= 0.5");
   if (!positive(orbit_distance_m) || !positive(orbit_layer_spacing_m)) return fail("orbit distances must be > 0");

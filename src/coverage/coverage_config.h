@@ -21,6 +21,7 @@ struct CoverageConfig {
   // mapped occupied (the structure lies in the boxes).
   double box_margin_m = 4.0;
   int clearance_voxels = 2;  // paths keep this many voxels (Chebyshev) from occupied ones
+  int unknown_clearance_voxels = 1;  // ... and, near a box, this many from voxels nobody has seen
   int carve_ray_stride = 2;  // every n-th lidar return carves its free space
   double min_altitude_m = 2.0;
 

@@ -50,6 +50,32 @@ CoverageMap::CoverageMap(const CoverageConfig& config, std::span<const OrientedB
       }
     }
   }
+  CountUnseenAround();
+}
+
+void CoverageMap::CountUnseenAround() {
+  const int r = config_.unknown_clearance_voxels;
+  const VoxelIndex d = voxels().dims();
+  unseen_near_.assign(voxels().VoxelCount(), 0);
+  if (r <= 0) return;
+  for (int z = 0; z < d.z; ++z) {
+    for (int y = 0; y < d.y; ++y) {
+      for (int x = 0; x < d.x; ++x) {
+        const VoxelIndex v{x, y, z};
+        if (roi_[Linear(v)] == 0 || voxels().IsSeen(v)) continue;
+        ForEachAround(v, r, [&](std::size_t w) {
+          if (roi_[w] != 0) ++unseen_near_[w];
+        });
+      }
+    }
+  }
+}
+
+void CoverageMap::NewlySeen(const VoxelIndex& v) {
+  if (config_.unknown_clearance_voxels <= 0 || roi_[Linear(v)] == 0) return;
+  ForEachAround(v, config_.unknown_clearance_voxels, [&](std::size_t w) {
+    if (roi_[w] != 0 && unseen_near_[w] > 0) --unseen_near_[w];
+  });
 }
 
 void CoverageMap::Occupied(const VoxelIndex& v) {
@@ -73,6 +99,9 @@ void CoverageMap::InsertScan(std::span<const Vec3> points_W, const Vec3& origin_
     carved.push_back(points_W[i]);
   const std::size_t occupied_count = fresh.size();
   maps_.CarveScan(carved, origin_W, map::kGlobalMapId, &fresh);
+  for (std::size_t i = occupied_count; i < fresh.size(); ++i) {
+    if (fresh[i].map_id == map::kGlobalMapId) NewlySeen(fresh[i].voxel);
+  }
   if (events == nullptr) return;
   events->insert(events->end(), fresh.begin(), fresh.begin() + static_cast<std::ptrdiff_t>(occupied_count));
   // Seen-free space matters to the others only near the boxes (elsewhere unseen space is free).
@@ -82,7 +111,20 @@ void CoverageMap::InsertScan(std::span<const Vec3> points_W, const Vec3& origin_
 }
 
 bool CoverageMap::Apply(const map::MapUpdate& update) {
+  // The voxels this update shows free that this map had not seen (they change what is near the unseen).
+  std::vector<VoxelIndex> unseen;
+  for (const map::MapUpdateSection& s : update.sections) {
+    if (s.map_id != map::kGlobalMapId || s.event != map::VoxelEvent::kSeenFree) continue;
+    for (const VoxelIndex& v : s.voxels) {
+      if (voxels().Contains(v) && !voxels().IsSeen(v)) unseen.push_back(v);
+    }
+  }
   const bool whole = update.Apply(maps_);
+  std::sort(unseen.begin(), unseen.end());
+  unseen.erase(std::unique(unseen.begin(), unseen.end()), unseen.end());
+  for (const VoxelIndex& v : unseen) {
+    if (voxels().IsSeen(v)) NewlySeen(v);
+  }
   for (const map::MapUpdateSection& s : update.sections) {
     if (s.map_id != map::kGlobalMapId || s.event != map::VoxelEvent::kOccupied) continue;
     for (const VoxelIndex& v : s.voxels) Occupied(v);
@@ -92,7 +134,7 @@ bool CoverageMap::Apply(const map::MapUpdate& update) {
 
 void CoverageMap::MarkSeen(const Vec3& p_W) {
   const VoxelIndex v = voxels().IndexOf(p_W);
-  if (voxels().Contains(v)) maps_.global().MarkSeen(v);
+  if (voxels().Contains(v) && maps_.global().MarkSeen(v)) NewlySeen(v);
 }
 
 bool CoverageMap::Flyable(const VoxelIndex& v) const {
@@ -100,7 +142,7 @@ bool CoverageMap::Flyable(const VoxelIndex& v) const {
   if (!m.Contains(v) || v.z < min_z_index_) return false;
   const std::size_t i = Linear(v);
   if (near_[i] != 0 || m.IsOccupied(v)) return false;
-  return roi_[i] == 0 || m.IsSeen(v);
+  return roi_[i] == 0 || (m.IsSeen(v) && unseen_near_[i] == 0);
 }
 
 bool CoverageMap::SegmentFlyable(const Vec3& a_W, const Vec3& b_W) const {

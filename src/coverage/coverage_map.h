@@ -5,9 +5,11 @@
 //
 // Where a vehicle may fly (Flyable): not occupied, no occupied voxel within `clearance_voxels`
 // (Chebyshev), above the minimum altitude, and, near a box (within box_margin_m of one), seen free by
-// a lidar ray. Far from the boxes unseen space counts as free: the structure lies in the boxes, and
+// a lidar ray with no unseen voxel within `unknown_clearance_voxels` (a slab seen only at grazing
+// angles has free-looking voxels under it and unseen ones in it). Far from the boxes unseen space counts as free: the structure lies in the boxes, and
 // what the lidar did map out there (occupied) is kept clear of all the same.
 
+#include <algorithm>
 #include <cstdint>
 #include <span>
 #include <vector>
@@ -52,11 +54,25 @@ class CoverageMap {
            static_cast<std::size_t>(d.x) * (static_cast<std::size_t>(v.y) + static_cast<std::size_t>(d.y) * v.z);
   }
   void Occupied(const VoxelIndex& v);  // keeps near_ up to date
+  void CountUnseenAround();             // unseen_near_ from scratch
+  void NewlySeen(const VoxelIndex& v);  // keeps unseen_near_ up to date
+  // f(linear index) for every voxel of the map within Chebyshev distance r of v (v included).
+  template <typename F>
+  void ForEachAround(const VoxelIndex& v, int r, F&& f) const {
+    const VoxelIndex& d = voxels().dims();
+    for (int z = std::max(0, v.z - r); z <= std::min(d.z - 1, v.z + r); ++z) {
+      for (int y = std::max(0, v.y - r); y <= std::min(d.y - 1, v.y + r); ++y) {
+        for (int x = std::max(0, v.x - r); x <= std::min(d.x - 1, v.x + r); ++x) f(Linear({x, y, z}));
+      }
+    }
+  }
 
   CoverageConfig config_;
   map::MapSet maps_;
   std::vector<std::uint8_t> roi_;   // 1: within box_margin_m of a box
   std::vector<std::uint8_t> near_;  // 1: an occupied voxel within clearance_voxels
+  // Near a box: how many voxels within unknown_clearance_voxels nobody has seen (they may hold structure).
+  std::vector<std::uint8_t> unseen_near_;
   int min_z_index_ = 0;             // voxels below this layer are under the minimum altitude
 };
 

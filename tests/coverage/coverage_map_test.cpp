@@ -15,6 +15,7 @@ struct World {
 
 TEST(CoverageMap, UnseenSpaceIsBlockedOnlyNearTheBoxes) {
   World w;
+  w.config.unknown_clearance_voxels = 0;  // a single ray's tunnel: its unseen sides are the next test's
   CoverageMap map(w.config, w.boxes);
   const map::VoxelMap& m = map.voxels();
   EXPECT_FALSE(map.Flyable(m.IndexOf(Vec3(23.5, 0.5, 10.5))));  // 1.5 m outside the box: unseen
@@ -31,6 +32,49 @@ TEST(CoverageMap, UnseenSpaceIsBlockedOnlyNearTheBoxes) {
   EXPECT_FALSE(map.SegmentFlyable(Vec3(12, 0.5, 10.5), Vec3(26, 0.5, 10.5)));
   EXPECT_FALSE(map.SegmentClearOfOccupied(Vec3(20, 0.5, 10.5), Vec3(35, 0.5, 10.5)));  // through the wall
   EXPECT_TRUE(map.SegmentClearOfOccupied(Vec3(20, 0.5, 10.5), Vec3(27.5, 0.5, 10.5)));  // up to it
+}
+
+TEST(CoverageMap, NearTheBoxesSeenSpaceNextToUnseenSpaceIsNotFlyable) {
+  World w;
+  ASSERT_EQ(w.config.unknown_clearance_voxels, 1);
+  CoverageMap map(w.config, w.boxes);
+  const map::VoxelMap& m = map.voxels();
+  const Vec3 origin(10.2, 0.5, 10.5);
+  const Vec3 probe(22.5, 0.5, 10.5);  // 2.5 m outside the box
+  map.InsertScan(std::vector<Vec3>{Vec3(27.5, 0.5, 10.5)}, origin, origin, {}, nullptr);
+  EXPECT_TRUE(m.IsSeen(m.IndexOf(probe)));
+  EXPECT_FALSE(map.Flyable(m.IndexOf(probe)));  // one ray's tunnel: unseen voxels beside it
+  // A fan of rays around it sees the neighbourhood: now it is flyable (its explorer's and its
+  // follower's counts agree, whichever way the voxels were seen).
+  std::vector<Vec3> fan;
+  for (double y = -3.5; y <= 4.5; y += 0.5) {
+    for (double z = 7.5; z <= 13.5; z += 0.5) fan.emplace_back(27.5, y, z);
+  }
+  std::vector<map::MapVoxel> events;
+  map.InsertScan(fan, origin, origin, {}, &events);
+  EXPECT_TRUE(map.Flyable(m.IndexOf(probe)));
+  EXPECT_FALSE(map.Flyable(m.IndexOf(Vec3(22.5, 7.5, 10.5))));  // beside the fan: unseen near it
+  map::MapShareTracker share;
+  share.Record(events);
+  CoverageMap follower(w.config, w.boxes);
+  follower.MarkSeen(probe);  // seen by the follower itself first: counted once
+  ASSERT_TRUE(follower.Apply(*share.MakeUpdate("f")));
+  EXPECT_FALSE(follower.Flyable(m.IndexOf(probe)));  // the single ray's voxels were not in this update
+  CoverageMap follower2(w.config, w.boxes);
+  map::MapShareTracker all;
+  std::vector<map::MapVoxel> first;
+  CoverageMap explorer(w.config, w.boxes);
+  explorer.InsertScan(std::vector<Vec3>{Vec3(27.5, 0.5, 10.5)}, origin, origin, {}, &first);
+  explorer.InsertScan(fan, origin, origin, {}, &first);
+  all.Record(first);
+  follower2.MarkSeen(probe);
+  ASSERT_TRUE(follower2.Apply(*all.MakeUpdate("f")));
+  for (double x = 21.5; x <= 24.5; x += 1.0) {
+    for (double y = -4.5; y <= 5.5; y += 1.0) {
+      const VoxelIndex v = m.IndexOf(Vec3(x, y, 10.5));
+      EXPECT_EQ(follower2.Flyable(v), explorer.Flyable(v)) << x << " " << y;
+    }
+  }
 }
 
 TEST(CoverageMap, AFollowerThatAppliedTheUpdatesFliesWhereTheExplorerDoes) {
