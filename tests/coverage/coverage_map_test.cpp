@@ -122,6 +122,18 @@ TEST(CoverageConfigTest, YamlIsStrictAndChecked) {
   CoverageConfig bad;
   bad.mapping_time_share = 1.0;
   EXPECT_FALSE(bad.Validate().ok());
+  const auto flags = ParseCoverageConfig("replan_tours: false\nplan_period_s: 0\nmain_view_share: 0\n", "c.yaml");
+  ASSERT_TRUE(flags.ok()) << flags.error().message;
+  EXPECT_FALSE(flags->replan_tours);
+  EXPECT_EQ(flags->plan_period_s, 0.0);
+  const auto not_a_bool = ParseCoverageConfig("replan_tours: maybe\n", "c.yaml");
+  ASSERT_FALSE(not_a_bool.ok());
+  EXPECT_NE(not_a_bool.error().message.find("replan_tours"), std::string::npos) << not_a_bool.error().message;
+  const auto too_wide = ParseCoverageConfig("unknown_clearance_voxels: 3\n", "c.yaml");
+  ASSERT_TRUE(too_wide.ok());  // read; then refused by Validate, as the strategy's factory does
+  const Status refused = too_wide->Validate();
+  ASSERT_FALSE(refused.ok());
+  EXPECT_NE(refused.error().message.find("unknown_clearance_voxels"), std::string::npos);
   EXPECT_TRUE(CoverageConfig{}.Validate().ok());
 }
 

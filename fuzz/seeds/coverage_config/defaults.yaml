@@ -1,4 +1,9 @@
-transit_speed_mps: 3.5
+transit_speed_mps: 4.5
 clearance_voxels: 2
-early_plan_time_share: 0.15
+unknown_clearance_voxels: 1
+early_plan_time_share: 0.08
+plan_period_s: 60
+replan_tours: true
+main_view_share: 0.1
+braking_mps2: 2.5
 astar_max_expansions: 20000
