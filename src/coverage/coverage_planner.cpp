@@ -24,6 +24,7 @@ constexpr double kDefaultViewTime_s = 4.0;  // a view's share of a tour, until o
 constexpr double kHomeAllowance_s = 60.0;   // ... and the way home, when planning reserve views
 constexpr double kAdoptedMappingShare = 0.7;  // of the time limit: the deadline for adopted boxes
 constexpr std::uint8_t kNoLeader = msg::Beacon::kNone;
+constexpr int kPocketExpansions = 1500;  // the search back from a goal, before the one from the start
 constexpr double kGiveWayPatience_s = 4.0;  // held for a vehicle that should give way, before backing off too  // an explorer with this many views left has some to share
 
 double Wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
@@ -805,8 +806,10 @@ bool CoveragePlanner::FlyTo(const Vec3& goal, double speed_mps, sim::PlannerOutp
   // A new plan for a new goal, when the way ahead is no longer flyable (the map grew), and now and then
   // for a shorter way through what was mapped since; after a failed search, not before a period.
   const bool new_goal = (goal - path_goal_m_).norm() > 0.3;
-  const bool due = now_s_ - last_plan_s_ >= config_.replan_period_s;
-  const bool stale = now_s_ - last_plan_s_ >= 5.0 * config_.replan_period_s;
+  // After failed searches, each retry waits one period longer (a goal out of reach costs a whole
+  // search each time).
+  const bool due = now_s_ - last_plan_s_ >= config_.replan_period_s * (1.0 + std::min(failed_plans_, 4));
+  const bool stale = now_s_ - last_plan_s_ >= 10.0 * config_.replan_period_s;
   if (new_goal || (path_.empty() && due) || (!path_.empty() && (stale || (due && !PathAheadFlyable())))) {
     if (!PlanPath(goal)) {
       ++failed_plans_;
@@ -859,7 +862,17 @@ bool CoveragePlanner::PlanPath(const Vec3& goal) {
   }
   const VoxelIndex d = m.dims();
   search::GridView view{{{0, 0, 0}, {d.x - 1, d.y - 1, d.z - 1}}, [this](const VoxelIndex& v) { return !map_->Flyable(v); }};
-  const search::AStarResult r = search::FindPath(view, *start, *target, obstacles, config_.astar);
+  // First a small search back from the goal: a goal in a pocket cut off from the start (behind unseen
+  // space, say) is known unreachable once that search runs out of voxels, where the search from the
+  // start would spend its whole budget; a goal near the start is found at once.
+  search::AStarConfig small = config_.astar;
+  small.max_expansions = std::min(config_.astar.max_expansions, kPocketExpansions);
+  search::AStarResult r = search::FindPath(view, *target, *start, obstacles, small);
+  if (r.status == search::SearchStatus::kFound) {
+    std::reverse(r.path.begin(), r.path.end());
+  } else if (r.status != search::SearchStatus::kNoPath) {  // its budget spent, or an end blocked as a goal
+    r = search::FindPath(view, *start, *target, obstacles, config_.astar);
+  }
   if (r.status != search::SearchStatus::kFound) return false;
   // Shortcut the voxel path where a straight segment stays in flyable space.
   std::vector<Vec3> points;
@@ -882,8 +895,20 @@ bool CoveragePlanner::PlanPath(const Vec3& goal) {
 bool CoveragePlanner::PathAheadFlyable() const {
   Vec3 from = position_m_;
   for (std::size_t k = path_i_; k < path_.size() && k < path_i_ + 3; ++k) {
-    // The vehicle's own voxel may be near an obstacle it is leaving: check from the first waypoint on.
-    if (k > path_i_ && !map_->SegmentFlyable(from, path_[k])) return false;
+    // The vehicle's own voxel may be near an obstacle it is leaving: the leg it is on is checked from
+    // a voxel and a half ahead of it (a path of one straight leg must be checked too: a wall mapped
+    // since may stand across it).
+    Vec3 a = from;
+    if (k == path_i_) {
+      const Vec3 leg = path_[k] - from;
+      const double skip = 1.5 * config_.voxel_size_m;
+      if (leg.norm() <= skip) {
+        from = path_[k];
+        continue;
+      }
+      a = from + leg.normalized() * skip;
+    }
+    if (!map_->SegmentFlyable(a, path_[k])) return false;
     from = path_[k];
   }
   return true;
