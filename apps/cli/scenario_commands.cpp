@@ -115,6 +115,7 @@ void AddScenarioCommands(CLI::App& app, std::function<int()>& action) {
       for (const auto& name : BuiltinScenarioNames()) {
         std::cout << name << (name == kDefaultScenario ? "  (built-in, default)\n" : "  (built-in)\n");
       }
+      std::cout << "random:<seed>  (built-in, a structure drawn from the seed, e.g. random:7)\n";
       for (const auto& name : CaricScenarioNames()) std::cout << name << "  (CARIC, needs --caric DIR)\n";
       return kExitOk;
     };

@@ -20,7 +20,7 @@ using testing::RunCli;
 TEST(CliTest, ScenarioListNamesBuiltinsAndCaric) {
   const CliRun run = RunCli("scenario list");
   EXPECT_EQ(run.exit_code, 0) << run.out;
-  for (const char* name : {"towers", "cranes", "hangar", "mbs", "crane"}) {
+  for (const char* name : {"towers", "cranes", "hangar", "mbs", "crane", "random:<seed>"}) {
     EXPECT_NE(run.out.find(name), std::string::npos) << name;
   }
 }

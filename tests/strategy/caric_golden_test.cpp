@@ -21,8 +21,8 @@
 namespace si {
 namespace {
 
-constexpr std::uint64_t kResultHash = 0xe90f472164c3b88bull;
-constexpr std::uint64_t kReplayHash = 0xe60c8d05fd0ce1f9ull;
+constexpr std::uint64_t kResultHash = 0x902181ad1d5d50fcull;
+constexpr std::uint64_t kReplayHash = 0xd6f3b861c0372117ull;
 
 std::uint64_t Fnv1a64(const std::string& bytes) {
   std::uint64_t h = 0xcbf29ce484222325ull;
