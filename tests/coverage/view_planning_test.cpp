@@ -46,19 +46,28 @@ TEST(CoverageViews, AViewStraightDownIsTiltedToTheGimbalLimit) {
   EXPECT_NEAR((level.up - Vec3::UnitZ()).norm(), 0.0, 1e-12);
 }
 
-// A wall x = 20 m, 10 m wide and 10 m high, inside one box, scanned from x = 5: every wall voxel with a
-// seen neighbour is surface with the normal -x exactly, and the chosen views cover all of it.
-TEST(CoverageViews, AFlatWallIsSurfaceFacingTheSensorAndTheViewsCoverIt) {
+// A wall x = 20 m, 10 m wide and 10 m high, inside one box, scanned from x = 5.
+struct ScannedWall {
   CoverageConfig config;
-  const std::vector<OrientedBox> boxes = {OrientedBox{Vec3(20.5, 0, 8), Vec3(3, 12, 12), Mat3::Identity()}};
-  CoverageMap map(config, boxes);
-  std::vector<Vec3> wall;
-  for (double y = -4.9; y <= 4.9; y += 0.25) {
-    for (double z = 3.1; z <= 12.9; z += 0.25) wall.emplace_back(20.2, y, z);
+  std::vector<OrientedBox> boxes = {OrientedBox{Vec3(20.5, 0, 8), Vec3(3, 12, 12), Mat3::Identity()}};
+  CoverageMap map{config, boxes};
+  std::vector<SurfaceVoxel> surface;
+  ScannedWall() {
+    std::vector<Vec3> wall;
+    for (double y = -4.9; y <= 4.9; y += 0.25) {
+      for (double z = 3.1; z <= 12.9; z += 0.25) wall.emplace_back(20.2, y, z);
+    }
+    const Vec3 sensor(5, 0, 8);
+    map.InsertScan(wall, sensor, sensor, {}, nullptr);
+    surface = ExtractSurface(map, boxes);
   }
-  const Vec3 sensor(5, 0, 8);
-  map.InsertScan(wall, sensor, sensor, {}, nullptr);
-  const std::vector<SurfaceVoxel> surface = ExtractSurface(map, boxes);
+};
+
+// The scanned wall: every wall voxel with a seen neighbour is surface with the normal -x exactly, and the chosen views cover all of it.
+TEST(CoverageViews, AFlatWallIsSurfaceFacingTheSensorAndTheViewsCoverIt) {
+  const ScannedWall w;
+  const CoverageMap& map = w.map;
+  const std::vector<SurfaceVoxel>& surface = w.surface;
   ASSERT_GT(surface.size(), 50u);
   for (const SurfaceVoxel& s : surface) {
     EXPECT_NEAR((s.normal - Vec3(-1, 0, 0)).norm(), 0.0, 1e-9);
@@ -131,16 +140,9 @@ TEST(CoverageViews, LazyGreedyChoosesExactlyAsThePlainGreedy) {
 }
 
 TEST(CoverageViews, SurfaceSeenByPlannedViewsIsWhatTheirCandidatesCover) {
-  CoverageConfig config;
-  const std::vector<OrientedBox> boxes = {OrientedBox{Vec3(20.5, 0, 8), Vec3(3, 12, 12), Mat3::Identity()}};
-  CoverageMap map(config, boxes);
-  std::vector<Vec3> wall;
-  for (double y = -4.9; y <= 4.9; y += 0.25) {
-    for (double z = 3.1; z <= 12.9; z += 0.25) wall.emplace_back(20.2, y, z);
-  }
-  const Vec3 sensor(5, 0, 8);
-  map.InsertScan(wall, sensor, sensor, {}, nullptr);
-  const std::vector<SurfaceVoxel> surface = ExtractSurface(map, boxes);
+  const ScannedWall w;
+  const CoverageMap& map = w.map;
+  const std::vector<SurfaceVoxel>& surface = w.surface;
   ViewParams p;
   const std::vector<View> candidates = CandidateViews(map, surface, p);
   ASSERT_GE(candidates.size(), 2u);
