@@ -79,13 +79,7 @@ void CoverageMap::NewlySeen(const VoxelIndex& v) {
 }
 
 void CoverageMap::Occupied(const VoxelIndex& v) {
-  const int c = config_.clearance_voxels;
-  const VoxelIndex d = voxels().dims();
-  for (int z = std::max(0, v.z - c); z <= std::min(d.z - 1, v.z + c); ++z) {
-    for (int y = std::max(0, v.y - c); y <= std::min(d.y - 1, v.y + c); ++y) {
-      for (int x = std::max(0, v.x - c); x <= std::min(d.x - 1, v.x + c); ++x) near_[Linear({x, y, z})] = 1;
-    }
-  }
+  ForEachAround(v, config_.clearance_voxels, [&](std::size_t w) { near_[w] = 1; });
 }
 
 void CoverageMap::InsertScan(std::span<const Vec3> points_W, const Vec3& origin_W, const Vec3& own_W,

@@ -29,6 +29,12 @@ constexpr double kGiveWayPatience_s = 4.0;  // held for a vehicle that should gi
 
 double Wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
+// An explorer in one of these phases has not made its final plan yet.
+bool Mapping(CoveragePlanner::Phase p) {
+  using P = CoveragePlanner::Phase;
+  return p == P::kTakeoff || p == P::kMap || p == P::kPlan || p == P::kDeliver;
+}
+
 }  // namespace
 
 sim::PlannerOutput CoverageGcsPlanner::Tick(const sim::Observation& obs) {
@@ -161,7 +167,7 @@ void CoveragePlanner::ChooseLeader() {
     const double age_s = now_s_ - it->second.heard_s;
     if (idle && age_s > kHeardRecently_s) continue;
     const auto phase = static_cast<Phase>(it->second.phase);
-    const bool mapping = phase == Phase::kTakeoff || phase == Phase::kMap || phase == Phase::kPlan || phase == Phase::kDeliver;
+    const bool mapping = Mapping(phase);
     if (!mapping && it->second.views_left < kWorthSharing) continue;
     const double rank = -age_s + 0.01 * it->second.views_left;
     if (rank > best_rank) {
@@ -327,7 +333,7 @@ bool CoveragePlanner::LeaderHasWork(double heard_within_s) const {
   const auto it = others_.find(leader_);
   if (it == others_.end() || now_s_ - it->second.heard_s > heard_within_s) return false;
   const auto phase = static_cast<Phase>(it->second.phase);
-  const bool mapping = phase == Phase::kTakeoff || phase == Phase::kMap || phase == Phase::kPlan || phase == Phase::kDeliver;
+  const bool mapping = Mapping(phase);
   return mapping || ((phase == Phase::kTour || phase == Phase::kUpload) && it->second.views_left >= kWorthSharing);
 }
 
