@@ -51,13 +51,14 @@ asan: deps
 	@ctest --preset asan -j $(JOBS) -L unit
 
 # libFuzzer on every parser (clang, ASan + UBSan): builds the fuzz preset, writes the seed corpora,
-# runs each target FUZZ_SECONDS and fails on any finding; summary in build-fuzz/fuzz-summary.txt.
+# runs each target FUZZ_SECONDS (JOBS at a time) and fails on any finding; summary in
+# build-fuzz/fuzz-summary.txt.
 FUZZ_SECONDS ?= 20
 fuzz: deps
 	@cmake --preset fuzz > /dev/null
 	@cmake --build --preset fuzz -j $(JOBS)
 	@ctest --preset fuzz -j $(JOBS) --no-tests=ignore
-	@FUZZ_SECONDS=$(FUZZ_SECONDS) bash scripts/fuzz.sh
+	@FUZZ_SECONDS=$(FUZZ_SECONDS) FUZZ_JOBS=$(JOBS) bash scripts/fuzz.sh
 
 clean:
 	@rm -rf build build-dev build-asan build-fuzz viewer/dist

@@ -3,13 +3,16 @@
 # and does nothing (no apt-get update, no root needed) when everything is already there.
 set -euo pipefail
 
-# clang and libclang-rt-14-dev (libFuzzer) are for `make fuzz` only.
+# clang and libclang-rt-14-dev (libFuzzer) are for `make fuzz` only; slurmctld, slurmd, slurm-client
+# and munge for the one-node Slurm test (ctest -L slurm, scripts/slurm-local.sh): their install scripts
+# cannot start services here, which is harmless (slurm-local.sh starts its own daemons).
 packages=(
   build-essential cmake ninja-build pkg-config clang libclang-rt-14-dev
   libembree-dev libtbb-dev libeigen3-dev
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev libspdlog-dev libfmt-dev libtinyxml2-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   chromium
+  slurmctld slurmd slurm-client munge
 )
 
 missing=()

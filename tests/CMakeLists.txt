@@ -5,7 +5,8 @@
 #   unit     seconds each: modules, tiny-world missions, the golden hashes (make asan runs these);
 #   mission  the long strategy missions and their quality bars (900 s towers missions, bench quick),
 #            which are benchmarks more than tests: Release only (make test);
-#   browser  the web viewer in headless Chromium and the replay reader in Node.
+#   browser  the web viewer in headless Chromium and the replay reader in Node;
+#   slurm    the quick bench suite through a one-node Slurm cluster (root, Debian's slurm packages).
 
 function(si_add_test name)
   add_executable(${name} ${ARGN})
@@ -93,16 +94,6 @@ si_add_test(caric_mission_tests
   strategy/caric_golden_test.cpp)
 target_link_libraries(caric_mission_tests PRIVATE si::planners)
 
-# The caric strategy's fleet sizes and quality bar: five towers missions of 900 s (about 100 s).
-si_add_test(caric_fleet_tests
-  strategy/caric_fleet_test.cpp)
-target_link_libraries(caric_fleet_tests PRIVATE si::planners)
-
-# The caric strategy under faults: four towers 2E3P 900 s missions (about a minute each).
-si_add_test(caric_fault_tests
-  strategy/caric_fault_test.cpp)
-target_link_libraries(caric_fault_tests PRIVATE si::planners)
-
 si_add_test(planners_tests
   planners/registry_test.cpp
   planners/waypoints_test.cpp)
@@ -124,25 +115,46 @@ si_add_test(coverage_tests
   coverage/view_planning_test.cpp)
 target_link_libraries(coverage_tests PRIVATE si::coverage)
 
-# The coverage strategy's missions with their quality bars: towers 2E3P 900 s, cranes and hangar 180 s.
-si_add_test(coverage_mission_tests
-  coverage/coverage_mission_test.cpp)
-target_link_libraries(coverage_mission_tests PRIVATE si::planners)
-
 si_add_test(bench_tests
   bench/suite_test.cpp
   bench/report_test.cpp)
 target_link_libraries(bench_tests PRIVATE si::bench)
 
-# Runs `bench --suite quick` with the real binary (about a minute on 2 cores).
-si_add_test(bench_quick_tests
-  bench/bench_quick_test.cpp)
-target_compile_definitions(bench_quick_tests PRIVATE SI_CLI_PATH="$<TARGET_FILE:swarm-inspect>")
-add_dependencies(bench_quick_tests swarm-inspect)
-target_link_libraries(bench_quick_tests PRIVATE nlohmann_json::nlohmann_json)
-set_tests_properties(bench_quick_tests PROPERTIES TIMEOUT 400)
+# The mission tier and the Slurm run: long, Release only. Not built where they are not run (the asan
+# preset sets SI_BUILD_MISSION_TESTS=OFF: it runs the unit tier only).
+if(SI_BUILD_MISSION_TESTS)
+  # The caric strategy's fleet sizes and quality bar: five towers missions of 900 s (about 100 s).
+  si_add_test(caric_fleet_tests
+    strategy/caric_fleet_test.cpp)
+  target_link_libraries(caric_fleet_tests PRIVATE si::planners)
 
-si_label_tests(mission caric_fleet_tests caric_fault_tests bench_quick_tests coverage_mission_tests)
+  # The caric strategy under faults: four towers 2E3P 900 s missions (about a minute each).
+  si_add_test(caric_fault_tests
+    strategy/caric_fault_test.cpp)
+  target_link_libraries(caric_fault_tests PRIVATE si::planners)
+
+  # The coverage strategy's missions with their quality bars: towers 2E3P 900 s, cranes and hangar 180 s.
+  si_add_test(coverage_mission_tests
+    coverage/coverage_mission_test.cpp)
+  target_link_libraries(coverage_mission_tests PRIVATE si::planners)
+
+  # Runs `bench --suite quick` with the real binary (about a minute on 2 cores).
+  si_add_test(bench_quick_tests
+    bench/bench_quick_test.cpp)
+  target_compile_definitions(bench_quick_tests PRIVATE SI_CLI_PATH="$<TARGET_FILE:swarm-inspect>")
+  add_dependencies(bench_quick_tests swarm-inspect)
+  target_link_libraries(bench_quick_tests PRIVATE nlohmann_json::nlohmann_json)
+  set_tests_properties(bench_quick_tests PROPERTIES TIMEOUT 400)
+
+  si_label_tests(mission caric_fleet_tests caric_fault_tests bench_quick_tests coverage_mission_tests)
+
+  # The quick suite through a real one-node Slurm cluster on 127.0.0.1 (scripts/slurm-local.sh; root and
+  # Debian's slurm and munge packages, which scripts/install-deps.sh installs): sbatch, bench collect, and
+  # the same report as the local run.
+  add_test(NAME slurm_tests
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/slurm_test.sh $<TARGET_FILE:swarm-inspect> ${PROJECT_SOURCE_DIR})
+  set_tests_properties(slurm_tests PROPERTIES LABELS slurm TIMEOUT 900)
+endif()
 
 # The web viewer in Debian's headless Chromium (viewer/tests/viewer.test.mjs): needs node, viewer/
 # node_modules and viewer/dist (make build does both) and /usr/bin/chromium (scripts/install-deps.sh).

@@ -4,6 +4,7 @@
 
 #include <CLI/CLI.hpp>
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -103,6 +104,14 @@ int Run(const BenchArgs& args) {
   }
   const int jobs = args.jobs > 0 ? args.jobs : static_cast<int>(std::max(1U, std::thread::hardware_concurrency()));
   const RunnerCounts counts = RunTrials(trials, caric, out / "trials", jobs, !args.quiet);
+  if (counts.signal != 0) {
+    std::cerr << fmt::format(
+        "swarm-inspect: bench stopped by {}: {} trials finished, {} stopped mid-run, {} not started; "
+        "the same command resumes\n",
+        counts.signal == SIGINT ? "SIGINT" : "SIGTERM", counts.ran + counts.skipped, counts.stopped,
+        counts.not_started);
+    return 128 + counts.signal;  // the shell's convention for "ended by signal N"
+  }
   if (counts.skipped > 0) std::cout << counts.skipped << " trials had results already (resumed)\n";
   return Report(trials, out);
 }
@@ -135,7 +144,7 @@ void AddBenchCommand(CLI::App& app, std::function<int()>& action) {
   CLI::App* collect = bench->add_subcommand("collect", "merge the trial files of DIR into the summary and plots");
   collect->add_option("DIR", args->collect_dir, "a bench output folder")->required()->check(CLI::ExistingDirectory);
   collect->callback([&action, args] { action = [args] { return Collect(*args); }; });
-  bench->callback([&action, args, bench, collect] {
+  bench->callback([&action, args, collect] {
     if (collect->parsed()) return;
     if (args->suite.empty()) throw CLI::RequiredError("--suite");
     action = [args] { return Run(*args); };

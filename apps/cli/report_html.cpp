@@ -120,7 +120,7 @@ std::string TopDown(const sim::MissionResult& r, const sim::Replay& replay) {
     }
   }
   if (replay.boxes.empty()) {
-    for (const auto& v : replay.mesh.vertices_m) grow(v.x(), v.y());
+    for (const auto& v : replay.mesh.vertices_m) grow(static_cast<double>(v.x()), static_cast<double>(v.y()));
   }
   for (const auto& f : replay.frames) {
     for (const auto& v : f.vehicles) grow(v.position_m.x(), v.position_m.y());
@@ -151,9 +151,9 @@ std::string TopDown(const sim::MissionResult& r, const sim::Replay& replay) {
       "aria-label=\"top-down view of the trajectories\">\n<g class=\"mesh\">",
       width, height);
   for (const auto& t : replay.mesh.triangles) {
-    const auto& a = replay.mesh.vertices_m[t[0]];
-    const auto& b = replay.mesh.vertices_m[t[1]];
-    const auto& c = replay.mesh.vertices_m[t[2]];
+    const Vec3 a = replay.mesh.vertices_m[t[0]].cast<double>();
+    const Vec3 b = replay.mesh.vertices_m[t[1]].cast<double>();
+    const Vec3 c = replay.mesh.vertices_m[t[2]].cast<double>();
     // Skip triangles seen edge-on from above: they add nothing but bytes.
     const double area = (b.x() - a.x()) * (c.y() - a.y()) - (c.x() - a.x()) * (b.y() - a.y());
     if (std::abs(area) < 1e-4) continue;

@@ -13,7 +13,11 @@ ReplayFrame SampleFrame(double t) {
   ReplayFrame f;
   f.time_s = t;
   f.score = 2.5 * t;
-  f.vehicles.push_back({Vec3(1, 2, 3), 0.5, 0.01, -0.02, 0.3, -0.4, true, "inspect box 2 layer 5"});
+  // The status is assigned, not aggregate-initialised from the literal: g++ 12 -O3 reports a bogus
+  // -Warray-bounds on the literal's copy there.
+  ReplayVehicle flying{Vec3(1, 2, 3), 0.5, 0.01, -0.02, 0.3, -0.4, true, {}};
+  flying.status = std::string("inspect box 2 layer 5");
+  f.vehicles.push_back(flying);
   // Too long and not ASCII: the writer keeps 48 bytes and replaces the others by '?'.
   f.vehicles.push_back({Vec3(4, 5, 0.1), 0, 0, 0, 0, 0, false, "caf\xc3\xa9 " + std::string(60, 'x')});
   f.detections.push_back({7, 0.75f});
