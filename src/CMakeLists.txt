@@ -17,6 +17,9 @@ add_library(si_world
   world/ray_caster.cpp
   world/triangle_geometry.cpp)
 add_library(si::world ALIAS si_world)
+# Embree's handles live in an anonymous-namespace wrapper that a unity build (the asan preset) would
+# put in another file's translation unit (g++ -Wsubobject-linkage): compiled on its own.
+set_source_files_properties(world/ray_caster.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 target_link_libraries(si_world PUBLIC si::core PRIVATE embree TBB::tbb si_options)
 
 add_library(si_scenario
@@ -75,7 +78,7 @@ add_library(si_planners
   planners/registry.cpp
   planners/waypoints.cpp)
 add_library(si::planners ALIAS si_planners)
-target_link_libraries(si_planners PUBLIC si::sim si::strategy si::peers si::coverage PRIVATE yaml-cpp si_options)
+target_link_libraries(si_planners PUBLIC si::sim si::strategy si::peers si::coverage si::cyclops PRIVATE yaml-cpp si_options)
 
 add_library(si_map
   map/voxel_map.cpp
@@ -126,6 +129,14 @@ add_library(si_coverage
   coverage/coverage_strategy.cpp)
 add_library(si::coverage ALIAS si_coverage)
 target_link_libraries(si_coverage PUBLIC si::search si::sim PRIVATE si::peers yaml-cpp si_options)
+
+add_library(si_cyclops
+  cyclops/lattice.cpp
+  cyclops/cyclops_config.cpp
+  cyclops/cyclops_planner.cpp
+  cyclops/cyclops_strategy.cpp)
+add_library(si::cyclops ALIAS si_cyclops)
+target_link_libraries(si_cyclops PUBLIC si::sim PRIVATE yaml-cpp fmt::fmt si_options)
 
 add_library(si_bench
   bench/suite.cpp

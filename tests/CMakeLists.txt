@@ -12,6 +12,8 @@ function(si_add_test name)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(${name} PRIVATE si::scenario GTest::gtest_main si_options)
+  # Test files keep their helpers file-local under the same names: never merged by a unity build.
+  set_target_properties(${name} PROPERTIES UNITY_BUILD OFF)
   add_test(NAME ${name} COMMAND ${name})
   set_tests_properties(${name} PROPERTIES LABELS unit)
 endfunction()
@@ -114,6 +116,12 @@ si_add_test(coverage_tests
   coverage/tour_update_test.cpp
   coverage/view_planning_test.cpp)
 target_link_libraries(coverage_tests PRIVATE si::coverage)
+
+# cyclops (the CDC 2023 winner as a peer): its lattice by hand, its config, a short towers mission.
+si_add_test(cyclops_tests
+  cyclops/lattice_test.cpp
+  cyclops/cyclops_test.cpp)
+target_link_libraries(cyclops_tests PRIVATE si::cyclops si::planners)
 
 si_add_test(bench_tests
   bench/suite_test.cpp

@@ -32,11 +32,6 @@ struct BenchArgs {
   bool quiet = false;
 };
 
-int Fail(const std::string& message) {
-  std::cerr << "swarm-inspect: " << message << "\n";
-  return kExitBadInput;
-}
-
 std::string SelfPath() {
   std::error_code ec;
   const auto p = std::filesystem::read_symlink("/proc/self/exe", ec);

@@ -43,11 +43,6 @@ struct RunArgs {
   bool quiet = false;
 };
 
-int Fail(const std::string& message) {
-  std::cerr << "swarm-inspect: " << message << "\n";
-  return kExitBadInput;
-}
-
 // Progress on stderr: redrawn in place on a terminal, one line per 10% otherwise (logs stay short).
 class Progress {
  public:

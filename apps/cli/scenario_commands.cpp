@@ -29,11 +29,6 @@ std::optional<std::filesystem::path> CaricDir(const ScenarioArgs& args) {
   return std::filesystem::path(args.caric_dir);
 }
 
-int Fail(const std::string& message) {
-  std::cerr << "swarm-inspect: " << message << "\n";
-  return kExitBadInput;
-}
-
 nlohmann::json ToJson(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
 
 nlohmann::json InfoJson(const Scenario& s) {

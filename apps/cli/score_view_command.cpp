@@ -37,11 +37,6 @@ Expected<std::vector<double>> Numbers(const std::string& flag, const std::string
   return *values;
 }
 
-int Fail(const std::string& message) {
-  std::cerr << "swarm-inspect: " << message << "\n";
-  return kExitBadInput;
-}
-
 int ScoreView(const ScoreViewArgs& args) {
   auto pose = Numbers("--pose", args.pose, 4, "x,y,z in m and yaw in degrees");
   if (!pose) return Fail(pose.error().message);

@@ -24,11 +24,6 @@ struct ViewArgs {
   int port = 8080;
 };
 
-int Fail(const std::string& message) {
-  std::cerr << "swarm-inspect: " << message << "\n";
-  return kExitBadInput;
-}
-
 // The built viewer: $SWARM_INSPECT_VIEWER_DIR if set, else viewer/dist of the source tree this binary
 // was built from (a compile-time path).
 std::filesystem::path ViewerDir() {

@@ -4,6 +4,7 @@
 #include <memory>
 
 #include "coverage/coverage_strategy.h"
+#include "cyclops/cyclops_strategy.h"
 #include "peers/frontier_explorer.h"
 #include "peers/peer_strategies.h"
 #include "peers/racer_planner.h"
@@ -18,7 +19,7 @@ using ConfigFile = std::optional<std::filesystem::path>;
 
 StrategyNeeds Nothing() { return {}; }
 
-const std::array<StrategyRow, 8> kStrategies = {{
+const std::array<StrategyRow, 9> kStrategies = {{
     {"waypoints", "fly each vehicle through a list of waypoints (none: hold at the spawn)", "the waypoint list",
      Nothing, MakeWaypointsFactory},
     {"hover", "take off and hold 3 m above the spawn", nullptr, Nothing, MakeHoverFactory},
@@ -42,6 +43,8 @@ const std::array<StrategyRow, 8> kStrategies = {{
      }},
     {"coverage", "map from outside, then every drone tours a set cover of views of the mapped surface (in progress)",
      "a coverage strategy config", Nothing, coverage::MakeCoverageFactory},
+    {"cyclops", "the CDC 2023 CARIC winner (clean-room): map once along a fixed route, then tour the faces of a 6 m lattice",
+     "a cyclops strategy config", Nothing, cyclops::MakeCyclopsFactory},
 }};
 
 std::string Known() {

@@ -38,14 +38,14 @@ struct Cell {
   CellState state = CellState::kUnseen;
 };
 
-struct OpenEntry {
+struct LayerOpenEntry {
   FixedCost distance;
   VoxelIndex voxel;
 };
 
 // std::priority_queue pops its largest element; "a < b" here means a is popped after b.
-struct PoppedAfter {
-  bool operator()(const OpenEntry& a, const OpenEntry& b) const {
+struct LayerPoppedAfter {
+  bool operator()(const LayerOpenEntry& a, const LayerOpenEntry& b) const {
     if (a.distance != b.distance) return a.distance > b.distance;
     return b.voxel < a.voxel;
   }
@@ -123,13 +123,13 @@ LayerSearchResult NearestInLayer(const GridView& grid, const VoxelIndex& start, 
   const FixedCost diagonal_cost = detail::ToFixedCost(std::numbers::sqrt2);
 
   LayerCells cells(grid.bounds, layer_z);
-  std::priority_queue<OpenEntry, std::vector<OpenEntry>, PoppedAfter> open;
+  std::priority_queue<LayerOpenEntry, std::vector<LayerOpenEntry>, LayerPoppedAfter> open;
   const int start_index = cells.IndexOf(start);
   cells[start_index] = Cell{0, -1, CellState::kOpen};
   open.push({0, start});
 
   while (!open.empty()) {
-    const OpenEntry entry = open.top();
+    const LayerOpenEntry entry = open.top();
     open.pop();
     const int index = cells.IndexOf(entry.voxel);
     Cell& cell = cells[index];

@@ -11,7 +11,7 @@ namespace {
 Eigen::Index IndexOf(BoxAxis axis) { return static_cast<Eigen::Index>(axis); }
 
 // Wire layout (see EncodedSizeBytes in the header).
-constexpr std::size_t kCountBytes = 2;
+constexpr std::size_t kAreaCountBytes = 2;
 constexpr std::size_t kTaskBoxBytes = 3 * 4 + 3 * 4 + 4 * 4 + 2 + 1;
 
 }  // namespace
@@ -182,9 +182,9 @@ TaskAssignment AssignTaskAreas(const std::vector<OrientedBox>& boxes, const std:
 }
 
 std::size_t EncodedSizeBytes(const TaskAssignment& assignment) {
-  std::size_t bytes = kCountBytes;
+  std::size_t bytes = kAreaCountBytes;
   for (const TaskArea& area : assignment.areas) {
-    bytes += EncodedSizeBytes(area.team) + kCountBytes + area.boxes.size() * kTaskBoxBytes;
+    bytes += EncodedSizeBytes(area.team) + kAreaCountBytes + area.boxes.size() * kTaskBoxBytes;
   }
   return bytes;
 }

@@ -80,7 +80,7 @@ constexpr double kRoofOverhang_m = 0.3;  // the roof overlaps the walls' tops; n
 constexpr double kBackWallInset_m = 0.2;  // into the side walls, in from the back
 constexpr double kBackWallDrop_m = 0.1;   // its top below the side walls' tops
 
-constexpr double kBoxMargin_m = 1.5;
+constexpr double kHangarBoxMargin_m = 1.5;
 // Spacing of the interest-point grid: ~1,600 points over the aircraft's ~2,400 m² inside the boxes.
 constexpr double kDefaultPointSpacing_m = 1.25;
 
@@ -168,17 +168,17 @@ ScenarioSpec MakeHangarScenario(double point_spacing_m) {
   const Mat3 I = Mat3::Identity();
 
   AddFuselage(parts);
-  boxes.push_back(EnclosingBox(parts, I, kBoxMargin_m));
+  boxes.push_back(EnclosingBox(parts, I, kHangarBoxMargin_m));
   for (double side : {-1.0, 1.0}) {
     const std::size_t first = parts.size();
     parts.push_back(LiftingSurface(kWing, side, Vec3::UnitZ()));
     AddEngine(parts, side);
-    boxes.push_back(EnclosingBox(std::span(parts).subspan(first), I, kBoxMargin_m));
+    boxes.push_back(EnclosingBox(std::span(parts).subspan(first), I, kHangarBoxMargin_m));
   }
   const std::size_t tail_first = parts.size();
   parts.push_back(LiftingSurface(kFin, 1.0, Vec3::UnitY()));
   for (double side : {-1.0, 1.0}) parts.push_back(LiftingSurface(kStabiliser, side, Vec3::UnitZ()));
-  boxes.push_back(EnclosingBox(std::span(parts).subspan(tail_first), I, kBoxMargin_m));
+  boxes.push_back(EnclosingBox(std::span(parts).subspan(tail_first), I, kHangarBoxMargin_m));
 
   AddGearLeg(parts, kNoseGearX_m, kAxisY_m, kNoseStrutHeadZ_m, NoseWheelsSize());
   for (double side : {-1.0, 1.0}) {

@@ -20,7 +20,7 @@ constexpr double kPointSpacing_m = 1.0;
 constexpr double kGroupSpacing_m = 48.0;  // between group centres, along x
 constexpr double kGroupY_m = 40.0;        // the groups' centre line; spawns at y = kSpawnY_m
 constexpr double kSpawnY_m = -12.0;
-constexpr double kBoxMargin_m = 1.5;
+constexpr double kRandomBoxMargin_m = 1.5;
 constexpr double kTallGroup_m = 24.0;  // a group taller than this gets a lower and an upper box
 
 class Draw {
@@ -166,7 +166,7 @@ ScenarioSpec MakeRandomScenario(std::uint64_t seed, double point_spacing_m) {
     for (std::size_t i = first; i < parts.size(); ++i) {
       if (parts[i].inspectable) inspectable.push_back(parts[i]);
     }
-    const OrientedBox whole = EnclosingBox(inspectable, Mat3::Identity(), kBoxMargin_m);
+    const OrientedBox whole = EnclosingBox(inspectable, Mat3::Identity(), kRandomBoxMargin_m);
     const double top = Top(parts, first);
     if (top > kTallGroup_m) {
       // A lower and an upper box, meeting at half the height.

@@ -10,8 +10,8 @@ namespace {
 // Deck frame: origin at the deck's centre at ground level, axes the world's. The deck spans
 // |x| <= 57.5, |y| <= 12.5, z 55..60. Every detail's faces keep off the others' planes (spans below
 // differ by 5 cm or more where they could meet), so that no two faces coincide.
-constexpr double kHalfLength_m = 0.5 * mbs::kDeckLength_m;
-constexpr double kHalfWidth_m = 0.5 * mbs::kDeckWidth_m;
+constexpr double kDeckHalfLength_m = 0.5 * mbs::kDeckLength_m;
+constexpr double kDeckHalfWidth_m = 0.5 * mbs::kDeckWidth_m;
 constexpr double kModule_m = 2.5;  // rib, fin and strip pitch
 
 // Underside: ribs across the deck every module, their ends in the edge beams; a spine along the middle.
@@ -105,13 +105,13 @@ void AddUnderside(DeckBuilder& deck) {
 }
 
 void AddFascia(DeckBuilder& deck) {
-  const Span side{kHalfWidth_m + kFinDepth.lo_m, kHalfWidth_m + kFinDepth.hi_m};
+  const Span side{kDeckHalfWidth_m + kFinDepth.lo_m, kDeckHalfWidth_m + kFinDepth.hi_m};
   for (int k = 0; k < kRibs; ++k) {
     const Span x = Around(ModuleCentre(k, kRibs), 0.5 * kFinWidth_m);
     deck.Box(x, side, kFinZ, false);
     deck.Box(x, Mirrored(side), kFinZ, false);
   }
-  const Span end{kHalfLength_m + kFinDepth.lo_m, kHalfLength_m + kFinDepth.hi_m};
+  const Span end{kDeckHalfLength_m + kFinDepth.lo_m, kDeckHalfLength_m + kFinDepth.hi_m};
   for (int k = 0; k < kEndFins; ++k) {
     const Span y = Around(ModuleCentre(k, kEndFins), 0.5 * kFinWidth_m);
     deck.Box(end, y, kFinZ, false);

@@ -1,0 +1,382 @@
+#include "cyclops/cyclops_planner.h"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace si::cyclops {
+namespace {
+
+const std::vector<OrientedBox>& Boxes(const sim::Observation& obs) {
+  static const std::vector<OrientedBox> none;
+  return obs.boxes != nullptr ? *obs.boxes : none;
+}
+
+std::int64_t VoxelKey(const Vec3& p_m, double voxel_m) {
+  const auto q = [&](double v) { return static_cast<std::int64_t>(std::floor(v / voxel_m)) + (1 << 20); };
+  return q(p_m.x()) | (q(p_m.y()) << 21) | (q(p_m.z()) << 42);
+}
+
+Vec3 VoxelCentre(std::int64_t key, double voxel_m) {
+  const auto axis = [&](int shift) {
+    return (static_cast<double>((key >> shift) & ((1 << 21) - 1)) - (1 << 20) + 0.5) * voxel_m;
+  };
+  return {axis(0), axis(21), axis(42)};
+}
+
+}  // namespace
+
+sim::PlannerOutput CyclopsGcsPlanner::Tick(const sim::Observation& obs) {
+  sim::PlannerOutput out;
+  for (const auto& m : obs.inbox) {
+    if (const auto* p = m.payload.As<msg::Position>(); p != nullptr && !lattice_) heard_m_.push_back(p->position_m);
+    if (const auto* b = m.payload.As<msg::BlockedList>(); b != nullptr && b->from_explorer && !b->cells.empty()) {
+      newest_ = *b;
+    }
+  }
+  // The spawns are heard in the first period; the lattice is fixed after it.
+  if (!lattice_ && obs.time_s >= config_.gcs_period_s) {
+    std::vector<Vec3> points = heard_m_;
+    points.push_back(obs.state.position_m);
+    lattice_ = MakeLattice(Boxes(obs), points, config_.grid_m, config_.world_margin_m, config_.floor_z_m);
+  }
+  if (lattice_ && obs.time_s >= next_send_s_) {
+    next_send_s_ = obs.time_s + config_.gcs_period_s;
+    out.outbox.push_back({"", sim::kBroadcast, msg::Lattice{*lattice_, obs.state.position_m}});
+    if (newest_) {
+      msg::BlockedList relay = *newest_;
+      relay.from_explorer = false;
+      out.outbox.push_back({"", sim::kBroadcast, std::move(relay)});
+    }
+  }
+  return out;
+}
+
+CyclopsVehiclePlanner::CyclopsVehiclePlanner(const CyclopsConfig& config, std::string name, sim::NodeRole role)
+    : config_(config), name_(std::move(name)), role_(role) {}
+
+void CyclopsVehiclePlanner::AdoptLattice(const LatticeDef& def) {
+  lattice_ = def;
+  blocked_.assign(static_cast<std::size_t>(def.Count()), 0);
+  for (const auto& [d, cells] : early_lists_) Block(d, cells);
+  early_lists_.clear();
+}
+
+void CyclopsVehiclePlanner::Block(const LatticeDef& def, const std::vector<std::uint32_t>& cells) {
+  if (!lattice_) {
+    early_lists_.emplace_back(def, cells);
+    return;
+  }
+  for (const std::uint32_t c : cells) {
+    if (static_cast<int>(c) >= def.Count()) continue;
+    // Another lattice (a drone that never heard the GCS): through the cell's centre.
+    const std::optional<int> mine = def == *lattice_ ? std::optional<int>(static_cast<int>(c))
+                                                     : lattice_->CellOf(def.Centre(static_cast<int>(c)));
+    if (!mine || blocked_[*mine] != 0) continue;
+    blocked_[*mine] = 1;
+    blocked_cells_.push_back(static_cast<std::uint32_t>(*mine));
+  }
+}
+
+void CyclopsVehiclePlanner::ReadInbox(const sim::Observation& obs) {
+  for (const auto& m : obs.inbox) {
+    if (const auto* p = m.payload.As<msg::Position>()) {
+      peers_[m.from] = {p->position_m, obs.time_s};
+    } else if (const auto* l = m.payload.As<msg::Lattice>()) {
+      gcs_m_ = l->gcs_position_m;
+      if (!lattice_) AdoptLattice(l->def);
+    } else if (const auto* b = m.payload.As<msg::BlockedList>()) {
+      Block(b->def, b->cells);
+    }
+  }
+}
+
+void CyclopsVehiclePlanner::Integrate(const sim::Observation& obs) {
+  if (!lattice_) return;
+  for (const auto& scan : obs.scans) {
+    for (const Vec3& p : scan.points_W_m) {
+      if (p.z() < config_.min_point_z_m) continue;
+      const std::int64_t key = VoxelKey(p, config_.occupancy_voxel_m);
+      if (!occupied_.insert(key).second) continue;
+      ++changes_since_sent_;
+      const std::optional<int> cell = lattice_->CellOf(VoxelCentre(key, config_.occupancy_voxel_m));
+      if (cell && blocked_[*cell] == 0) {
+        blocked_[*cell] = 1;
+        blocked_cells_.push_back(static_cast<std::uint32_t>(*cell));
+      }
+    }
+  }
+}
+
+void CyclopsVehiclePlanner::Share(const sim::Observation& obs, std::vector<sim::Message>& outbox) {
+  if (obs.time_s >= next_position_s_) {
+    next_position_s_ = obs.time_s + config_.position_period_s;
+    outbox.push_back({"", sim::kBroadcast, msg::Position{obs.state.position_m}});
+  }
+  if (role_ != sim::NodeRole::kExplorer || !lattice_ || obs.time_s < next_broadcast_s_) return;
+  next_broadcast_s_ = obs.time_s + config_.broadcast_period_s;
+  // While mapping: every period. Afterwards: when enough of its own voxels changed.
+  const bool mapping = phase_ == Phase::kMapping;
+  if (blocked_cells_.empty() || (!mapping && changes_since_sent_ <= config_.merged_change_voxels)) return;
+  changes_since_sent_ = 0;
+  outbox.push_back({"", sim::kBroadcast, msg::BlockedList{*lattice_, true, blocked_cells_}});
+}
+
+std::vector<Vec3> CyclopsVehiclePlanner::MappingRoute(const sim::Observation& obs) const {
+  // The world box, shrunk on the sides (never past its middle).
+  const Vec3 lo = lattice_->origin_m;
+  const Vec3 hi = lo + lattice_->grid_m * Vec3(lattice_->size[0], lattice_->size[1], lattice_->size[2]);
+  Vec3 a = lo;
+  Vec3 b = hi;
+  for (int k = 0; k < 2; ++k) {
+    const double mid = 0.5 * (lo[k] + hi[k]);
+    a[k] = std::min(lo[k] + config_.route_shrink_m, mid);
+    b[k] = std::max(hi[k] - config_.route_shrink_m, mid);
+  }
+  const int along = (b.x() - a.x()) >= (b.y() - a.y()) ? 0 : 1;  // the longest horizontal side
+  const int across = 1 - along;
+  // Explorers alternate sides in roster order.
+  int index = 0;
+  if (obs.roster != nullptr) {
+    for (const auto& node : *obs.roster) {
+      if (node.name == name_) break;
+      index += node.role == sim::NodeRole::kExplorer;
+    }
+  }
+  const double side = index % 2 == 0 ? a[across] : b[across];
+  const double z_mid = 0.5 * (a.z() + b.z());
+  const double z_top = b.z() - 0.5 * lattice_->grid_m;
+  auto point = [&](double u, double z) {
+    Vec3 p;
+    p[along] = u;
+    p[across] = side;
+    p.z() = z;
+    return p;
+  };
+  const double u_mid = 0.5 * (a[along] + b[along]);
+  if (b.z() - a.z() > b[along] - a[along]) return {point(u_mid, z_mid), point(u_mid, z_top)};  // tallest
+  return {point(a[along], z_mid), point(b[along], z_mid), point(u_mid, z_top)};
+}
+
+std::vector<std::pair<std::string, Vec3>> CyclopsVehiclePlanner::InSight(const sim::Observation& obs) const {
+  std::vector<std::pair<std::string, Vec3>> out;
+  if (obs.roster == nullptr) return out;
+  for (const auto& node : *obs.roster) {
+    if (node.role == sim::NodeRole::kGcs || node.name == name_) continue;
+    const auto it = peers_.find(node.name);
+    if (it == peers_.end() || obs.time_s - it->second.heard_s > config_.in_sight_timeout_s) continue;
+    out.emplace_back(node.name, it->second.position_m);
+  }
+  return out;
+}
+
+void CyclopsVehiclePlanner::StartTour(const sim::Observation& obs) {
+  viewpoints_ = SurfaceViewpoints(*lattice_, blocked_, Boxes(obs));
+  // The drones in sight and this one, in roster order; this drone's slot.
+  std::vector<Vec3> starts;
+  std::size_t slot = 0;
+  const auto others = InSight(obs);
+  std::size_t o = 0;
+  if (obs.roster != nullptr) {
+    for (const auto& node : *obs.roster) {
+      if (node.name == name_) {
+        slot = starts.size();
+        starts.push_back(obs.state.position_m);
+      } else if (o < others.size() && others[o].first == node.name) {
+        starts.push_back(others[o++].second);
+      }
+    }
+  }
+  if (starts.empty()) starts.push_back(obs.state.position_m);
+  tour_ = RoundRobinSplit(viewpoints_, starts)[slot];
+  tour_index_ = 0;
+  next_retry_s_ = obs.time_s + config_.retry_period_s;
+}
+
+std::optional<sim::Setpoint> CyclopsVehiclePlanner::Step(const sim::Observation& obs, int goal, double speed_mps) {
+  std::vector<Vec3> others;
+  for (const auto& [name, p] : InSight(obs)) {
+    if (p.z() > config_.overlay_min_z_m) others.push_back(p);
+  }
+  sim::Setpoint sp;
+  sp.yaw_rad = obs.state.yaw_rad;
+  // Take-off (our addition, see the README): straight up to the lowest layer of cells first, so that a
+  // drone leaving the ground does not sweep across a neighbour still on it.
+  const double first_layer_z_m = lattice_->origin_m.z() + 0.5 * lattice_->grid_m;
+  if (obs.state.position_m.z() < first_layer_z_m - config_.arrival_radius_m) {
+    // One after the other beside a neighbour: the i-th vehicle of the roster waits i x takeoff_stagger_s
+    // once it wants to go, and nobody climbs while a drone within takeoff_clearance_m is climbing.
+    if (!takeoff_since_s_) takeoff_since_s_ = obs.time_s;
+    bool wait = obs.time_s < *takeoff_since_s_ + config_.takeoff_stagger_s * vehicle_index_;
+    for (const auto& [name, p] : InSight(obs)) {
+      const bool climbing = p.z() > 0.2 && p.z() < first_layer_z_m + config_.arrival_radius_m;
+      wait = wait || (climbing && (p - obs.state.position_m).head<2>().norm() < config_.takeoff_clearance_m);
+    }
+    if (wait) {
+      sp.position_m = obs.state.position_m;
+      return sp;
+    }
+    sp.velocity_mps = Vec3(0, 0, std::min(speed_mps, config_.velocity_gain * (first_layer_z_m - obs.state.position_m.z())));
+    return sp;
+  }
+  const std::vector<std::uint8_t> overlay = Overlay(*lattice_, blocked_, others);
+  const int start = lattice_->NearestCell(obs.state.position_m);
+  const std::optional<int> next = NextCell(*lattice_, overlay, start, goal);
+  if (!next) return std::nullopt;
+  Vec3 v = config_.velocity_gain * (lattice_->Centre(*next) - obs.state.position_m);
+  for (int a = 0; a < 3; ++a) v[a] = std::clamp(v[a], -speed_mps, speed_mps);
+  sp.velocity_mps = v;
+  return sp;
+}
+
+void CyclopsVehiclePlanner::Aim(const sim::Observation& obs, sim::PlannerOutput& out) const {
+  sim::GimbalCommand g;
+  g.mode = sim::GimbalCommand::Mode::kAngle;
+  const Viewpoint* nearest = nullptr;
+  double best = 0.0;
+  for (const auto& v : viewpoints_) {
+    const double d2 = (v.position_m - obs.state.position_m).squaredNorm();
+    if (nearest == nullptr || d2 < best) {
+      nearest = &v;
+      best = d2;
+    }
+  }
+  if (nearest != nullptr) {
+    const Vec3& n = nearest->normal;
+    g.pitch = std::asin(std::clamp(n.z(), -1.0, 1.0));  // positive pitch looks down
+    if (out.setpoint && std::hypot(n.x(), n.y()) > 0.5) out.setpoint->yaw_rad = std::atan2(-n.y(), -n.x());
+  } else if (out.setpoint && std::hypot(out.setpoint->velocity_mps.x(), out.setpoint->velocity_mps.y()) > 0.5) {
+    out.setpoint->yaw_rad = std::atan2(out.setpoint->velocity_mps.y(), out.setpoint->velocity_mps.x());
+  }
+  out.gimbal = g;
+}
+
+sim::PlannerOutput CyclopsVehiclePlanner::Hold(const sim::Observation& obs) {
+  if (!hold_m_) hold_m_ = obs.state.position_m;
+  sim::PlannerOutput out;
+  sim::Setpoint sp;
+  sp.position_m = *hold_m_;
+  sp.yaw_rad = obs.state.yaw_rad;
+  out.setpoint = sp;
+  return out;
+}
+
+sim::PlannerOutput CyclopsVehiclePlanner::Tick(const sim::Observation& obs) {
+  if (!start_m_) {
+    start_m_ = obs.state.position_m;
+    if (obs.roster != nullptr) {
+      for (const auto& node : *obs.roster) {
+        if (node.name == name_) break;
+        vehicle_index_ += node.role != sim::NodeRole::kGcs;
+      }
+    }
+  }
+  ReadInbox(obs);
+  if (!lattice_ && obs.time_s >= config_.lattice_wait_s) {
+    AdoptLattice(MakeLattice(Boxes(obs), {obs.state.position_m}, config_.grid_m, config_.world_margin_m,
+                             config_.floor_z_m));
+  }
+  Integrate(obs);
+  std::vector<sim::Message> outbox;
+  Share(obs, outbox);
+
+  if (phase_ == Phase::kWaitLattice && lattice_) {
+    if (role_ == sim::NodeRole::kExplorer) {
+      route_ = MappingRoute(obs);
+      phase_ = Phase::kMapping;
+    } else {
+      phase_ = Phase::kWaitMap;
+    }
+  }
+  if (phase_ == Phase::kWaitMap && !blocked_cells_.empty()) {
+    phase_ = Phase::kTouring;
+    StartTour(obs);
+  }
+  if (obs.time_limit_s > 0.0 && obs.mission_time_s > 0.0 &&
+      obs.time_limit_s - obs.mission_time_s < config_.home_before_end_s && lattice_) {
+    phase_ = Phase::kHome;
+  }
+
+  sim::PlannerOutput out;
+  const bool explorer = role_ == sim::NodeRole::kExplorer;
+  switch (phase_) {
+    case Phase::kWaitLattice:
+    case Phase::kWaitMap:
+      out = Hold(obs);
+      status_ = phase_ == Phase::kWaitLattice ? "wait for the lattice" : "wait for a blocked list";
+      break;
+    case Phase::kMapping: {
+      while (route_index_ < route_.size()) {
+        const int goal = lattice_->NearestCell(route_[route_index_]);
+        if ((lattice_->Centre(goal) - obs.state.position_m).norm() < config_.arrival_radius_m) {
+          ++route_index_;
+          continue;
+        }
+        if (auto sp = Step(obs, goal, config_.mapping_speed_mps)) {
+          out.setpoint = sp;
+          hold_m_.reset();
+          break;
+        }
+        ++route_index_;  // cut off: the next route point
+      }
+      status_ = fmt::format("map: route point {}/{}", std::min(route_index_ + 1, route_.size()), route_.size());
+      if (route_index_ >= route_.size()) {
+        phase_ = Phase::kTouring;
+        StartTour(obs);
+      }
+      if (!out.setpoint) out = Hold(obs);
+      break;
+    }
+    case Phase::kTouring: {
+      const double first = explorer ? config_.explorer_tour_speed_mps : config_.photographer_tour_speed_mps;
+      const double floor = explorer ? config_.explorer_speed_floor_mps : config_.photographer_speed_floor_mps;
+      const double speed = std::max(floor, first - config_.speed_step_mps * std::min(tours_done_, 2));
+      int tries = 0;
+      while (tour_index_ < tour_.size() && tries++ < 16) {
+        const Viewpoint& v = viewpoints_[tour_[tour_index_]];
+        if ((v.position_m - obs.state.position_m).norm() < config_.arrival_radius_m) {
+          ++tour_index_;
+          continue;
+        }
+        if (auto sp = Step(obs, v.cell, speed)) {
+          out.setpoint = sp;
+          hold_m_.reset();
+          break;
+        }
+        ++tour_index_;  // blocked or cut off: skipped
+      }
+      if (tour_index_ >= tour_.size()) {
+        if (!tour_.empty()) {
+          ++tours_done_;
+          StartTour(obs);
+        } else if (obs.time_s >= next_retry_s_) {
+          StartTour(obs);
+        }
+      }
+      status_ = fmt::format("tour {}: viewpoint {}/{}", tours_done_ + 1, std::min(tour_index_ + 1, tour_.size()),
+                            tour_.size());
+      if (!out.setpoint) out = Hold(obs);
+      break;
+    }
+    case Phase::kHome: {
+      Vec3 home = *start_m_;
+      if (gcs_m_ && (*gcs_m_ - obs.state.position_m).norm() < (home - obs.state.position_m).norm()) home = *gcs_m_;
+      if (auto sp = Step(obs, lattice_->NearestCell(home), explorer ? config_.explorer_tour_speed_mps
+                                                                     : config_.photographer_tour_speed_mps)) {
+        out.setpoint = sp;
+        hold_m_.reset();
+      } else {
+        out = Hold(obs);
+      }
+      status_ = "home";
+      break;
+    }
+  }
+  Aim(obs, out);
+  out.outbox = std::move(outbox);
+  out.status = status_;
+  return out;
+}
+
+}  // namespace si::cyclops

@@ -1,0 +1,91 @@
+#pragma once
+// The planners of `cyclops`, the CDC 2023 CARIC winner re-implemented clean-room from its description
+// (shared/docs/peers/cyclops.md): the GCS broadcasts the lattice and relays blocked lists; explorers fly
+// a fixed route while their lidar blocks lattice cells, then tour; photographers wait for a blocked list,
+// then tour. A tour: the viewpoints of the surface cells, split round-robin among the drones in sight,
+// flown cell by cell on the lattice with the camera on the nearest viewpoint's normal. Each planner sees
+// only its observation.
+
+#include <cstdint>
+#include <map>
+#include <optional>
+#include <string>
+#include <unordered_set>
+#include <vector>
+
+#include "cyclops/cyclops_config.h"
+#include "cyclops/cyclops_messages.h"
+#include "cyclops/lattice.h"
+#include "sim/planner.h"
+
+namespace si::cyclops {
+
+class CyclopsGcsPlanner final : public sim::Planner {
+ public:
+  explicit CyclopsGcsPlanner(const CyclopsConfig& config) : config_(config) {}
+  sim::PlannerOutput Tick(const sim::Observation& obs) override;
+
+ private:
+  CyclopsConfig config_;
+  std::vector<Vec3> heard_m_;  // positions heard before the lattice was set: the spawns around the GCS
+  std::optional<LatticeDef> lattice_;
+  std::optional<msg::BlockedList> newest_;  // the newest list heard from an explorer
+  double next_send_s_ = 0.0;
+};
+
+class CyclopsVehiclePlanner final : public sim::Planner {
+ public:
+  CyclopsVehiclePlanner(const CyclopsConfig& config, std::string name, sim::NodeRole role);
+  sim::PlannerOutput Tick(const sim::Observation& obs) override;
+
+ private:
+  enum class Phase { kWaitLattice, kMapping, kWaitMap, kTouring, kHome };
+  struct Peer {
+    Vec3 position_m = Vec3::Zero();
+    double heard_s = -1e9;
+  };
+
+  void ReadInbox(const sim::Observation& obs);
+  void AdoptLattice(const LatticeDef& def);
+  void Block(const LatticeDef& def, const std::vector<std::uint32_t>& cells);
+  void Integrate(const sim::Observation& obs);
+  void Share(const sim::Observation& obs, std::vector<sim::Message>& outbox);
+  [[nodiscard]] std::vector<Vec3> MappingRoute(const sim::Observation& obs) const;
+  void StartTour(const sim::Observation& obs);
+  // Other drones heard within in_sight_timeout_s, in roster order (GCS excluded).
+  [[nodiscard]] std::vector<std::pair<std::string, Vec3>> InSight(const sim::Observation& obs) const;
+  // The velocity toward the next lattice cell on the way to `goal`; none when the goal cannot be reached.
+  // Below the lowest layer: the take-off, straight up (our addition to cyclops.md, see the README).
+  [[nodiscard]] std::optional<sim::Setpoint> Step(const sim::Observation& obs, int goal, double speed_mps);
+  void Aim(const sim::Observation& obs, sim::PlannerOutput& out) const;
+  [[nodiscard]] sim::PlannerOutput Hold(const sim::Observation& obs);
+
+  CyclopsConfig config_;
+  std::string name_;
+  sim::NodeRole role_;
+  Phase phase_ = Phase::kWaitLattice;
+  std::optional<LatticeDef> lattice_;
+  std::vector<std::uint8_t> blocked_;
+  std::vector<std::uint32_t> blocked_cells_;  // the same, as a list (what is sent)
+  std::vector<std::pair<LatticeDef, std::vector<std::uint32_t>>> early_lists_;  // heard before the lattice
+  std::unordered_set<std::int64_t> occupied_;  // coarse occupancy voxels (explorers)
+  int changes_since_sent_ = 0;
+  std::map<std::string, Peer> peers_;
+  std::optional<Vec3> gcs_m_;
+  std::optional<Vec3> start_m_;
+  int vehicle_index_ = 0;  // among the roster's vehicles
+  std::optional<double> takeoff_since_s_;
+  std::vector<Vec3> route_;
+  std::size_t route_index_ = 0;
+  std::vector<Viewpoint> viewpoints_;  // this tour's, all drones'
+  std::vector<std::size_t> tour_;      // this drone's share, in flying order
+  std::size_t tour_index_ = 0;
+  int tours_done_ = 0;
+  double next_position_s_ = 0.0;
+  double next_broadcast_s_ = 0.0;
+  double next_retry_s_ = 0.0;
+  std::optional<Vec3> hold_m_;
+  std::string status_;
+};
+
+}  // namespace si::cyclops
