@@ -195,10 +195,6 @@ void CyclopsVehiclePlanner::StartTour(const sim::Observation& obs) {
 }
 
 std::optional<sim::Setpoint> CyclopsVehiclePlanner::Step(const sim::Observation& obs, int goal, double speed_mps) {
-  std::vector<Vec3> others;
-  for (const auto& [name, p] : InSight(obs)) {
-    if (p.z() > config_.overlay_min_z_m) others.push_back(p);
-  }
   sim::Setpoint sp;
   sp.yaw_rad = obs.state.yaw_rad;
   // Take-off (our addition, see the README): straight up to the lowest layer of cells first, so that a
@@ -209,7 +205,7 @@ std::optional<sim::Setpoint> CyclopsVehiclePlanner::Step(const sim::Observation&
     // once it wants to go, and nobody climbs while a drone within takeoff_clearance_m is climbing.
     if (!takeoff_since_s_) takeoff_since_s_ = obs.time_s;
     bool wait = obs.time_s < *takeoff_since_s_ + config_.takeoff_stagger_s * vehicle_index_;
-    for (const auto& [name, p] : InSight(obs)) {
+    for (const auto& [name, p] : in_sight_) {
       const bool climbing = p.z() > 0.2 && p.z() < first_layer_z_m + config_.arrival_radius_m;
       wait = wait || (climbing && (p - obs.state.position_m).head<2>().norm() < config_.takeoff_clearance_m);
     }
@@ -220,9 +216,8 @@ std::optional<sim::Setpoint> CyclopsVehiclePlanner::Step(const sim::Observation&
     sp.velocity_mps = Vec3(0, 0, std::min(speed_mps, config_.velocity_gain * (first_layer_z_m - obs.state.position_m.z())));
     return sp;
   }
-  const std::vector<std::uint8_t> overlay = Overlay(*lattice_, blocked_, others);
   const int start = lattice_->NearestCell(obs.state.position_m);
-  const std::optional<int> next = NextCell(*lattice_, overlay, start, goal);
+  const std::optional<int> next = NextCell(*lattice_, overlay_, start, goal);
   if (!next) return std::nullopt;
   Vec3 v = config_.velocity_gain * (lattice_->Centre(*next) - obs.state.position_m);
   for (int a = 0; a < 3; ++a) v[a] = std::clamp(v[a], -speed_mps, speed_mps);
@@ -296,6 +291,16 @@ sim::PlannerOutput CyclopsVehiclePlanner::Tick(const sim::Observation& obs) {
   if (obs.time_limit_s > 0.0 && obs.mission_time_s > 0.0 &&
       obs.time_limit_s - obs.mission_time_s < config_.home_before_end_s && lattice_) {
     phase_ = Phase::kHome;
+  }
+
+  // Who is in sight and the overlay they make: the same for every goal tried this tick.
+  in_sight_ = InSight(obs);
+  if (lattice_) {
+    std::vector<Vec3> others;
+    for (const auto& [name, p] : in_sight_) {
+      if (p.z() > config_.overlay_min_z_m) others.push_back(p);
+    }
+    overlay_ = Overlay(*lattice_, blocked_, others);
   }
 
   sim::PlannerOutput out;

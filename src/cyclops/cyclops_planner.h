@@ -55,7 +55,8 @@ class CyclopsVehiclePlanner final : public sim::Planner {
   // Other drones heard within in_sight_timeout_s, in roster order (GCS excluded).
   [[nodiscard]] std::vector<std::pair<std::string, Vec3>> InSight(const sim::Observation& obs) const;
   // The velocity toward the next lattice cell on the way to `goal`; none when the goal cannot be reached.
-  // Below the lowest layer: the take-off, straight up (our addition to cyclops.md, see the README).
+  // On overlay_ (this tick's). Below the lowest layer: the take-off, straight up (our addition to
+  // cyclops.md, see the README).
   [[nodiscard]] std::optional<sim::Setpoint> Step(const sim::Observation& obs, int goal, double speed_mps);
   void Aim(const sim::Observation& obs, sim::PlannerOutput& out) const;
   [[nodiscard]] sim::PlannerOutput Hold(const sim::Observation& obs);
@@ -86,6 +87,8 @@ class CyclopsVehiclePlanner final : public sim::Planner {
   double next_retry_s_ = 0.0;
   std::optional<Vec3> hold_m_;
   std::string status_;
+  std::vector<std::pair<std::string, Vec3>> in_sight_;  // this tick's InSight()
+  std::vector<std::uint8_t> overlay_;                   // this tick's Overlay() of blocked_ and in_sight_
 };
 
 }  // namespace si::cyclops
