@@ -90,6 +90,7 @@ target_link_libraries(si_map PUBLIC si::world PRIVATE si_options)
 add_library(si_search
   search/astar.cpp
   search/layer_search.cpp
+  search/separation.cpp
   search/spiral.cpp)
 add_library(si::search ALIAS si_search)
 target_link_libraries(si_search PUBLIC si::map PRIVATE si_options)
@@ -136,13 +137,15 @@ add_library(si_cyclops
   cyclops/cyclops_planner.cpp
   cyclops/cyclops_strategy.cpp)
 add_library(si::cyclops ALIAS si_cyclops)
-target_link_libraries(si_cyclops PUBLIC si::sim PRIVATE yaml-cpp fmt::fmt si_options)
+target_link_libraries(si_cyclops PUBLIC si::sim si::search PRIVATE yaml-cpp fmt::fmt si_options)
 
 add_library(si_bench
   bench/suite.cpp
   bench/trial_result.cpp
   bench/svg_plot.cpp
   bench/report.cpp
+  bench/safety.cpp
+  bench/structures.cpp
   bench/emit.cpp)
 add_library(si::bench ALIAS si_bench)
 target_link_libraries(si_bench PUBLIC si::planners PRIVATE yaml-cpp nlohmann_json::nlohmann_json fmt::fmt si_options)

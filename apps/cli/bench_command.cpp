@@ -12,6 +12,7 @@
 
 #include "bench/emit.h"
 #include "bench/report.h"
+#include "bench/safety.h"
 #include "bench/suite.h"
 #include "bench/trial_result.h"
 #include "core/file.h"
@@ -53,10 +54,15 @@ int Report(const std::vector<bench::Trial>& trials, const std::filesystem::path&
     ok += o.status == bench::TrialStatus::kOk;
     failed += o.status == bench::TrialStatus::kFailed;
   }
-  std::cout << bench::ComparisonMarkdown(bench::Curves(outcomes));
+  std::cout << bench::ComparisonMarkdown(bench::Curves(outcomes)) << "\n";
+  const auto safety = bench::SafetyRows(outcomes);
+  std::cout << bench::SafetyMarkdown(safety) << "\n";
+  std::cout << fmt::format("safety: {}\n", bench::SafetyBarMet(safety)
+                                                 ? "no collision, every survivor home or holding still"
+                                                 : "NOT MET (collisions, moving survivors or failed trials above)");
   std::cout << fmt::format(
       "{} trials: {} ok, {} failed, {} missing; wrote {}/trials.jsonl, summary.csv, "
-      "comparison.md and the SVG plots\n",
+      "comparison.md, safety.md, structures.md and the SVG plots\n",
       outcomes.size(), ok, failed, outcomes.size() - ok - failed, out.string());
   for (const auto& o : outcomes) {
     if (o.status == bench::TrialStatus::kFailed) std::cout << "  failed: " << o.trial.id << ": " << o.error << "\n";
@@ -126,7 +132,7 @@ void AddBenchCommand(CLI::App& app, std::function<int()>& action) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* bench = app.add_subcommand("bench", "run a matrix of trials (scenario x fleet x strategy x seed)");
   bench->require_subcommand(0, 1);
-  bench->add_option("--suite", args->suite, "built-in suite (paper, quick) or a suite YAML file");
+  bench->add_option("--suite", args->suite, "built-in suite (paper, quick, safety, structures) or a suite YAML file");
   bench->add_option("--jobs", args->jobs, "trials at a time (default: the number of cores)")->check(CLI::Range(1, 256));
   bench->add_option("--out", args->out_dir, "output folder (default out/bench-SUITE)");
   bench->add_option("--seeds", args->seeds, "seeds per configuration (default: the suite's)")

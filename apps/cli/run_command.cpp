@@ -104,7 +104,8 @@ std::string ConfigJson(const RunArgs& args, const Scenario& scenario, const sim:
   return j.dump();
 }
 
-// One verdict line per vehicle: alive and home or not, the boxes it flew in, its distance and score.
+// One verdict line per vehicle: alive, where it ended (home, holding still or moving), the boxes it flew
+// in, its distance and score, the closest it came to the structure.
 void PrintSummary(const sim::MissionResult& r, std::size_t box_count) {
   std::cout << fmt::format("mission  {} / {} / {}  ({:g} s, comm {})\n", r.scenario, r.fleet, r.strategy,
                            r.time_limit_s, r.comm_mode);
@@ -113,13 +114,20 @@ void PrintSummary(const sim::MissionResult& r, std::size_t box_count) {
   std::cout << fmt::format("time     {:.1f} s wall, {:.0f}x real time; planner tick median {:.3f} ms, p99 {:.2f} ms\n",
                            r.wall_time_s, r.real_time_factor, r.profile.planner_tick_median_ms,
                            r.profile.planner_tick_p99_ms);
-  std::cout << fmt::format("  {:<14} {:<12} {:>7} {:>6} {:>9} {:>9} {:>10} {:>9}\n", "vehicle", "role", "alive", "home",
-                           "boxes in", "flown m", "own score", "sent kB");
+  std::cout << fmt::format("  {:<14} {:<12} {:>7} {:>6} {:>9} {:>9} {:>10} {:>9} {:>11}\n", "vehicle", "role", "alive",
+                           "end", "boxes in", "flown m", "own score", "sent kB", "closest m");
   for (const auto& v : r.vehicles) {
-    std::cout << fmt::format("  {:<14} {:<12} {:>7} {:>6} {:>9} {:>9.0f} {:>10.1f} {:>9.1f}\n", v.name, v.role,
-                             v.alive ? "yes" : (v.killed_by_fault ? "killed" : "NO"), v.ended_home ? "yes" : "no",
+    const char* end = !v.alive ? "-" : v.ended_home ? "home" : v.ended_still ? "still" : "moving";
+    const std::string closest = v.min_structure_distance_m < sim::kNearMissRange_m
+                                    ? fmt::format("{:.2f}", v.min_structure_distance_m)
+                                    : fmt::format(">= {:g}", sim::kNearMissRange_m);
+    std::cout << fmt::format("  {:<14} {:<12} {:>7} {:>6} {:>9} {:>9.0f} {:>10.1f} {:>9.1f} {:>11}\n", v.name, v.role,
+                             v.alive ? "yes" : (v.killed_by_fault ? "killed" : "NO"), end,
                              fmt::format("{}/{}", v.boxes_entered.size(), box_count), v.distance_m, v.best_record_sum,
-                             static_cast<double>(v.comm_bytes_sent) / 1000.0);
+                             static_cast<double>(v.comm_bytes_sent) / 1000.0, closest);
+  }
+  if (r.min_separation_m < sim::kNearMissRange_m) {
+    std::cout << fmt::format("  closest two vehicles came: {:.2f} m (centre to centre)\n", r.min_separation_m);
   }
   for (const auto& c : r.collisions) {
     std::cout << fmt::format("  collision at {:.1f} s: {} hit {} at ({:.1f}, {:.1f}, {:.1f})\n", c.time_s, c.vehicle,

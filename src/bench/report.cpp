@@ -6,6 +6,8 @@
 #include <map>
 #include <set>
 
+#include "bench/safety.h"
+#include "bench/structures.h"
 #include "bench/svg_plot.h"
 #include "core/file.h"
 
@@ -96,7 +98,8 @@ std::string SummaryCsv(const std::vector<TrialOutcome>& outcomes) {
   for (const auto& c : curves) best[c.experiment] = std::max(best[c.experiment], c.final_score);
   std::string out =
       "trial,experiment,scenario,single_box,fleet,strategy,seed,time_limit_s,status,score,max_score,score_pct,"
-      "t50_s,t80_s,collisions,vehicles_alive,vehicles,comm_bytes,wall_time_s,error\n";
+      "t50_s,t80_s,collisions,structure_collisions,min_structure_distance_m,min_separation_m,survivors_moving,"
+      "vehicles_alive,vehicles,comm_bytes,wall_time_s,error\n";
   for (const auto& o : outcomes) {
     const Trial& t = o.trial;
     const bool ok = o.status == TrialStatus::kOk;
@@ -105,13 +108,14 @@ std::string SummaryCsv(const std::vector<TrialOutcome>& outcomes) {
                        t.single_box ? 1 : 0, CsvField(t.fleet), CsvField(t.strategy), t.seed, t.time_limit_s,
                        TrialStatusName(o.status));
     if (ok) {
-      out += fmt::format("{:.3f},{:.0f},{:.2f},{},{},{},{},{},{},{:.2f},\n", o.score, o.max_score,
+      out += fmt::format("{:.3f},{:.0f},{:.2f},{},{},{},{},{:.3f},{:.3f},{},{},{},{},{:.2f},\n", o.score, o.max_score,
                          o.max_score > 0 ? 100.0 * o.score / o.max_score : 0.0,
                          Seconds(b > 0 ? TimeToReach(o.timeline, 0.5 * b) : std::nullopt),
                          Seconds(b > 0 ? TimeToReach(o.timeline, 0.8 * b) : std::nullopt), o.collisions,
+                         o.structure_collisions, o.min_structure_distance_m, o.min_separation_m, o.survivors_moving,
                          o.vehicles_alive, o.vehicles, o.comm_bytes, o.wall_time_s);
     } else {
-      out += fmt::format(",,,,,,,,,,{}\n", CsvField(o.error));
+      out += fmt::format(",,,,,,,,,,,,,,{}\n", CsvField(o.error));
     }
   }
   return out;
@@ -137,6 +141,9 @@ Status WriteReport(const std::vector<TrialOutcome>& outcomes, const std::filesys
   if (auto s = WriteFileAtomic(out_dir / "summary.csv", SummaryCsv(outcomes)); !s) return s;
   const std::vector<Curve> curves = Curves(outcomes);
   if (auto s = WriteFileAtomic(out_dir / "comparison.md", ComparisonMarkdown(curves)); !s) return s;
+  if (auto s = WriteFileAtomic(out_dir / "safety.md", SafetyMarkdown(SafetyRows(outcomes))); !s) return s;
+  if (auto s = WriteFileAtomic(out_dir / "structures.md", StructuresMarkdown(Spreads(outcomes), Claims(outcomes))); !s)
+    return s;
   std::vector<std::string> experiments;
   for (const auto& o : outcomes) {
     if (std::find(experiments.begin(), experiments.end(), o.trial.experiment) == experiments.end()) {

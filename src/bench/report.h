@@ -3,7 +3,8 @@
 // per trial), summary.csv (one row per trial), per experiment score_vs_time_<experiment>.svg (one curve
 // per strategy, or per fleet when the experiment varies only the fleet; mean over seeds) and, when it
 // has several fleets, final_score_by_fleet_<experiment>.svg; comparison.md (per curve: final score,
-// time to 50% and 80% of the experiment's best final score).
+// time to 50% and 80% of the experiment's best final score); safety.md (bench/safety.h) and
+// structures.md (bench/structures.h).
 
 #include <filesystem>
 #include <optional>

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <optional>
 #include <set>
 
 #include "planners/registry.h"
@@ -18,12 +19,50 @@ Suite PaperSuite() {
   // The paper's figures: 900 s missions on mbs (here `towers`), with the peers, `coverage` and the CDC
   // 2023 winner `cyclops` beside `caric` (cyclops needs explorers and photographers: not in single-uav).
   s.experiments = {
-      {"single-uav", "towers", true, 900.0, {"1E0P"}, {"caric", "frontier", "frontier-plus", "coverage"}},
-      {"multi-uav", "towers", false, 900.0, {"2E3P"}, {"caric", "racer-plus", "frontier-plus", "coverage", "cyclops"}},
-      {"ablation", "towers", false, 900.0, {"1E0P", "1E1P", "1E2P", "2E1P", "2E2P", "2E3P"},
+      {"single-uav", {"towers"}, true, 900.0, {"1E0P"}, {"caric", "frontier", "frontier-plus", "coverage"}},
+      {"multi-uav", {"towers"}, false, 900.0, {"2E3P"}, {"caric", "racer-plus", "frontier-plus", "coverage", "cyclops"}},
+      {"ablation", {"towers"}, false, 900.0, {"1E0P", "1E1P", "1E2P", "2E1P", "2E2P", "2E3P"},
        {"caric", "coverage", "cyclops"}},
-      {"cranes", "cranes", false, 0.0, {""}, {"caric", "racer-plus", "coverage", "cyclops"}},
-      {"hangar", "hangar", false, 0.0, {""}, {"caric", "racer-plus", "coverage", "cyclops"}},
+      {"cranes", {"cranes"}, false, 0.0, {""}, {"caric", "racer-plus", "coverage", "cyclops"}},
+      {"hangar", {"hangar"}, false, 0.0, {""}, {"caric", "racer-plus", "coverage", "cyclops"}},
+  };
+  return s;
+}
+
+std::vector<std::string> RandomScenarios(int first, int last) {
+  std::vector<std::string> out;
+  for (int seed = first; seed <= last; ++seed) out.push_back("random:" + std::to_string(seed));
+  return out;
+}
+
+constexpr int kRandomStructures = 30;
+constexpr double kRandomLimit_s = 300.0;
+
+// Issue 14: every inspection strategy on structures nobody tuned for (2E3P, 300 s) and on the built-ins at
+// their own limits and fleets; the bar is no collision and every survivor home or holding still.
+Suite SafetySuite() {
+  Suite s;
+  s.name = "safety";
+  const std::vector<std::string> all = InspectionStrategies();
+  s.experiments = {
+      {"random", RandomScenarios(1, kRandomStructures), false, kRandomLimit_s, {"2E3P"}, all},
+      {"towers", {"towers"}, false, 0.0, {""}, all},
+      {"cranes", {"cranes"}, false, 0.0, {""}, all},
+      {"hangar", {"hangar"}, false, 0.0, {""}, all},
+  };
+  return s;
+}
+
+// The paper's ablation fleets and its peer comparison over random structures, so that a claim ("each
+// vehicle adds score", "A beats B") is reported with the share of structures where it holds.
+Suite StructuresSuite() {
+  Suite s;
+  s.name = "structures";
+  s.experiments = {
+      {"peers", RandomScenarios(1, kRandomStructures), false, kRandomLimit_s, {"2E3P"},
+       {"caric", "racer-plus", "frontier-plus", "coverage", "cyclops"}},
+      {"ablation", RandomScenarios(1, kRandomStructures), false, kRandomLimit_s,
+       {"1E0P", "1E1P", "1E2P", "2E1P", "2E2P", "2E3P"}, {"caric", "coverage", "cyclops"}},
   };
   return s;
 }
@@ -32,9 +71,9 @@ Suite QuickSuite() {
   Suite s;
   s.name = "quick";
   s.experiments = {
-      {"single-uav", "towers", true, 40.0, {"1E0P"}, {"caric", "frontier", "frontier-plus"}},
-      {"multi-uav", "towers", false, 40.0, {"2E3P"}, {"caric", "racer-plus"}},
-      {"ablation", "towers", false, 40.0, {"1E0P", "1E1P"}, {"caric"}},
+      {"single-uav", {"towers"}, true, 40.0, {"1E0P"}, {"caric", "frontier", "frontier-plus"}},
+      {"multi-uav", {"towers"}, false, 40.0, {"2E3P"}, {"caric", "racer-plus"}},
+      {"ablation", {"towers"}, false, 40.0, {"1E0P", "1E1P"}, {"caric"}},
   };
   return s;
 }
@@ -69,8 +108,33 @@ std::vector<std::string> StringList(StrictYamlMap& map, const std::string& key, 
 }  // namespace
 
 const std::vector<std::string>& BuiltinSuiteNames() {
-  static const std::vector<std::string> names = {"paper", "quick"};
+  static const std::vector<std::string> names = {"paper", "quick", "safety", "structures"};
   return names;
+}
+
+std::vector<std::string> InspectionStrategies() {
+  std::vector<std::string> out;
+  for (const auto& name : planners::StrategyNames()) {
+    if (name != "waypoints" && name != "hover") out.push_back(name);
+  }
+  return out;
+}
+
+Expected<std::vector<std::string>> ExpandScenarioRange(const std::string& name) {
+  const std::string prefix = "random:";
+  const auto dots = name.find("..");
+  if (name.rfind(prefix, 0) != 0 || dots == std::string::npos) return std::vector<std::string>{name};
+  const auto whole = [](const std::string& text) -> std::optional<int> {
+    if (text.empty() || text.size() > 9 || !std::all_of(text.begin(), text.end(), [](char c) { return c >= '0' && c <= '9'; }))
+      return std::nullopt;
+    return std::stoi(text);
+  };
+  const auto first = whole(name.substr(prefix.size(), dots - prefix.size()));
+  const auto last = whole(name.substr(dots + 2));
+  if (!first || !last || *last < *first || *last - *first >= 1000) {
+    return Error{"scenario range '" + name + "': expected random:A..B with whole numbers A <= B, at most 1000 seeds"};
+  }
+  return RandomScenarios(*first, *last);
 }
 
 Status ValidateSuite(const Suite& suite, const std::string& source) {
@@ -82,7 +146,10 @@ Status ValidateSuite(const Suite& suite, const std::string& source) {
     const std::string where = source + ": experiment '" + e.name + "'";
     if (!SafeName(e.name)) return Error{where + ": the name must be letters, digits, - or _"};
     if (!names.insert(e.name).second) return Error{where + ": the name is used twice"};
-    if (e.scenario.empty()) return Error{where + ": empty scenario"};
+    if (e.scenarios.empty()) return Error{where + ": no scenario"};
+    for (const auto& scenario : e.scenarios) {
+      if (scenario.empty()) return Error{where + ": empty scenario"};
+    }
     if (!(e.time_limit_s >= 0.0 && e.time_limit_s <= 1e6)) return Error{where + ": time_limit_s must be in [0, 1e6]"};
     if (e.fleets.empty() || e.strategies.empty()) return Error{where + ": needs fleets and strategies"};
     for (const auto& f : e.fleets) {
@@ -115,7 +182,19 @@ Expected<Suite> LoadSuiteFile(const std::filesystem::path& file) {
     ForEachYamlItem(top, list, "experiments", [&](StrictYamlMap& item, std::size_t) {
       Experiment e;
       e.name = item.String("name", true, "");
-      e.scenario = item.String("scenario", true, "");
+      const bool one = static_cast<bool>(item.Optional("scenario"));
+      const bool many = static_cast<bool>(item.Optional("scenarios"));
+      if (one == many) {
+        throw item.Fail(item.node(), "experiment '" + e.name + "': give either 'scenario' or 'scenarios'");
+      }
+      e.scenarios.clear();
+      const std::vector<std::string> names =
+          one ? std::vector<std::string>{item.String("scenario", true, "")} : StringList(item, "scenarios", true);
+      for (const auto& name : names) {
+        auto expanded = ExpandScenarioRange(name);
+        if (!expanded) throw item.Fail(one ? item.Required("scenario") : item.Required("scenarios"), expanded.error().message);
+        e.scenarios.insert(e.scenarios.end(), expanded->begin(), expanded->end());
+      }
       e.single_box = item.Bool("single_box", false);
       e.time_limit_s = item.Number("time_limit_s", false, 0.0);
       e.fleets = StringList(item, "fleets", false);
@@ -137,17 +216,21 @@ Expected<Suite> LoadSuiteFile(const std::filesystem::path& file) {
 Expected<Suite> LoadSuite(const std::string& name_or_file) {
   if (name_or_file == "paper") return PaperSuite();
   if (name_or_file == "quick") return QuickSuite();
+  if (name_or_file == "safety") return SafetySuite();
+  if (name_or_file == "structures") return StructuresSuite();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(name_or_file, ec)) {
-    return Error{"suite '" + name_or_file + "' is neither a built-in suite (paper, quick) nor a file"};
+    return Error{"suite '" + name_or_file + "' is neither a built-in suite (paper, quick, safety, structures) nor a file"};
   }
   return LoadSuiteFile(name_or_file);
 }
 
 Suite WithCaricScenarios(Suite suite) {
   for (auto& e : suite.experiments) {
-    if (e.scenario == "towers") e.scenario = "mbs";
-    if (e.scenario == "cranes") e.scenario = "crane";
+    for (auto& scenario : e.scenarios) {
+      if (scenario == "towers") scenario = "mbs";
+      if (scenario == "cranes") scenario = "crane";
+    }
   }
   return suite;
 }
@@ -156,22 +239,24 @@ std::vector<Trial> ExpandTrials(const Suite& suite, int seeds) {
   const int n_seeds = seeds > 0 ? seeds : suite.seeds;
   std::vector<Trial> trials;
   for (const auto& e : suite.experiments) {
-    for (const auto& fleet : e.fleets) {
-      for (const auto& strategy : e.strategies) {
-        for (int seed = 0; seed < n_seeds; ++seed) {
-          Trial t;
-          t.index = trials.size();
-          t.experiment = e.name;
-          t.scenario = e.scenario;
-          t.single_box = e.single_box;
-          t.fleet = fleet;
-          t.strategy = strategy;
-          t.seed = static_cast<std::uint64_t>(seed);
-          t.time_limit_s = e.time_limit_s;
-          const std::string scenario_tag = FileSafe(std::filesystem::path(e.scenario).stem().string());
-          t.id = fmt::format("{:03d}-{}-{}-{}-{}-s{}", t.index, e.name, scenario_tag, fleet.empty() ? "default" : fleet,
-                             strategy, seed);
-          trials.push_back(std::move(t));
+    for (const auto& scenario : e.scenarios) {
+      for (const auto& fleet : e.fleets) {
+        for (const auto& strategy : e.strategies) {
+          for (int seed = 0; seed < n_seeds; ++seed) {
+            Trial t;
+            t.index = trials.size();
+            t.experiment = e.name;
+            t.scenario = scenario;
+            t.single_box = e.single_box;
+            t.fleet = fleet;
+            t.strategy = strategy;
+            t.seed = static_cast<std::uint64_t>(seed);
+            t.time_limit_s = e.time_limit_s;
+            const std::string scenario_tag = FileSafe(std::filesystem::path(scenario).stem().string());
+            t.id = fmt::format("{:03d}-{}-{}-{}-{}-s{}", t.index, e.name, scenario_tag,
+                               fleet.empty() ? "default" : fleet, strategy, seed);
+            trials.push_back(std::move(t));
+          }
         }
       }
     }

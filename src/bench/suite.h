@@ -1,13 +1,16 @@
 #pragma once
 // A benchmark suite: experiments, each a scenario with fleets x strategies, expanded with seeds into the
-// trial matrix (scenario x fleet x strategy x seed) in a fixed order. Built-in suites `paper` and
-// `quick`, or a strict YAML file:
+// trial matrix (scenario x fleet x strategy x seed) in a fixed order. Built-in suites `paper`, `quick`,
+// `safety` (every inspection strategy on 30 random structures and the built-ins: collisions, near misses,
+// where the survivors end) and `structures` (the ablation fleets and the peers on 30 random structures),
+// or a strict YAML file:
 //
 //   name: my-suite
 //   seeds: 1                      # optional; --seeds overrides
 //   experiments:
 //     - name: single-uav          # letters, digits, '-' and '_'
 //       scenario: towers          # a built-in name, a CARIC name (with --caric) or a scenario file
+//       # or scenarios: [towers, random:1..30]  (random:A..B: the seeds A to B, at most 1000)
 //       single_box: true          # optional (run --single-box)
 //       time_limit_s: 900         # optional; 0 or absent: the scenario's own limit
 //       fleets: [1E0P]            # optional; absent: the scenario's own vehicles
@@ -24,7 +27,7 @@ namespace si::bench {
 
 struct Experiment {
   std::string name;
-  std::string scenario = "towers";
+  std::vector<std::string> scenarios = {"towers"};  // trials of an experiment are pooled over them
   bool single_box = false;
   double time_limit_s = 0.0;
   std::vector<std::string> fleets;  // "" = the scenario's vehicles
@@ -60,7 +63,13 @@ Status ValidateSuite(const Suite& suite, const std::string& source);
 // cranes -> crane, hangar -> hangar); other names (files, CARIC names) are kept.
 Suite WithCaricScenarios(Suite suite);
 
-// Matrix order: experiments, then fleets, then strategies, then seeds. seeds <= 0: the suite's.
+// The strategies a whole-mission suite runs: the strategy table without the demos (waypoints, hover).
+std::vector<std::string> InspectionStrategies();
+// random:A..B as the list random:A, ..., random:B; any other name as itself. Errors: a malformed range.
+Expected<std::vector<std::string>> ExpandScenarioRange(const std::string& name);
+
+// Matrix order: experiments, then scenarios, then fleets, then strategies, then seeds. seeds <= 0: the
+// suite's.
 std::vector<Trial> ExpandTrials(const Suite& suite, int seeds);
 
 // The per-trial command after the program: `run --json --quiet ... --result-file FILE`. The local

@@ -1,8 +1,10 @@
 #include "bench/trial_result.h"
 
+#include <algorithm>
 #include <nlohmann/json.hpp>
 
 #include "core/file.h"
+#include "sim/result.h"
 
 namespace si::bench {
 
@@ -45,9 +47,28 @@ bool ParseResult(const std::string& text, TrialOutcome& o) {
     o.score = j.at("score").get<double>();
     o.max_score = j.value("max_score", 0.0);
     o.time_limit_s = j.value("time_limit_s", 0.0);
-    o.collisions = j.contains("collisions") ? j.at("collisions").size() : 0;
+    o.collisions = 0;
+    if (j.contains("collisions")) {
+      for (const auto& c : j.at("collisions")) {
+        ++o.collisions;
+        const std::string other = c.value("other", "");
+        o.structure_collisions += other == "structure" ? 1 : 0;
+        o.gcs_collisions += other == "gcs" ? 1 : 0;
+      }
+    }
+    o.min_separation_m = j.value("min_separation_m", sim::kNearMissRange_m);
+    o.min_structure_distance_m = sim::kNearMissRange_m;
+    o.survivors_moving = 0;
     o.vehicles_alive = j.value("vehicles_alive", std::size_t{0});
     o.vehicles = j.contains("vehicles") ? j.at("vehicles").size() : 0;
+    if (j.contains("vehicles")) {
+      for (const auto& v : j.at("vehicles")) {
+        o.min_structure_distance_m =
+            std::min(o.min_structure_distance_m, v.value("min_structure_distance_m", sim::kNearMissRange_m));
+        const bool settled = v.value("ended_home", false) || v.value("ended_still", false);
+        o.survivors_moving += v.value("alive", false) && !settled ? 1 : 0;
+      }
+    }
     o.comm_bytes = j.value("comm_bytes", std::size_t{0});
     o.wall_time_s = j.value("wall_time_s", 0.0);
     for (const auto& p : j.at("timeline")) o.timeline.emplace_back(p.at(0).get<double>(), p.at(1).get<double>());

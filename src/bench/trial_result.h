@@ -23,7 +23,12 @@ struct TrialOutcome {
   double score = 0.0;
   double max_score = 0.0;
   double time_limit_s = 0.0;
-  std::size_t collisions = 0;
+  std::size_t collisions = 0;            // collision events (two for two vehicles that touched)
+  std::size_t structure_collisions = 0;  // of them: with the structure
+  std::size_t gcs_collisions = 0;        // with the ground station
+  double min_structure_distance_m = 0.0;  // the closest any vehicle came to the structure (sim/result.h)
+  double min_separation_m = 0.0;          // the closest two vehicles came
+  std::size_t survivors_moving = 0;       // alive at the end, neither home nor holding still
   std::size_t vehicles_alive = 0;
   std::size_t vehicles = 0;
   std::size_t comm_bytes = 0;

@@ -17,7 +17,7 @@ constexpr double kBeaconPeriod_s = 0.2;
 constexpr double kHeardRecently_s = 1.5;
 constexpr double kGimbalPitchLimit_rad = 80.0 * kPi / 180.0;
 constexpr double kCameraBelowBody_m = 0.3;
-constexpr std::uint16_t kWorthSharing = 6;
+constexpr std::uint16_t kWorthSharing = 6;  // an explorer with this many views left has some to share
 constexpr double kBlurFreeSpeedPerDepth = 0.272;  // 1/s: coverage-strategy.md, "Blur"
 constexpr double kHeardPointSpacing_m = 3.0;  // places the GCS was heard from, kept this far apart
 constexpr double kDefaultViewTime_s = 4.0;  // a view's share of a tour, until one's own pace is known
@@ -25,7 +25,6 @@ constexpr double kHomeAllowance_s = 60.0;   // ... and the way home, when planni
 constexpr double kAdoptedMappingShare = 0.7;  // of the time limit: the deadline for adopted boxes
 constexpr std::uint8_t kNoLeader = msg::Beacon::kNone;
 constexpr int kPocketExpansions = 1500;  // the search back from a goal, before the one from the start
-constexpr double kGiveWayPatience_s = 4.0;  // held for a vehicle that should give way, before backing off too  // an explorer with this many views left has some to share
 
 double Wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
@@ -44,7 +43,12 @@ sim::PlannerOutput CoverageGcsPlanner::Tick(const sim::Observation& obs) {
 }
 
 CoveragePlanner::CoveragePlanner(const CoverageConfig& config, std::string name, sim::NodeRole role)
-    : config_(config), name_(std::move(name)), role_(role) {}
+    : config_(config), name_(std::move(name)), role_(role) {
+  search::SeparationConfig separation;
+  separation.separation_m = config.separation_m;
+  separation.heard_within_s = kHeardRecently_s;
+  separation_ = search::SeparationKeeper(separation);
+}
 
 void CoveragePlanner::Init(const sim::Observation& obs) {
   boxes_ = obs.boxes != nullptr ? *obs.boxes : std::vector<OrientedBox>{};
@@ -946,62 +950,32 @@ void CoveragePlanner::Follow(double speed_mps, sim::PlannerOutput& out) {
   out.setpoint = s;
 }
 
-bool CoveragePlanner::BackAway(const Vec3& away, double yaw_rad, sim::PlannerOutput& out) const {
-  // Straight away from it, else turned 45 and 90 degrees either way, else up or down: the first step of
-  // 1.5 m that stays in flyable space.
-  const Vec3 flat = Vec3(away.x(), away.y(), 0.0).norm() > 1e-6 ? Vec3(away.x(), away.y(), 0.0).normalized() : Vec3::UnitX();
-  const auto turned = [&](double deg) {
-    const double a = DegToRad(deg);
-    return Vec3(flat.x() * std::cos(a) - flat.y() * std::sin(a), flat.x() * std::sin(a) + flat.y() * std::cos(a), 0.0);
-  };
-  const Vec3 candidates[] = {away, turned(45), turned(-45), turned(90), turned(-90), Vec3::UnitZ(), -Vec3::UnitZ()};
-  for (const Vec3& c : candidates) {
-    const Vec3 d = c.normalized();
-    if (!map_->SegmentFlyable(position_m_ + d * 0.5, position_m_ + d * 1.5)) continue;
-    sim::Setpoint s;
-    s.position_m = Vec3::Zero();
-    s.velocity_mps = d * 1.5;
-    s.yaw_rad = yaw_rad;
-    out.setpoint = s;
-    return true;
-  }
-  return false;
-}
-
 void CoveragePlanner::KeepSeparation(sim::PlannerOutput& out) {
   if (!out.setpoint || phase_ == Phase::kWait || phase_ == Phase::kTakeoff) {
-    gave_way_since_s_.reset();
+    separation_.Reset();
     return;
   }
   const bool velocity_mode = out.setpoint->position_m.norm() < 0.01;
   const Vec3 heading = velocity_mode ? out.setpoint->velocity_mps : Vec3(out.setpoint->position_m - position_m_);
   const double yaw = out.setpoint->yaw_rad;
+  std::vector<search::Neighbour> neighbours;
   for (const auto& [name, o] : others_) {
-    const double age_s = now_s_ - o.heard_s;
-    if (age_s > kHeardRecently_s) continue;
     const auto it = roster_index_of_.find(name);
-    if (it == roster_index_of_.end()) continue;
-    const Vec3 to = o.position_m + o.velocity_mps * age_s - position_m_;
-    const double d = to.norm();
-    if (d >= config_.separation_m || d < 1e-6) continue;
-    if (it->second < roster_index_) {
-      // Give way: back off from it if any way back is flyable, else hold.
-      if (!BackAway(-to / d, yaw, out)) {
-        Hold(out);
-        out.setpoint->yaw_rad = yaw;
-      }
-      return;
-    }
-    if (heading.dot(to) > 0.0 && d < 0.6 * config_.separation_m) {
-      // Wait for it to give way; if it has not after a while (it may have no way back), back off too.
-      if (!gave_way_since_s_) gave_way_since_s_ = now_s_;
-      if (now_s_ - *gave_way_since_s_ > kGiveWayPatience_s && BackAway(-to / d, yaw, out)) return;
-      Hold(out);
-      out.setpoint->yaw_rad = yaw;
-      return;
-    }
+    if (it != roster_index_of_.end()) neighbours.push_back({it->second, o.position_m, o.velocity_mps, o.heard_s});
   }
-  gave_way_since_s_.reset();
+  const search::SeparationAction action =
+      separation_.Decide(now_s_, position_m_, heading, roster_index_, neighbours,
+                         [&](const Vec3& a, const Vec3& b) { return map_->SegmentFlyable(a, b); });
+  if (action.kind == search::SeparationAction::Kind::kBackAway) {
+    sim::Setpoint s;
+    s.position_m = Vec3::Zero();
+    s.velocity_mps = action.velocity_mps;
+    s.yaw_rad = yaw;
+    out.setpoint = s;
+  } else if (action.kind == search::SeparationAction::Kind::kHold) {
+    Hold(out);
+    out.setpoint->yaw_rad = yaw;
+  }
 }
 
 void CoveragePlanner::Hold(sim::PlannerOutput& out) {

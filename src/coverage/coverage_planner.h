@@ -26,6 +26,7 @@
 #include "coverage/coverage_map.h"
 #include "coverage/coverage_messages.h"
 #include "coverage/mapping_route.h"
+#include "search/separation.h"
 #include "sim/planner.h"
 
 namespace si::coverage {
@@ -92,12 +93,9 @@ class CoveragePlanner final : public sim::Planner {
   // Holds still: at the point where this run of holding ticks began (a hold at each tick's own position
   // would let the vehicle creep on at its residual speed).
   void Hold(sim::PlannerOutput& out);
-  // Within separation_m of another vehicle (its beacon extrapolated): a vehicle later in the roster
-  // backs away (or holds where no way back is flyable); the earlier one holds when it is heading for
-  // the other and within 60% of the distance, and backs away too after kGiveWayPatience_s of that.
+  // Within separation_m of another vehicle (its beacon extrapolated), search::SeparationKeeper's rules:
+  // the later in the roster backs away (or holds), the earlier holds when heading for it.
   void KeepSeparation(sim::PlannerOutput& out);
-  // A 1.5 m/s step away (or the nearest flyable direction to it); false when none is flyable.
-  bool BackAway(const Vec3& away, double yaw_rad, sim::PlannerOutput& out) const;
   // The camera aimed at a target: the body turned toward it (none when it is straight above or
   // below), the gimbal pitched to it within its limit, the gimbal yaw at 0.
   struct AimAngles {
@@ -158,7 +156,7 @@ class CoveragePlanner final : public sim::Planner {
   Vec3 follow_goal_m_ = Vec3::Constant(1e18);
   std::optional<Vec3> hold_m_;  // where the current run of holding ticks holds
   bool held_ = false;           // this tick held
-  std::optional<double> gave_way_since_s_;  // held for a vehicle that ought to give way, since
+  search::SeparationKeeper separation_;
 
   std::vector<Vec3> path_;  // through flyable space, ending at path_goal_m_
   std::size_t path_i_ = 0;

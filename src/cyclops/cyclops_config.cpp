@@ -15,6 +15,7 @@ CyclopsConfig ParseNode(const YAML::Node& root, const std::string& file) {
   number("world_margin_m", c.world_margin_m);
   number("floor_z_m", c.floor_z_m);
   number("occupancy_voxel_m", c.occupancy_voxel_m);
+  c.block_point_cells = m.Bool("block_point_cells", c.block_point_cells);
   number("min_point_z_m", c.min_point_z_m);
   number("overlay_min_z_m", c.overlay_min_z_m);
   number("gcs_period_s", c.gcs_period_s);
@@ -33,6 +34,7 @@ CyclopsConfig ParseNode(const YAML::Node& root, const std::string& file) {
   number("position_period_s", c.position_period_s);
   number("in_sight_timeout_s", c.in_sight_timeout_s);
   number("home_before_end_s", c.home_before_end_s);
+  number("home_way_factor", c.home_way_factor);
   number("retry_period_s", c.retry_period_s);
   number("takeoff_stagger_s", c.takeoff_stagger_s);
   number("takeoff_clearance_m", c.takeoff_clearance_m);
@@ -54,7 +56,7 @@ Status CyclopsConfig::Validate() const {
   if (!positive(gcs_period_s) || !positive(broadcast_period_s) || !positive(position_period_s) ||
       !positive(in_sight_timeout_s) || !positive(retry_period_s))
     return fail("periods must be > 0");
-  if (!non_negative(lattice_wait_s) || !non_negative(home_before_end_s) || !non_negative(takeoff_stagger_s) ||
+  if (!non_negative(lattice_wait_s) || !non_negative(home_before_end_s) || !non_negative(home_way_factor) || !non_negative(takeoff_stagger_s) ||
       !non_negative(takeoff_clearance_m))
     return fail("waits and the take-off clearance must be >= 0");
   if (merged_change_voxels < 0) return fail("merged_change_voxels must be >= 0");

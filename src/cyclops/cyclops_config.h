@@ -16,6 +16,7 @@ struct CyclopsConfig {
   double world_margin_m = 5.0;          // the world box: boxes' corners and spawns, grown by this
   double floor_z_m = 2.0;               // the lattice's floor
   double occupancy_voxel_m = 4.0;       // the coarse occupancy map whose voxel centres block cells
+  bool block_point_cells = true;        // ours: a lidar point also blocks its own cell (false: cyclops.md)
   double min_point_z_m = 2.0;           // lidar points below are ignored
   double overlay_min_z_m = 1.0;         // drones below this (on the ground) do not block cells
   // Phases (section 2).
@@ -37,6 +38,9 @@ struct CyclopsConfig {
   double in_sight_timeout_s = 1.0;      // a drone not heard for longer is out of sight
   double home_before_end_s = 10.0;      // then: toward the nearer of the start and the GCS
   double retry_period_s = 5.0;          // an empty tour is computed again after this
+  // Ours: the way home (the cells' L1 distance at tour speed, times this for detours) is added to
+  // home_before_end_s, so that every drone is there, holding, at the end. 0: cyclops.md's fixed time.
+  double home_way_factor = 1.5;
   // Take-off (ours; cyclops.md has none): straight up to the lowest layer, one after the other.
   double takeoff_stagger_s = 0.5;       // the i-th vehicle of the roster waits i x this
   double takeoff_clearance_m = 3.0;     // and while a drone this near (horizontally) is climbing

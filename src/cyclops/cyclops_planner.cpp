@@ -97,14 +97,19 @@ void CyclopsVehiclePlanner::Integrate(const sim::Observation& obs) {
   for (const auto& scan : obs.scans) {
     for (const Vec3& p : scan.points_W_m) {
       if (p.z() < config_.min_point_z_m) continue;
+      const auto block = [&](const std::optional<int>& cell) {
+        if (!cell || blocked_[*cell] != 0) return false;
+        blocked_[*cell] = 1;
+        blocked_cells_.push_back(static_cast<std::uint32_t>(*cell));
+        return true;
+      };
+      // Ours: the cell the point itself is in (a thin part whose coarse voxel is centred in the next cell
+      // would leave its own cell open, and the drones fly through cell centres).
+      if (config_.block_point_cells && block(lattice_->CellOf(p))) ++changes_since_sent_;
       const std::int64_t key = VoxelKey(p, config_.occupancy_voxel_m);
       if (!occupied_.insert(key).second) continue;
       ++changes_since_sent_;
-      const std::optional<int> cell = lattice_->CellOf(VoxelCentre(key, config_.occupancy_voxel_m));
-      if (cell && blocked_[*cell] == 0) {
-        blocked_[*cell] = 1;
-        blocked_cells_.push_back(static_cast<std::uint32_t>(*cell));
-      }
+      block(lattice_->CellOf(VoxelCentre(key, config_.occupancy_voxel_m)));
     }
   }
 }
@@ -247,6 +252,20 @@ void CyclopsVehiclePlanner::Aim(const sim::Observation& obs, sim::PlannerOutput&
   out.gimbal = g;
 }
 
+Vec3 CyclopsVehiclePlanner::HomePoint(const sim::Observation& obs) const {
+  Vec3 home = *start_m_;
+  if (gcs_m_ && (*gcs_m_ - obs.state.position_m).norm() < (home - obs.state.position_m).norm()) home = *gcs_m_;
+  return home;
+}
+
+double CyclopsVehiclePlanner::HomeWay_s(const sim::Observation& obs) const {
+  if (phase_ == Phase::kHome || config_.home_way_factor <= 0.0) return 0.0;
+  const Vec3 to = lattice_->Centre(lattice_->NearestCell(HomePoint(obs))) - obs.state.position_m;
+  const double speed = role_ == sim::NodeRole::kExplorer ? config_.explorer_speed_floor_mps
+                                                         : config_.photographer_speed_floor_mps;
+  return config_.home_way_factor * to.lpNorm<1>() / speed;
+}
+
 sim::PlannerOutput CyclopsVehiclePlanner::Hold(const sim::Observation& obs) {
   if (!hold_m_) hold_m_ = obs.state.position_m;
   sim::PlannerOutput out;
@@ -288,8 +307,8 @@ sim::PlannerOutput CyclopsVehiclePlanner::Tick(const sim::Observation& obs) {
     phase_ = Phase::kTouring;
     StartTour(obs);
   }
-  if (obs.time_limit_s > 0.0 && obs.mission_time_s > 0.0 &&
-      obs.time_limit_s - obs.mission_time_s < config_.home_before_end_s && lattice_) {
+  if (obs.time_limit_s > 0.0 && obs.mission_time_s > 0.0 && lattice_ &&
+      obs.time_limit_s - obs.mission_time_s < config_.home_before_end_s + HomeWay_s(obs)) {
     phase_ = Phase::kHome;
   }
 
@@ -365,10 +384,11 @@ sim::PlannerOutput CyclopsVehiclePlanner::Tick(const sim::Observation& obs) {
       break;
     }
     case Phase::kHome: {
-      Vec3 home = *start_m_;
-      if (gcs_m_ && (*gcs_m_ - obs.state.position_m).norm() < (home - obs.state.position_m).norm()) home = *gcs_m_;
-      if (auto sp = Step(obs, lattice_->NearestCell(home), explorer ? config_.explorer_tour_speed_mps
-                                                                     : config_.photographer_tour_speed_mps)) {
+      const int home = lattice_->NearestCell(HomePoint(obs));
+      if ((lattice_->Centre(home) - obs.state.position_m).norm() < config_.arrival_radius_m) {
+        out = Hold(obs);  // there: hold still to the end
+      } else if (auto sp = Step(obs, home, explorer ? config_.explorer_tour_speed_mps
+                                                    : config_.photographer_tour_speed_mps)) {
         out.setpoint = sp;
         hold_m_.reset();
       } else {

@@ -60,6 +60,10 @@ class CyclopsVehiclePlanner final : public sim::Planner {
   [[nodiscard]] std::optional<sim::Setpoint> Step(const sim::Observation& obs, int goal, double speed_mps);
   void Aim(const sim::Observation& obs, sim::PlannerOutput& out) const;
   [[nodiscard]] sim::PlannerOutput Hold(const sim::Observation& obs);
+  // The nearer of the start and the GCS (cyclops.md, section 4).
+  [[nodiscard]] Vec3 HomePoint(const sim::Observation& obs) const;
+  // The time the way home may take (ours, home_way_factor): 0 once going home.
+  [[nodiscard]] double HomeWay_s(const sim::Observation& obs) const;
 
   CyclopsConfig config_;
   std::string name_;

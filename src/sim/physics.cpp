@@ -105,6 +105,24 @@ void TrackBoxes(const Model& model, State& state) {
   }
 }
 
+void TrackNearMisses(const Model& model, State& state) {
+  const OverlapOptions ground;  // the collision test's notion of ground
+  for (std::size_t i = 0; i < state.vehicles.size(); ++i) {
+    VehicleSimState& v = state.vehicles[i];
+    if (!v.alive) continue;
+    if (Airborne(v)) {
+      const std::optional<double> d =
+          model.caster->ClosestDistance(v.body.position_m, kNearMissRange_m, ground.ground_tolerance_m);
+      if (d) v.result.min_structure_distance_m = std::min(v.result.min_structure_distance_m, *d);
+    }
+    for (std::size_t j = i + 1; j < state.vehicles.size(); ++j) {
+      const VehicleSimState& w = state.vehicles[j];
+      if (!w.alive || !Airborne(v) || !Airborne(w)) continue;
+      state.min_separation_m = std::min(state.min_separation_m, (v.body.position_m - w.body.position_m).norm());
+    }
+  }
+}
+
 bool AnyTakeoff(const State& state) {
   return std::any_of(state.vehicles.begin(), state.vehicles.end(), [](const VehicleSimState& v) {
     return v.alive && v.body.position_m.z() > kAirborneHeight_m && v.body.velocity_mps.norm() > kTakeoffSpeed_mps;

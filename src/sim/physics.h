@@ -1,7 +1,7 @@
 #pragma once
 // The vehicles' motion and what it runs into (caric-benchmark.md sections 1-3): the 20 Hz controller
 // and gimbal updates, one physics step of every body, the collision rules, and the bookkeeping that
-// follows the true positions (boxes entered, take-off).
+// follows the true positions (boxes entered, near misses, take-off).
 
 #include <cstddef>
 
@@ -21,6 +21,10 @@ void DetectCollisions(const Model& model, State& state);
 
 // Adds to each alive vehicle's result the inspection boxes its true position is inside.
 void TrackBoxes(const Model& model, State& state);
+
+// The near misses so far: each airborne alive vehicle's distance to the structure (ground excluded) and
+// the closest pair of airborne alive vehicles, both within kNearMissRange_m.
+void TrackNearMisses(const Model& model, State& state);
 
 // True if some alive vehicle is airborne (z > 0.1 m) and moving (> 0.1 m/s): the mission clock starts.
 bool AnyTakeoff(const State& state);

@@ -79,6 +79,7 @@ MissionResult Recorder::Result(const Model& model, const State& state, std::vect
   r.max_score = static_cast<double>(scenario.interest_points().size());
   r.points_detected = state.board.GcsPointsDetected();
   r.collisions = state.collisions;
+  r.min_separation_m = state.min_separation_m;
   r.faults = state.faults;
   r.comm_bytes = state.comm_bytes;
   r.timeline = timeline_;
@@ -89,6 +90,8 @@ MissionResult Recorder::Result(const Model& model, const State& state, std::vect
     vr.alive = v.alive;
     vr.final_position_m = v.body.position_m;
     vr.ended_home = vr.alive && (vr.final_position_m - model.vehicles[i].spawn.position_m).head<2>().norm() < 2.0;
+    vr.final_speed_mps = v.body.velocity_mps.norm();
+    vr.ended_still = vr.alive && vr.final_speed_mps < kStillSpeed_mps;
     for (double s : state.board.VehicleRecord(i)) vr.best_record_sum += s;
     r.vehicles_alive += vr.alive ? 1 : 0;
     if (vr.rejected_setpoints > 0) {

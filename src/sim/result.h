@@ -9,12 +9,18 @@
 
 namespace si::sim {
 
+// Near misses are measured within this range (centre of a body to the nearest structure or to another
+// body's centre, 10 Hz once the clock runs); a mission that never came nearer reports this value.
+constexpr double kNearMissRange_m = 10.0;
+
 struct CollisionEvent {
   double time_s = 0.0;
   std::string vehicle;
   std::string other;  // "structure", "gcs" or another vehicle's name
   Vec3 position_m = Vec3::Zero();
 };
+
+constexpr double kStillSpeed_mps = 0.2;  // "holding still" at the end of a mission
 
 struct VehicleResult {
   std::string name;
@@ -27,6 +33,11 @@ struct VehicleResult {
   std::string planner_error;           // what the planner threw, if it did (it was then stopped)
   Vec3 final_position_m = Vec3::Zero();
   bool ended_home = false;         // alive and, at the end, within 2 m (horizontally) of where it started
+  double final_speed_mps = 0.0;
+  bool ended_still = false;        // alive and slower than kStillSpeed_mps at the end
+  // Closest its centre came to the structure (ground excluded) while airborne; kNearMissRange_m if never
+  // nearer.
+  double min_structure_distance_m = kNearMissRange_m;
   double best_record_sum = 0.0;    // Σ of this vehicle's own best captures (uploaded or not)
   std::vector<int> boxes_entered;  // indices of the inspection boxes its true position was inside (10 Hz)
   bool killed_by_fault = false;
@@ -72,6 +83,9 @@ struct MissionResult {
   std::size_t points_detected = 0;
   std::vector<CollisionEvent> collisions;
   std::vector<FaultEvent> faults;
+  // Closest two airborne vehicles' centres came (a take-off beside a neighbour on the ground is not
+  // counted); kNearMissRange_m if never nearer.
+  double min_separation_m = kNearMissRange_m;
   std::size_t vehicles_alive = 0;
   std::size_t comm_bytes = 0;
   std::vector<std::pair<double, double>> timeline;  // (mission time s, score), 1 Hz

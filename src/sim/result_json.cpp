@@ -31,6 +31,7 @@ std::string ResultToJson(const MissionResult& r, const std::string& config_json,
   nlohmann::json faults = nlohmann::json::array();
   for (const auto& f : r.faults) faults.push_back({{"time_s", f.time_s}, {"what", f.what}});
   j["faults"] = faults;
+  j["min_separation_m"] = r.min_separation_m;
   j["vehicles_alive"] = r.vehicles_alive;
   j["comm_bytes"] = r.comm_bytes;
   nlohmann::json vehicles = nlohmann::json::array();
@@ -45,6 +46,9 @@ std::string ResultToJson(const MissionResult& r, const std::string& config_json,
                         {"planner_error", v.planner_error},
                         {"final_position_m", Vec(v.final_position_m)},
                         {"ended_home", v.ended_home},
+                        {"final_speed_mps", v.final_speed_mps},
+                        {"ended_still", v.ended_still},
+                        {"min_structure_distance_m", v.min_structure_distance_m},
                         {"best_record_sum", v.best_record_sum},
                         {"boxes_entered", v.boxes_entered},
                         {"killed_by_fault", v.killed_by_fault}});

@@ -68,6 +68,7 @@ struct State {
   std::vector<FaultEvent> faults;
   std::vector<std::string> warnings;
   std::size_t comm_bytes = 0;
+  double min_separation_m = kNearMissRange_m;  // MissionResult::min_separation_m so far
   std::vector<std::size_t> scanned;  // vehicles whose lidar scanned at the last lidar tick
   TimeProfile profile;               // wall-clock seconds per part of Step: not deterministic
 

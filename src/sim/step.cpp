@@ -108,6 +108,7 @@ void Step(const Model& model, State& state, Inputs inputs) {
   if (state.started() && state.tick % kCapturePeriodTicks == 0) {
     CaptureImages(model, state);
     TrackBoxes(model, state);
+    TrackNearMisses(model, state);
     Lap(lap, profile.capture_s);
   }
   ApplyFaults(model, state);

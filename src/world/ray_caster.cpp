@@ -193,6 +193,7 @@ bool OverlapCallback(RTCPointQueryFunctionArguments* args) {
 struct ClosestQuery {
   const TriangleMesh* mesh;
   Vec3 point_m;
+  double ground_tolerance_m = -1.0;
   double best_m = std::numeric_limits<double>::infinity();
 };
 
@@ -201,6 +202,7 @@ bool ClosestCallback(RTCPointQueryFunctionArguments* args) {
   auto* query = static_cast<ClosestQuery*>(args->userPtr);
   const TriangleMesh& mesh = *query->mesh;
   const std::uint32_t t = args->primID;
+  if (IsGround(mesh, t, query->ground_tolerance_m)) return false;
   const Vec3 closest = ClosestPointOnTriangle(query->point_m, mesh.Vertex(t, 0), mesh.Vertex(t, 1), mesh.Vertex(t, 2));
   const double distance = (closest - query->point_m).norm();
   if (!(distance < query->best_m)) return false;
@@ -396,9 +398,10 @@ bool RayCaster::Overlaps(const VerticalCylinder& body, const OverlapOptions& opt
   return query.found;
 }
 
-std::optional<double> RayCaster::ClosestDistance(const Vec3& p_W, double max_distance_m) const {
+std::optional<double> RayCaster::ClosestDistance(const Vec3& p_W, double max_distance_m,
+                                                 double ground_tolerance_m) const {
   if (!(max_distance_m >= 0.0)) return std::nullopt;
-  ClosestQuery query{.mesh = &impl_->mesh, .point_m = p_W};
+  ClosestQuery query{.mesh = &impl_->mesh, .point_m = p_W, .ground_tolerance_m = ground_tolerance_m};
   RTCPointQuery sphere = MakePointQuery(p_W, max_distance_m);
   RTCPointQueryContext context;
   rtcInitPointQueryContext(&context);

@@ -76,8 +76,10 @@ class RayCaster {
   // True if any non-ground triangle touches the closed cylinder.
   [[nodiscard]] bool Overlaps(const VerticalCylinder& body, const OverlapOptions& options = {}) const;
 
-  // Distance from p to the closest point of the mesh, if that is within max_distance_m.
-  [[nodiscard]] std::optional<double> ClosestDistance(const Vec3& p_W, double max_distance_m) const;
+  // Distance from p to the closest point of the mesh, if that is within max_distance_m. Ground
+  // triangles count unless `ground_tolerance_m` >= 0 marks them (as in OverlapOptions).
+  [[nodiscard]] std::optional<double> ClosestDistance(const Vec3& p_W, double max_distance_m,
+                                                      double ground_tolerance_m = -1.0) const;
 
  private:
   struct Impl;

@@ -74,7 +74,7 @@ TEST(ReportTest, FilesAreWrittenWithFailuresRecorded) {
   auto csv = ReadFile(dir / "summary.csv");
   ASSERT_TRUE(csv.ok());
   EXPECT_EQ(Count(*csv, "\n"), 4u);
-  EXPECT_NE(csv->find("t-c,e,,0,1E0P,c,0,0,failed,,,,,,,,,,,\"exit code 1: boom, twice\""), std::string::npos) << *csv;
+  EXPECT_NE(csv->find("t-c,e,,0,1E0P,c,0,0,failed,,,,,,,,,,,,,,,\"exit code 1: boom, twice\""), std::string::npos) << *csv;
   auto jsonl = ReadFile(dir / "trials.jsonl");
   ASSERT_TRUE(jsonl.ok());
   EXPECT_EQ(Count(*jsonl, "\n"), 3u);

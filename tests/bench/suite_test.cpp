@@ -34,6 +34,77 @@ TEST(SuiteTest, PaperSuiteHasThePapersExperiments) {
   EXPECT_EQ(trials[34].strategy, "cyclops");
 }
 
+TEST(SuiteTest, SafetySuiteRunsEveryInspectionStrategyOnThirtyStructuresAndTheBuiltIns) {
+  auto suite = LoadSuite("safety");
+  ASSERT_TRUE(suite.ok());
+  ASSERT_TRUE(ValidateSuite(*suite, "safety").ok());
+  const auto strategies = InspectionStrategies();
+  EXPECT_EQ(std::count(strategies.begin(), strategies.end(), "hover"), 0);
+  EXPECT_EQ(std::count(strategies.begin(), strategies.end(), "caric-reference"), 1);
+  EXPECT_EQ(std::count(strategies.begin(), strategies.end(), "cyclops"), 1);
+  const auto trials = ExpandTrials(*suite, 1);
+  const std::size_t n = strategies.size();
+  ASSERT_EQ(trials.size(), 30 * n + 3 * n);
+  EXPECT_EQ(trials[0].scenario, "random:1");
+  EXPECT_EQ(trials[0].fleet, "2E3P");
+  EXPECT_EQ(trials[0].time_limit_s, 300.0);
+  EXPECT_EQ(trials[0].id, "000-random-random_1-2E3P-" + strategies[0] + "-s0");
+  EXPECT_EQ(trials[n].scenario, "random:2");  // scenarios before strategies
+  EXPECT_EQ(trials[30 * n - 1].scenario, "random:30");
+  EXPECT_EQ(trials[30 * n].scenario, "towers");
+  EXPECT_EQ(trials[30 * n].fleet, "");       // the scenario's own vehicles
+  EXPECT_EQ(trials[30 * n].time_limit_s, 0.0);  // and its own limit
+  EXPECT_EQ(trials.back().scenario, "hangar");
+}
+
+TEST(SuiteTest, StructuresSuiteRunsTheAblationAndThePeersOverThirtyStructures) {
+  auto suite = LoadSuite("structures");
+  ASSERT_TRUE(suite.ok());
+  const auto trials = ExpandTrials(*suite, 1);
+  ASSERT_EQ(trials.size(), 30u * 5 + 30u * 6 * 3);
+  EXPECT_EQ(trials[150].experiment, "ablation");
+  EXPECT_EQ(trials[150].scenario, "random:1");
+  EXPECT_EQ(trials[150].fleet, "1E0P");
+}
+
+TEST(SuiteTest, ScenarioRangesExpandAndBadOnesAreRefused) {
+  auto range = ExpandScenarioRange("random:3..5");
+  ASSERT_TRUE(range.ok());
+  EXPECT_EQ(*range, (std::vector<std::string>{"random:3", "random:4", "random:5"}));
+  auto plain = ExpandScenarioRange("random:7");
+  ASSERT_TRUE(plain.ok());
+  EXPECT_EQ(*plain, std::vector<std::string>{"random:7"});
+  for (const char* bad : {"random:5..3", "random:a..3", "random:1..", "random:..4", "random:1..2000", "random:-1..2"}) {
+    EXPECT_FALSE(ExpandScenarioRange(bad).ok()) << bad;
+  }
+  testing::TempDir dir;
+  const auto file = dir.Write("r.yaml",
+                              "name: r\nexperiments:\n  - name: a\n    scenarios: [towers, random:1..3]\n"
+                              "    strategies: [caric]\n");
+  auto suite = LoadSuite(file.string());
+  ASSERT_TRUE(suite.ok()) << suite.error().message;
+  EXPECT_EQ(suite->experiments[0].scenarios,
+            (std::vector<std::string>{"towers", "random:1", "random:2", "random:3"}));
+  struct Case {
+    const char* text;
+    const char* message;
+  };
+  const Case cases[] = {
+      {"name: r\nexperiments:\n  - name: a\n    strategies: [caric]\n", "either 'scenario' or 'scenarios'"},
+      {"name: r\nexperiments:\n  - name: a\n    scenario: towers\n    scenarios: [towers]\n    strategies: [caric]\n",
+       "either 'scenario' or 'scenarios'"},
+      {"name: r\nexperiments:\n  - name: a\n    scenarios: [random:9..2]\n    strategies: [caric]\n", "random:9..2"},
+      {"name: r\nexperiments:\n  - name: a\n    scenarios: []\n    strategies: [caric]\n", "non-empty list"},
+  };
+  for (const auto& c : cases) {
+    const auto bad_file = dir.Write("bad.yaml", c.text);
+    auto bad = LoadSuite(bad_file.string());
+    ASSERT_FALSE(bad.ok()) << c.text;
+    EXPECT_NE(bad.error().message.find(c.message), std::string::npos) << bad.error().message;
+    EXPECT_NE(bad.error().message.find("bad.yaml"), std::string::npos) << bad.error().message;
+  }
+}
+
 TEST(SuiteTest, CaricRunsTheSameSuiteOnTheCaricScenarios) {
   auto suite = LoadSuite("paper");
   ASSERT_TRUE(suite.ok());
@@ -50,7 +121,7 @@ TEST(SuiteTest, CaricRunsTheSameSuiteOnTheCaricScenarios) {
 TEST(SuiteTest, MatrixOrderIsFleetsThenStrategiesThenSeeds) {
   Suite s;
   s.name = "t";
-  s.experiments = {{"e", "towers", false, 10.0, {"1E0P", "1E1P"}, {"caric", "hover"}}};
+  s.experiments = {{"e", {"towers"}, false, 10.0, {"1E0P", "1E1P"}, {"caric", "hover"}}};
   const auto trials = ExpandTrials(s, 2);
   ASSERT_EQ(trials.size(), 8u);
   EXPECT_EQ(trials[0].id, "000-e-towers-1E0P-caric-s0");
@@ -116,7 +187,7 @@ TEST(SuiteTest, SuiteFileIsReadStrictly) {
 TEST(EmitTest, SlurmAndParallelRunTheSameCommandAsTheLocalRunner) {
   Suite s;
   s.name = "t";
-  s.experiments = {{"e", "towers", false, 10.0, {"1E0P"}, {"caric", "hover"}}};
+  s.experiments = {{"e", {"towers"}, false, 10.0, {"1E0P"}, {"caric", "hover"}}};
   const auto trials = ExpandTrials(s, 1);
   const auto commands = TrialCommands(trials, "/bin/si", "", "/out");
   ASSERT_EQ(commands.size(), 2u);

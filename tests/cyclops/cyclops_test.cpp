@@ -4,11 +4,16 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <optional>
+#include <string>
+
 #include "cyclops/cyclops_config.h"
 #include "planners/registry.h"
 #include "scenario/builtin/builtin.h"
 #include "sim/mission.h"
 #include "sim/result_json.h"
+#include "test_util.h"
 
 namespace si::cyclops {
 namespace {
@@ -32,12 +37,16 @@ TEST(CyclopsConfigTest, ReadsKeysStrictlyAndChecksValues) {
   EXPECT_TRUE(CyclopsConfig{}.Validate().ok());
 }
 
-sim::MissionResult Fly(double time_limit_s) {
+// `config_yaml`: a --strategy-config file's text (empty: the defaults).
+sim::MissionResult Fly(double time_limit_s, const std::string& config_yaml = "") {
   auto spec = MakeBuiltinScenario("towers");
   EXPECT_TRUE(spec.ok());
   auto scenario = Scenario::Build(*spec);
   EXPECT_TRUE(scenario.ok());
-  auto setup = planners::MakeStrategy("cyclops", std::nullopt);
+  testing::TempDir dir;
+  std::optional<std::filesystem::path> file;
+  if (!config_yaml.empty()) file = dir.Write("cyclops.yaml", config_yaml);
+  auto setup = planners::MakeStrategy("cyclops", file);
   EXPECT_TRUE(setup.ok()) << setup.error().message;
   sim::MissionConfig config;
   config.strategy = "cyclops";
@@ -50,7 +59,9 @@ sim::MissionResult Fly(double time_limit_s) {
 }
 
 TEST(CyclopsMissionTest, MapsThenEveryVehicleToursAndScores) {
-  const auto r = Fly(90.0);
+  // cyclops.md's own end (home 10 s before it): a 90 s mission is mostly touring.
+  const std::string described = "home_way_factor: 0\n";
+  const auto r = Fly(90.0, described);
   ASSERT_EQ(r.vehicles.size(), 5u);
   for (const auto& v : r.vehicles) {
     EXPECT_TRUE(v.planner_error.empty()) << v.name << ": " << v.planner_error;
@@ -63,7 +74,19 @@ TEST(CyclopsMissionTest, MapsThenEveryVehicleToursAndScores) {
   EXPECT_GT(r.vehicles[0].comm_bytes_sent, 20000u);
   EXPECT_GT(r.vehicles[1].comm_bytes_sent, 20000u);
   EXPECT_GT(r.score, 100.0);
-  EXPECT_EQ(sim::ResultToJson(r, "", false), sim::ResultToJson(Fly(90.0), "", false));
+  EXPECT_EQ(sim::ResultToJson(r, "", false), sim::ResultToJson(Fly(90.0, described), "", false));
+}
+
+// Ours: the way home is allowed for, so that at the end every drone is there and holding still.
+TEST(CyclopsMissionTest, EveryDroneIsHomeAndStillAtTheEnd) {
+  const auto r = Fly(150.0);
+  ASSERT_EQ(r.vehicles.size(), 5u);
+  for (const auto& v : r.vehicles) {
+    EXPECT_GT(v.distance_m, 10.0) << v.name;
+    if (v.alive) {
+      EXPECT_TRUE(v.ended_still) << v.name << " at " << v.final_speed_mps << " m/s";
+    }
+  }
 }
 
 }  // namespace

@@ -44,6 +44,36 @@ TEST(MissionTest, HoverMissionEndsWithEveryoneAliveAtHeight) {
   EXPECT_DOUBLE_EQ(result->max_score, 45.0);
   EXPECT_EQ(result->timeline.size(), 21u);  // 0..20 s at 1 Hz
   EXPECT_LT(result->mission_start_s, 1.0);  // the clock starts at take-off
+  // Holding 3 m above its spawn: home and still; the wall (x = 10) 10 m away, the other vehicle 3 m.
+  EXPECT_TRUE(result->vehicles[0].ended_home);
+  EXPECT_TRUE(result->vehicles[0].ended_still);
+  EXPECT_LT(result->vehicles[0].final_speed_mps, 0.05);
+  EXPECT_DOUBLE_EQ(result->vehicles[0].min_structure_distance_m, kNearMissRange_m);
+  EXPECT_NEAR(result->min_separation_m, 3.0, 1e-6);
+}
+
+TEST(MissionTest, AVehicleStillFlyingAtTheEndIsNeitherHomeNorStill) {
+  auto scenario = Wall();
+  auto factory = Factory([](const std::string& name) -> ScriptedPlanner::Fn {
+    if (name == "jurong") {  // back and forth along y, 3 m from the wall, never stopping
+      return [](const Observation& o) { return GoTo(Vec3(7, o.time_s < 10 ? 8 : -8, 5)); };
+    }
+    return [](const Observation&) { return GoTo(Vec3(0, 3, 3.1)); };
+  });
+  MissionConfig config;
+  config.time_limit_s = 12;
+  auto result = RunMission(*scenario, config, factory);
+  ASSERT_TRUE(result.ok()) << result.error().message;
+  EXPECT_TRUE(result->collisions.empty());
+  const VehicleResult& jurong = result->vehicles[0];
+  EXPECT_FALSE(jurong.ended_home);
+  EXPECT_FALSE(jurong.ended_still);
+  EXPECT_GT(jurong.final_speed_mps, 1.0);
+  // Its centre at x = 7 once there: 3 m from the wall's face at x = 10 (the ground, 5 m below, is not
+  // structure); the photographer, holding above its spawn, more than 10 m from the wall.
+  EXPECT_NEAR(jurong.min_structure_distance_m, 3.0, 0.1);
+  EXPECT_DOUBLE_EQ(result->vehicles[1].min_structure_distance_m, kNearMissRange_m);
+  EXPECT_LT(result->min_separation_m, kNearMissRange_m);
 }
 
 TEST(MissionTest, FacingTheWallScoresAndGcsGetsItOverLineOfSight) {

@@ -244,6 +244,30 @@ TEST_F(StepTest, ACollisionWithTheStructureKillsTheVehicle) {
   EXPECT_EQ(state.collisions[0].other, "structure");
 }
 
+// Near misses are taken from the true positions at capture ticks once the clock runs: the structure's
+// distance (without the ground) and the closest pair.
+TEST_F(StepTest, NearMissesAreTheClosestApproachesToTheStructureAndBetweenVehicles) {
+  State state = MakeInitialState(*model_);
+  state.start_tick = 0;
+  for (int k = 0; k < 81; ++k) {
+    state.vehicles[0].body.position_m = Vec3(7.5, 0.0, 1.5);  // the wall's face 2.5 m away, the ground 1.5 m
+    state.vehicles[1].body.position_m = Vec3(7.5, k < 40 ? 4.0 : 2.0, 1.5);
+    state.vehicles[0].body.velocity_mps = Vec3::Zero();
+    state.vehicles[1].body.velocity_mps = Vec3::Zero();
+    Step(*model_, state, Inputs{});
+  }
+  // (Within one 2.5 ms physics step of the positions set.)
+  EXPECT_NEAR(state.vehicles[0].result.min_structure_distance_m, 2.5, 1e-3);
+  EXPECT_NEAR(state.vehicles[1].result.min_structure_distance_m, 2.5, 1e-3);
+  EXPECT_NEAR(state.min_separation_m, 2.0, 1e-3);  // ticks 40 and 80 saw them 2 m apart
+  // Far from everything: the range itself.
+  State far = MakeInitialState(*model_);
+  far.start_tick = 0;
+  far.vehicles[0].body.position_m = Vec3(-20.0, 0.0, 20.0);
+  Step(*model_, far, Inputs{});
+  EXPECT_DOUBLE_EQ(far.vehicles[0].result.min_structure_distance_m, kNearMissRange_m);
+}
+
 // The clearance ball that lets most ticks skip the exact body test must never skip a touch: a body
 // moved toward the wall 1 cm a tick lives exactly as long as the exact test finds it clear.
 TEST_F(StepTest, TheCollisionSkipNeverMissesATouch) {
