@@ -16,6 +16,7 @@ CyclopsConfig ParseNode(const YAML::Node& root, const std::string& file) {
   number("floor_z_m", c.floor_z_m);
   number("occupancy_voxel_m", c.occupancy_voxel_m);
   c.block_point_cells = m.Bool("block_point_cells", c.block_point_cells);
+  c.unseen_blocks = m.Bool("unseen_blocks", c.unseen_blocks);
   number("min_point_z_m", c.min_point_z_m);
   number("overlay_min_z_m", c.overlay_min_z_m);
   number("gcs_period_s", c.gcs_period_s);

@@ -17,6 +17,9 @@ struct CyclopsConfig {
   double floor_z_m = 2.0;               // the lattice's floor
   double occupancy_voxel_m = 4.0;       // the coarse occupancy map whose voxel centres block cells
   bool block_point_cells = true;        // ours: a lidar point also blocks its own cell (false: cyclops.md)
+  // Ours: a cell no explorer's lidar ray has crossed is not flown through (cyclops.md flies unknown
+  // space as free: photographers touring on an early list flew into parts not seen yet).
+  bool unseen_blocks = true;
   double min_point_z_m = 2.0;           // lidar points below are ignored
   double overlay_min_z_m = 1.0;         // drones below this (on the ground) do not block cells
   // Phases (section 2).

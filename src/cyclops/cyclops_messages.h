@@ -31,9 +31,11 @@ struct BlockedList {
   LatticeDef def;
   bool from_explorer = true;  // false: relayed by the GCS
   std::vector<std::uint32_t> cells;
-  // The lattice (22 bytes), then 2 bytes per cell (4 on a lattice of more than 65,536 cells).
+  std::vector<std::uint32_t> seen_cells;  // ours (unseen_blocks): cells a lidar ray crossed
+  // The lattice (22 bytes), the flag, two counts, then 2 bytes per cell (4 on a lattice of more than
+  // 65,536 cells).
   [[nodiscard]] std::size_t EncodedSizeBytes() const {
-    return 22 + 1 + 4 + cells.size() * (def.Count() > 65536 ? 4 : 2);
+    return 22 + 1 + 4 + 4 + (cells.size() + seen_cells.size()) * (def.Count() > 65536 ? 4 : 2);
   }
 };
 

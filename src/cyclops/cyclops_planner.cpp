@@ -59,8 +59,30 @@ CyclopsVehiclePlanner::CyclopsVehiclePlanner(const CyclopsConfig& config, std::s
 void CyclopsVehiclePlanner::AdoptLattice(const LatticeDef& def) {
   lattice_ = def;
   blocked_.assign(static_cast<std::size_t>(def.Count()), 0);
+  seen_.assign(static_cast<std::size_t>(def.Count()), 0);
   for (const auto& [d, cells] : early_lists_) Block(d, cells);
+  for (const auto& [d, cells] : early_seen_) MarkSeen(d, cells);
   early_lists_.clear();
+  early_seen_.clear();
+}
+
+void CyclopsVehiclePlanner::MarkSeen(int cell) {
+  if (seen_[cell] != 0) return;
+  seen_[cell] = 1;
+  seen_cells_.push_back(static_cast<std::uint32_t>(cell));
+}
+
+void CyclopsVehiclePlanner::MarkSeen(const LatticeDef& def, const std::vector<std::uint32_t>& cells) {
+  if (!lattice_) {
+    early_seen_.emplace_back(def, cells);
+    return;
+  }
+  for (const std::uint32_t c : cells) {
+    if (static_cast<int>(c) >= def.Count()) continue;
+    const std::optional<int> mine = def == *lattice_ ? std::optional<int>(static_cast<int>(c))
+                                                     : lattice_->CellOf(def.Centre(static_cast<int>(c)));
+    if (mine) MarkSeen(*mine);
+  }
 }
 
 void CyclopsVehiclePlanner::Block(const LatticeDef& def, const std::vector<std::uint32_t>& cells) {
@@ -88,6 +110,7 @@ void CyclopsVehiclePlanner::ReadInbox(const sim::Observation& obs) {
       if (!lattice_) AdoptLattice(l->def);
     } else if (const auto* b = m.payload.As<msg::BlockedList>()) {
       Block(b->def, b->cells);
+      MarkSeen(b->def, b->seen_cells);
     }
   }
 }
@@ -95,6 +118,20 @@ void CyclopsVehiclePlanner::ReadInbox(const sim::Observation& obs) {
 void CyclopsVehiclePlanner::Integrate(const sim::Observation& obs) {
   if (!lattice_) return;
   for (const auto& scan : obs.scans) {
+    if (config_.unseen_blocks) {
+      // Every cell a ray crosses before the cell of its return, sampled at a third of a cell.
+      const double step_m = lattice_->grid_m / 3.0;
+      if (const auto own = lattice_->CellOf(scan.origin_W_m)) MarkSeen(*own);
+      for (const Vec3& p : scan.points_W_m) {
+        const Vec3 d = p - scan.origin_W_m;
+        const double length = d.norm();
+        const std::optional<int> end = lattice_->CellOf(p);
+        for (double t = step_m; t < length; t += step_m) {
+          const std::optional<int> cell = lattice_->CellOf(scan.origin_W_m + d * (t / length));
+          if (cell && cell != end) MarkSeen(*cell);
+        }
+      }
+    }
     for (const Vec3& p : scan.points_W_m) {
       if (p.z() < config_.min_point_z_m) continue;
       const auto block = [&](const std::optional<int>& cell) {
@@ -125,7 +162,7 @@ void CyclopsVehiclePlanner::Share(const sim::Observation& obs, std::vector<sim::
   const bool mapping = phase_ == Phase::kMapping;
   if (blocked_cells_.empty() || (!mapping && changes_since_sent_ <= config_.merged_change_voxels)) return;
   changes_since_sent_ = 0;
-  outbox.push_back({"", sim::kBroadcast, msg::BlockedList{*lattice_, true, blocked_cells_}});
+  outbox.push_back({"", sim::kBroadcast, msg::BlockedList{*lattice_, true, blocked_cells_, seen_cells_}});
 }
 
 std::vector<Vec3> CyclopsVehiclePlanner::MappingRoute(const sim::Observation& obs) const {
@@ -320,6 +357,11 @@ sim::PlannerOutput CyclopsVehiclePlanner::Tick(const sim::Observation& obs) {
       if (p.z() > config_.overlay_min_z_m) others.push_back(p);
     }
     overlay_ = Overlay(*lattice_, blocked_, others);
+    if (config_.unseen_blocks) {  // after the overlay's own rules, which count only blocked cells
+      for (std::size_t c = 0; c < overlay_.size(); ++c) {
+        if (seen_[c] == 0) overlay_[c] = 1;
+      }
+    }
   }
 
   sim::PlannerOutput out;

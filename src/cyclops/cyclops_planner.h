@@ -48,6 +48,8 @@ class CyclopsVehiclePlanner final : public sim::Planner {
   void ReadInbox(const sim::Observation& obs);
   void AdoptLattice(const LatticeDef& def);
   void Block(const LatticeDef& def, const std::vector<std::uint32_t>& cells);
+  void MarkSeen(const LatticeDef& def, const std::vector<std::uint32_t>& cells);
+  void MarkSeen(int cell);
   void Integrate(const sim::Observation& obs);
   void Share(const sim::Observation& obs, std::vector<sim::Message>& outbox);
   [[nodiscard]] std::vector<Vec3> MappingRoute(const sim::Observation& obs) const;
@@ -72,7 +74,10 @@ class CyclopsVehiclePlanner final : public sim::Planner {
   std::optional<LatticeDef> lattice_;
   std::vector<std::uint8_t> blocked_;
   std::vector<std::uint32_t> blocked_cells_;  // the same, as a list (what is sent)
+  std::vector<std::uint8_t> seen_;             // unseen_blocks: cells a lidar ray crossed
+  std::vector<std::uint32_t> seen_cells_;      // the same, as a list
   std::vector<std::pair<LatticeDef, std::vector<std::uint32_t>>> early_lists_;  // heard before the lattice
+  std::vector<std::pair<LatticeDef, std::vector<std::uint32_t>>> early_seen_;
   std::unordered_set<std::int64_t> occupied_;  // coarse occupancy voxels (explorers)
   int changes_since_sent_ = 0;
   std::map<std::string, Peer> peers_;
