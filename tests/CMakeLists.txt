@@ -158,6 +158,12 @@ if(SI_BUILD_MISSION_TESTS)
 
   si_label_tests(mission caric_fleet_tests caric_fault_tests bench_quick_tests coverage_mission_tests)
 
+  # A slice of the safety suite: no collision, every survivor home or still (bench/safety_slice.yaml).
+  add_test(NAME safety_slice_tests
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/safety_slice_test.sh $<TARGET_FILE:swarm-inspect>
+                   ${CMAKE_CURRENT_SOURCE_DIR}/bench/safety_slice.yaml)
+  set_tests_properties(safety_slice_tests PROPERTIES LABELS mission TIMEOUT 600)
+
   # The quick suite through a real one-node Slurm cluster on 127.0.0.1 (scripts/slurm-local.sh; root and
   # Debian's slurm and munge packages, which scripts/install-deps.sh installs): sbatch, bench collect, and
   # the same report as the local run.

@@ -228,8 +228,10 @@ bool FrontierExplorer::PlanPath(const sim::Observation& obs) {
   search::GridView grid{search::IndexBox{{0, 0, 0}, {map_->dims().x - 1, map_->dims().y - 1, map_->dims().z - 1}},
                         [&](const VoxelIndex& v) {
                           if (SafeVoxel(*map_, v, min_alt)) return false;
+                          // Near the start, any voxel not occupied: a way out of the clearance zone.
                           const VoxelIndex d = v - start;
-                          const bool next_to_start = std::abs(d.x) <= 1 && std::abs(d.y) <= 1 && std::abs(d.z) <= 1;
+                          const int r = std::max(1, map_->clearance_voxels());
+                          const bool next_to_start = std::abs(d.x) <= r && std::abs(d.y) <= r && std::abs(d.z) <= r;
                           return !(next_to_start && map_->At(v) != VoxelState::kOccupied);
                         }};
   std::vector<VoxelIndex> others;
@@ -263,6 +265,15 @@ sim::PlannerOutput FrontierExplorer::Act(const sim::Observation& obs,
     if (at.z() < takeoff_altitude_m_) return Hold(*hold_m_, obs.state.yaw_rad);
     airborne_ = true;
     hold_m_.reset();
+  }
+  if (config_.end_hold_s > 0 && obs.time_limit_s > 0 && obs.mission_time_s > 0 &&
+      obs.time_limit_s - obs.mission_time_s < config_.end_hold_s) {
+    DropTarget(false);
+    if (!hold_m_) {
+      hold_m_ = at;
+      hold_yaw_rad_ = obs.state.yaw_rad;
+    }
+    return Hold(*hold_m_, hold_yaw_rad_);
   }
   if (target_ && dwell_since_s_ >= 0 && obs.time_s - dwell_since_s_ >= config_.dwell_s) {
     DropTarget(true);  // looked at it: what is still unknown there cannot be seen from here

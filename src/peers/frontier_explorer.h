@@ -38,6 +38,9 @@ struct FrontierPlannerConfig {
   double position_period_s = 0.2;  // position reports (collision avoidance between vehicles)
   double separation_m = 4.0;       // closer peers push this vehicle away
   double takeoff_stagger_m = 1.5;  // the i-th vehicle of the roster climbs i x this higher first
+  // Ours (FUEL/RACER explore until the end): with this little of the mission left, stop and hold, so
+  // that every drone ends still. 0: off.
+  double end_hold_s = 8.0;
   std::size_t max_voxels_per_message = 20000;
 };
 

@@ -56,6 +56,7 @@ VoxelIndex FrontierMap::GridDims(const std::vector<OrientedBox>& boxes, const Fr
 
 FrontierMap::FrontierMap(const std::vector<OrientedBox>& boxes, const FrontierMapConfig& config)
     : FrontierMap(FrameAround(boxes, config).origin, FrameAround(boxes, config).dims, config.voxel_size_m) {
+  clearance_voxels_ = std::clamp(config.clearance_voxels, 0, 8);
   in_scope_count_ = 0;
   for (int z = 0; z < dims_.z; ++z) {
     for (int y = 0; y < dims_.y; ++y) {
@@ -125,10 +126,14 @@ bool FrontierMap::MarkOccupied(const VoxelIndex& v) {
   if (state_[Index(v)] == static_cast<std::uint8_t>(VoxelState::kUnknown)) known_in_scope_ += in_scope_[Index(v)];
   state_[Index(v)] = static_cast<std::uint8_t>(VoxelState::kOccupied);
   log_.push_back({Linear(v), VoxelState::kOccupied});
-  near_occupied_[Index(v)] = static_cast<std::uint8_t>(std::min(255, near_occupied_[Index(v)] + 1));
-  for (const auto& o : map::AllNeighbours()) {
-    const VoxelIndex n = v + o;
-    if (InBounds(n)) near_occupied_[Index(n)] = static_cast<std::uint8_t>(std::min(255, near_occupied_[Index(n)] + 1));
+  const int r = clearance_voxels_;
+  for (int dz = -r; dz <= r; ++dz) {
+    for (int dy = -r; dy <= r; ++dy) {
+      for (int dx = -r; dx <= r; ++dx) {
+        const VoxelIndex n = v + VoxelIndex{dx, dy, dz};
+        if (InBounds(n)) near_occupied_[Index(n)] = static_cast<std::uint8_t>(std::min(255, near_occupied_[Index(n)] + 1));
+      }
+    }
   }
   UpdateAround(v);
   return true;

@@ -29,6 +29,10 @@ struct FrontierMapConfig {
   // Voxels whose centre is lower are never in scope: the ground (z = 0 in CARIC's worlds, where every
   // vehicle starts) would otherwise be an endless frontier under the boxes that reach into it.
   double min_scope_z_m = 1.0;
+  // Voxels within this many voxels (Chebyshev) of an occupied one are not flown through. Ours: 2 (1 let
+  // drones turning between 1 m voxels next to a surface brush it: random structures lost 43 vehicles
+  // of three peers).
+  int clearance_voxels = 2;
 };
 
 struct MapChange {
@@ -69,6 +73,7 @@ class FrontierMap {
   [[nodiscard]] bool InScope(const VoxelIndex& v) const { return InBounds(v) && in_scope_[Index(v)] != 0; }
   // An occupied voxel among the 26 neighbours or the voxel itself.
   [[nodiscard]] bool NearOccupied(const VoxelIndex& v) const { return InBounds(v) && near_occupied_[Index(v)] > 0; }
+  [[nodiscard]] int clearance_voxels() const { return clearance_voxels_; }
 
   // Returns true if the voxel changed. Changes are logged (see log()).
   bool MarkFree(const VoxelIndex& v);
@@ -103,6 +108,7 @@ class FrontierMap {
   std::vector<std::uint8_t> in_scope_;
   std::vector<std::uint8_t> dormant_;
   std::vector<std::uint8_t> near_occupied_;
+  int clearance_voxels_ = 1;  // the bare grid's; FrontierMapConfig::clearance_voxels otherwise
   std::set<std::int64_t> frontier_;
   std::vector<MapChange> log_;
   std::size_t in_scope_count_ = 0;

@@ -31,8 +31,11 @@ SeparationAction SeparationKeeper::Decide(double now_s, const Vec3& position_m, 
     const double d = to.norm();
     if (d >= config_.separation_m || d < 1e-6) continue;
     if (o.roster_index < own_index) {
-      const auto v = BackAwayVelocity(position_m, -to / d, flyable);
-      return v ? SeparationAction{SeparationAction::Kind::kBackAway, *v} : SeparationAction{SeparationAction::Kind::kHold};
+      if (const auto v = BackAwayVelocity(position_m, -to / d, flyable)) {
+        return SeparationAction{SeparationAction::Kind::kBackAway, *v};
+      }
+      if (config_.hold_only_toward && heading.dot(to) <= 0.0) continue;
+      return SeparationAction{SeparationAction::Kind::kHold};
     }
     if (heading.dot(to) > 0.0 && d < config_.yield_share * config_.separation_m) {
       if (!gave_way_since_s_) gave_way_since_s_ = now_s;

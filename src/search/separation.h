@@ -4,7 +4,7 @@
 // a cycle (as search/priority.h argues for roles and names):
 //  - within separation_m of a vehicle earlier in the roster (its report extrapolated by its velocity):
 //    back away from it, straight or turned 45 / 90 degrees or up or down, the first of these a short
-//    step of which stays flyable; hold when none does;
+//    step of which stays flyable; hold when none does (optionally only when heading toward it);
 //  - heading toward a vehicle later in the roster within yield_share x separation_m: hold for it to
 //    give way, and after give_way_patience_s (it may have no way back) back away too.
 // A plain object: the planner gives it what it heard and where it wants to go, and flies what it says.
@@ -26,6 +26,9 @@ struct SeparationConfig {
   double back_off_speed_mps = 1.5;
   double back_off_check_from_m = 0.5;  // the step checked for flyability: from here to back_off_check_to_m
   double back_off_check_to_m = 1.5;
+  // With no flyable way back from an earlier vehicle: hold only when heading toward it (else fly on),
+  // rather than always (a follower behind a waiting vehicle would otherwise wait with it for good).
+  bool hold_only_toward = false;
 };
 
 struct Neighbour {

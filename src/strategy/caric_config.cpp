@@ -109,6 +109,7 @@ CaricConfig ParseNode(const YAML::Node& root, const std::string& file) {
         top, "yield_rule", c.yield_rule == YieldRule::kPriority ? "priority" : "block_all", {"priority", "block_all"});
     c.yield_rule = rule == "priority" ? YieldRule::kPriority : YieldRule::kBlockAll;
   }
+  c.separation_m = top.Number("separation_m", false, c.separation_m);
   c.home_height_m = top.Number("home_height_m", false, c.home_height_m);
   c.explorer_home_raise_m = top.Number("explorer_home_raise_m", false, c.explorer_home_raise_m);
   c.photographer_home_raise_m = top.Number("photographer_home_raise_m", false, c.photographer_home_raise_m);
@@ -132,6 +133,7 @@ CaricConfig CaricConfig::Reference() {
   c.entry_order = search::EntryOrderConfig::Reference();
   c.layer_stride = 4;
   c.yield_rule = YieldRule::kBlockAll;
+  c.separation_m = 0.0;
   return c;
 }
 
@@ -163,6 +165,7 @@ Status CaricConfig::Validate() const {
   if (!(home_height_m >= 0) || !(explorer_home_raise_m >= 0) || !(photographer_home_raise_m >= 0))
     return fail("home heights must be >= 0");
   if (!(return_home_margin_s >= 0)) return fail("return_home_margin_s must be >= 0");
+  if (!(separation_m >= 0 && separation_m <= 50)) return fail("separation_m must be in [0, 50]");
   return Ok{};
 }
 

@@ -106,6 +106,10 @@ struct CaricConfig {
 
   // --- Collision avoidance (section 7) ---
   YieldRule yield_rule = YieldRule::kPriority;
+  // Ours, on top of section 7's voxel rules (which let two vehicles crossing diagonally meet: random
+  // structures lost 14 vehicles to each other with the priority rule): within this distance of a
+  // higher-ranked vehicle (role, then name) back away, search/separation.h. 0: off (the reference).
+  double separation_m = 3.0;
 
   // --- Return home (section 6) ---
   double home_height_m = 3.0;          // start + this

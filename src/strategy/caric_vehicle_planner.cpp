@@ -68,7 +68,66 @@ bool AimReached(const GimbalAim& aim, double body_yaw_rad, const sim::GimbalStat
 }
 
 CaricVehiclePlanner::CaricVehiclePlanner(const CaricConfig& config, std::string name, sim::NodeRole role)
-    : config_(config), name_(std::move(name)), role_(role) {}
+    : config_(config), name_(std::move(name)), role_(role) {
+  search::SeparationConfig separation;
+  separation.separation_m = config.separation_m > 0 ? config.separation_m : 1.0;
+  separation.heard_within_s = kIntentValid_s;
+  separation.hold_only_toward = true;
+  separation_ = search::SeparationKeeper(separation);
+}
+
+void CaricVehiclePlanner::KeepSeparation(sim::PlannerOutput& out) {
+  if (config_.separation_m <= 0 || !out.setpoint || phase_ == Phase::kWaitAssignment) return;
+  // Rank = position in the order of search::HasPriority (explorers, then names).
+  const auto rank_of = [&](const std::string& n) {
+    const auto r = roles_.find(n);
+    const bool photographer = r != roles_.end() && r->second == sim::NodeRole::kPhotographer;
+    std::size_t rank = 0;
+    for (const auto& [other, role] : roles_) {
+      if (role == sim::NodeRole::kGcs || other == n) continue;
+      const bool other_photographer = role == sim::NodeRole::kPhotographer;
+      rank += other_photographer == photographer ? (other < n ? 1 : 0) : (photographer ? 1 : 0);
+    }
+    return rank;
+  };
+  std::vector<search::Neighbour> neighbours;
+  for (const auto& [other, o] : others_) {
+    if (roles_.contains(other)) neighbours.push_back({rank_of(other), o.position_m, o.velocity_mps, o.heard_s});
+  }
+  const bool velocity_mode = out.setpoint->position_m.norm() < 0.01 && out.setpoint->velocity_mps.norm() > 0.0;
+  const Vec3 heading = velocity_mode ? out.setpoint->velocity_mps : Vec3(out.setpoint->position_m - position_m_);
+  // Backing away only where this vehicle's own lidar keeps the map fresh (an explorer's, clear of
+  // occupied voxels by one voxel); a photographer's map lags behind its explorer's, and a photographer
+  // that backed into a part not mapped yet was lost (random:13): it holds instead.
+  const auto flyable = [&](const Vec3& a, const Vec3& b) {
+    if (!maps_ || !IsExplorer() || Blind()) return false;
+    const VoxelMap& gm = maps_->global();
+    for (int k = 0; k <= 4; ++k) {
+      const VoxelIndex v = gm.IndexOf(a + (b - a) * (k / 4.0));
+      if (!gm.IsFree(v)) return false;
+      for (const VoxelIndex& dv : map::AllNeighbours()) {
+        if (gm.Contains(v + dv) && gm.IsOccupied(v + dv)) return false;
+      }
+    }
+    return true;
+  };
+  const search::SeparationAction action =
+      separation_.Decide(now_s_, position_m_, heading, rank_of(name_), neighbours, flyable);
+  if (action.kind == search::SeparationAction::Kind::kKeep) {
+    separation_hold_m_.reset();
+    return;
+  }
+  sim::Setpoint s;
+  s.yaw_rad = out.setpoint->yaw_rad;
+  if (action.kind == search::SeparationAction::Kind::kBackAway) {
+    separation_hold_m_.reset();
+    s.velocity_mps = action.velocity_mps;
+  } else {
+    if (!separation_hold_m_) separation_hold_m_ = position_m_;
+    s.position_m = *separation_hold_m_;
+  }
+  out.setpoint = s;
+}
 
 bool CaricVehiclePlanner::RequiresSeen(const VoxelMap& m) const {
   return config_.fly_seen_free_only && (!IsExplorer() || Blind()) && maps_ && &m != &maps_->global();
@@ -440,6 +499,7 @@ void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Obse
     lost_.erase(msg.from);  // heard again: it was out of sight, not lost
     Other& o = others_[msg.from];
     o.position_m = p->position_m;
+    o.velocity_mps = p->velocity_mps;
     o.heard_s = obs.time_s;
     return;
   }
@@ -1008,6 +1068,7 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
 
   Decide(obs, out);
   MoveAndAim(obs, out);
+  KeepSeparation(out);
 
   if (now_s_ - last_intent_s_ >= config_.intent_period_s - 1e-9) {
     last_intent_s_ = now_s_;

@@ -20,6 +20,7 @@
 
 #include "map/map_update.h"
 #include "search/grid.h"
+#include "search/separation.h"
 #include "sim/planner.h"
 #include "strategy/caric_messages.h"
 #include "strategy/task_area.h"
@@ -63,6 +64,7 @@ class CaricVehiclePlanner final : public sim::Planner {
  private:
   struct Other {
     Vec3 position_m = Vec3::Zero();
+    Vec3 velocity_mps = Vec3::Zero();
     Vec3 current_m = Vec3::Zero();
     Vec3 next_m = Vec3::Zero();
     double heard_s = -1e9;
@@ -84,6 +86,9 @@ class CaricVehiclePlanner final : public sim::Planner {
   void OnAssignment(const TaskAssignment& assignment, const sim::Observation& obs);
   void Decide(const sim::Observation& obs, sim::PlannerOutput& out);
   void MoveAndAim(const sim::Observation& obs, sim::PlannerOutput& out);
+  // config_.separation_m > 0: search::SeparationKeeper over the others' position reports, ranked by
+  // role and name (search/priority.h).
+  void KeepSeparation(sim::PlannerOutput& out);
 
   // Plans from the current position to `target_W` (submap `map_id` when both ends are inside it, else
   // the global map). Returns false when no path was found; the current path is then left empty.
@@ -142,6 +147,8 @@ class CaricVehiclePlanner final : public sim::Planner {
   double last_share_s_ = -1e9;
   double last_scan_s_ = 0.0;  // explorer: when a lidar scan last arrived
   std::map<std::string, Other> others_;
+  search::SeparationKeeper separation_;
+  std::optional<Vec3> separation_hold_m_;  // where a hold for separation began
   std::map<std::string, sim::NodeRole> roles_;  // from the observation's roster
   std::vector<std::string> roster_;             // names in roster order
   std::map<std::string, Vec3> starts_;          // others' start positions, from their RosterReports

@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# ctest -L mission: a slice of `bench --suite safety` (tests/bench/safety_slice.yaml): the strategies that
+# meet the safety bar on the whole suite, on the first random structures, 2E3P, 300 s. The bar: no
+# collision of any kind, every survivor home or holding still, no failed trial.
+#   usage: safety_slice_test.sh CLI SUITE_FILE
+set -uo pipefail
+cli=$1
+suite=$2
+work=$(mktemp -d /tmp/si-safety-slice.XXXXXX)
+trap 'rm -rf "$work"' EXIT
+"$cli" bench --suite "$suite" --jobs 2 --quiet --out "$work/out" > "$work/report.txt" 2>&1 || {
+  cat "$work/report.txt" >&2
+  echo "safety_slice_test: FAIL: bench exited with an error" >&2
+  exit 1
+}
+sed -n '/^| strategy |/,/^safety:/p' "$work/report.txt"
+grep -q '^safety: no collision, every survivor home or holding still$' "$work/report.txt" || {
+  echo "safety_slice_test: FAIL: the safety bar is not met (table above)" >&2
+  exit 1
+}
+# Every trial ran (no silent pass on an empty suite).
+trials=$(($(wc -l < "$work/out/summary.csv") - 1))
+expected=$(grep -c ',ok,' "$work/out/summary.csv")
+[ "$trials" -gt 0 ] && [ "$trials" = "$expected" ] || {
+  echo "safety_slice_test: FAIL: $expected of $trials trials ok" >&2
+  exit 1
+}
+echo "safety_slice_test: $trials trials, bar met"
