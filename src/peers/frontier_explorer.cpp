@@ -28,6 +28,7 @@ FrontierPlannerConfig FuelPlusConfig() {
   c.viewpoints.max_distance_m = 6.0;
   c.depth_pixel_stride = 1;
   c.clusters.min_cluster_voxels = 4;
+  c.viewpoints.unknown_outside_scope_safe = false;
   return c;
 }
 
@@ -227,7 +228,7 @@ bool FrontierExplorer::PlanPath(const sim::Observation& obs) {
   const double min_alt = config_.viewpoints.min_altitude_m;
   search::GridView grid{search::IndexBox{{0, 0, 0}, {map_->dims().x - 1, map_->dims().y - 1, map_->dims().z - 1}},
                         [&](const VoxelIndex& v) {
-                          if (SafeVoxel(*map_, v, min_alt)) return false;
+                          if (SafeVoxel(*map_, v, min_alt, config_.viewpoints.unknown_outside_scope_safe)) return false;
                           // Near the start, any voxel not occupied: a way out of the clearance zone.
                           const VoxelIndex d = v - start;
                           const int r = std::max(1, map_->clearance_voxels());

@@ -4,12 +4,12 @@
 
 namespace si::peers {
 
-bool SafeVoxel(const FrontierMap& map, const VoxelIndex& v, double min_altitude_m) {
+bool SafeVoxel(const FrontierMap& map, const VoxelIndex& v, double min_altitude_m, bool unknown_outside_scope_safe) {
   if (!map.InBounds(v) || map.NearOccupied(v)) return false;
   if (map.Center(v).z() < min_altitude_m) return false;
   const VoxelState s = map.At(v);
   if (s == VoxelState::kFree) return true;
-  return s == VoxelState::kUnknown && !map.InScope(v);
+  return unknown_outside_scope_safe && s == VoxelState::kUnknown && !map.InScope(v);
 }
 
 std::optional<Viewpoint> ChooseViewpoint(const FrontierMap& map, const FrontierCluster& cluster,
@@ -28,7 +28,7 @@ std::optional<Viewpoint> ChooseViewpoint(const FrontierMap& map, const FrontierC
         const double a = 2.0 * kPi * k / config.yaw_samples;
         const double el = DegToRad(elevation_deg);
         const Vec3 p = centroid_m + radius * Vec3(std::cos(el) * std::cos(a), std::cos(el) * std::sin(a), std::sin(el));
-        if (!SafeVoxel(map, map.IndexOf(p), config.min_altitude_m)) continue;
+        if (!SafeVoxel(map, map.IndexOf(p), config.min_altitude_m, config.unknown_outside_scope_safe)) continue;
         const Vec3 look = centroid_m - p;
         const double yaw = std::atan2(look.y(), look.x());
         const double pitch_down = std::atan2(-look.z(), look.head<2>().norm());

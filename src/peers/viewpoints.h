@@ -19,6 +19,9 @@ struct ViewpointConfig {
   double hfov_deg = 80.0;
   double vfov_deg = 64.0;
   double min_altitude_m = 2.0;  // world z
+  // Unknown voxels outside the boxes count as safe (FUEL-like; the approach from the spawns crosses
+  // them). Ours for the plus variants, whose 50 m depth carves the way ahead: false.
+  bool unknown_outside_scope_safe = true;
 };
 
 struct Viewpoint {
@@ -30,7 +33,8 @@ struct Viewpoint {
 
 // Known free, not next to an occupied voxel, above the minimum altitude. Outside the scope (the boxes)
 // unknown counts as free: nothing is mapped there.
-bool SafeVoxel(const FrontierMap& map, const VoxelIndex& v, double min_altitude_m);
+bool SafeVoxel(const FrontierMap& map, const VoxelIndex& v, double min_altitude_m,
+               bool unknown_outside_scope_safe = true);
 
 std::optional<Viewpoint> ChooseViewpoint(const FrontierMap& map, const FrontierCluster& cluster,
                                          const ViewpointConfig& config);
