@@ -72,16 +72,20 @@ void CyclopsVehiclePlanner::MarkSeen(int cell) {
   seen_cells_.push_back(static_cast<std::uint32_t>(cell));
 }
 
+std::optional<int> CyclopsVehiclePlanner::OwnCell(const LatticeDef& def, std::uint32_t cell) const {
+  if (static_cast<int>(cell) >= def.Count()) return std::nullopt;
+  // Another lattice (a drone that never heard the GCS): through the cell's centre.
+  return def == *lattice_ ? std::optional<int>(static_cast<int>(cell))
+                          : lattice_->CellOf(def.Centre(static_cast<int>(cell)));
+}
+
 void CyclopsVehiclePlanner::MarkSeen(const LatticeDef& def, const std::vector<std::uint32_t>& cells) {
   if (!lattice_) {
     early_seen_.emplace_back(def, cells);
     return;
   }
   for (const std::uint32_t c : cells) {
-    if (static_cast<int>(c) >= def.Count()) continue;
-    const std::optional<int> mine = def == *lattice_ ? std::optional<int>(static_cast<int>(c))
-                                                     : lattice_->CellOf(def.Centre(static_cast<int>(c)));
-    if (mine) MarkSeen(*mine);
+    if (const std::optional<int> mine = OwnCell(def, c)) MarkSeen(*mine);
   }
 }
 
@@ -91,10 +95,7 @@ void CyclopsVehiclePlanner::Block(const LatticeDef& def, const std::vector<std::
     return;
   }
   for (const std::uint32_t c : cells) {
-    if (static_cast<int>(c) >= def.Count()) continue;
-    // Another lattice (a drone that never heard the GCS): through the cell's centre.
-    const std::optional<int> mine = def == *lattice_ ? std::optional<int>(static_cast<int>(c))
-                                                     : lattice_->CellOf(def.Centre(static_cast<int>(c)));
+    const std::optional<int> mine = OwnCell(def, c);
     if (!mine || blocked_[*mine] != 0) continue;
     blocked_[*mine] = 1;
     blocked_cells_.push_back(static_cast<std::uint32_t>(*mine));

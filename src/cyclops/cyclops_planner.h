@@ -50,6 +50,8 @@ class CyclopsVehiclePlanner final : public sim::Planner {
   void Block(const LatticeDef& def, const std::vector<std::uint32_t>& cells);
   void MarkSeen(const LatticeDef& def, const std::vector<std::uint32_t>& cells);
   void MarkSeen(int cell);
+  // `cell` of lattice `def` on this drone's lattice (set); none when outside it.
+  [[nodiscard]] std::optional<int> OwnCell(const LatticeDef& def, std::uint32_t cell) const;
   void Integrate(const sim::Observation& obs);
   void Share(const sim::Observation& obs, std::vector<sim::Message>& outbox);
   [[nodiscard]] std::vector<Vec3> MappingRoute(const sim::Observation& obs) const;

@@ -109,6 +109,7 @@ struct CaricConfig {
   // Ours, on top of section 7's voxel rules (which let two vehicles crossing diagonally meet: random
   // structures lost 14 vehicles to each other with the priority rule): within this distance of a
   // higher-ranked vehicle (role, then name) back away, search/separation.h. 0: off (the reference).
+  // 2.5 m (one voxel) lost two explorers to each other on random:19.
   double separation_m = 3.0;
 
   // --- Return home (section 6) ---

@@ -7,4 +7,4 @@ experiments:
     scenarios: [random:1..3]
     fleets: [2E3P]
     time_limit_s: 300
-    strategies: [caric, caric-reference, coverage]
+    strategies: [caric, caric-reference, racer-plus, coverage]
