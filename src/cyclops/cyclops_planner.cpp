@@ -260,6 +260,11 @@ std::optional<sim::Setpoint> CyclopsVehiclePlanner::Step(const sim::Observation&
     return sp;
   }
   const int start = lattice_->NearestCell(obs.state.position_m);
+  if (config_.unseen_blocks && seen_[goal] == 0 && blocked_[goal] == 0) {
+    // Not seen yet (ours): toward the reachable seen cell nearest to it, while that is progress.
+    goal = NearestReachableCell(*lattice_, overlay_, start, goal);
+    if (goal == start) return std::nullopt;
+  }
   const std::optional<int> next = NextCell(*lattice_, overlay_, start, goal);
   if (!next) return std::nullopt;
   Vec3 v = config_.velocity_gain * (lattice_->Centre(*next) - obs.state.position_m);

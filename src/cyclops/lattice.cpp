@@ -199,4 +199,31 @@ std::optional<int> NextCell(const LatticeDef& lattice, const std::vector<std::ui
   return std::nullopt;
 }
 
+int NearestReachableCell(const LatticeDef& lattice, const std::vector<std::uint8_t>& blocked, int start, int goal) {
+  const Vec3 target = lattice.Centre(goal);
+  int best = start;
+  double best_d2 = (lattice.Centre(start) - target).squaredNorm();
+  std::vector<std::uint8_t> reached(static_cast<std::size_t>(lattice.Count()), 0);
+  std::deque<int> queue = {start};
+  reached[start] = 1;
+  while (!queue.empty()) {
+    const int c = queue.front();
+    queue.pop_front();
+    const double d2 = (lattice.Centre(c) - target).squaredNorm();
+    if (d2 < best_d2 || (d2 == best_d2 && c < best)) {
+      best = c;
+      best_d2 = d2;
+    }
+    for (const auto& d : FaceDirections()) {
+      const CellCoord n = Add(lattice.Coord(c), d);
+      if (!lattice.Contains(n)) continue;
+      const int ni = lattice.Index(n);
+      if (reached[ni] != 0 || blocked[ni] != 0) continue;
+      reached[ni] = 1;
+      queue.push_back(ni);
+    }
+  }
+  return best;
+}
+
 }  // namespace si::cyclops

@@ -71,4 +71,8 @@ std::vector<std::vector<std::size_t>> RoundRobinSplit(const std::vector<Viewpoin
 // start == goal), or none when the goal is blocked or cut off. Ties go to the lowest cell index.
 std::optional<int> NextCell(const LatticeDef& lattice, const std::vector<std::uint8_t>& blocked, int start, int goal);
 
+// The free cell reachable from `start` (as NextCell) whose centre is nearest the goal's (ties: the lowest
+// index); `start` itself when nothing reachable is nearer.
+int NearestReachableCell(const LatticeDef& lattice, const std::vector<std::uint8_t>& blocked, int start, int goal);
+
 }  // namespace si::cyclops

@@ -123,5 +123,22 @@ TEST(LatticeTest, NextCellOfAShortestPathAroundBlockedCells) {
   EXPECT_EQ(NextCell(def, blocked, def.Index({1, 0, 0}), def.Index({2, 0, 0})), def.Index({2, 0, 0}));
 }
 
+// Toward a goal not reachable (unseen cells count as blocked): the reachable cell nearest to it.
+TEST(LatticeTest, NearestReachableCellToAnUnreachableGoal) {
+  const LatticeDef def = Cube(4, 3, 1);
+  // Column x = 2 closed: from (0,0) the goal (3,1) is cut off; of the reachable cells (x <= 1) the
+  // nearest centre to it is (1,1), 2 cells away.
+  const auto wall = Blocked(def, {{2, 0, 0}, {2, 1, 0}, {2, 2, 0}});
+  EXPECT_EQ(NearestReachableCell(def, wall, def.Index({0, 0, 0}), def.Index({3, 1, 0})), def.Index({1, 1, 0}));
+  // Already the nearest: the start itself.
+  EXPECT_EQ(NearestReachableCell(def, wall, def.Index({1, 1, 0}), def.Index({3, 1, 0})), def.Index({1, 1, 0}));
+  // Reachable: the goal.
+  EXPECT_EQ(NearestReachableCell(def, Blocked(def, {}), def.Index({0, 0, 0}), def.Index({3, 1, 0})),
+            def.Index({3, 1, 0}));
+  // Ties: with (1,1) closed too, (1,0) and (1,2) are equally near the goal; the lower index, (1,0).
+  const auto pocket = Blocked(def, {{2, 0, 0}, {2, 1, 0}, {2, 2, 0}, {1, 1, 0}});
+  EXPECT_EQ(NearestReachableCell(def, pocket, def.Index({0, 1, 0}), def.Index({3, 1, 0})), def.Index({1, 0, 0}));
+}
+
 }  // namespace
 }  // namespace si::cyclops
