@@ -78,15 +78,17 @@ CaricVehiclePlanner::CaricVehiclePlanner(const CaricConfig& config, std::string 
 
 void CaricVehiclePlanner::KeepSeparation(sim::PlannerOutput& out) {
   if (config_.separation_m <= 0 || !out.setpoint || phase_ == Phase::kWaitAssignment) return;
-  // Rank = position in the order of search::HasPriority (explorers, then names).
+  // Rank = position in the order of search::HasPriority (explorers, then names): how many outrank it.
+  const auto vehicle_rank = [](const std::string& n, sim::NodeRole role) {
+    return search::VehicleRank{
+        role == sim::NodeRole::kPhotographer ? search::VehicleRole::kPhotographer : search::VehicleRole::kExplorer, n};
+  };
   const auto rank_of = [&](const std::string& n) {
     const auto r = roles_.find(n);
-    const bool photographer = r != roles_.end() && r->second == sim::NodeRole::kPhotographer;
+    const search::VehicleRank me = vehicle_rank(n, r != roles_.end() ? r->second : sim::NodeRole::kExplorer);
     std::size_t rank = 0;
     for (const auto& [other, role] : roles_) {
-      if (role == sim::NodeRole::kGcs || other == n) continue;
-      const bool other_photographer = role == sim::NodeRole::kPhotographer;
-      rank += other_photographer == photographer ? (other < n ? 1 : 0) : (photographer ? 1 : 0);
+      if (role != sim::NodeRole::kGcs && search::HasPriority(vehicle_rank(other, role), me)) ++rank;
     }
     return rank;
   };
