@@ -115,9 +115,11 @@ add_library(si_peers
   peers/frontier_explorer.cpp
   peers/racer_cells.cpp
   peers/racer_planner.cpp
+  peers/peer_config.cpp
+  peers/surface_aim.cpp
   peers/peer_strategies.cpp)
 add_library(si::peers ALIAS si_peers)
-target_link_libraries(si_peers PUBLIC si::search si::sim PRIVATE si_options)
+target_link_libraries(si_peers PUBLIC si::search si::sim PRIVATE yaml-cpp si_options)
 
 add_library(si_coverage
   coverage/coverage_config.cpp

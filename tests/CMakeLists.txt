@@ -106,7 +106,8 @@ si_add_test(peers_tests
   peers/frontier_test.cpp
   peers/tour_cells_test.cpp
   peers/sharing_test.cpp
-  peers/peer_mission_test.cpp)
+  peers/peer_mission_test.cpp
+  peers/surface_aim_test.cpp)
 target_link_libraries(peers_tests PRIVATE si::peers si::planners)
 
 si_add_test(coverage_tests

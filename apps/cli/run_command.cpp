@@ -90,7 +90,8 @@ std::string ConfigJson(const RunArgs& args, const Scenario& scenario, const sim:
   if (config.depth_camera.enabled) {
     const auto& c = config.depth_camera;
     j["depth_camera"] = {{"hfov_deg", c.hfov_deg},   {"vfov_deg", c.vfov_deg},       {"width_px", c.width_px},
-                         {"height_px", c.height_px}, {"max_range_m", c.max_range_m}, {"rate_hz", c.rate_hz}};
+                         {"height_px", c.height_px}, {"max_range_m", c.max_range_m}, {"rate_hz", c.rate_hz},
+                         {"mount", sim::DepthMountName(c.mount)}};
   } else {
     j["depth_camera"] = nullptr;
   }

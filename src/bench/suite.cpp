@@ -114,8 +114,9 @@ const std::vector<std::string>& BuiltinSuiteNames() {
 
 std::vector<std::string> InspectionStrategies() {
   std::vector<std::string> out;
-  for (const auto& name : planners::StrategyNames()) {
-    if (name != "waypoints" && name != "hover") out.push_back(name);
+  for (const auto& row : planners::Strategies()) {
+    const std::string name = row.name;
+    if (name != "waypoints" && name != "hover" && row.same_flight_as == nullptr) out.push_back(name);
   }
   return out;
 }

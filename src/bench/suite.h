@@ -63,7 +63,8 @@ Status ValidateSuite(const Suite& suite, const std::string& source);
 // cranes -> crane, hangar -> hangar); other names (files, CARIC names) are kept.
 Suite WithCaricScenarios(Suite suite);
 
-// The strategies a whole-mission suite runs: the strategy table without the demos (waypoints, hover).
+// The strategies a whole-mission suite runs: the strategy table without the demos (waypoints, hover)
+// and without the rows that fly as another one does (StrategyRow::same_flight_as): one per flight.
 std::vector<std::string> InspectionStrategies();
 // random:A..B as the list random:A, ..., random:B; any other name as itself. Errors: a malformed range.
 Expected<std::vector<std::string>> ExpandScenarioRange(const std::string& name);

@@ -7,9 +7,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "peers/ray_walk.h"
+#include "peers/surface_aim.h"
 #include "peers/tour.h"
 
 namespace si::peers {
+
+const char* GimbalAimName(GimbalAim aim) { return aim == GimbalAim::kHeading ? "heading" : "surface"; }
 
 FrontierPlannerConfig FuelConfig() {
   FrontierPlannerConfig c;
@@ -115,8 +119,42 @@ sim::PlannerOutput FrontierExplorer::Hold(const Vec3& at_m, double yaw_rad) cons
   s.position_m = at_m;
   s.yaw_rad = yaw_rad;
   out.setpoint = s;
-  out.gimbal = sim::GimbalCommand{};
   return out;
+}
+
+sim::GimbalCommand FrontierExplorer::AimGimbal(const sim::Observation& obs) {
+  if (config_.gimbal != GimbalAim::kSurface || !map_) return {};  // zero: along the heading
+  if (obs.time_s + 1e-9 >= next_surface_s_) {
+    next_surface_s_ = obs.time_s + config_.surface_period_s;
+    surface_m_ = NearestSurface(*map_, obs.state.position_m, obs.state.yaw_rad, config_.surface_range_m, config_.reach);
+  }
+  if (!surface_m_) return {};
+  return GimbalToward(obs.state.position_m, obs.state.yaw_rad, *surface_m_, config_.reach);
+}
+
+bool FrontierExplorer::PathAheadBlocked(const Vec3& at_m) const {
+  std::vector<Vec3> ahead{at_m};
+  if (path_.empty() || (target_->viewpoint.position_m - at_m).norm() <= config_.approach_radius_m) {
+    ahead.push_back(target_->viewpoint.position_m);
+  } else {
+    for (std::size_t i = path_index_; i < path_.size() && ahead.size() <= static_cast<std::size_t>(config_.path_check_points); ++i) {
+      ahead.push_back(path_[i]);
+    }
+  }
+  const VoxelIndex start = map_->IndexOf(at_m);
+  const int r = std::max(1, map_->clearance_voxels());
+  bool blocked = false;
+  for (std::size_t i = 0; i + 1 < ahead.size() && !blocked; ++i) {
+    WalkSegment(map_->ToVoxelUnits(ahead[i]), map_->ToVoxelUnits(ahead[i + 1]), [&](const VoxelIndex& v) {
+      if (!map_->InBounds(v)) return true;
+      const VoxelIndex d = v - start;
+      const bool next_to_start = std::abs(d.x) <= r && std::abs(d.y) <= r && std::abs(d.z) <= r;
+      // Near the start only an obstacle itself counts (the way out of the clearance zone, as in A*).
+      blocked = map_->At(v) == VoxelState::kOccupied || (!next_to_start && map_->NearOccupied(v));
+      return !blocked;
+    });
+  }
+  return blocked;
 }
 
 void FrontierExplorer::DropTarget(bool make_dormant) {
@@ -209,7 +247,7 @@ void FrontierExplorer::ApproachBoxes(const sim::Observation& obs) {
   Vec3 goal = *best + out * std::min(5.0, config_.viewpoints.sensor_range_m / 2);
   goal.z() = std::max(goal.z(), config_.takeoff_altitude_m);
   const Vec3 look = best_center - goal;
-  Viewpoint vp{goal, std::atan2(look.y(), look.x()), 0.0, 0};
+  Viewpoint vp{goal, std::atan2(look.y(), look.x()), 0};
   target_ = Target{vp, {}, best_center};
   target_since_s_ = obs.time_s;
   next_path_s_ = obs.time_s;
@@ -248,6 +286,13 @@ bool FrontierExplorer::PlanPath(const sim::Observation& obs) {
 }
 
 sim::PlannerOutput FrontierExplorer::Act(const sim::Observation& obs,
+                                         const std::function<bool(const FrontierCluster&)>& prefer) {
+  sim::PlannerOutput out = Fly(obs, prefer);
+  out.gimbal = AimGimbal(obs);
+  return out;
+}
+
+sim::PlannerOutput FrontierExplorer::Fly(const sim::Observation& obs,
                                          const std::function<bool(const FrontierCluster&)>& prefer) {
   const Vec3 at = obs.state.position_m;
   if (!map_) return Hold(at, obs.state.yaw_rad);
@@ -298,7 +343,8 @@ sim::PlannerOutput FrontierExplorer::Act(const sim::Observation& obs,
     return Hold(*hold_m_, hold_yaw_rad_);
   }
   hold_m_.reset();
-  if (dwell_since_s_ < 0 && obs.time_s + 1e-9 >= next_path_s_) {
+  const bool blocked = dwell_since_s_ < 0 && PathAheadBlocked(at);
+  if (dwell_since_s_ < 0 && (blocked || obs.time_s + 1e-9 >= next_path_s_)) {
     if (!PlanPath(obs)) {
       DropTarget(true);
       next_replan_s_ = obs.time_s;
@@ -309,11 +355,9 @@ sim::PlannerOutput FrontierExplorer::Act(const sim::Observation& obs,
   const double to_goal = (vp.position_m - at).norm();
   sim::PlannerOutput out;
   sim::Setpoint s;
-  sim::GimbalCommand g;
   if (to_goal <= config_.approach_radius_m || path_.empty()) {
     s.position_m = vp.position_m;
     s.yaw_rad = vp.yaw_rad;
-    g.pitch = vp.pitch_down_rad;
     if (to_goal <= config_.arrival_radius_m && dwell_since_s_ < 0) dwell_since_s_ = obs.time_s;
   } else {
     while (path_index_ + 1 < path_.size() && (path_[path_index_] - at).norm() < 1.5) ++path_index_;
@@ -328,7 +372,6 @@ sim::PlannerOutput FrontierExplorer::Act(const sim::Observation& obs,
         s.yaw_rad = std::atan2(d.y(), d.x());
       else
         s.yaw_rad = obs.state.yaw_rad;
-      g.pitch = std::atan2(-d.z(), d.head<2>().norm());
     }
   }
   const Vec3 push = Separation(obs);
@@ -340,7 +383,6 @@ sim::PlannerOutput FrontierExplorer::Act(const sim::Observation& obs,
     s.velocity_mps = v.norm() > 1e-3 ? v : push;
   }
   out.setpoint = s;
-  out.gimbal = g;
   return out;
 }
 

@@ -1,8 +1,14 @@
 #pragma once
 // The FUEL-like exploration core shared by `frontier`, `frontier-plus` and `racer-plus`: the three-state
 // map fed by the own depth images and by peers' map updates, frontier clusters, one viewpoint each, a
-// greedy + 2-opt tour, A* (search/astar.h) to the tour's first viewpoint, yaw and gimbal toward the
-// frontier; it stops (holds) when no frontier is left. Sees only its observations.
+// greedy + 2-opt tour, A* (search/astar.h) to the tour's first viewpoint; it stops (holds) when no
+// frontier is left. Sees only its observations.
+//
+// The depth camera is fixed to the body (as on FUEL's and RACER's drones), so yaw is planned for it:
+// along the way ahead while travelling, toward the cluster at the viewpoint. The path ahead is checked
+// against the map every tick and replanned as soon as a newly mapped obstacle blocks it. The capture
+// camera's gimbal is the peer's own choice (`gimbal`): straight ahead (a FUEL/RACER drone with the CARIC
+// camera bolted on) or aimed at the nearest mapped surface within its reach.
 
 #include <functional>
 #include <map>
@@ -13,12 +19,18 @@
 
 #include "peers/frontier_clusters.h"
 #include "peers/frontier_map.h"
+#include "peers/surface_aim.h"
 #include "peers/viewpoints.h"
 #include "search/astar.h"
 #include "peers/peer_messages.h"
 #include "sim/planner.h"
 
 namespace si::peers {
+
+// Where the capture camera looks. kHeading: gimbal at zero, along the heading. kSurface: at the nearest
+// occupied in-scope voxel of the own map within surface_range_m and the gimbal's reach.
+enum class GimbalAim { kHeading, kSurface };
+const char* GimbalAimName(GimbalAim aim);  // "heading", "surface"
 
 struct FrontierPlannerConfig {
   FrontierMapConfig map;
@@ -42,6 +54,11 @@ struct FrontierPlannerConfig {
   // that every drone ends still. 0: off.
   double end_hold_s = 8.0;
   std::size_t max_voxels_per_message = 20000;
+  GimbalAim gimbal = GimbalAim::kHeading;
+  double surface_range_m = 10.0;  // kSurface: surfaces farther away are not aimed at
+  double surface_period_s = 0.5;  // kSurface: how often the nearest surface is searched again
+  GimbalReach reach;
+  int path_check_points = 4;  // path points ahead checked against the map every tick
 };
 
 // FUEL's single-vehicle parameters: 80 x 64 deg, 4.5 m depth; `Plus`: the lidar's 50 m range.
@@ -54,7 +71,8 @@ class FrontierExplorer {
 
   // Integrates the observation (depth images, peers' map updates and positions), shares own updates.
   void Sense(const sim::Observation& obs, std::vector<sim::Message>& outbox);
-  // Plans and commands. `prefer`: when set, only clusters it accepts are explored while there are any.
+  // Plans and commands (setpoint and gimbal). `prefer`: when set, only clusters it accepts are explored
+  // while there are any.
   sim::PlannerOutput Act(const sim::Observation& obs, const std::function<bool(const FrontierCluster&)>& prefer);
   // What it does, for the replay: "hold", "to viewpoint (x, y, z)" or "dwell at (x, y, z)".
   [[nodiscard]] std::string Status() const;
@@ -71,6 +89,10 @@ class FrontierExplorer {
     std::vector<VoxelIndex> cluster;
     Vec3 centroid_m = Vec3::Zero();
   };
+  sim::PlannerOutput Fly(const sim::Observation& obs, const std::function<bool(const FrontierCluster&)>& prefer);
+  [[nodiscard]] sim::GimbalCommand AimGimbal(const sim::Observation& obs);
+  // A voxel between the vehicle and the next path_check_points path points is no longer safe.
+  [[nodiscard]] bool PathAheadBlocked(const Vec3& at_m) const;
   void Replan(const sim::Observation& obs, const std::function<bool(const FrontierCluster&)>& prefer);
   // Nothing of the boxes seen yet: the nearest point of the nearest box, to look into it from there.
   void ApproachBoxes(const sim::Observation& obs);
@@ -102,6 +124,8 @@ class FrontierExplorer {
   double target_since_s_ = 0.0;
   std::vector<Vec3> path_;
   std::size_t path_index_ = 0;
+  std::optional<Vec3> surface_m_;
+  double next_surface_s_ = 0.0;
   std::map<std::vector<VoxelIndex>, std::optional<Viewpoint>> viewpoint_cache_;
 };
 

@@ -31,16 +31,15 @@ std::optional<Viewpoint> ChooseViewpoint(const FrontierMap& map, const FrontierC
         if (!SafeVoxel(map, map.IndexOf(p), config.min_altitude_m, config.unknown_outside_scope_safe)) continue;
         const Vec3 look = centroid_m - p;
         const double yaw = std::atan2(look.y(), look.x());
-        const double pitch_down = std::atan2(-look.z(), look.head<2>().norm());
         int coverage = 0;
         for (const auto& v : cluster.voxels) {
           const Vec3 d = map.Center(v) - p;
           if (d.squaredNorm() > range2) continue;
           const double dyaw = std::remainder(std::atan2(d.y(), d.x()) - yaw, 2 * kPi);
-          const double dpitch = std::atan2(-d.z(), d.head<2>().norm()) - pitch_down;
-          if (std::abs(dyaw) <= half_h && std::abs(dpitch) <= half_v) ++coverage;
+          const double elevation = std::atan2(d.z(), d.head<2>().norm());
+          if (std::abs(dyaw) <= half_h && std::abs(elevation) <= half_v) ++coverage;
         }
-        if (!best || coverage > best->coverage) best = Viewpoint{p, yaw, pitch_down, coverage};
+        if (!best || coverage > best->coverage) best = Viewpoint{p, yaw, coverage};
       }
     }
   }

@@ -1,7 +1,9 @@
 #pragma once
 // One viewpoint per frontier cluster (FUEL): candidates on rings around the cluster's centroid, kept
 // when they are in known free space away from obstacles; the one seeing the most cluster voxels within
-// the sensor's range and field of view (facing the centroid) wins.
+// the sensor's range and field of view wins. The depth camera is fixed to the body, level: a viewpoint
+// is a position and a yaw (facing the centroid), and a voxel is in view when its bearing is within half
+// the horizontal and its elevation within half the vertical field of view.
 
 #include <optional>
 
@@ -26,9 +28,8 @@ struct ViewpointConfig {
 
 struct Viewpoint {
   Vec3 position_m = Vec3::Zero();
-  double yaw_rad = 0.0;         // facing the centroid
-  double pitch_down_rad = 0.0;  // gimbal pitch toward the centroid (positive looks down)
-  int coverage = 0;             // cluster voxels in range and field of view
+  double yaw_rad = 0.0;  // facing the centroid
+  int coverage = 0;      // cluster voxels in range and field of view
 };
 
 // Known free, not next to an occupied voxel, above the minimum altitude. Outside the scope (the boxes)

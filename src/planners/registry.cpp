@@ -18,33 +18,43 @@ namespace {
 using ConfigFile = std::optional<std::filesystem::path>;
 
 StrategyNeeds Nothing() { return {}; }
+StrategyNeeds LineOfSightDepth() { return {peers::PeerDepthCamera(false), sim::CommMode::kLineOfSight}; }
+StrategyNeeds UnlimitedDepth() { return {peers::PeerDepthCamera(true), sim::CommMode::kUnlimited}; }
 
-const std::array<StrategyRow, 9> kStrategies = {{
+using peers::GimbalAim;
+Expected<sim::PlannerFactory> Frontier(bool plus, GimbalAim aim, const ConfigFile& file) {
+  return peers::MakeFrontierFactory(plus ? peers::FuelPlusConfig() : peers::FuelConfig(), aim, file);
+}
+
+const std::array<StrategyRow, 12> kStrategies = {{
     {"waypoints", "fly each vehicle through a list of waypoints (none: hold at the spawn)", "the waypoint list",
-     Nothing, MakeWaypointsFactory},
-    {"hover", "take off and hold 3 m above the spawn", nullptr, Nothing, MakeHoverFactory},
+     Nothing, MakeWaypointsFactory, nullptr},
+    {"hover", "take off and hold 3 m above the spawn", nullptr, Nothing, MakeHoverFactory, nullptr},
     {"caric", "the paper's cooperative inspection strategy, this project's defaults", "a caric strategy config",
-     Nothing, [](const ConfigFile& f) { return strategy::MakeCaricFactory(strategy::CaricConfig{}, f); }},
+     Nothing, [](const ConfigFile& f) { return strategy::MakeCaricFactory(strategy::CaricConfig{}, f); }, nullptr},
     {"caric-reference", "the paper's strategy with the values of the authors' reference code",
      "a caric strategy config", Nothing,
-     [](const ConfigFile& f) { return strategy::MakeCaricFactory(strategy::CaricConfig::Reference(), f); }},
-    {"frontier", "FUEL-like frontier exploration, every drone maps with a 4.5 m depth camera and photographs",
-     nullptr, [] { return StrategyNeeds{peers::PeerDepthCamera(false), sim::CommMode::kLineOfSight}; },
-     [](const ConfigFile&) { return Expected<sim::PlannerFactory>(peers::MakeFrontierFactory(peers::FuelConfig())); }},
-    {"frontier-plus", "frontier with the lidar's range on the depth camera and unlimited comm", nullptr,
-     [] { return StrategyNeeds{peers::PeerDepthCamera(true), sim::CommMode::kUnlimited}; },
-     [](const ConfigFile&) {
-       return Expected<sim::PlannerFactory>(peers::MakeFrontierFactory(peers::FuelPlusConfig()));
-     }},
-    {"racer-plus", "RACER-like: frontier-plus with the space split into cells the drones trade", nullptr,
-     [] { return StrategyNeeds{peers::PeerDepthCamera(true), sim::CommMode::kUnlimited}; },
-     [](const ConfigFile&) {
-       return Expected<sim::PlannerFactory>(peers::MakeRacerFactory(peers::RacerPlannerConfig{}));
-     }},
+     [](const ConfigFile& f) { return strategy::MakeCaricFactory(strategy::CaricConfig::Reference(), f); }, nullptr},
+    {"frontier", "FUEL-like frontier exploration: every drone maps with a body-fixed 4.5 m depth camera and photographs, gimbal along the heading",
+     "a peer strategy config", LineOfSightDepth, [](const ConfigFile& f) { return Frontier(false, GimbalAim::kHeading, f); },
+     nullptr},
+    {"frontier-surface", "frontier with the gimbal aimed at the nearest mapped surface (the same flight)",
+     "a peer strategy config", LineOfSightDepth, [](const ConfigFile& f) { return Frontier(false, GimbalAim::kSurface, f); },
+     "frontier"},
+    {"frontier-plus", "frontier with the lidar's range on the depth camera and unlimited comm", "a peer strategy config",
+     UnlimitedDepth, [](const ConfigFile& f) { return Frontier(true, GimbalAim::kHeading, f); }, nullptr},
+    {"frontier-plus-surface", "frontier-plus with the gimbal aimed at the nearest mapped surface (the same flight)",
+     "a peer strategy config", UnlimitedDepth, [](const ConfigFile& f) { return Frontier(true, GimbalAim::kSurface, f); },
+     "frontier-plus"},
+    {"racer-plus", "RACER-like: frontier-plus with the space split into cells the drones trade", "a peer strategy config",
+     UnlimitedDepth, [](const ConfigFile& f) { return peers::MakeRacerFactory(GimbalAim::kHeading, f); }, nullptr},
+    {"racer-plus-surface", "racer-plus with the gimbal aimed at the nearest mapped surface (the same flight)",
+     "a peer strategy config", UnlimitedDepth, [](const ConfigFile& f) { return peers::MakeRacerFactory(GimbalAim::kSurface, f); },
+     "racer-plus"},
     {"coverage", "map from outside, then every drone tours a set cover of views of the mapped surface (in progress)",
-     "a coverage strategy config", Nothing, coverage::MakeCoverageFactory},
+     "a coverage strategy config", Nothing, coverage::MakeCoverageFactory, nullptr},
     {"cyclops", "the CDC 2023 CARIC winner (clean-room): map once along a fixed route, then tour the faces of a 6 m lattice",
-     "a cyclops strategy config", Nothing, cyclops::MakeCyclopsFactory},
+     "a cyclops strategy config", Nothing, cyclops::MakeCyclopsFactory, nullptr},
 }};
 
 std::string Known() {

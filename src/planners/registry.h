@@ -30,6 +30,10 @@ struct StrategyRow {
   StrategyNeeds (*needs)();
   // The planner factory; `config_file` is given only when the strategy takes one.
   Expected<sim::PlannerFactory> (*make)(const std::optional<std::filesystem::path>& config_file);
+  // A row that flies exactly as another one (same setpoints, messages and collisions) and differs only
+  // in where its capture camera looks: that row's name. Null: a flight of its own. Safety suites run
+  // each flight once.
+  const char* same_flight_as;
 };
 
 std::span<const StrategyRow> Strategies();

@@ -5,6 +5,8 @@
 
 namespace si::sim {
 
+const char* DepthMountName(DepthMount mount) { return mount == DepthMount::kBody ? "body" : "gimbal"; }
+
 Vec3 DepthImage::PixelDirection_C(int row, int col) const {
   const double u = 2.0 * (col + 0.5) / width_px - 1.0;   // -1 at the left edge
   const double v = 1.0 - 2.0 * (row + 0.5) / height_px;  // +1 at the top edge

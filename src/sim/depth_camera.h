@@ -1,7 +1,8 @@
 #pragma once
 // An optional pinhole depth camera (not part of CARIC), for strategies modelled on depth-camera
-// planners such as FUEL. It looks along the gimballed camera's optical axis from the camera origin.
-// Off by default.
+// planners such as FUEL. Off by default. Fixed to the body (FUEL's and RACER's drones): it looks along
+// the body's x axis and tilts with the body; or on the capture camera's gimbal, along its optical axis.
+// Either way it sits at the capture camera's mount point.
 
 #include <vector>
 
@@ -9,6 +10,9 @@
 #include "world/ray_caster.h"
 
 namespace si::sim {
+
+enum class DepthMount { kBody, kGimbal };
+const char* DepthMountName(DepthMount mount);  // "body", "gimbal"
 
 struct DepthCameraConfig {
   bool enabled = false;
@@ -18,6 +22,7 @@ struct DepthCameraConfig {
   double vfov_deg = 64.0;
   double max_range_m = 4.5;
   double rate_hz = 10.0;
+  DepthMount mount = DepthMount::kBody;
 };
 
 // Depth is the distance along the optical axis (camera x), as depth images store it; pixels without a

@@ -30,6 +30,19 @@ CameraPose ComputeCameraPose(const VehicleState& vehicle, const GimbalState& gim
   return pose;
 }
 
+CameraPose ComputeDepthCameraPose(const VehicleState& vehicle, const GimbalState& gimbal, const CameraConfig& camera,
+                                  DepthMount mount) {
+  if (mount == DepthMount::kGimbal) return ComputeCameraPose(vehicle, gimbal, camera);
+  const Mat3 R_world_body = vehicle.R_world_body();
+  const Vec3 lever_W_m = R_world_body * camera.mount_B_m;
+  CameraPose pose;
+  pose.position_W_m = vehicle.position_m + lever_W_m;
+  pose.R_world_cam = R_world_body;
+  pose.linear_velocity_W_mps = vehicle.velocity_mps + vehicle.angular_velocity_W_rps.cross(lever_W_m);
+  pose.angular_velocity_W_rps = vehicle.angular_velocity_W_rps;
+  return pose;
+}
+
 struct CaptureScorer::Impl {
   // Cell coordinates of the uniform grid, flattened as (ix·ny + iy)·nz + iz so that the cells of one
   // (ix, iy) column are consecutive keys.

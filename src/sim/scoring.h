@@ -8,6 +8,7 @@
 
 #include "core/math.h"
 #include "scenario/scenario.h"
+#include "sim/depth_camera.h"
 #include "sim/gimbal.h"
 #include "sim/vehicle.h"
 #include "world/ray_caster.h"
@@ -25,6 +26,12 @@ struct CameraPose {
 // R_WC = Rz(ψ_body)·Rz(α_gimbal_yaw)·Ry(β_gimbal_pitch); origin p_body + R_WB·mount. Velocities follow
 // the rigid-body chain world → body → stabilised frame → camera, including the gimbal rates.
 CameraPose ComputeCameraPose(const VehicleState& vehicle, const GimbalState& gimbal, const CameraConfig& camera);
+
+// The depth camera's pose (depth_camera.h), at the capture camera's mount point. kGimbal: the capture
+// camera's pose. kBody: R_WC = R_WB (x forward, y left, z up), so it turns and tilts with the body;
+// angular velocity the body's.
+CameraPose ComputeDepthCameraPose(const VehicleState& vehicle, const GimbalState& gimbal, const CameraConfig& camera,
+                                  DepthMount mount);
 
 struct PointScore {
   std::uint32_t index = 0;  // into the scenario's interest points

@@ -67,7 +67,7 @@ void RenderDepthImages(const Model& model, State& state) {
   tbb::parallel_for(std::size_t{0}, state.vehicles.size(), [&](std::size_t i) {
     const VehicleSimState& v = state.vehicles[i];
     if (!v.alive) return;
-    const CameraPose pose = ComputeCameraPose(v.body, v.gimbal, camera);
+    const CameraPose pose = ComputeDepthCameraPose(v.body, v.gimbal, camera, model.config.depth_camera.mount);
     RenderDepth(*model.caster, model.config.depth_camera, pose.position_W_m, pose.R_world_cam, t,
                 state.mailboxes[i + 1].depth_images.back());
   });

@@ -42,6 +42,10 @@ TEST(SuiteTest, SafetySuiteRunsEveryInspectionStrategyOnThirtyStructuresAndTheBu
   EXPECT_EQ(std::count(strategies.begin(), strategies.end(), "hover"), 0);
   EXPECT_EQ(std::count(strategies.begin(), strategies.end(), "caric-reference"), 1);
   EXPECT_EQ(std::count(strategies.begin(), strategies.end(), "cyclops"), 1);
+  // One trial per flight: the -surface rows fly as their base rows do.
+  EXPECT_EQ(std::count(strategies.begin(), strategies.end(), "frontier-plus-surface"), 0);
+  EXPECT_EQ(std::count(strategies.begin(), strategies.end(), "frontier-plus"), 1);
+  EXPECT_EQ(strategies.size(), 7u);
   const auto trials = ExpandTrials(*suite, 1);
   const std::size_t n = strategies.size();
   ASSERT_EQ(trials.size(), 30 * n + 3 * n);

@@ -87,7 +87,31 @@ TEST(PeerMissionTest, PeersRequireTheirMissionSetup) {
   auto caric = planners::MakeStrategy("caric", std::nullopt);
   ASSERT_TRUE(caric.ok());
   EXPECT_FALSE(caric->depth_camera.has_value());
-  EXPECT_FALSE(planners::MakeStrategy("frontier", std::filesystem::path("x.yaml")).ok());
+  // The depth camera is fixed to the body, as on FUEL's and RACER's drones.
+  EXPECT_EQ(fuel->depth_camera->mount, sim::DepthMount::kBody);
+  EXPECT_EQ(plus->depth_camera->mount, sim::DepthMount::kBody);
+  // A peer's config file is read (a missing one is an error naming it).
+  auto missing = planners::MakeStrategy("frontier", std::filesystem::path("no-such-peer.yaml"));
+  ASSERT_FALSE(missing.ok());
+  EXPECT_NE(missing.error().message.find("no-such-peer.yaml"), std::string::npos) << missing.error().message;
+}
+
+// The -surface rows differ only in the capture gimbal: the body-fixed depth camera sees the same, so
+// the flight is the same to the bit, and the photographs differ.
+TEST(PeerMissionTest, SurfaceGimbalFliesTheSameAndPhotographsDifferently) {
+  const auto heading = Fly("frontier-plus", sim::FleetSize{1, 1}, 60.0, false);
+  const auto surface = Fly("frontier-plus-surface", sim::FleetSize{1, 1}, 60.0, false);
+  ASSERT_EQ(heading.vehicles.size(), surface.vehicles.size());
+  for (std::size_t i = 0; i < heading.vehicles.size(); ++i) {
+    const auto& a = heading.vehicles[i];
+    const auto& b = surface.vehicles[i];
+    EXPECT_EQ(a.distance_m, b.distance_m) << a.name;
+    EXPECT_EQ(a.final_position_m, b.final_position_m) << a.name;
+    EXPECT_EQ(a.min_structure_distance_m, b.min_structure_distance_m) << a.name;
+    EXPECT_EQ(a.comm_bytes_sent, b.comm_bytes_sent) << a.name;
+  }
+  EXPECT_GT(heading.score, 0.0);
+  EXPECT_NE(heading.score, surface.score);
 }
 
 }  // namespace

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "sim/scoring.h"
+
 namespace si::sim {
 namespace {
 
@@ -62,6 +64,31 @@ TEST(DepthCameraTest, BeyondRangeIsInfiniteAndRotationIsApplied) {
   for (float d : image.depth_m) EXPECT_TRUE(std::isinf(d));
   EXPECT_FALSE(ValidDepthCamera(DepthCameraConfig{true, 0, 10, 80, 64, 4.5, 10}));
   EXPECT_TRUE(ValidDepthCamera(DepthCameraConfig{}));
+}
+
+TEST(DepthCameraTest, BodyMountIgnoresTheGimbalAndTiltsWithTheBody) {
+  VehicleState body;
+  body.position_m = Vec3(10, 0, 5);
+  body.yaw_rad = kPi / 2;     // heading +y
+  body.pitch_rad = DegToRad(10.0);  // nose down 10 deg: Ry(+10 deg) turns x toward -z
+  GimbalState gimbal;
+  gimbal.pitch_rad = DegToRad(45.0);  // the capture camera looks down 45 deg and 30 deg left
+  gimbal.yaw_rad = DegToRad(30.0);
+  CameraConfig camera;
+  camera.mount_B_m = Vec3(0.2, 0, 0);
+  const CameraPose fixed = ComputeDepthCameraPose(body, gimbal, camera, DepthMount::kBody);
+  // Optical axis R_WB·x = Rz(90)·(cos 10, 0, -sin 10) = (0, cos 10, -sin 10).
+  EXPECT_NEAR(fixed.R_world_cam.col(0).x(), 0.0, 1e-12);
+  EXPECT_NEAR(fixed.R_world_cam.col(0).y(), std::cos(DegToRad(10.0)), 1e-12);
+  EXPECT_NEAR(fixed.R_world_cam.col(0).z(), -std::sin(DegToRad(10.0)), 1e-12);
+  // The mount point: 0.2 m along that axis from the body's centre.
+  EXPECT_NEAR((fixed.position_W_m - (body.position_m + 0.2 * fixed.R_world_cam.col(0))).norm(), 0.0, 1e-12);
+  // On the gimbal it is the capture camera: level-stabilised, heading 90 + 30 deg, 45 deg down.
+  const CameraPose on_gimbal = ComputeDepthCameraPose(body, gimbal, camera, DepthMount::kGimbal);
+  const Vec3 axis = on_gimbal.R_world_cam.col(0);
+  EXPECT_NEAR(axis.z(), -std::sin(DegToRad(45.0)), 1e-12);
+  EXPECT_NEAR(std::atan2(axis.y(), axis.x()), DegToRad(120.0), 1e-12);
+  EXPECT_STREQ(DepthMountName(DepthCameraConfig{}.mount), "body");
 }
 
 }  // namespace
