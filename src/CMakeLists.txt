@@ -117,6 +117,7 @@ add_library(si_peers
   peers/racer_planner.cpp
   peers/peer_config.cpp
   peers/surface_aim.cpp
+  peers/free_space_search.cpp
   peers/peer_strategies.cpp)
 add_library(si::peers ALIAS si_peers)
 target_link_libraries(si_peers PUBLIC si::search si::sim PRIVATE yaml-cpp si_options)

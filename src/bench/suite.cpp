@@ -16,15 +16,18 @@ namespace {
 Suite PaperSuite() {
   Suite s;
   s.name = "paper";
-  // The paper's figures: 900 s missions on mbs (here `towers`), with the peers, `coverage` and the CDC
-  // 2023 winner `cyclops` beside `caric` (cyclops needs explorers and photographers: not in single-uav).
+  // The paper's figures: 900 s missions on mbs (here `towers`), with the peers (gimbal along the heading
+  // and at the nearest surface), `coverage` and the CDC 2023 winner `cyclops` beside `caric` (cyclops
+  // needs explorers and photographers: not in single-uav).
   s.experiments = {
-      {"single-uav", {"towers"}, true, 900.0, {"1E0P"}, {"caric", "frontier", "frontier-plus", "coverage"}},
-      {"multi-uav", {"towers"}, false, 900.0, {"2E3P"}, {"caric", "racer-plus", "frontier-plus", "coverage", "cyclops"}},
+      {"single-uav", {"towers"}, true, 900.0, {"1E0P"},
+       {"caric", "frontier", "frontier-surface", "frontier-plus", "frontier-plus-surface", "coverage"}},
+      {"multi-uav", {"towers"}, false, 900.0, {"2E3P"},
+       {"caric", "racer-plus", "racer-plus-surface", "frontier-plus", "frontier-plus-surface", "coverage", "cyclops"}},
       {"ablation", {"towers"}, false, 900.0, {"1E0P", "1E1P", "1E2P", "2E1P", "2E2P", "2E3P"},
        {"caric", "coverage", "cyclops"}},
-      {"cranes", {"cranes"}, false, 0.0, {""}, {"caric", "racer-plus", "coverage", "cyclops"}},
-      {"hangar", {"hangar"}, false, 0.0, {""}, {"caric", "racer-plus", "coverage", "cyclops"}},
+      {"cranes", {"cranes"}, false, 0.0, {""}, {"caric", "racer-plus", "racer-plus-surface", "coverage", "cyclops"}},
+      {"hangar", {"hangar"}, false, 0.0, {""}, {"caric", "racer-plus", "racer-plus-surface", "coverage", "cyclops"}},
   };
   return s;
 }

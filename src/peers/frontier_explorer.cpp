@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "peers/free_space_search.h"
 #include "peers/ray_walk.h"
 #include "peers/surface_aim.h"
 #include "peers/tour.h"
@@ -22,6 +23,9 @@ FrontierPlannerConfig FuelConfig() {
   c.viewpoints.vfov_deg = 64.0;
   c.viewpoints.min_distance_m = 2.0;
   c.viewpoints.max_distance_m = 3.5;
+  // Ours: unknown space is not flown through, even outside the boxes (FUEL's 4.5 m camera flew blind
+  // into parts of random structures outside every box, descending below its level view).
+  c.viewpoints.unknown_outside_scope_safe = false;
   return c;
 }
 
@@ -32,7 +36,6 @@ FrontierPlannerConfig FuelPlusConfig() {
   c.viewpoints.max_distance_m = 6.0;
   c.depth_pixel_stride = 1;
   c.clusters.min_cluster_voxels = 4;
-  c.viewpoints.unknown_outside_scope_safe = false;
   return c;
 }
 
@@ -264,24 +267,41 @@ bool FrontierExplorer::PlanPath(const sim::Observation& obs) {
     return true;
   }
   const double min_alt = config_.viewpoints.min_altitude_m;
+  const bool unknown_ok = config_.viewpoints.unknown_outside_scope_safe;
+  const auto safe = [&](const VoxelIndex& v) { return SafeVoxel(*map_, v, min_alt, unknown_ok); };
+  // Inside the clearance zone (an overshoot, a push from a peer, a surface mapped late): out of it first,
+  // by the fewest steps through voxels not occupied. Planning through the zone itself would let a drone
+  // crawl along a surface, the zone moving with it at every replan.
+  std::vector<VoxelIndex> escape{start};
+  if (!safe(start)) {
+    auto way_out = BreadthFirstPath(
+        *map_, start, [&](const VoxelIndex& v) { return map_->At(v) != VoxelState::kOccupied; }, safe,
+        config_.escape_max_expansions);
+    if (!way_out) return false;
+    escape = std::move(*way_out);
+  }
+  const VoxelIndex from = escape.back();
   search::GridView grid{search::IndexBox{{0, 0, 0}, {map_->dims().x - 1, map_->dims().y - 1, map_->dims().z - 1}},
-                        [&](const VoxelIndex& v) {
-                          if (SafeVoxel(*map_, v, min_alt, config_.viewpoints.unknown_outside_scope_safe)) return false;
-                          // Near the start, any voxel not occupied: a way out of the clearance zone.
-                          const VoxelIndex d = v - start;
-                          const int r = std::max(1, map_->clearance_voxels());
-                          const bool next_to_start = std::abs(d.x) <= r && std::abs(d.y) <= r && std::abs(d.z) <= r;
-                          return !(next_to_start && map_->At(v) != VoxelState::kOccupied);
-                        }};
+                        [&](const VoxelIndex& v) { return !safe(v); }};
   std::vector<VoxelIndex> others;
   for (const auto& [peer, p] : peer_positions_) {
     if (obs.time_s - peer_heard_s_[peer] < 2.5 * config_.share_period_s) others.push_back(map_->IndexOf(p));
   }
-  const search::AStarResult r = search::FindPath(grid, start, goal, others, astar_);
+  // Nothing of the boxes seen yet and the stand-off point not known to be safe: as near it as the known
+  // free space reaches (the camera, looking along the way, carves more at every step).
+  VoxelIndex to = goal;
+  const bool partial = target_->cluster.empty() && !safe(goal);
+  if (partial) to = NearestReachable(*map_, from, safe, target_->viewpoint.position_m, config_.astar_max_expansions);
+  const search::AStarResult r = search::FindPath(grid, from, to, others, astar_);
   if (r.status != search::SearchStatus::kFound) return false;
   path_.clear();
+  for (std::size_t i = 1; i < escape.size(); ++i) path_.push_back(map_->Center(escape[i]));
   for (std::size_t i = 1; i < r.path.size(); ++i) path_.push_back(map_->Center(r.path[i]));
-  path_.push_back(target_->viewpoint.position_m);
+  if (!partial) {
+    path_.push_back(target_->viewpoint.position_m);
+  } else if (path_.empty()) {
+    path_.push_back(map_->Center(from));  // nowhere nearer yet: hold here, facing the boxes
+  }
   return true;
 }
 
@@ -355,7 +375,10 @@ sim::PlannerOutput FrontierExplorer::Fly(const sim::Observation& obs,
   const double to_goal = (vp.position_m - at).norm();
   sim::PlannerOutput out;
   sim::Setpoint s;
-  if (to_goal <= config_.approach_radius_m || path_.empty()) {
+  const bool vp_safe = SafeVoxel(*map_, map_->IndexOf(vp.position_m), config_.viewpoints.min_altitude_m,
+                                 config_.viewpoints.unknown_outside_scope_safe) ||
+                       !map_->InBounds(map_->IndexOf(at));
+  if ((to_goal <= config_.approach_radius_m && vp_safe) || path_.empty()) {
     s.position_m = vp.position_m;
     s.yaw_rad = vp.yaw_rad;
     if (to_goal <= config_.arrival_radius_m && dwell_since_s_ < 0) dwell_since_s_ = obs.time_s;
@@ -366,6 +389,8 @@ sim::PlannerOutput FrontierExplorer::Fly(const sim::Observation& obs,
     const double n = d.norm();
     if (n < 1e-6) {
       s.position_m = carrot;
+      const Vec3 look = vp.position_m - at;
+      s.yaw_rad = look.head<2>().norm() > 0.3 ? std::atan2(look.y(), look.x()) : obs.state.yaw_rad;
     } else {
       s.velocity_mps = d / n * config_.cruise_speed_mps;  // position term off: velocity mode
       if (d.head<2>().norm() > 0.3)

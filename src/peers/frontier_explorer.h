@@ -46,6 +46,7 @@ struct FrontierPlannerConfig {
   double target_timeout_s = 40.0;  // a viewpoint not reached by then is given up (and its cluster dormant)
   int tour_max_viewpoints = 30;    // the tour covers the nearest ones
   int astar_max_expansions = 30000;
+  int escape_max_expansions = 2000;  // out of the clearance zone (breadth-first)
   double share_period_s = 1.0;     // map updates
   double position_period_s = 0.2;  // position reports (collision avoidance between vehicles)
   double separation_m = 4.0;       // closer peers push this vehicle away

@@ -21,8 +21,9 @@ struct ViewpointConfig {
   double hfov_deg = 80.0;
   double vfov_deg = 64.0;
   double min_altitude_m = 2.0;  // world z
-  // Unknown voxels outside the boxes count as safe (FUEL-like; the approach from the spawns crosses
-  // them). Ours for the plus variants, whose 50 m depth carves the way ahead: false.
+  // Unknown voxels outside the boxes count as safe (FUEL-like: the approach from the spawns crosses
+  // them). Ours for every peer (FuelConfig, FuelPlusConfig): false; the body-fixed camera carves the
+  // way ahead as the drone flies toward the boxes through what it has seen.
   bool unknown_outside_scope_safe = true;
 };
 

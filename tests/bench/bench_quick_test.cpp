@@ -189,15 +189,15 @@ TEST(BenchQuickTest, EmitsSlurmAndParallelWithoutRunning) {
   const CliRun slurm = RunCli("bench --suite paper --emit slurm --out " + (dir / "s").string());
   ASSERT_EQ(slurm.exit_code, 0) << slurm.out;
   const std::string script = Read(dir / "s" / "bench.slurm");
-  EXPECT_NE(script.find("#SBATCH --array=0-34"), std::string::npos);
-  EXPECT_EQ(Count(script, " run --json --quiet "), 35u);
+  EXPECT_NE(script.find("#SBATCH --array=0-40"), std::string::npos);
+  EXPECT_EQ(Count(script, " run --json --quiet "), 41u);
   const CliRun parallel = RunCli("bench --suite paper --emit parallel --out " + (dir / "p").string());
   ASSERT_EQ(parallel.exit_code, 0) << parallel.out;
-  EXPECT_EQ(Count(Read(dir / "p" / "jobs.txt"), "\n"), 35u);
+  EXPECT_EQ(Count(Read(dir / "p" / "jobs.txt"), "\n"), 41u);
   // collect on a folder with no results: every trial is reported missing, not a crash.
   const CliRun collect = RunCli("bench collect " + (dir / "p").string());
   EXPECT_EQ(collect.exit_code, 0) << collect.out;
-  EXPECT_NE(collect.out.find("35 missing"), std::string::npos) << collect.out;
+  EXPECT_NE(collect.out.find("41 missing"), std::string::npos) << collect.out;
 }
 
 TEST(BenchQuickTest, BadInputIsOneLineAndExitCode2) {

@@ -17,21 +17,24 @@ TEST(SuiteTest, PaperSuiteHasThePapersExperiments) {
   ASSERT_TRUE(suite.ok());
   ASSERT_TRUE(ValidateSuite(*suite, "paper").ok());
   const auto trials = ExpandTrials(*suite, 1);
-  // single UAV 4 + multi UAV 5 + ablation 6 x 3 + cranes 4 + hangar 4.
-  EXPECT_EQ(trials.size(), 35u);
+  // single UAV 6 + multi UAV 7 + ablation 6 x 3 + cranes 5 + hangar 5: every peer with the gimbal
+  // along the heading and at the nearest surface.
+  EXPECT_EQ(trials.size(), 41u);
   EXPECT_EQ(trials[0].strategy, "caric");
   EXPECT_TRUE(trials[0].single_box);
   EXPECT_EQ(trials[0].fleet, "1E0P");
-  EXPECT_EQ(trials[5].strategy, "racer-plus");
-  EXPECT_EQ(trials[5].fleet, "2E3P");
-  EXPECT_EQ(trials[5].time_limit_s, 900.0);
-  EXPECT_EQ(trials[7].strategy, "coverage");
-  EXPECT_EQ(trials[8].strategy, "cyclops");
-  EXPECT_EQ(trials[10].strategy, "coverage");  // ablation: each fleet with caric, coverage, cyclops
-  EXPECT_EQ(trials[10].fleet, "1E0P");
-  EXPECT_EQ(trials[11].strategy, "cyclops");
-  EXPECT_EQ(trials[34].scenario, "hangar");
-  EXPECT_EQ(trials[34].strategy, "cyclops");
+  EXPECT_EQ(trials[2].strategy, "frontier-surface");
+  EXPECT_EQ(trials[7].strategy, "racer-plus");
+  EXPECT_EQ(trials[7].fleet, "2E3P");
+  EXPECT_EQ(trials[7].time_limit_s, 900.0);
+  EXPECT_EQ(trials[8].strategy, "racer-plus-surface");
+  EXPECT_EQ(trials[11].strategy, "coverage");
+  EXPECT_EQ(trials[12].strategy, "cyclops");
+  EXPECT_EQ(trials[14].strategy, "coverage");  // ablation: each fleet with caric, coverage, cyclops
+  EXPECT_EQ(trials[14].fleet, "1E0P");
+  EXPECT_EQ(trials[15].strategy, "cyclops");
+  EXPECT_EQ(trials[40].scenario, "hangar");
+  EXPECT_EQ(trials[40].strategy, "cyclops");
 }
 
 TEST(SuiteTest, SafetySuiteRunsEveryInspectionStrategyOnThirtyStructuresAndTheBuiltIns) {
@@ -113,11 +116,11 @@ TEST(SuiteTest, CaricRunsTheSameSuiteOnTheCaricScenarios) {
   auto suite = LoadSuite("paper");
   ASSERT_TRUE(suite.ok());
   const auto trials = ExpandTrials(WithCaricScenarios(*suite), 1);
-  ASSERT_EQ(trials.size(), 35u);
+  ASSERT_EQ(trials.size(), 41u);
   EXPECT_EQ(trials[0].scenario, "mbs");
   EXPECT_EQ(trials[0].id, "000-single-uav-mbs-1E0P-caric-s0");
-  EXPECT_EQ(trials[27].scenario, "crane");
-  EXPECT_EQ(trials[34].scenario, "hangar");
+  EXPECT_EQ(trials[31].scenario, "crane");
+  EXPECT_EQ(trials[40].scenario, "hangar");
   const auto args = TrialArguments(trials[0], "/data/caric_mission", "/o/r.json");
   EXPECT_NE(std::find(args.begin(), args.end(), "--caric"), args.end());
 }

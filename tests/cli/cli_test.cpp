@@ -28,7 +28,8 @@ TEST(CliTest, ScenarioListNamesBuiltinsAndCaric) {
 TEST(CliTest, StrategyListShowsEveryRowOfTheTable) {
   const CliRun run = RunCli("strategy list");
   EXPECT_EQ(run.exit_code, 0);
-  for (const char* name : {"waypoints", "hover", "caric", "caric-reference", "frontier", "frontier-plus", "racer-plus"}) {
+  for (const char* name : {"waypoints", "hover", "caric", "caric-reference", "frontier", "frontier-surface",
+                           "frontier-plus", "frontier-plus-surface", "racer-plus", "racer-plus-surface"}) {
     EXPECT_NE(run.out.find(std::string(name) + " "), std::string::npos) << name;
   }
   EXPECT_NE(run.out.find("needs: depth camera 4.5 m, comm line-of-sight"), std::string::npos);
