@@ -107,7 +107,8 @@ si_add_test(peers_tests
   peers/tour_cells_test.cpp
   peers/sharing_test.cpp
   peers/peer_mission_test.cpp
-  peers/surface_aim_test.cpp)
+  peers/surface_aim_test.cpp
+  peers/free_space_search_test.cpp)
 target_link_libraries(peers_tests PRIVATE si::peers si::planners)
 
 si_add_test(coverage_tests

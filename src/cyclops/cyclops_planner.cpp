@@ -433,8 +433,13 @@ sim::PlannerOutput CyclopsVehiclePlanner::Tick(const sim::Observation& obs) {
     }
     case Phase::kHome: {
       const int home = lattice_->NearestCell(HomePoint(obs));
-      if ((lattice_->Centre(home) - obs.state.position_m).norm() < config_.arrival_radius_m) {
-        out = Hold(obs);  // there: hold still to the end
+      if (at_home_ || (lattice_->Centre(home) - obs.state.position_m).norm() < config_.arrival_radius_m) {
+        // There: hold the cell's centre still to the end. Holding where it entered the arrival radius
+        // let a drone arriving at speed overshoot out of it, step back in and set a new hold point,
+        // again and again (random:20, still moving at the end).
+        if (!at_home_) hold_m_ = lattice_->Centre(home);
+        at_home_ = true;
+        out = Hold(obs);
       } else if (auto sp = Step(obs, home, explorer ? config_.explorer_tour_speed_mps
                                                     : config_.photographer_tour_speed_mps)) {
         out.setpoint = sp;
