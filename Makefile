@@ -14,8 +14,15 @@ build: deps
 
 # The web viewer: npm ci from the committed lock file (only when the lock file changed), then a
 # type check and a Vite build into viewer/dist (only when a source changed). Never downloads a browser.
+# Skipped, with one line saying why, when Node.js is older than the toolchain needs (scripts/node-check.sh).
 VIEWER_SOURCES := $(wildcard viewer/src/*) viewer/index.html viewer/vite.config.ts viewer/tsconfig.json
+NODE_PROBLEM := $(shell bash scripts/node-check.sh)
+ifeq ($(NODE_PROBLEM),)
 viewer: viewer/dist/index.html
+else
+viewer:
+	@echo "viewer: skipped ($(NODE_PROBLEM)); everything else is built and tested"
+endif
 
 viewer/node_modules/.npm-ci-stamp: viewer/package-lock.json viewer/package.json
 	@cd viewer && PLAYWRIGHT_SKIP_BROWSER_DOWNLOAD=1 npm ci --no-audit --no-fund --loglevel=error

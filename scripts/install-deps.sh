@@ -22,15 +22,26 @@ for p in "${packages[@]}"; do
   fi
 done
 
-# The web viewer (viewer/) needs Node.js >= 20.19 with npm (Vite's minimum; Debian 12's own nodejs is
-# 18, too old): not installed here, only checked.
-if ! node -e 'const [a, b] = process.versions.node.split(".").map(Number); process.exit(a > 20 || (a === 20 && b >= 19) ? 0 : 1)' 2>/dev/null ||
-  ! command -v npm >/dev/null 2>&1; then
-  echo "install-deps: the viewer needs Node.js >= 20.19 and npm (found node $(node --version 2>/dev/null || echo none))" >&2
-  exit 1
+# The web viewer (viewer/) needs Node.js >= 20.19 with npm (Vite's minimum). Debian's nodejs and npm
+# are installed when there is no node or npm at all; Debian 12's nodejs is 18, too old for the viewer:
+# then everything else is built and tested and the viewer is skipped, with one line saying so (below).
+if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
+  for p in nodejs npm; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then missing+=("$p"); fi
+  done
 fi
 
+viewer_note() {
+  local why
+  if ! why=$(bash "$(dirname "$0")/node-check.sh"); then
+    echo "install-deps: $why: the web viewer and its browser tests are skipped, everything else is built and" \
+      "tested (report.html needs no Node); for the viewer install Node.js >= 20.19 with npm (nodejs.org," \
+      "NodeSource or nvm), then run make build again"
+  fi
+}
+
 if [ ${#missing[@]} -eq 0 ]; then
+  viewer_note
   exit 0
 fi
 
@@ -47,3 +58,4 @@ fi
 export DEBIAN_FRONTEND=noninteractive
 "${sudo_cmd[@]}" apt-get update -qq
 "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+viewer_note

@@ -176,8 +176,12 @@ endif()
 
 # The web viewer in Debian's headless Chromium (viewer/tests/viewer.test.mjs): needs node, viewer/
 # node_modules and viewer/dist (make build does both) and /usr/bin/chromium (scripts/install-deps.sh).
+# Registered only when Node.js is new enough for the viewer's toolchain (scripts/node-check.sh), as the
+# Makefile builds the viewer only then.
 find_program(SI_NODE node)
-if(SI_NODE)
+execute_process(COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/node-check.sh RESULT_VARIABLE SI_NODE_CHECK
+                OUTPUT_VARIABLE SI_NODE_PROBLEM OUTPUT_STRIP_TRAILING_WHITESPACE)
+if(SI_NODE AND SI_NODE_CHECK EQUAL 0)
   add_test(NAME viewer_tests
            COMMAND ${SI_NODE} ${PROJECT_SOURCE_DIR}/viewer/tests/viewer.test.mjs
                    --cli $<TARGET_FILE:swarm-inspect> --viewer ${PROJECT_SOURCE_DIR}/viewer/dist
@@ -189,5 +193,10 @@ if(SI_NODE)
   set_tests_properties(viewer_reader_tests PROPERTIES TIMEOUT 120)
   si_label_tests(browser viewer_tests viewer_reader_tests)
 else()
-  message(WARNING "node not found: the viewer browser tests (viewer_tests) are not registered")
+  message(STATUS "viewer browser tests skipped: ${SI_NODE_PROBLEM}")
 endif()
+
+# The two commands on a plain Debian 12 (Node.js 18): a fake old node on PATH; install-deps and `make
+# viewer` skip the viewer with one line and exit 0, a configure registers no browser test.
+add_test(NAME old_node_tests COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/scripts/old_node_test.sh ${PROJECT_SOURCE_DIR})
+set_tests_properties(old_node_tests PROPERTIES LABELS unit TIMEOUT 120)
