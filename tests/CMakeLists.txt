@@ -158,7 +158,14 @@ if(SI_BUILD_MISSION_TESTS)
   target_link_libraries(bench_quick_tests PRIVATE nlohmann_json::nlohmann_json)
   set_tests_properties(bench_quick_tests PROPERTIES TIMEOUT 400)
 
-  si_label_tests(mission caric_fleet_tests caric_fault_tests bench_quick_tests coverage_mission_tests)
+  # Every strategy of the table on the tiny wall world: clean, deterministic, a killed planner never
+  # ticked again, ends still when it hears nothing (36 short missions, about 25 s of CPU).
+  si_add_test(strategy_conformance_tests
+    planners/strategy_conformance_test.cpp)
+  target_link_libraries(strategy_conformance_tests PRIVATE si::planners)
+
+  si_label_tests(mission caric_fleet_tests caric_fault_tests bench_quick_tests coverage_mission_tests
+                 strategy_conformance_tests)
 
   # A slice of the safety suite: no collision, every survivor home or still (bench/safety_slice.yaml).
   add_test(NAME safety_slice_tests

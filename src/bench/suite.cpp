@@ -58,12 +58,13 @@ Suite SafetySuite() {
 
 // The paper's ablation fleets and its peer comparison over random structures, so that a claim ("each
 // vehicle adds score", "A beats B") is reported with the share of structures where it holds.
+// Its first experiment is the safety suite's first, to the trial ids: a structures run may start from
+// the safety run's trials (copied into its trials/ folder, they are skipped as done).
 Suite StructuresSuite() {
   Suite s;
   s.name = "structures";
   s.experiments = {
-      {"peers", RandomScenarios(1, kRandomStructures), false, kRandomLimit_s, {"2E3P"},
-       {"caric", "racer-plus", "frontier-plus", "coverage", "cyclops"}},
+      {"random", RandomScenarios(1, kRandomStructures), false, kRandomLimit_s, {"2E3P"}, InspectionStrategies()},
       {"ablation", RandomScenarios(1, kRandomStructures), false, kRandomLimit_s,
        {"1E0P", "1E1P", "1E2P", "2E1P", "2E2P", "2E3P"}, {"caric", "coverage", "cyclops"}},
   };

@@ -68,10 +68,16 @@ TEST(SuiteTest, StructuresSuiteRunsTheAblationAndThePeersOverThirtyStructures) {
   auto suite = LoadSuite("structures");
   ASSERT_TRUE(suite.ok());
   const auto trials = ExpandTrials(*suite, 1);
-  ASSERT_EQ(trials.size(), 30u * 5 + 30u * 6 * 3);
-  EXPECT_EQ(trials[150].experiment, "ablation");
-  EXPECT_EQ(trials[150].scenario, "random:1");
-  EXPECT_EQ(trials[150].fleet, "1E0P");
+  const std::size_t n = InspectionStrategies().size();
+  ASSERT_EQ(trials.size(), 30u * n + 30u * 6 * 3);
+  EXPECT_EQ(trials[30 * n].experiment, "ablation");
+  EXPECT_EQ(trials[30 * n].scenario, "random:1");
+  EXPECT_EQ(trials[30 * n].fleet, "1E0P");
+  // The peer comparison is the safety suite's first experiment, trial for trial (ids included).
+  auto safety = LoadSuite("safety");
+  ASSERT_TRUE(safety.ok());
+  const auto safety_trials = ExpandTrials(*safety, 1);
+  for (std::size_t i = 0; i < 30 * n; ++i) ASSERT_EQ(trials[i].id, safety_trials[i].id) << i;
 }
 
 TEST(SuiteTest, ScenarioRangesExpandAndBadOnesAreRefused) {

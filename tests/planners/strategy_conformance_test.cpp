@@ -1,0 +1,133 @@
+// What every strategy of the table must do, checked the day it is registered (issue 13): short
+// missions on the tiny wall world (tests/sim/test_worlds.h, one explorer and one photographer) with the
+// strategy's own mission setup (depth camera, comm model).
+//   - the factory makes a planner for every role; a mission runs with no planner error and no rejected
+//     setpoint, and twice gives the same result to the byte;
+//   - a killed vehicle's planner is never ticked again;
+//   - with every link cut for the whole mission (nobody hears anything), every survivor still ends home
+//     or holding still.
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <memory>
+#include <mutex>
+
+#include "planners/registry.h"
+#include "sim/mission.h"
+#include "sim/result_json.h"
+#include "sim/test_worlds.h"
+
+namespace si::planners {
+namespace {
+
+// Records the simulated time of each tick of the planner it wraps.
+class TickLog {
+ public:
+  void Record(const std::string& node, double t_s) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    last_tick_s_[node] = t_s;
+  }
+  [[nodiscard]] double LastTick(const std::string& node) const { return last_tick_s_.at(node); }
+
+ private:
+  std::mutex mutex_;
+  std::map<std::string, double> last_tick_s_;
+};
+
+class LoggedPlanner final : public sim::Planner {
+ public:
+  LoggedPlanner(std::unique_ptr<sim::Planner> inner, std::string name, TickLog& log)
+      : inner_(std::move(inner)), name_(std::move(name)), log_(log) {}
+  [[nodiscard]] double TickPeriod_s() const override { return inner_->TickPeriod_s(); }
+  sim::PlannerOutput Tick(const sim::Observation& obs) override {
+    log_.Record(name_, obs.time_s);
+    return inner_->Tick(obs);
+  }
+
+ private:
+  std::unique_ptr<sim::Planner> inner_;
+  std::string name_;
+  TickLog& log_;
+};
+
+struct Flight {
+  sim::MissionResult result;
+  std::string json;
+};
+
+Flight Fly(const std::string& strategy, double time_limit_s, const sim::FaultSchedule& faults, TickLog* log) {
+  auto scenario = Scenario::Build(sim::testing::WallSpec());
+  EXPECT_TRUE(scenario.ok());
+  auto setup = MakeStrategy(strategy, std::nullopt);
+  EXPECT_TRUE(setup.ok()) << setup.error().message;
+  sim::MissionConfig config;
+  config.strategy = strategy;
+  config.time_limit_s = time_limit_s;
+  config.threads = 1;
+  config.faults = faults;
+  if (setup->depth_camera) config.depth_camera = *setup->depth_camera;
+  if (setup->comm) config.comm_mode = *setup->comm;
+  sim::PlannerFactory factory = setup->factory;
+  if (log != nullptr) {
+    factory = [inner = setup->factory, log](const sim::RosterEntry& node) -> Expected<std::unique_ptr<sim::Planner>> {
+      auto planner = inner(node);
+      if (!planner) return planner.error();
+      return std::unique_ptr<sim::Planner>(std::make_unique<LoggedPlanner>(std::move(*planner), node.name, *log));
+    };
+  }
+  auto result = sim::RunMission(**scenario, config, factory);
+  EXPECT_TRUE(result.ok()) << result.error().message;
+  return {*result, sim::ResultToJson(*result, "", false)};
+}
+
+class StrategyConformance : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(StrategyConformance, FliesCleanlyAndTheSameTwice) {
+  const Flight a = Fly(GetParam(), 60.0, {}, nullptr);
+  ASSERT_EQ(a.result.vehicles.size(), 2u);
+  for (const auto& v : a.result.vehicles) {
+    EXPECT_TRUE(v.planner_error.empty()) << v.name << ": " << v.planner_error;
+    EXPECT_EQ(v.rejected_setpoints, 0u) << v.name;
+  }
+  EXPECT_GT(a.result.profile.planner_ticks, 0u);
+  const Flight b = Fly(GetParam(), 60.0, {}, nullptr);
+  EXPECT_EQ(a.json, b.json);
+}
+
+TEST_P(StrategyConformance, AKilledVehiclesPlannerIsNeverTickedAgain) {
+  sim::FaultSchedule faults;
+  faults.kills.push_back({"changi", 10.0});
+  TickLog log;
+  const Flight f = Fly(GetParam(), 40.0, faults, &log);
+  ASSERT_EQ(f.result.vehicles.size(), 2u);
+  EXPECT_FALSE(f.result.vehicles[1].alive);
+  EXPECT_TRUE(f.result.vehicles[1].killed_by_fault);
+  // Kill times are mission time; ticks are simulated time, which runs ahead by the wait for take-off.
+  const double start_s = f.result.mission_start_s;
+  EXPECT_LE(log.LastTick("changi"), start_s + 10.0 + 1e-9);
+  EXPECT_GT(log.LastTick("jurong"), start_s + 30.0);  // the others go on
+}
+
+TEST_P(StrategyConformance, HearingNothingItStillEndsHomeOrHoldingStill) {
+  sim::FaultSchedule faults;
+  for (const char* node : {"gcs", "jurong", "changi"}) faults.link_cuts.push_back({node, "", 0.0, 1e9});
+  const Flight f = Fly(GetParam(), 90.0, faults, nullptr);
+  for (const auto& v : f.result.vehicles) {
+    EXPECT_TRUE(v.planner_error.empty()) << v.name << ": " << v.planner_error;
+    if (v.alive) {
+      EXPECT_TRUE(v.ended_home || v.ended_still) << v.name << " ends at " << v.final_speed_mps << " m/s";
+    }
+  }
+}
+
+std::string Name(const ::testing::TestParamInfo<std::string>& info) {
+  std::string s = info.param;
+  for (char& c : s) c = (c == '-') ? '_' : c;
+  return s;
+}
+
+INSTANTIATE_TEST_SUITE_P(EveryStrategy, StrategyConformance, ::testing::ValuesIn(StrategyNames()), Name);
+
+}  // namespace
+}  // namespace si::planners
