@@ -434,10 +434,11 @@ sim::PlannerOutput CyclopsVehiclePlanner::Tick(const sim::Observation& obs) {
     case Phase::kHome: {
       const int home = lattice_->NearestCell(HomePoint(obs));
       if (at_home_ || (lattice_->Centre(home) - obs.state.position_m).norm() < config_.arrival_radius_m) {
-        // There: hold the cell's centre still to the end. Holding where it entered the arrival radius
-        // let a drone arriving at speed overshoot out of it, step back in and set a new hold point,
-        // again and again (random:20, still moving at the end).
-        if (!at_home_) hold_m_ = lattice_->Centre(home);
+        // There: hold where it entered the arrival radius, to the end. Going back to the stepping when
+        // an overshoot carried it out of the radius set a new hold point each time it came back in,
+        // again and again (random:20, still moving at the end). Not the cell's centre: drones whose
+        // homes share a cell would hold the same point (cranes: two collided).
+        if (!at_home_) hold_m_.reset();
         at_home_ = true;
         out = Hold(obs);
       } else if (auto sp = Step(obs, home, explorer ? config_.explorer_tour_speed_mps
