@@ -4,10 +4,12 @@
 add_library(si_core
   core/file.cpp
   core/math.cpp
-  core/parse.cpp)
+  core/parse.cpp
+  core/strict_yaml.cpp)
 add_library(si::core ALIAS si_core)
 target_include_directories(si_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(si_core PUBLIC Eigen3::Eigen PRIVATE si_options)
+# yaml-cpp is public: core/strict_yaml.h hands out YAML::Node (every YAML file this project reads).
+target_link_libraries(si_core PUBLIC Eigen3::Eigen yaml-cpp PRIVATE si_options)
 
 add_library(si_world
   world/interest_point.cpp
@@ -29,7 +31,6 @@ add_library(si_scenario
   scenario/export.cpp
   scenario/load.cpp
   scenario/single_box.cpp
-  scenario/strict_yaml.cpp
   scenario/caric/box_description.cpp
   scenario/caric/launch_file.cpp
   scenario/caric/world_file.cpp

@@ -25,7 +25,8 @@ endfunction()
 si_add_test(core_tests
   core/file_test.cpp
   core/math_test.cpp
-  core/parse_test.cpp)
+  core/parse_test.cpp
+  core/strict_yaml_test.cpp)
 
 si_add_test(world_tests
   world/mesh_io_test.cpp
@@ -167,10 +168,14 @@ if(SI_BUILD_MISSION_TESTS)
   si_label_tests(mission caric_fleet_tests caric_fault_tests bench_quick_tests coverage_mission_tests
                  strategy_conformance_tests)
 
-  # A slice of the safety suite: no collision, every survivor home or still (bench/safety_slice.yaml).
+  # A slice of the safety and structures suites on three structures outside them (bench/safety_slice.yaml):
+  # no collision, every survivor home or still, and the claims that hold on 30 of 30 structures of
+  # `bench --suite structures` hold on each of the three.
   add_test(NAME safety_slice_tests
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/safety_slice_test.sh $<TARGET_FILE:swarm-inspect>
-                   ${CMAKE_CURRENT_SOURCE_DIR}/bench/safety_slice.yaml)
+                   ${CMAKE_CURRENT_SOURCE_DIR}/bench/safety_slice.yaml
+                   "coverage > caric" "coverage > caric-reference" "coverage > frontier-plus"
+                   "coverage > racer-plus" "coverage > cyclops")
   set_tests_properties(safety_slice_tests PROPERTIES LABELS mission TIMEOUT 600)
 
   # The quick suite through a real one-node Slurm cluster on 127.0.0.1 (scripts/slurm-local.sh; root and

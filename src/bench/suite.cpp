@@ -7,7 +7,7 @@
 #include <set>
 
 #include "planners/registry.h"
-#include "scenario/strict_yaml.h"
+#include "core/strict_yaml.h"
 #include "sim/fleet.h"
 
 namespace si::bench {

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "scenario/strict_yaml.h"
+#include "core/strict_yaml.h"
 
 namespace si::peers {
 namespace {

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <memory>
 
-#include "scenario/strict_yaml.h"
+#include "core/strict_yaml.h"
 
 namespace si::planners {
 namespace {

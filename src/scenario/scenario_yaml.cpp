@@ -8,7 +8,7 @@
 #include "core/file.h"
 #include "scenario/builtin/builtin.h"
 #include "scenario/pcd.h"
-#include "scenario/strict_yaml.h"
+#include "core/strict_yaml.h"
 #include "world/mesh_io.h"
 
 namespace si {

@@ -4,7 +4,7 @@
 #include <limits>
 #include <nlohmann/json.hpp>
 
-#include "scenario/strict_yaml.h"
+#include "core/strict_yaml.h"
 
 namespace si::sim {
 namespace {

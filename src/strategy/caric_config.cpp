@@ -3,7 +3,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "scenario/strict_yaml.h"
+#include "core/strict_yaml.h"
 
 namespace si::strategy {
 namespace {

@@ -1,10 +1,13 @@
-# The ctest slice of `bench --suite safety` (tests/bench/safety_slice_test.sh, label mission): the first
-# random structures, 2E3P, 300 s, for the strategies that meet the safety bar on the whole suite (README,
-# "Safety"). A strategy joins when its full-suite row shows no collision and no survivor moving.
+# The ctest slice of `bench --suite safety` and `--suite structures` (tests/bench/safety_slice_test.sh,
+# label mission): every inspection strategy, 2E3P, 300 s, on three random structures outside the
+# suites' random:1..30, drawn once (Python: random.seed(14); random.sample(range(31, 1001), 3)) so that
+# nobody tuned for them. The test checks the safety bar (no collision, every survivor home or holding
+# still) and the claims that hold on every structure of `bench --suite structures` (README, "Claims
+# over structures").
 name: safety-slice
 experiments:
-  - name: random
-    scenarios: [random:1..3]
+  - name: sample
+    scenarios: [random:140, random:661, random:750]
     fleets: [2E3P]
     time_limit_s: 300
-    strategies: [caric, caric-reference, racer-plus, coverage]
+    strategies: [caric, caric-reference, frontier, frontier-plus, racer-plus, coverage, cyclops]

@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
-# ctest -L mission: a slice of `bench --suite safety` (tests/bench/safety_slice.yaml): the strategies that
-# meet the safety bar on the whole suite, on the first random structures, 2E3P, 300 s. The bar: no
-# collision of any kind, every survivor home or holding still, no failed trial.
-#   usage: safety_slice_test.sh CLI SUITE_FILE
+# ctest -L mission: a slice of `bench --suite safety` and `--suite structures`
+# (tests/bench/safety_slice.yaml): every inspection strategy on a sample of random structures nobody
+# tuned for, 2E3P, 300 s. Fails unless the safety bar holds (no collision of any kind, every survivor
+# home or holding still, no failed trial) and each CLAIM ("coverage > caric") holds on every structure of
+# the sample (its row in structures.md reads "N of N").
+#   usage: safety_slice_test.sh CLI SUITE_FILE [CLAIM ...]
 set -uo pipefail
 cli=$1
 suite=$2
+shift 2
 work=$(mktemp -d /tmp/si-safety-slice.XXXXXX)
 trap 'rm -rf "$work"' EXIT
 "$cli" bench --suite "$suite" --jobs 2 --quiet --out "$work/out" > "$work/report.txt" 2>&1 || {
@@ -25,4 +28,12 @@ expected=$(grep -c ',ok,' "$work/out/summary.csv")
   echo "safety_slice_test: FAIL: $expected of $trials trials ok" >&2
   exit 1
 }
-echo "safety_slice_test: $trials trials, bar met"
+for claim in "$@"; do
+  row=$(grep -F "| $claim |" "$work/out/structures.md" || true)
+  echo "${row:-no row for: $claim}"
+  echo "$row" | grep -Eq '\| ([0-9]+) of \1 \|' || {
+    echo "safety_slice_test: FAIL: '$claim' does not hold on every structure of the sample" >&2
+    exit 1
+  }
+done
+echo "safety_slice_test: $trials trials, bar met, $# claims hold on every structure"

@@ -1,4 +1,4 @@
-#include "scenario/strict_yaml.h"
+#include "core/strict_yaml.h"
 
 #include <cmath>
 
