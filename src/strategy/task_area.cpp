@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "core/check.h"
+#include "map/box_axes.h"
 
 namespace si::strategy {
 namespace {
@@ -16,18 +17,11 @@ constexpr std::size_t kTaskBoxBytes = 3 * 4 + 3 * 4 + 4 * 4 + 2 + 1;
 
 }  // namespace
 
-BoxAxis PrincipalAxisOf(const OrientedBox& box) {
-  // Tested in the tie order: the first side that is (within the tolerance) the longest wins.
-  const double tied_m = box.size_m.maxCoeff() - kPrincipalAxisTieTolerance_m;
-  if (box.size_m.z() >= tied_m) return BoxAxis::kZ;
-  if (box.size_m.x() >= tied_m) return BoxAxis::kX;
-  return BoxAxis::kY;
-}
+BoxAxis PrincipalAxisOf(const OrientedBox& box) { return static_cast<BoxAxis>(map::PrincipalAxis(box)); }
 
 FaceCentres FaceCentresAlong(const OrientedBox& box, BoxAxis axis) {
-  Vec3 half_B = Vec3::Zero();
-  half_B[IndexOf(axis)] = 0.5 * box.size_m[IndexOf(axis)];
-  return FaceCentres{box.ToWorld(-half_B), box.ToWorld(half_B)};
+  const map::EntryExit faces = map::EntryExitAlong(box, static_cast<int>(IndexOf(axis)), false);
+  return FaceCentres{faces.entry_W_m, faces.exit_W_m};
 }
 
 FaceCentres EntryExitPairOf(const OrientedBox& box) { return FaceCentresAlong(box, PrincipalAxisOf(box)); }

@@ -23,12 +23,8 @@ namespace si::strategy {
 // An axis of a box's own frame (the columns of OrientedBox::R_world_box).
 enum class BoxAxis { kX = 0, kY = 1, kZ = 2 };
 
-// Sides within this of the longest count as tied: box sizes come from files with a few decimals. The
-// same value as map::kPrincipalAxisTieTolerance_m, so that the GCS and the submaps pick the same axis.
-constexpr double kPrincipalAxisTieTolerance_m = 1e-6;
-
-// The longest side; ties go to z, then x, then y. (The rule of map::PrincipalAxis in map/box_axes.h,
-// written separately while that was in progress: merge them.)
+// The longest side; ties (within map::kPrincipalAxisTieTolerance_m) go to z, then x, then y: the one
+// rule of map/box_axes.h, so that the GCS and the submaps pick the same axis.
 BoxAxis PrincipalAxisOf(const OrientedBox& box);
 
 // World-frame centres of the two faces perpendicular to `axis`: `negative_m` on the box's -axis side,
