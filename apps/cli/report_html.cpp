@@ -7,6 +7,8 @@
 #include <cmath>
 #include <limits>
 
+#include "bench/svg_plot.h"
+
 namespace si::cli {
 namespace {
 
@@ -14,29 +16,6 @@ namespace {
 // photographers.
 constexpr std::array<const char*, 4> kExplorerColors = {"#1c7ed6", "#15aabf", "#4c6ef5", "#0b7285"};
 constexpr std::array<const char*, 5> kPhotographerColors = {"#f76707", "#e64980", "#f59f00", "#ae3ec9", "#c92a2a"};
-
-std::string Escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&':
-        out += "&amp;";
-        break;
-      case '<':
-        out += "&lt;";
-        break;
-      case '>':
-        out += "&gt;";
-        break;
-      case '"':
-        out += "&quot;";
-        break;
-      default:
-        out += c;
-    }
-  }
-  return out;
-}
 
 std::vector<std::string> VehicleColors(const sim::MissionResult& r) {
   std::vector<std::string> colors;
@@ -52,25 +31,14 @@ std::vector<std::string> VehicleColors(const sim::MissionResult& r) {
   return colors;
 }
 
-// A "nice" axis step (1, 2 or 5 × 10^k) giving about `ticks` intervals over `range`.
-double NiceStep(double range, int ticks) {
-  if (range <= 0) return 1.0;
-  const double raw = range / ticks;
-  const double magnitude = std::pow(10.0, std::floor(std::log10(raw)));
-  for (double m : {1.0, 2.0, 5.0}) {
-    if (m * magnitude >= raw) return m * magnitude;
-  }
-  return 10.0 * magnitude;
-}
-
 std::string ScorePlot(const sim::MissionResult& r) {
   constexpr double kW = 720, kH = 300, kLeft = 60, kRight = 20, kTop = 16, kBottom = 40;
   const double t_max = std::max(r.time_limit_s, r.timeline.empty() ? 1.0 : r.timeline.back().first);
   double s_max = 1.0;
   for (const auto& [t, s] : r.timeline) s_max = std::max(s_max, s);
-  const double s_step = NiceStep(s_max, 5);
+  const double s_step = bench::NiceTickStep(s_max, 5);
   s_max = std::ceil(s_max / s_step) * s_step;
-  const double t_step = NiceStep(t_max, 6);
+  const double t_step = bench::NiceTickStep(t_max, 6);
   auto x = [&](double t) { return kLeft + (kW - kLeft - kRight) * t / t_max; };
   auto y = [&](double s) { return kH - kBottom - (kH - kTop - kBottom) * s / s_max; };
   std::string svg = fmt::format(
@@ -184,13 +152,13 @@ std::string TopDown(const sim::MissionResult& r, const sim::Replay& replay) {
     svg += "\"/>\n";
     if (last != nullptr) {
       svg += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"{}\"><title>{}</title></circle>\n",
-                         sx(last->position_m.x()), sy(last->position_m.y()), colors[i], Escape(r.vehicles[i].name));
+                         sx(last->position_m.x()), sy(last->position_m.y()), colors[i], bench::XmlEscape(r.vehicles[i].name));
     }
   }
   svg +=
       fmt::format("<rect class=\"gcs\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"8\" height=\"8\"><title>GCS</title></rect>\n",
                   sx(replay.gcs_position_m.x()) - 4, sy(replay.gcs_position_m.y()) - 4);
-  const double bar_m = NiceStep(span, 5);
+  const double bar_m = bench::NiceTickStep(span, 5);
   svg += fmt::format(
       "<line class=\"scale\" x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\"/><text x=\"{:.1f}\" "
       "y=\"{:.1f}\">{:g} m</text>\n</svg>\n",
@@ -214,12 +182,12 @@ svg text{font-size:11px;fill:#495057}.grid{stroke:#e9ecef}.score{fill:none;strok
 std::string ReportHtml(const sim::MissionResult& r, const sim::Replay& replay) {
   const double percent = r.max_score > 0 ? 100.0 * r.score / r.max_score : 0.0;
   std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-  html += fmt::format("<title>swarm-inspect: {} / {} / {}</title>\n", Escape(r.scenario), Escape(r.fleet),
-                      Escape(r.strategy));
+  html += fmt::format("<title>swarm-inspect: {} / {} / {}</title>\n", bench::XmlEscape(r.scenario), bench::XmlEscape(r.fleet),
+                      bench::XmlEscape(r.strategy));
   html += std::string("<style>\n") + kStyle + "\n</style>\n</head>\n<body>\n";
-  html += fmt::format("<h1>{} / {} / {}</h1>\n", Escape(r.scenario), Escape(r.fleet), Escape(r.strategy));
+  html += fmt::format("<h1>{} / {} / {}</h1>\n", bench::XmlEscape(r.scenario), bench::XmlEscape(r.fleet), bench::XmlEscape(r.strategy));
   html += fmt::format("<p class=\"muted\">time limit {:g} s, comm {}, seed {}, {} replay frames</p>\n", r.time_limit_s,
-                      Escape(r.comm_mode), r.seed, replay.frames.size());
+                      bench::XmlEscape(r.comm_mode), r.seed, replay.frames.size());
   html += "<h2>Result</h2>\n<table id=\"result\">\n";
   html += fmt::format("<tr><th>score</th><td id=\"score\" data-score=\"{:.17g}\">{:.1f}</td></tr>\n", r.score, r.score);
   html += fmt::format("<tr><th>max score</th><td id=\"max-score\">{:.0f}</td></tr>\n", r.max_score);
@@ -238,16 +206,16 @@ std::string ReportHtml(const sim::MissionResult& r, const sim::Replay& replay) {
     html += fmt::format(
         "<tr><td><span class=\"swatch\" style=\"background:{}\"></span>{}</td><td class=\"text\">{}</td>"
         "<td{}>{}</td><td>{:.0f}</td><td>{:.1f}</td><td>{:.1f}</td></tr>\n",
-        colors[i], Escape(v.name), Escape(v.role), v.alive ? "" : " class=\"dead\"", v.alive ? "yes" : "no",
+        colors[i], bench::XmlEscape(v.name), bench::XmlEscape(v.role), v.alive ? "" : " class=\"dead\"", v.alive ? "yes" : "no",
         v.distance_m, v.best_record_sum, static_cast<double>(v.comm_bytes_sent) / 1e3);
   }
   html += "</table>\n";
   if (!r.collisions.empty() || !r.warnings.empty()) {
     html += "<ul>\n";
     for (const auto& c : r.collisions) {
-      html += fmt::format("<li>collision at {:.1f} s: {} hit {}</li>\n", c.time_s, Escape(c.vehicle), Escape(c.other));
+      html += fmt::format("<li>collision at {:.1f} s: {} hit {}</li>\n", c.time_s, bench::XmlEscape(c.vehicle), bench::XmlEscape(c.other));
     }
-    for (const auto& w : r.warnings) html += "<li>warning: " + Escape(w) + "</li>\n";
+    for (const auto& w : r.warnings) html += "<li>warning: " + bench::XmlEscape(w) + "</li>\n";
     html += "</ul>\n";
   }
   html += "<div class=\"plots\">\n<div><h2>Score vs time</h2>\n" + ScorePlot(r) + "</div>\n";

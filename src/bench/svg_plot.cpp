@@ -17,17 +17,6 @@ constexpr double kBottom = 55;
 constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
                                     "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 
-// A "nice" tick step (1, 2 or 5 x 10^k) giving about `count` ticks up to `max`.
-double TickStep(double max, int count) {
-  if (!(max > 0)) return 1.0;
-  const double raw = max / count;
-  const double p = std::pow(10.0, std::floor(std::log10(raw)));
-  for (const double m : {1.0, 2.0, 5.0, 10.0}) {
-    if (m * p >= raw) return m * p;
-  }
-  return 10 * p;
-}
-
 std::string Header(const std::string& title) {
   return fmt::format(
       "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
@@ -43,7 +32,7 @@ std::string Axes(double x_max, double y_max, const std::string& x_label, const s
       "<g class=\"axes\" stroke=\"black\" fill=\"none\"><line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\"/>"
       "<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{3}\"/></g>\n",
       kLeft, kTop + ph, kLeft + pw, kTop);
-  const double ys = TickStep(y_max, 5);
+  const double ys = NiceTickStep(y_max, 5);
   for (double y = 0; y <= y_max * 1.0001; y += ys) {
     const double py = kTop + ph - y / y_max * ph;
     out += fmt::format(
@@ -52,7 +41,7 @@ std::string Axes(double x_max, double y_max, const std::string& x_label, const s
         kLeft, py, kLeft + pw, kLeft - 5, py + 4, y);
   }
   if (x_ticks) {
-    const double xs = TickStep(x_max, 6);
+    const double xs = NiceTickStep(x_max, 6);
     for (double x = 0; x <= x_max * 1.0001; x += xs) {
       const double px = kLeft + x / x_max * pw;
       out += fmt::format("<text x=\"{0:.1f}\" y=\"{1}\" text-anchor=\"middle\">{2:g}</text>\n", px, kTop + ph + 16, x);
@@ -66,6 +55,16 @@ std::string Axes(double x_max, double y_max, const std::string& x_label, const s
 }
 
 }  // namespace
+
+double NiceTickStep(double max, int count) {
+  if (!(max > 0)) return 1.0;
+  const double raw = max / count;
+  const double p = std::pow(10.0, std::floor(std::log10(raw)));
+  for (const double m : {1.0, 2.0, 5.0}) {
+    if (m * p >= raw) return m * p;
+  }
+  return 10 * p;
+}
 
 std::string XmlEscape(const std::string& text) {
   std::string out;
@@ -101,7 +100,7 @@ std::string LinePlotSvg(const std::string& title, const std::string& x_label, co
     }
   }
   if (!(x_max > 0)) x_max = 1.0;
-  y_max = y_max > 0 ? TickStep(y_max * 1.05, 5) * std::ceil(y_max * 1.05 / TickStep(y_max * 1.05, 5)) : 1.0;
+  y_max = y_max > 0 ? NiceTickStep(y_max * 1.05, 5) * std::ceil(y_max * 1.05 / NiceTickStep(y_max * 1.05, 5)) : 1.0;
   const double pw = kWidth - kLeft - kRight;
   const double ph = kHeight - kTop - kBottom;
   std::string out = Header(title) + Axes(x_max, y_max, x_label, y_label, true);
@@ -132,7 +131,7 @@ std::string BarChartSvg(const std::string& title, const std::string& y_label, co
   for (const auto& b : bars) {
     if (std::isfinite(b.value)) y_max = std::max(y_max, b.value);
   }
-  y_max = y_max > 0 ? TickStep(y_max * 1.05, 5) * std::ceil(y_max * 1.05 / TickStep(y_max * 1.05, 5)) : 1.0;
+  y_max = y_max > 0 ? NiceTickStep(y_max * 1.05, 5) * std::ceil(y_max * 1.05 / NiceTickStep(y_max * 1.05, 5)) : 1.0;
   const double pw = kWidth - kLeft - kRight;
   const double ph = kHeight - kTop - kBottom;
   std::string out = Header(title) + Axes(1.0, y_max, "", y_label, false);

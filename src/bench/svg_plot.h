@@ -1,6 +1,7 @@
 #pragma once
 // Plots as standalone SVG text (no dependencies): a line plot with one <polyline class="curve"> per
-// series and a legend, and a bar chart with one <rect class="bar"> per value.
+// series and a legend, and a bar chart with one <rect class="bar"> per value; and the text escaping and
+// axis steps that `report.html` (apps/cli/report_html.cpp) uses too.
 
 #include <string>
 #include <utility>
@@ -24,5 +25,8 @@ std::string BarChartSvg(const std::string& title, const std::string& y_label, co
 
 // Escapes &, <, >, " for SVG/XML text and attributes.
 std::string XmlEscape(const std::string& text);
+
+// A "nice" axis step (1, 2 or 5 x 10^k) giving about `count` intervals up to `max` (1 when max <= 0).
+double NiceTickStep(double max, int count);
 
 }  // namespace si::bench
