@@ -1,5 +1,6 @@
 add_executable(swarm-inspect
   cli/main.cpp
+  cli/progress_line.cpp
   cli/report_html.cpp
   cli/run_command.cpp
   cli/scenario_commands.cpp

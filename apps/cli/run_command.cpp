@@ -1,5 +1,7 @@
 #include "run_command.h"
 
+#include "progress_line.h"
+
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -43,33 +45,28 @@ struct RunArgs {
   bool quiet = false;
 };
 
-// Progress on stderr: redrawn in place on a terminal, one line per 10% otherwise (logs stay short).
+// The run's progress (progress_line.h): every update on a terminal, one line per 10% in logs.
 class Progress {
  public:
-  explicit Progress(bool enabled) : enabled_(enabled), tty_(isatty(fileno(stderr)) != 0) {}
+  explicit Progress(bool enabled) : line_(enabled) {}
   void operator()(double t_s, double limit_s, double score) {
-    if (!enabled_) return;
+    if (!line_.enabled()) return;
     const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
     const double rtf = wall > 0 ? t_s / wall : 0.0;
     const double fraction = limit_s > 0 ? std::min(1.0, t_s / limit_s) : 1.0;
     const int percent = static_cast<int>(fraction * 100.0);
-    if (!tty_ && percent / 10 == last_decile_) return;
+    if (!line_.tty() && percent / 10 == last_decile_) return;
     last_decile_ = percent / 10;
     constexpr int kWidth = 30;
     const int filled = static_cast<int>(fraction * kWidth);
     std::string bar(static_cast<std::size_t>(filled), '#');
     bar.resize(kWidth, '.');
-    std::cerr << fmt::format("{}[{}] {:>6.0f}/{:.0f} s  score {:>8.1f}  {:>5.0f}x real time{}", tty_ ? "\r" : "", bar,
-                             t_s, limit_s, score, rtf, tty_ ? "" : "\n");
-    std::cerr.flush();
+    line_.Update(fmt::format("[{}] {:>6.0f}/{:.0f} s  score {:>8.1f}  {:>5.0f}x real time", bar, t_s, limit_s, score, rtf));
   }
-  void Done() const {
-    if (enabled_ && tty_) std::cerr << "\n";
-  }
+  void Done() { line_.Done(); }
 
  private:
-  bool enabled_;
-  bool tty_;
+  ProgressLine line_;
   int last_decile_ = -1;
   std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };

@@ -1,5 +1,7 @@
 #include "trial_runner.h"
 
+#include "progress_line.h"
+
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <signal.h>
@@ -112,20 +114,19 @@ RunnerCounts RunTrials(const std::vector<bench::Trial>& trials, const std::strin
   sigset_t old_mask;
   pthread_sigmask(SIG_BLOCK, &signals, &old_mask);
 
-  const bool tty = isatty(fileno(stderr)) != 0;
   const auto start = std::chrono::steady_clock::now();
   std::map<pid_t, const bench::Trial*> running;
   std::size_t next = 0;
   std::size_t done = 0;
+  ProgressLine line(progress);
   auto report = [&] {
     if (!progress) return;
     const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::string eta = "?";
     if (done > 0) eta = Clock(elapsed / static_cast<double>(done) * static_cast<double>(pending.size() - done));
-    std::cerr << fmt::format("{}bench: {}/{} trials done ({} resumed), {} failed, {} running, elapsed {}, ETA {}{}",
-                             tty ? "\r" : "", done + counts.skipped, trials.size(), counts.skipped, counts.failed,
-                             running.size(), Clock(elapsed), eta, tty ? "   " : "\n");
-    std::cerr.flush();
+    line.Update(fmt::format("bench: {}/{} trials done ({} resumed), {} failed, {} running, elapsed {}, ETA {}",
+                            done + counts.skipped, trials.size(), counts.skipped, counts.failed, running.size(),
+                            Clock(elapsed), eta));
   };
   auto fail = [&](const bench::Trial& t, const std::string& error) {
     ++counts.failed;
@@ -204,7 +205,7 @@ RunnerCounts RunTrials(const std::vector<bench::Trial>& trials, const std::strin
     }
     counts.not_started = pending.size() - next;
   }
-  if (progress && tty) std::cerr << "\n";
+  line.Done();
   pthread_sigmask(SIG_SETMASK, &old_mask, nullptr);
   return counts;
 }
