@@ -97,7 +97,7 @@ class CyclopsVehiclePlanner final : public sim::Planner {
   double next_broadcast_s_ = 0.0;
   double next_retry_s_ = 0.0;
   std::optional<Vec3> hold_m_;
-  bool at_home_ = false;  // reached the home cell: holds its centre to the end
+  bool at_home_ = false;  // reached the home cell: holds where it entered the arrival radius, to the end
   std::string status_;
   std::vector<std::pair<std::string, Vec3>> in_sight_;  // this tick's InSight()
   std::vector<std::uint8_t> overlay_;                   // this tick's Overlay() of blocked_ and in_sight_

@@ -50,9 +50,9 @@ Status ValidatePeerConfig(const FrontierPlannerConfig& c) {
   const auto positive = [](double v) { return std::isfinite(v) && v > 0.0; };
   const auto non_negative = [](double v) { return std::isfinite(v) && v >= 0.0; };
   if (!positive(c.cruise_speed_mps) || c.cruise_speed_mps > 20.0) return fail("cruise_speed_mps must be in (0, 20]");
-  if (!positive(c.surface_range_m) || !positive(c.surface_period_s) || !positive(c.replan_period_s) ||
-      !positive(c.target_timeout_s))
-    return fail("surface_range_m and the periods must be > 0");
+  if (!positive(c.surface_range_m) || c.surface_range_m > 50.0) return fail("surface_range_m must be in (0, 50]");
+  if (!positive(c.surface_period_s) || !positive(c.replan_period_s) || !positive(c.target_timeout_s))
+    return fail("the periods must be > 0");
   if (!non_negative(c.takeoff_altitude_m) || !non_negative(c.separation_m) || !non_negative(c.end_hold_s))
     return fail("takeoff_altitude_m, separation_m and end_hold_s must be >= 0");
   if (c.map.clearance_voxels < 0 || c.map.clearance_voxels > 5) return fail("clearance_voxels must be in 0..5");

@@ -21,7 +21,8 @@ namespace si::peers {
 Expected<FrontierPlannerConfig> LoadPeerConfig(const std::filesystem::path& path, const FrontierPlannerConfig& base);
 Expected<FrontierPlannerConfig> ParsePeerConfig(const std::string& yaml_text, const std::string& file_name,
                                                 const FrontierPlannerConfig& base);
-// Speeds, periods and ranges > 0 (finite), waits >= 0, clearance in 0..5.
+// Speeds and periods > 0 (finite), surface_range_m in (0, 50] (the search visits its cube of voxels),
+// waits >= 0, clearance in 0..5.
 Status ValidatePeerConfig(const FrontierPlannerConfig& config);
 
 }  // namespace si::peers

@@ -80,6 +80,9 @@ TEST(PeerConfigTest, KeysOverTheBaseAndErrorsNameFileLineAndKey) {
   slow.cruise_speed_mps = 0.0;
   EXPECT_FALSE(ValidatePeerConfig(slow).ok());
   slow = base;
+  slow.surface_range_m = 1000.0;  // a cube of 2000^3 voxels searched every half second
+  EXPECT_FALSE(ValidatePeerConfig(slow).ok());
+  slow = base;
   slow.map.clearance_voxels = 9;
   EXPECT_FALSE(ValidatePeerConfig(slow).ok());
   EXPECT_TRUE(ValidatePeerConfig(base).ok());

@@ -58,9 +58,11 @@ struct Flight {
 
 Flight Fly(const std::string& strategy, double time_limit_s, const sim::FaultSchedule& faults, TickLog* log) {
   auto scenario = Scenario::Build(sim::testing::WallSpec());
-  EXPECT_TRUE(scenario.ok());
   auto setup = MakeStrategy(strategy, std::nullopt);
-  EXPECT_TRUE(setup.ok()) << setup.error().message;
+  if (!scenario.ok() || !setup.ok()) {
+    ADD_FAILURE() << "no scenario or no strategy '" << strategy << "'";
+    return {};
+  }
   sim::MissionConfig config;
   config.strategy = strategy;
   config.time_limit_s = time_limit_s;
@@ -77,7 +79,10 @@ Flight Fly(const std::string& strategy, double time_limit_s, const sim::FaultSch
     };
   }
   auto result = sim::RunMission(**scenario, config, factory);
-  EXPECT_TRUE(result.ok()) << result.error().message;
+  if (!result.ok()) {
+    ADD_FAILURE() << result.error().message;
+    return {};
+  }
   return {*result, sim::ResultToJson(*result, "", false)};
 }
 
@@ -113,8 +118,10 @@ TEST_P(StrategyConformance, HearingNothingItStillEndsHomeOrHoldingStill) {
   sim::FaultSchedule faults;
   for (const char* node : {"gcs", "jurong", "changi"}) faults.link_cuts.push_back({node, "", 0.0, 1e9});
   const Flight f = Fly(GetParam(), 90.0, faults, nullptr);
+  ASSERT_EQ(f.result.vehicles.size(), 2u);
   for (const auto& v : f.result.vehicles) {
     EXPECT_TRUE(v.planner_error.empty()) << v.name << ": " << v.planner_error;
+    EXPECT_TRUE(v.alive) << v.name;  // nothing here kills a vehicle but a collision
     if (v.alive) {
       EXPECT_TRUE(v.ended_home || v.ended_still) << v.name << " ends at " << v.final_speed_mps << " m/s";
     }
