@@ -14,8 +14,6 @@
 
 namespace si::peers {
 
-const char* GimbalAimName(GimbalAim aim) { return aim == GimbalAim::kHeading ? "heading" : "surface"; }
-
 FrontierPlannerConfig FuelConfig() {
   FrontierPlannerConfig c;
   c.viewpoints.sensor_range_m = 4.5;

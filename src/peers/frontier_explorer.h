@@ -30,7 +30,6 @@ namespace si::peers {
 // Where the capture camera looks. kHeading: gimbal at zero, along the heading. kSurface: at the nearest
 // occupied in-scope voxel of the own map within surface_range_m and the gimbal's reach.
 enum class GimbalAim { kHeading, kSurface };
-const char* GimbalAimName(GimbalAim aim);  // "heading", "surface"
 
 struct FrontierPlannerConfig {
   FrontierMapConfig map;
