@@ -285,7 +285,7 @@ TEST(BuiltinScenariosTest, UnknownNameIsAnErrorListingTheValidNames) {
 
 TEST(BuiltinScenariosTest, BadPointSpacingIsAnError) {
   for (double spacing : {-1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity(),
-                         -std::numeric_limits<double>::infinity(), 1e-3}) {
+                         -std::numeric_limits<double>::infinity(), 1e-3, 0.49}) {
     const auto spec = MakeBuiltinScenario("towers", {spacing});
     ASSERT_FALSE(spec.ok()) << spacing;
     EXPECT_NE(spec.error().message.find("spacing"), std::string::npos) << spec.error().message;

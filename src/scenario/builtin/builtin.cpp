@@ -11,8 +11,9 @@
 namespace si {
 namespace {
 
-// Below this spacing the point sets grow into the millions (towers: ~2 million at 0.1 m).
-constexpr double kMinPointSpacing_m = 0.1;
+// Below this spacing the point sets grow towards the millions (towers: ~2 million at 0.1 m, ~80 k at
+// 0.5 m), and so do the scenario's build time and the scorer's work per photo.
+constexpr double kMinPointSpacing_m = 0.5;
 
 constexpr const char* kRandomPrefix = "random:";
 

@@ -13,7 +13,7 @@
 namespace si {
 
 struct BuiltinOptions {
-  // Spacing of the interest-point grid on the surfaces; 0 uses the scenario's own default.
+  // Spacing of the interest-point grid on the surfaces; 0 uses the scenario's own default, else >= 0.5.
   double point_spacing_m = 0.0;
 };
 

@@ -1,10 +1,13 @@
 #include "scenario/builtin/solids.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <span>
 #include <utility>
+#include <vector>
 
 #include "core/check.h"
 
@@ -87,11 +90,75 @@ void SampleFace(const std::vector<Vec3>& vertices, const Face& face, double spac
   }
 }
 
-bool HiddenByOtherPart(const Vec3& p, std::size_t own, std::span<const Part> parts) {
-  for (std::size_t j = 0; j < parts.size(); ++j) {
-    if (j != own && parts[j].solid.Contains(p, kJointClearance_m)) return true;
+// Which parts may hide a point: a uniform grid over the parts' bounds, each cell listing the parts
+// whose bounds, grown by twice the joint clearance (once for Contains's tolerance, once as slack for
+// rounding), meet the cell. A point then tests only the parts of its cell, so that a structure of many
+// parts samples in time linear in its points rather than in points times parts. The answer is that of
+// testing every part: a part that contains a point within the clearance is listed in its cell.
+class PartGrid {
+ public:
+  explicit PartGrid(std::span<const Part> parts) {
+    const double grow_m = 2.0 * kJointClearance_m;
+    Aabb all;
+    for (const auto& part : parts) {
+      all.Extend(part.solid.bounds().min_m);
+      all.Extend(part.solid.bounds().max_m);
+    }
+    if (all.Empty()) return;
+    origin_m_ = all.min_m.array() - grow_m;
+    const Vec3 extent_m = (all.max_m - all.min_m).array() + 2.0 * grow_m;
+    cell_m_ = std::max(extent_m.maxCoeff() / kCellsPerSide, kMinCell_m);
+    for (int k = 0; k < 3; ++k) dims_[k] = static_cast<int>(std::floor(extent_m[k] / cell_m_)) + 1;
+    cells_.resize(static_cast<std::size_t>(dims_[0]) * dims_[1] * dims_[2]);
+    for (std::size_t j = 0; j < parts.size(); ++j) {
+      const Aabb& b = parts[j].solid.bounds();
+      const std::array<int, 3> lo = Cell(b.min_m.array() - grow_m);
+      const std::array<int, 3> hi = Cell(b.max_m.array() + grow_m);
+      for (int x = lo[0]; x <= hi[0]; ++x) {
+        for (int y = lo[1]; y <= hi[1]; ++y) {
+          for (int z = lo[2]; z <= hi[2]; ++z) cells_[Index({x, y, z})].push_back(j);
+        }
+      }
+    }
   }
-  return false;
+
+  // The parts that may contain p within the clearance; empty outside the grid.
+  [[nodiscard]] std::span<const std::size_t> Candidates(const Vec3& p) const {
+    if (cells_.empty()) return {};
+    const Vec3 u = (p - origin_m_) / cell_m_;
+    for (int k = 0; k < 3; ++k) {
+      if (!(u[k] >= 0.0) || u[k] >= dims_[k]) return {};
+    }
+    return cells_[Index(Cell(p))];
+  }
+
+ private:
+  static constexpr double kCellsPerSide = 48.0;
+  static constexpr double kMinCell_m = 0.25;
+
+  // The cell holding p, clamped into the grid.
+  [[nodiscard]] std::array<int, 3> Cell(const Vec3& p) const {
+    std::array<int, 3> c{};
+    for (int k = 0; k < 3; ++k) {
+      const double u = std::floor((p[k] - origin_m_[k]) / cell_m_);
+      c[k] = static_cast<int>(std::clamp(u, 0.0, static_cast<double>(dims_[k] - 1)));
+    }
+    return c;
+  }
+  [[nodiscard]] std::size_t Index(const std::array<int, 3>& c) const {
+    return (static_cast<std::size_t>(c[2]) * dims_[1] + c[1]) * dims_[0] + c[0];
+  }
+
+  Vec3 origin_m_ = Vec3::Zero();
+  double cell_m_ = 1.0;
+  std::array<int, 3> dims_{0, 0, 0};
+  std::vector<std::vector<std::size_t>> cells_;
+};
+
+bool HiddenByOtherPart(const Vec3& p, std::size_t own, std::span<const Part> parts, const PartGrid& grid) {
+  const std::span<const std::size_t> candidates = grid.Candidates(p);
+  return std::any_of(candidates.begin(), candidates.end(),
+                     [&](std::size_t j) { return j != own && parts[j].solid.Contains(p, kJointClearance_m); });
 }
 
 bool InsideAnyBox(const Vec3& p, std::span<const OrientedBox> boxes) {
@@ -181,7 +248,8 @@ void Frustum::AppendTo(TriangleMesh& mesh) const {
   for (const auto& v : vertices_) mesh.vertices_m.push_back(v.cast<float>());
   for (const auto& face : faces_) {
     const auto index = [&](std::size_t i) { return first + static_cast<std::uint32_t>(face.corners[i]); };
-    for (std::size_t i = 1; i + 1 < face.corners.size(); ++i) mesh.triangles.push_back({index(0), index(i), index(i + 1)});
+    for (std::size_t i = 1; i + 1 < face.corners.size(); ++i)
+      mesh.triangles.push_back({index(0), index(i), index(i + 1)});
   }
 }
 
@@ -217,12 +285,13 @@ std::vector<Vec3> RegularPolygon(const Vec3& center_m, const Vec3& axis, const V
 Structure AssembleStructure(std::span<const Part> parts, std::span<const OrientedBox> boxes, double spacing_m) {
   Structure structure;
   for (const auto& part : parts) part.solid.AppendTo(structure.mesh);
+  const PartGrid grid(parts);
   for (std::size_t i = 0; i < parts.size(); ++i) {
     if (!parts[i].inspectable) continue;
     for (const auto& sample : parts[i].solid.SampleFaces(spacing_m, kFaceMargin_m)) {
       const Vec3& p = sample.position_m;
       if (sample.normal_W.z() < kDownwardNormalZ && p.z() < kGroundClearance_m) continue;
-      if (!InsideAnyBox(p, boxes) || HiddenByOtherPart(p, i, parts)) continue;
+      if (!InsideAnyBox(p, boxes) || HiddenByOtherPart(p, i, parts, grid)) continue;
       const auto id = static_cast<std::uint32_t>(structure.interest_points.size());
       structure.interest_points.push_back(RoundedToFloat(id, sample));
     }
