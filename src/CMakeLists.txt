@@ -103,6 +103,13 @@ add_library(si_strategy
   strategy/caric_messages.cpp
   strategy/caric_strategy.cpp
   strategy/gcs_planner.cpp
+  strategy/caric_vehicle_state.cpp
+  strategy/caric_team_ledger.cpp
+  strategy/caric_motion.cpp
+  strategy/caric_transitions.cpp
+  strategy/caric_phases.cpp
+  strategy/caric_explorer_phases.cpp
+  strategy/caric_photographer_phases.cpp
   strategy/caric_vehicle_planner.cpp)
 add_library(si::strategy ALIAS si_strategy)
 target_link_libraries(si_strategy PUBLIC si::search si::sim PRIVATE yaml-cpp si_options)

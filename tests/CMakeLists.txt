@@ -88,7 +88,8 @@ target_link_libraries(search_tests PRIVATE si::search)
 si_add_test(strategy_tests
   strategy/team_assignment_test.cpp
   strategy/task_area_test.cpp
-  strategy/caric_test.cpp)
+  strategy/caric_test.cpp
+  strategy/caric_team_ledger_test.cpp)
 target_link_libraries(strategy_tests PRIVATE si::strategy)
 
 # One mission of the `caric` strategy on the built-in towers (a few tens of seconds).

@@ -13,5 +13,6 @@ std::size_t RosterReport::EncodedSizeBytes() const { return 1 + 3 * kFloat; }
 
 std::size_t MotionIntent::EncodedSizeBytes() const { return 2 * 3 * kFloat; }
 std::size_t TeamCommand::EncodedSizeBytes() const { return 1 + 4 + 4 + 4 + 3 * kFloat; }
+std::size_t CommandAck::EncodedSizeBytes() const { return 1 + 4; }
 
 }  // namespace si::strategy::msg

@@ -63,4 +63,16 @@ struct TeamCommand {
   [[nodiscard]] std::size_t EncodedSizeBytes() const;
 };
 
+// A follower -> its explorer: "I have your command" (its kind and box name it).
+struct CommandAck {
+  static constexpr const char* kTypeName = "caric.command_ack";
+  TeamCommand::Kind kind = TeamCommand::Kind::kFollow;
+  std::uint32_t box = 0;
+  [[nodiscard]] static CommandAck Of(const TeamCommand& command) { return {command.kind, command.box}; }
+  [[nodiscard]] bool Acknowledges(const TeamCommand& command) const {
+    return kind == command.kind && box == command.box;
+  }
+  [[nodiscard]] std::size_t EncodedSizeBytes() const;
+};
+
 }  // namespace si::strategy::msg

@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "strategy/caric_config.h"
+#include "strategy/caric_motion.h"
 #include "strategy/caric_protocol.h"
 #include "strategy/caric_vehicle_planner.h"
 #include "strategy/gcs_planner.h"
@@ -209,8 +210,7 @@ TEST(CaricExplorer, TransfersToTheFirstBoxAfterTheAssignment) {
   EXPECT_EQ(planner.phase(), CaricVehiclePlanner::Phase::kTransfer);
   bool acknowledged = false;
   for (const auto& m : out.outbox) {
-    if (const auto* f = m.payload.As<msg::StatusFlag>())
-      acknowledged = acknowledged || f->code == kFlagAssignmentAck;
+    if (const auto* f = m.payload.As<msg::StatusFlag>()) acknowledged = acknowledged || f->code == kFlagAssignmentAck;
   }
   EXPECT_TRUE(acknowledged);
   // A wall point between the explorer and the box is mapped; the next command still heads for the box

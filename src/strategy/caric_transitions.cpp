@@ -1,0 +1,258 @@
+#include "strategy/caric_transitions.h"
+
+#include <algorithm>
+#include <memory>
+
+#include "search/layer_search.h"
+#include "search/spiral.h"
+#include "strategy/caric_motion.h"
+
+namespace si::strategy {
+namespace {
+
+using map::VoxelIndex;
+using map::VoxelMap;
+
+// A layer a vehicle can fly: some voxel centre a voxel above the ground voxels.
+bool LayerFlyable(const map::Submap& sub, int layer, const CaricConfig& config) {
+  for (const VoxelIndex& voxel : sub.VoxelsInLayer(layer)) {
+    if (sub.map().CenterOf(voxel).z() >= config.map.ground_clearance_m + config.map.voxel_size_m) return true;
+  }
+  return false;
+}
+
+bool StepLayerTask(CaricVehicle& v, const sim::Observation& obs) {
+  LayerTask& task = v.task;
+  map::Submap& sub = v.maps->submap(task.map_id);
+  VoxelMap& m = sub.map();
+  const search::GridView view = v.View(m);
+  while (task.layer_index < task.layers.size()) {
+    const int layer = task.layers[task.layer_index];
+    VoxelIndex voxel = m.IndexOf(v.position_m);
+    if (!v.motion.path_voxels.empty() && v.motion.path_map == task.map_id) voxel = v.motion.path_voxels.back();
+    const std::vector<VoxelIndex> obstacles = v.Obstacles(m);
+    if (!m.Contains(voxel) || voxel.z != layer || !v.Passable(m, voxel)) {
+      // Get into the layer first: the free voxels of the layer ring by ring around our x, y.
+      if (task.enter_attempts >= 3) {
+        ++task.layer_index;
+        task.enter_attempts = 0;
+        continue;
+      }
+      ++task.enter_attempts;
+      const int cx = std::clamp(voxel.x, 0, m.dims().x - 1);
+      const int cy = std::clamp(voxel.y, 0, m.dims().y - 1);
+      const std::vector<VoxelIndex> ring = search::RingOrder(view.bounds, layer, cx, cy, -1);
+      int tries = 0;
+      for (const VoxelIndex& c : ring) {
+        if (!v.Passable(m, c)) continue;
+        if (std::find(obstacles.begin(), obstacles.end(), c) != obstacles.end()) continue;
+        if (++tries > 12) break;
+        if (PlanTo(v, m.CenterOf(c), task.map_id, v.config.transfer_max_expansions, {})) return true;
+      }
+      continue;  // counted: the loop tries this layer again at once, and skips it after three rounds
+    }
+    task.enter_attempts = 0;
+    const bool fresh = !m.IsVisited(voxel);
+    m.MarkVisited(voxel);
+    if (task.aim && fresh) {
+      StartAiming(v, m, voxel, obs.time_s);
+      if (!v.motion.aim_targets.empty()) return true;
+    }
+    const bool seen_only = v.RequiresSeen(m);
+    const auto interesting = [&m, seen_only](const VoxelIndex& u) {
+      return m.IsInteresting(u) && !m.IsVisited(u) && (!seen_only || m.IsSeen(u));
+    };
+    search::LayerSearchResult r =
+        search::NearestInLayer(view, voxel, layer, interesting, obstacles, v.config.layer_search);
+    if (r.status != search::LayerSearchStatus::kFound && task.boundary_when_empty) {
+      bool any_occupied = false;
+      for (const VoxelIndex& u : sub.VoxelsInLayer(layer)) {
+        if (m.IsOccupied(u) && m.CenterOf(u).z() >= v.config.map.ground_clearance_m) {
+          any_occupied = true;
+          break;
+        }
+      }
+      if (!any_occupied) {
+        const auto unvisited = [&m, seen_only](const VoxelIndex& u) {
+          return !m.IsVisited(u) && (!seen_only || m.IsSeen(u));
+        };
+        r = search::NearestOnLayerBoundary(view, voxel, layer, unvisited, obstacles, v.config.layer_search);
+      }
+    }
+    if (r.status == search::LayerSearchStatus::kFound && r.path.size() >= 2) {
+      SetPath(v, m, r.path);
+      v.motion.path_map = task.map_id;
+      v.motion.mark_path_visited = !task.aim;
+      v.motion.last_plan_s = v.now_s;
+      return true;
+    }
+    ++task.layer_index;
+  }
+  return false;
+}
+
+}  // namespace
+
+// One layer in every `stride` of [begin, end), starting at the first flyable one.
+std::vector<int> StrideLayers(const map::Submap& sub, int begin, int end, int stride, const CaricConfig& config) {
+  while (begin < end && !LayerFlyable(sub, begin, config)) ++begin;
+  std::vector<int> layers;
+  for (int l = begin; l < end; l += stride) layers.push_back(l);
+  return layers;
+}
+
+void OnAssignment(CaricVehicle& v, const TaskAssignment& assignment, const sim::Observation& obs) {
+  if (v.team) return;
+  for (const TaskArea& t : assignment.areas) {
+    if (t.team.leader == v.name) v.team = t;
+    for (std::size_t i = 0; i < t.team.photographers.size(); ++i) {
+      if (t.team.photographers[i] == v.name) {
+        v.team = t;
+        v.member_index = i;
+      }
+    }
+  }
+  v.assigned_s = obs.time_s;
+  v.maps = std::make_unique<map::MapSet>(v.config.map);
+  if (!v.team) {
+    StartReturnHome(v);
+    return;
+  }
+  for (const TaskBox& b : v.team->boxes) {
+    // The axis flown is the one the GCS sent: a split part's longest side may be another.
+    const int axis = static_cast<int>(b.axis);
+    const bool reversed = (b.entry_m - b.box.center_m).dot(b.box.R_world_box.col(axis)) > 0.0;
+    v.maps->AddSubmap(b.box, axis, reversed);
+  }
+  if (v.team->boxes.empty()) {
+    StartReturnHome(v);
+    return;
+  }
+  StartTransfer(v, 0, obs);
+}
+
+void StartTransfer(CaricVehicle& v, std::size_t box, const sim::Observation& obs) {
+  v.moving_on = false;
+  v.box = box;
+  v.phase = CaricPhase::kTransfer;
+  v.phase_since_s = obs.time_s;
+  v.has_entry = false;
+  v.region = 0;
+  v.motion.ClearPath();
+}
+
+void StartReturnHome(CaricVehicle& v) {
+  // Vehicles that started close together would hover close together: stack their homes, one voxel
+  // per vehicle that comes earlier in the roster and started within a voxel (horizontally).
+  int below = 0;
+  for (const auto& [other, start] : v.starts) {
+    const auto rank = [&](const std::string& n) {
+      for (std::size_t i = 0; i < v.roster.size(); ++i) {
+        if (v.roster[i] == n) return i;
+      }
+      return v.roster.size();
+    };
+    if (rank(other) < rank(v.name) && (start - v.start_m).head<2>().norm() < v.config.map.voxel_size_m) ++below;
+  }
+  v.home_m = v.start_m + Vec3(0, 0, v.config.home_height_m + v.config.map.voxel_size_m * below);
+  v.moving_on = false;
+  v.phase = CaricPhase::kReturnHome;
+  v.phase_since_s = v.now_s;
+  v.home_attempts = 0;
+  v.motion.ClearPath();
+}
+
+std::vector<map::LayerRange> TeamRegions(const CaricVehicle& v, std::uint16_t map_id) {
+  const map::Submap& sub = v.maps->submap(map_id);
+  const int photographers = static_cast<int>(v.team->team.photographers.size());
+  if (v.config.region_split == RegionSplit::kEqual)
+    return sub.Regions(1 + photographers, v.config.explorer_region_weight);
+  // Photographer k starts once the explorer has mapped k + 1 bottom layers; the explorer after all of
+  // them (or at once when alone). Only the box geometry goes in, so every member computes the same.
+  std::vector<int> delays;
+  for (int k = 0; k < photographers; ++k) delays.push_back(k + 1);
+  delays.push_back(photographers);
+  int first = 0;
+  while (first < sub.LayerCount() && !LayerFlyable(sub, first, v.config)) ++first;
+  return map::SplitLayersByStartDelay(sub.LayerCount(), first, v.config.layer_stride, delays);
+}
+
+void StartInspecting(CaricVehicle& v, std::uint16_t map_id, const map::LayerRange& region) {
+  v.task = LayerTask{};
+  v.task.map_id = map_id;
+  v.task.layers = StrideLayers(v.maps->submap(map_id), region.begin, region.end, v.config.layer_stride, v.config);
+  v.task.aim = true;
+  v.phase = CaricPhase::kInspect;
+  v.phase_since_s = v.now_s;
+}
+
+void StartRegionWork(CaricVehicle& v, const sim::Observation& obs) {
+  const std::uint16_t id = v.BoxMap();
+  const map::Submap& sub = v.maps->submap(id);
+  const std::size_t team_size = 1 + v.team->team.photographers.size();
+  const std::vector<map::LayerRange> regions = TeamRegions(v, id);
+  v.phase_since_s = obs.time_s;
+  v.task = LayerTask{};
+  v.task.map_id = id;
+  // A lost photographer's region is not handed out: the explorer inspects it after its own.
+  while (v.IsExplorer() && v.region + 1 < team_size && v.ledger.Lost(v.team->team.photographers[v.region])) {
+    v.ledger.MarkTakenOver(v.team->team.photographers[v.region], v.box);
+    v.ledger.QueueRegion(regions[v.region]);
+    ++v.region;
+  }
+  if (v.IsExplorer() && v.region + 1 < team_size) {
+    v.phase = CaricPhase::kExploreRegion;
+    const map::LayerRange r = regions[v.region];
+    const std::vector<int> layers = StrideLayers(sub, r.begin, r.end, r.size() + 1, v.config);
+    if (!layers.empty()) v.task.layers = {layers.front()};
+    v.task.aim = false;
+    v.task.boundary_when_empty = true;
+    return;
+  }
+  StartInspecting(v, id, v.IsExplorer() ? regions.back() : regions[v.member_index]);
+}
+
+VoxelIndex EntryColumnTarget(const CaricVehicle& v, std::uint16_t map_id, const Vec3& position) {
+  const VoxelMap& m = v.maps->map(map_id);
+  const VoxelIndex entry = m.IndexOf(v.entry_m);
+  const VoxelIndex me = m.IndexOf(position);
+  const int from_z = std::clamp(me.z, 0, m.dims().z - 1);
+  const std::optional<VoxelIndex> voxel =
+      search::NearestFreeInColumn(v.View(m), entry.x, entry.y, from_z, v.Obstacles(m));
+  return voxel ? *voxel : entry;
+}
+
+bool LayerTaskFinished(CaricVehicle& v, const PhaseTick& tick) {
+  if (!tick.idle) return false;
+  if (StepLayerTask(v, tick.obs)) return false;
+  return v.motion.Idle();
+}
+
+void WaitForTeam(CaricVehicle& v, const sim::Observation& obs) {
+  v.phase = CaricPhase::kWaitTeam;
+  v.phase_since_s = obs.time_s;
+  v.wait_began_s = obs.time_s;
+  if (!v.IsExplorer()) v.last_done_sent_s = -1e9;
+  const VoxelIndex target = EntryColumnTarget(v, v.BoxMap(), v.position_m);
+  PlanTo(v, v.maps->map(v.BoxMap()).CenterOf(target), v.BoxMap(), v.config.transfer_max_expansions, {});
+}
+
+void StepReturnHome(CaricVehicle& v, const PhaseTick& tick, sim::PlannerOutput& /*out*/) {
+  if (!tick.idle) return;
+  if ((v.position_m - v.home_m).norm() < kCaricArrive_m * 2.0) {
+    v.phase = CaricPhase::kHome;
+    return;
+  }
+  if (v.now_s - v.motion.last_plan_s < 1.0) return;
+  const double raise = v.IsExplorer() ? v.config.explorer_home_raise_m : v.config.photographer_home_raise_m;
+  const Vec3 target = v.home_m + Vec3(0, 0, raise * v.home_attempts);
+  if (PlanTo(v, target, map::kGlobalMapId, v.config.return_home_max_expansions, {})) {
+    v.motion.path.back() = target;
+  } else if (v.home_attempts < 5) {
+    ++v.home_attempts;
+  } else {
+    v.home_attempts = 0;  // no path on the map yet: keep trying (never fly blind)
+  }
+}
+
+}  // namespace si::strategy
