@@ -8,7 +8,7 @@ namespace si::strategy {
 enum CaricFlag : std::uint32_t {
   kFlagAssignmentAck = 1,  // vehicle -> GCS: I have the TaskAssignment
   // 2 was the map acknowledgement, now a map::MapUpdateAck
-  kFlagCommandAck = 3,  // follower -> explorer: got TeamCommand, value = kind * 1000 + box
+  // 3 was the command acknowledgement, now a msg::CommandAck
   kFlagRegionDone = 4,  // photographer -> explorer: done with my region of box `value`
 };
 

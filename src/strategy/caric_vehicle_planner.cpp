@@ -18,14 +18,6 @@ using map::VoxelMap;
 
 constexpr double kHeardRecently_s = 1.0;  // a node heard this recently is taken to be in line of sight
 
-// The wire form of a command acknowledgement: a StatusFlag whose value is kind * 1000 + box.
-std::int64_t AckValue(const msg::CommandAck& ack) {
-  return static_cast<std::int64_t>(ack.kind) * 1000 + static_cast<std::int64_t>(ack.box);
-}
-msg::CommandAck AckFromValue(std::int64_t value) {
-  return {static_cast<msg::TeamCommand::Kind>(value / 1000), static_cast<std::uint32_t>(value % 1000)};
-}
-
 }  // namespace
 
 CaricVehiclePlanner::CaricVehiclePlanner(const CaricConfig& config, std::string name, sim::NodeRole role)
@@ -122,11 +114,11 @@ void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Obse
   }
   if (const auto* f = msg.payload.As<msg::StatusFlag>()) {
     if (!v.IsExplorer()) return;
-    if (f->code == kFlagCommandAck) {
-      v.ledger.Acknowledge(msg.from, AckFromValue(f->value));
-    } else if (f->code == kFlagRegionDone) {
-      v.ledger.ReportDone(msg.from, f->value);
-    }
+    if (f->code == kFlagRegionDone) v.ledger.ReportDone(msg.from, f->value);
+    return;
+  }
+  if (const auto* ack = msg.payload.As<msg::CommandAck>()) {
+    if (v.IsExplorer()) v.ledger.Acknowledge(msg.from, *ack);
     return;
   }
   if (const auto* a = msg.payload.As<map::MapUpdateAck>()) {
@@ -143,8 +135,7 @@ void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Obse
   }
   if (const auto* c = msg.payload.As<msg::TeamCommand>()) {
     if (v.IsExplorer() || !v.team || msg.from != v.team->team.leader) return;
-    out.outbox.push_back(
-        sim::Message{"", msg.from, msg::StatusFlag{kFlagCommandAck, AckValue(msg::CommandAck::Of(*c))}});
+    out.outbox.push_back(sim::Message{"", msg.from, msg::CommandAck::Of(*c)});
     PhotographerOnCommand(v, *c, obs);
   }
 }
