@@ -115,7 +115,6 @@ add_library(si::strategy ALIAS si_strategy)
 target_link_libraries(si_strategy PUBLIC si::search si::sim PRIVATE yaml-cpp si_options)
 
 add_library(si_peers
-  peers/ray_walk.cpp
   peers/frontier_map.cpp
   peers/frontier_clusters.cpp
   peers/viewpoints.cpp

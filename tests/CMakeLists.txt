@@ -76,7 +76,8 @@ target_link_libraries(mission_tests PRIVATE si::planners)
 si_add_test(map_tests
   map/voxel_map_test.cpp
   map/submap_test.cpp
-  map/map_update_test.cpp)
+  map/map_update_test.cpp
+  map/voxel_traversal_test.cpp)
 target_link_libraries(map_tests PRIVATE si::map)
 
 si_add_test(search_tests
@@ -104,7 +105,7 @@ si_add_test(planners_tests
 target_link_libraries(planners_tests PRIVATE si::planners)
 
 si_add_test(peers_tests
-  peers/ray_walk_test.cpp
+  peers/frontier_carve_test.cpp
   peers/frontier_test.cpp
   peers/tour_cells_test.cpp
   peers/sharing_test.cpp

@@ -17,12 +17,12 @@ constexpr double kBeaconPeriod_s = 0.2;
 constexpr double kHeardRecently_s = 1.5;
 constexpr double kGimbalPitchLimit_rad = 80.0 * kPi / 180.0;
 constexpr double kCameraBelowBody_m = 0.3;
-constexpr std::uint16_t kWorthSharing = 6;  // an explorer with this many views left has some to share
+constexpr std::uint16_t kWorthSharing = 6;        // an explorer with this many views left has some to share
 constexpr double kBlurFreeSpeedPerDepth = 0.272;  // 1/s: coverage-strategy.md, "Blur"
-constexpr double kHeardPointSpacing_m = 3.0;  // places the GCS was heard from, kept this far apart
-constexpr double kDefaultViewTime_s = 4.0;  // a view's share of a tour, until one's own pace is known
-constexpr double kHomeAllowance_s = 60.0;   // ... and the way home, when planning reserve views
-constexpr double kAdoptedMappingShare = 0.7;  // of the time limit: the deadline for adopted boxes
+constexpr double kHeardPointSpacing_m = 3.0;      // places the GCS was heard from, kept this far apart
+constexpr double kDefaultViewTime_s = 4.0;        // a view's share of a tour, until one's own pace is known
+constexpr double kHomeAllowance_s = 60.0;         // ... and the way home, when planning reserve views
+constexpr double kAdoptedMappingShare = 0.7;      // of the time limit: the deadline for adopted boxes
 constexpr std::uint8_t kNoLeader = msg::Beacon::kNone;
 constexpr int kPocketExpansions = 1500;  // the search back from a goal, before the one from the start
 
@@ -75,8 +75,8 @@ void CoveragePlanner::Init(const sim::Observation& obs) {
   const std::size_t e_count = explorers.size();
   explorers_ = explorers;
   if (IsExplorer()) {
-    const std::size_t e = static_cast<std::size_t>(
-        std::find(explorers.begin(), explorers.end(), name_) - explorers.begin());
+    const std::size_t e =
+        static_cast<std::size_t>(std::find(explorers.begin(), explorers.end(), name_) - explorers.begin());
     for (std::size_t j = 0; j < photographers.size(); ++j) {
       if (j % e_count == e) members_.push_back(photographers[j]);
     }
@@ -87,8 +87,8 @@ void CoveragePlanner::Init(const sim::Observation& obs) {
     AddToRoute(shares_[e]);
     phase_ = Phase::kTakeoff;
   } else {
-    const std::size_t j = static_cast<std::size_t>(
-        std::find(photographers.begin(), photographers.end(), name_) - photographers.begin());
+    const std::size_t j =
+        static_cast<std::size_t>(std::find(photographers.begin(), photographers.end(), name_) - photographers.begin());
     leader_ = explorers[j % e_count];
     phase_ = Phase::kWait;
   }
@@ -158,8 +158,9 @@ void CoveragePlanner::ChooseLeader() {
   const bool near_last_heard = leader != others_.end() &&
                                (leader->second.position_m - position_m_).norm() < 2.0 * config_.follow_distance_m + 5.0;
   const bool lost = near_it && near_last_heard && silent_s > config_.teammate_lost_after_s;
-  const bool idle = helping_none || (leader != others_.end() && silent_s <= kHeardRecently_s && !LeaderHasWork(kHeardRecently_s) &&
-                                     (phase_ == Phase::kFollow || phase_ == Phase::kHome || phase_ == Phase::kIdle));
+  const bool idle =
+      helping_none || (leader != others_.end() && silent_s <= kHeardRecently_s && !LeaderHasWork(kHeardRecently_s) &&
+                       (phase_ == Phase::kFollow || phase_ == Phase::kHome || phase_ == Phase::kIdle));
   if (!lost && !idle) return;
   // Another explorer with work: the one heard most recently with the most views left.
   std::string best;
@@ -263,7 +264,8 @@ void CoveragePlanner::HandleMessage(const sim::Message& m, sim::PlannerOutput& o
         });
         // Unless this explorer has heard the lost one since (it only flew out of that teammate's sight).
         const auto heard = e != explorers_.end() ? others_.find(*e) : others_.end();
-        const bool heard_lately = heard != others_.end() && now_s_ - heard->second.heard_s < config_.teammate_lost_after_s;
+        const bool heard_lately =
+            heard != others_.end() && now_s_ - heard->second.heard_s < config_.teammate_lost_after_s;
         if (e != explorers_.end() && !heard_lately) Adopt(static_cast<std::size_t>(e - explorers_.begin()));
       }
     }
@@ -311,10 +313,12 @@ void CoveragePlanner::HandleMessage(const sim::Message& m, sim::PlannerOutput& o
 void CoveragePlanner::Share(sim::PlannerOutput& out) {
   if (now_s_ - last_beacon_s_ >= kBeaconPeriod_s) {
     last_beacon_s_ = now_s_;
-    out.outbox.push_back(sim::Message{"", sim::kBroadcast, msg::Beacon{position_m_, velocity_mps_, static_cast<std::uint8_t>(phase_),
-                                static_cast<std::uint16_t>(std::min<std::size_t>(stop_i_, 65535)),
-                                static_cast<std::uint16_t>(std::min<std::size_t>(stops_.size() - std::min(stop_i_, stops_.size()), 65535)),
-                                LeaderIndex(), lost_leader_}});
+    out.outbox.push_back(sim::Message{"", sim::kBroadcast,
+                                      msg::Beacon{position_m_, velocity_mps_, static_cast<std::uint8_t>(phase_),
+                                                  static_cast<std::uint16_t>(std::min<std::size_t>(stop_i_, 65535)),
+                                                  static_cast<std::uint16_t>(std::min<std::size_t>(
+                                                      stops_.size() - std::min(stop_i_, stops_.size()), 65535)),
+                                                  LeaderIndex(), lost_leader_}});
   }
   if (now_s_ - last_share_s_ < config_.tour_repeat_period_s) return;
   last_share_s_ = now_s_;
@@ -384,10 +388,8 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
         return;
       }
       if (position_m_.z() > 0.5) {
-        sim::Setpoint s;
-        s.position_m = home_m_;  // a fixed point: holding wherever it is each tick would let it drift
-        s.yaw_rad = yaw_rad_;
-        out.setpoint = s;
+        // A fixed point: holding wherever it is each tick would let it drift.
+        out.setpoint = sim::Setpoint::HoldAt(home_m_, yaw_rad_);
       }
       return;
     case Phase::kWait: {
@@ -428,14 +430,12 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       if (away.norm() < 1e-6) away = Vec3::UnitX();
       const Vec3 goal = e + away.normalized() * config_.follow_distance_m;
       if ((goal - follow_goal_m_).norm() > 0.5 * config_.follow_distance_m) follow_goal_m_ = goal;
-      FlyTo(follow_goal_m_, std::max(config_.transit_speed_mps, config_.mapping_speed_mps), out, 2.0);  // it maps at that speed
+      FlyTo(follow_goal_m_, std::max(config_.transit_speed_mps, config_.mapping_speed_mps), out,
+            2.0);  // it maps at that speed
       return;
     }
     case Phase::kTakeoff: {
-      sim::Setpoint s;
-      s.position_m = Vec3(start_m_.x(), start_m_.y(), home_m_.z());
-      s.yaw_rad = yaw_rad_;
-      out.setpoint = s;
+      out.setpoint = sim::Setpoint::HoldAt(Vec3(start_m_.x(), start_m_.y(), home_m_.z()), yaw_rad_);
       if (std::abs(position_m_.z() - home_m_.z()) < 0.5) {
         const bool ready = have_tour_ && map_acknowledged_ >= first_map_entries_;
         enter(IsExplorer() ? Phase::kMap : (ready ? Phase::kTour : Phase::kFollow));
@@ -444,7 +444,8 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
     }
     case Phase::kMap: {
       // A lost explorer's boxes, adopted, may be mapped later.
-      const double share = adopted_.empty() ? config_.mapping_time_share : std::max(config_.mapping_time_share, kAdoptedMappingShare);
+      const double share =
+          adopted_.empty() ? config_.mapping_time_share : std::max(config_.mapping_time_share, kAdoptedMappingShare);
       const bool out_of_time = obs.mission_time_s >= share * obs.time_limit_s;
       if (route_i_ >= route_.size() || out_of_time) {
         final_plan_ = true;
@@ -455,8 +456,8 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
       }
       const std::size_t early = static_cast<std::size_t>(config_.early_plan_after_loops);
       const bool loops_done = early > 0 && early <= loop_ends_.size() && route_i_ >= loop_ends_[early - 1];
-      const bool early_time = config_.early_plan_time_share > 0.0 &&
-                              obs.mission_time_s >= config_.early_plan_time_share * obs.time_limit_s;
+      const bool early_time =
+          config_.early_plan_time_share > 0.0 && obs.mission_time_s >= config_.early_plan_time_share * obs.time_limit_s;
       if (!early_planned_ && !members_.empty() && early > 0 && (loops_done || early_time)) {
         early_planned_ = true;
         final_plan_ = false;
@@ -538,9 +539,9 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
         bool idle_member = false;
         for (const std::string& m : members_) {
           const auto it = others_.find(m);
-          idle_member = idle_member || (it != others_.end() && now_s_ - it->second.heard_s <= kHeardRecently_s &&
-                                        it->second.phase == static_cast<std::uint8_t>(Phase::kFollow) &&
-                                        tours_.count(m) == 0);
+          idle_member =
+              idle_member || (it != others_.end() && now_s_ - it->second.heard_s <= kHeardRecently_s &&
+                              it->second.phase == static_cast<std::uint8_t>(Phase::kFollow) && tours_.count(m) == 0);
         }
         // Out of views itself while a teammate in sight has some: share again now.
         bool member_busy = false;
@@ -562,12 +563,13 @@ void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& ou
         Hold(out);
         return;
       }
-      if (config_.upload_period_s > 0.0 && !gcs_heard_points_.empty() && now_s_ - gcs_heard_s_ > config_.upload_period_s &&
-          now_s_ - phase_started_s_ > config_.upload_period_s) {
+      if (config_.upload_period_s > 0.0 && !gcs_heard_points_.empty() &&
+          now_s_ - gcs_heard_s_ > config_.upload_period_s && now_s_ - phase_started_s_ > config_.upload_period_s) {
         // The nearest place it has heard the GCS from.
-        const Vec3 nearest = *std::min_element(gcs_heard_points_.begin(), gcs_heard_points_.end(), [&](const Vec3& a, const Vec3& b) {
-          return (a - position_m_).squaredNorm() < (b - position_m_).squaredNorm();
-        });
+        const Vec3 nearest =
+            *std::min_element(gcs_heard_points_.begin(), gcs_heard_points_.end(), [&](const Vec3& a, const Vec3& b) {
+              return (a - position_m_).squaredNorm() < (b - position_m_).squaredNorm();
+            });
         if ((nearest - position_m_).norm() <= config_.upload_visit_max_m) {
           upload_goal_m_ = nearest;
           enter(Phase::kUpload);
@@ -657,7 +659,8 @@ std::vector<msg::Stop> CoveragePlanner::NewViews() {
   const std::vector<int> chosen = GreedyCover(candidates, static_cast<int>(surface.size()), p.min_new_coverage);
   // A view whose new surface is a small share of its footprint at the stand-off waits in the reserve
   // until the team has time for it.
-  const double footprint_voxels = 1.678 * 1.155 * p.standoff_m * p.standoff_m / (config_.voxel_size_m * config_.voxel_size_m);
+  const double footprint_voxels =
+      1.678 * 1.155 * p.standoff_m * p.standoff_m / (config_.voxel_size_m * config_.voxel_size_m);
   const double main_gain = config_.main_view_share * footprint_voxels;
   std::vector<char> taken(surface.size(), 0);
   std::vector<msg::Stop> views;
@@ -676,7 +679,8 @@ std::vector<msg::Stop> CoveragePlanner::NewViews() {
       reserve_.push_back({msg::Stop{v.position_m, v.target_m}, gain});
     }
   }
-  std::stable_sort(reserve_.begin(), reserve_.end(), [](const Reserved& a, const Reserved& b) { return a.gain > b.gain; });
+  std::stable_sort(reserve_.begin(), reserve_.end(),
+                   [](const Reserved& a, const Reserved& b) { return a.gain > b.gain; });
   std::sort(covered_.begin(), covered_.end());
   covered_.erase(std::unique(covered_.begin(), covered_.end()), covered_.end());
   return views;
@@ -710,7 +714,9 @@ void CoveragePlanner::PlanViews(bool with_self, bool everyone) {
   }
   std::vector<msg::Stop> pool = NewViews();
   if (config_.replan_tours) {
-    if (with_self) pool.insert(pool.end(), stops_.begin() + static_cast<std::ptrdiff_t>(std::min(stop_i_, stops_.size())), stops_.end());
+    if (with_self)
+      pool.insert(pool.end(), stops_.begin() + static_cast<std::ptrdiff_t>(std::min(stop_i_, stops_.size())),
+                  stops_.end());
     for (const std::string& m : sharing) {
       const auto given = given_.find(m);
       if (given == given_.end()) continue;
@@ -722,8 +728,8 @@ void CoveragePlanner::PlanViews(bool with_self, bool everyone) {
   if (time_limit_s_ > 0.0 && !reserve_.empty()) {
     const double sharers = static_cast<double>(sharing.size() + (with_self ? 1 : 0));
     const double pace_s = tour_views_ >= 10 ? tour_time_s_ / static_cast<double>(tour_views_) : kDefaultViewTime_s;
-    const double left_s = time_limit_s_ - mission_time_s_ - config_.home_margin_s - config_.home_margin_share * time_limit_s_ -
-                          kHomeAllowance_s;
+    const double left_s = time_limit_s_ - mission_time_s_ - config_.home_margin_s -
+                          config_.home_margin_share * time_limit_s_ - kHomeAllowance_s;
     while (!reserve_.empty() && static_cast<double>(pool.size() + 1) * pace_s <= sharers * left_s) {
       pool.push_back(reserve_.front().stop);
       reserve_.erase(reserve_.begin());
@@ -744,7 +750,8 @@ void CoveragePlanner::PlanViews(bool with_self, bool everyone) {
   const std::vector<int> assignment = AssignPieces(starts, stop_positions, pieces, cost);
   const auto stops_of = [&](std::size_t member) {
     std::vector<msg::Stop> s;
-    for (const int i : pieces[static_cast<std::size_t>(assignment[member])]) s.push_back(pool[static_cast<std::size_t>(i)]);
+    for (const int i : pieces[static_cast<std::size_t>(assignment[member])])
+      s.push_back(pool[static_cast<std::size_t>(i)]);
     return s;
   };
   const std::size_t first_member = with_self ? 1 : 0;
@@ -782,9 +789,9 @@ void CoveragePlanner::GiveUpDelivery(const std::string& member) {
   const auto given = given_.find(member);
   const std::size_t done = ViewsDone(member);
   for (const msg::Stop& s : tour->second.stops) {
-    const bool held = given != given_.end() &&
-                      std::any_of(given->second.begin() + static_cast<std::ptrdiff_t>(done), given->second.end(),
-                                  [&](const msg::Stop& h) { return SameStop(h, s); });
+    const bool held =
+        given != given_.end() && std::any_of(given->second.begin() + static_cast<std::ptrdiff_t>(done),
+                                             given->second.end(), [&](const msg::Stop& h) { return SameStop(h, s); });
     if (!held) stops_.push_back(s);
   }
   tours_.erase(tour);
@@ -807,10 +814,7 @@ void CoveragePlanner::TakeOverLostTeammates() {
 
 bool CoveragePlanner::FlyTo(const Vec3& goal, double speed_mps, sim::PlannerOutput& out, double tolerance_m) {
   if ((goal - position_m_).norm() < tolerance_m) {
-    sim::Setpoint s;
-    s.position_m = goal;
-    s.yaw_rad = yaw_rad_;
-    out.setpoint = s;
+    out.setpoint = sim::Setpoint::HoldAt(goal, yaw_rad_);
     return true;
   }
   // A new plan for a new goal, when the way ahead is no longer flyable (the map grew), and now and then
@@ -871,7 +875,8 @@ bool CoveragePlanner::PlanPath(const Vec3& goal) {
     for (const VoxelIndex& d : map::FaceNeighbours()) obstacles.push_back(v + d);
   }
   const VoxelIndex d = m.dims();
-  search::GridView view{{{0, 0, 0}, {d.x - 1, d.y - 1, d.z - 1}}, [this](const VoxelIndex& v) { return !map_->Flyable(v); }};
+  search::GridView view{{{0, 0, 0}, {d.x - 1, d.y - 1, d.z - 1}},
+                        [this](const VoxelIndex& v) { return !map_->Flyable(v); }};
   // First a small search back from the goal: a goal in a pocket cut off from the start (behind unseen
   // space, say) is known unreachable once that search runs out of voxels, where the search from the
   // start would spend its whole budget; a goal near the start is found at once.
@@ -981,10 +986,7 @@ void CoveragePlanner::KeepSeparation(sim::PlannerOutput& out) {
 void CoveragePlanner::Hold(sim::PlannerOutput& out) {
   if (!hold_m_ || (*hold_m_ - position_m_).norm() > 1.0) hold_m_ = position_m_;
   held_ = true;
-  sim::Setpoint s;
-  s.position_m = *hold_m_;
-  s.yaw_rad = yaw_rad_;
-  out.setpoint = s;
+  out.setpoint = sim::Setpoint::HoldAt(*hold_m_, yaw_rad_);
 }
 
 CoveragePlanner::AimAngles CoveragePlanner::AimAt(const Vec3& target_m) const {

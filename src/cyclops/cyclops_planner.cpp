@@ -256,7 +256,8 @@ std::optional<sim::Setpoint> CyclopsVehiclePlanner::Step(const sim::Observation&
       sp.position_m = obs.state.position_m;
       return sp;
     }
-    sp.velocity_mps = Vec3(0, 0, std::min(speed_mps, config_.velocity_gain * (first_layer_z_m - obs.state.position_m.z())));
+    sp.velocity_mps =
+        Vec3(0, 0, std::min(speed_mps, config_.velocity_gain * (first_layer_z_m - obs.state.position_m.z())));
     return sp;
   }
   const int start = lattice_->NearestCell(obs.state.position_m);
@@ -304,18 +305,15 @@ Vec3 CyclopsVehiclePlanner::HomePoint(const sim::Observation& obs) const {
 double CyclopsVehiclePlanner::HomeWay_s(const sim::Observation& obs) const {
   if (phase_ == Phase::kHome || config_.home_way_factor <= 0.0) return 0.0;
   const Vec3 to = lattice_->Centre(lattice_->NearestCell(HomePoint(obs))) - obs.state.position_m;
-  const double speed = role_ == sim::NodeRole::kExplorer ? config_.explorer_speed_floor_mps
-                                                         : config_.photographer_speed_floor_mps;
+  const double speed =
+      role_ == sim::NodeRole::kExplorer ? config_.explorer_speed_floor_mps : config_.photographer_speed_floor_mps;
   return config_.home_way_factor * to.lpNorm<1>() / speed;
 }
 
 sim::PlannerOutput CyclopsVehiclePlanner::Hold(const sim::Observation& obs) {
   if (!hold_m_) hold_m_ = obs.state.position_m;
   sim::PlannerOutput out;
-  sim::Setpoint sp;
-  sp.position_m = *hold_m_;
-  sp.yaw_rad = obs.state.yaw_rad;
-  out.setpoint = sp;
+  out.setpoint = sim::Setpoint::HoldAt(*hold_m_, obs.state.yaw_rad);
   return out;
 }
 
@@ -331,8 +329,8 @@ sim::PlannerOutput CyclopsVehiclePlanner::Tick(const sim::Observation& obs) {
   }
   ReadInbox(obs);
   if (!lattice_ && obs.time_s >= config_.lattice_wait_s) {
-    AdoptLattice(MakeLattice(Boxes(obs), {obs.state.position_m}, config_.grid_m, config_.world_margin_m,
-                             config_.floor_z_m));
+    AdoptLattice(
+        MakeLattice(Boxes(obs), {obs.state.position_m}, config_.grid_m, config_.world_margin_m, config_.floor_z_m));
   }
   Integrate(obs);
   std::vector<sim::Message> outbox;
@@ -441,8 +439,8 @@ sim::PlannerOutput CyclopsVehiclePlanner::Tick(const sim::Observation& obs) {
         if (!at_home_) hold_m_.reset();
         at_home_ = true;
         out = Hold(obs);
-      } else if (auto sp = Step(obs, home, explorer ? config_.explorer_tour_speed_mps
-                                                    : config_.photographer_tour_speed_mps)) {
+      } else if (auto sp = Step(obs, home,
+                                explorer ? config_.explorer_tour_speed_mps : config_.photographer_tour_speed_mps)) {
         out.setpoint = sp;
         hold_m_.reset();
       } else {

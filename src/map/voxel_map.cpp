@@ -6,18 +6,12 @@
 #include <sstream>
 
 #include "core/check.h"
+#include "map/voxel_traversal.h"
 
 namespace si::map {
 namespace {
 
 constexpr double kIndexLimit = 1 << 30;
-
-// std::floor(v) as an int for |v| < 2^31, exactly, without the libm call that the baseline x86-64
-// target makes of std::floor (truncation rounds towards zero: one down for negative non-integers).
-int FloorInt(double v) {
-  const int i = static_cast<int>(v);
-  return v < i ? i - 1 : i;
-}
 
 // floor(v) as an int, clamped so that far or non-finite values never overflow (NaN gives -2^30).
 int FloorToIndex(double v) {
@@ -182,78 +176,26 @@ int VoxelMap::CarveScan(const Vec3& origin_W, std::span<const Vec3> points_W, st
 
 int VoxelMap::CarveSegment(const std::array<double, 3>& a, const std::array<double, 3>& b,
                            std::vector<VoxelIndex>* newly_seen) {
-  // Amanatides & Woo's traversal in voxel coordinates, on the part of the segment inside the grid
-  // [0, dims] (slab clipping).
-  const std::array<int, 3> dim{dims().x, dims().y, dims().z};
-  std::array<double, 3> d{};
-  double t_enter = 0.0;
-  double t_leave = 1.0;
-  for (std::size_t i = 0; i < 3; ++i) {
-    if (!std::isfinite(a[i]) || !std::isfinite(b[i])) return 0;
-    d[i] = b[i] - a[i];
-    if (d[i] == 0.0) {
-      if (a[i] < 0.0 || a[i] >= dim[i]) return 0;
-      continue;
-    }
-    double t0 = (0.0 - a[i]) / d[i];
-    double t1 = (dim[i] - a[i]) / d[i];
-    if (t0 > t1) std::swap(t0, t1);
-    t_enter = std::max(t_enter, t0);
-    t_leave = std::min(t_leave, t1);
-  }
-  if (t_enter >= t_leave) return 0;
-  std::array<int, 3> v{};
-  std::array<int, 3> step{};
-  std::array<double, 3> t_max{};
-  std::array<double, 3> t_delta{};
-  std::array<int, 3> hit{};
-  for (std::size_t i = 0; i < 3; ++i) {
-    const double p = a[i] + t_enter * d[i];
-    v[i] = std::clamp(FloorInt(p), 0, dim[i] - 1);  // p is inside the grid up to rounding
-    hit[i] = FloorInt(std::clamp(b[i], -2.0, dim[i] + 1.0));
-    if (d[i] > 0.0) {
-      step[i] = 1;
-      t_max[i] = (v[i] + 1 - a[i]) / d[i];
-      t_delta[i] = 1.0 / d[i];
-    } else if (d[i] < 0.0) {
-      step[i] = -1;
-      t_max[i] = (v[i] - a[i]) / d[i];
-      t_delta[i] = -1.0 / d[i];
-    } else {
-      t_max[i] = std::numeric_limits<double>::infinity();
-      t_delta[i] = std::numeric_limits<double>::infinity();
-    }
-  }
-  // The walk keeps the voxel's position in flags_ beside its index: one step along an axis moves it by
-  // that axis's stride.
-  const std::array<std::ptrdiff_t, 3> stride{1, static_cast<std::ptrdiff_t>(dim[0]),
-                                             static_cast<std::ptrdiff_t>(dim[0]) * dim[1]};
-  std::ptrdiff_t linear = static_cast<std::ptrdiff_t>(Linear({v[0], v[1], v[2]}));
+  if (!std::isfinite(b[0]) || !std::isfinite(b[1]) || !std::isfinite(b[2])) return 0;
+  // The hit voxel ends the walk and is not marked (outside the grid, the walk never meets it).
+  const VoxelIndex hit{FloorInt(std::clamp(b[0], -2.0, dims().x + 1.0)),
+                       FloorInt(std::clamp(b[1], -2.0, dims().y + 1.0)),
+                       FloorInt(std::clamp(b[2], -2.0, dims().z + 1.0))};
   std::uint8_t* const flags = flags_.data();
   int marked = 0;
-  // A segment crosses at most one voxel per step and dims x + y + z voxels in all inside the grid; the
-  // bound only guards against rounding.
-  const int max_steps = dim[0] + dim[1] + dim[2] + 3;
-  // The walk stays inside the grid, so it can only meet the hit voxel if that is inside too.
-  const bool hit_inside = hit[0] >= 0 && hit[1] >= 0 && hit[2] >= 0 && hit[0] < dim[0] && hit[1] < dim[1] &&
-                          hit[2] < dim[2];
-  const std::ptrdiff_t hit_linear =
-      hit_inside ? static_cast<std::ptrdiff_t>(Linear({hit[0], hit[1], hit[2]})) : std::ptrdiff_t{-1};
-  for (int n = 0; n < max_steps; ++n) {
-    if (linear == hit_linear) break;
-    std::uint8_t& f = flags[linear];
-    if ((f & kSeen) == 0) {
-      f |= kSeen;
-      ++marked;
-      if (newly_seen != nullptr) newly_seen->push_back({v[0], v[1], v[2]});
-    }
-    const std::size_t axis = t_max[0] < t_max[1] ? (t_max[0] < t_max[2] ? 0 : 2) : (t_max[1] < t_max[2] ? 1 : 2);
-    if (t_max[axis] >= t_leave) break;
-    v[axis] += step[axis];
-    if (v[axis] < 0 || v[axis] >= dim[axis]) break;
-    linear += step[axis] * stride[axis];
-    t_max[axis] += t_delta[axis];
-  }
+  TraverseSegment(
+      Vec3(a[0], a[1], a[2]), Vec3(b[0], b[1], b[2]),
+      [&](const VoxelIndex& v) {
+        if (v == hit) return false;
+        std::uint8_t& f = flags[Linear(v)];
+        if ((f & kSeen) == 0) {
+          f |= kSeen;
+          ++marked;
+          if (newly_seen != nullptr) newly_seen->push_back(v);
+        }
+        return true;
+      },
+      dims());
   return marked;
 }
 

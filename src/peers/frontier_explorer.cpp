@@ -7,8 +7,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "map/voxel_traversal.h"
 #include "peers/free_space_search.h"
-#include "peers/ray_walk.h"
 #include "peers/surface_aim.h"
 #include "peers/tour.h"
 
@@ -116,10 +116,7 @@ Vec3 FrontierExplorer::Separation(const sim::Observation& obs) const {
 
 sim::PlannerOutput FrontierExplorer::Hold(const Vec3& at_m, double yaw_rad) const {
   sim::PlannerOutput out;
-  sim::Setpoint s;
-  s.position_m = at_m;
-  s.yaw_rad = yaw_rad;
-  out.setpoint = s;
+  out.setpoint = sim::Setpoint::HoldAt(at_m, yaw_rad);
   return out;
 }
 
@@ -138,7 +135,8 @@ bool FrontierExplorer::PathAheadBlocked(const Vec3& at_m) const {
   if (path_.empty() || (target_->viewpoint.position_m - at_m).norm() <= config_.approach_radius_m) {
     ahead.push_back(target_->viewpoint.position_m);
   } else {
-    for (std::size_t i = path_index_; i < path_.size() && ahead.size() <= static_cast<std::size_t>(config_.path_check_points); ++i) {
+    for (std::size_t i = path_index_;
+         i < path_.size() && ahead.size() <= static_cast<std::size_t>(config_.path_check_points); ++i) {
       ahead.push_back(path_[i]);
     }
   }
@@ -146,7 +144,7 @@ bool FrontierExplorer::PathAheadBlocked(const Vec3& at_m) const {
   const int r = std::max(1, map_->clearance_voxels());
   bool blocked = false;
   for (std::size_t i = 0; i + 1 < ahead.size() && !blocked; ++i) {
-    WalkSegment(map_->ToVoxelUnits(ahead[i]), map_->ToVoxelUnits(ahead[i + 1]), [&](const VoxelIndex& v) {
+    map::TraverseSegment(map_->ToVoxelUnits(ahead[i]), map_->ToVoxelUnits(ahead[i + 1]), [&](const VoxelIndex& v) {
       if (!map_->InBounds(v)) return true;
       const VoxelIndex d = v - start;
       const bool next_to_start = std::abs(d.x) <= r && std::abs(d.y) <= r && std::abs(d.z) <= r;

@@ -2,9 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include "core/check.h"
-#include "peers/ray_walk.h"
+#include "map/voxel_traversal.h"
 
 namespace si::peers {
 
@@ -131,7 +132,8 @@ bool FrontierMap::MarkOccupied(const VoxelIndex& v) {
     for (int dy = -r; dy <= r; ++dy) {
       for (int dx = -r; dx <= r; ++dx) {
         const VoxelIndex n = v + VoxelIndex{dx, dy, dz};
-        if (InBounds(n)) near_occupied_[Index(n)] = static_cast<std::uint8_t>(std::min(255, near_occupied_[Index(n)] + 1));
+        if (InBounds(n))
+          near_occupied_[Index(n)] = static_cast<std::uint8_t>(std::min(255, near_occupied_[Index(n)] + 1));
       }
     }
   }
@@ -152,54 +154,27 @@ std::vector<VoxelIndex> FrontierMap::FrontierVoxels() const {
   return out;
 }
 
-namespace {
-// Clips the segment a..b (voxel units) to the box [0, dims]; false when it misses the box.
-bool ClipToGrid(const VoxelIndex& dims, Vec3& a, Vec3& b) {
-  double t0 = 0.0;
-  double t1 = 1.0;
-  const Vec3 d = b - a;
-  const double hi[3] = {static_cast<double>(dims.x), static_cast<double>(dims.y), static_cast<double>(dims.z)};
-  for (int i = 0; i < 3; ++i) {
-    constexpr double kInside = 1e-9;
-    if (std::abs(d[i]) < 1e-15) {
-      if (a[i] < 0 || a[i] >= hi[i]) return false;
-      continue;
-    }
-    double ta = (kInside - a[i]) / d[i];
-    double tb = (hi[i] - kInside - a[i]) / d[i];
-    if (ta > tb) std::swap(ta, tb);
-    t0 = std::max(t0, ta);
-    t1 = std::min(t1, tb);
-    if (t0 > t1) return false;
-  }
-  const Vec3 a0 = a;
-  a = a0 + t0 * d;
-  b = a0 + t1 * d;
-  return true;
-}
-}  // namespace
-
 int FrontierMap::CarveRay(const Vec3& from_m, const Vec3& to_m, bool hit) {
-  Vec3 a = ToVoxelUnits(from_m);
-  Vec3 b = ToVoxelUnits(to_m);
-  const VoxelIndex end{static_cast<int>(std::floor(b.x())), static_cast<int>(std::floor(b.y())),
-                       static_cast<int>(std::floor(b.z()))};
-  if (!ClipToGrid(dims_, a, b)) return 0;
-  int visited = 0;
-  WalkSegment(a, b, [&](const VoxelIndex& v) {
-    ++visited;
-    if (!InBounds(v)) return true;
-    if (hit && v == end) {
-      MarkOccupied(v);
-    } else if (At(v) == VoxelState::kOccupied) {
-      // A ray does not see through an occupied voxel it grazes; free space behind stays unknown.
-      return !hit;
-    } else {
-      MarkFree(v);
-    }
-    return true;
-  });
-  return visited;
+  const Vec3 a = ToVoxelUnits(from_m);
+  const Vec3 b = ToVoxelUnits(to_m);
+  // The hit voxel ends the ray (outside the grid, the walk never meets it).
+  std::optional<VoxelIndex> end;
+  if (hit && b.allFinite() && (b.array().abs() < 1e9).all()) {
+    end = VoxelIndex{map::FloorInt(b.x()), map::FloorInt(b.y()), map::FloorInt(b.z())};
+  }
+  return map::TraverseSegment(
+      a, b,
+      [&](const VoxelIndex& v) {
+        if (end && v == *end) {
+          MarkOccupied(v);
+          return false;
+        }
+        // A ray does not see through an occupied voxel it grazes; free space behind stays unknown.
+        if (At(v) == VoxelState::kOccupied) return !hit;
+        MarkFree(v);
+        return true;
+      },
+      dims_);
 }
 
 void FrontierMap::IntegrateDepth(const sim::DepthImage& image, int pixel_stride) {

@@ -64,7 +64,7 @@ class FrontierMap {
   [[nodiscard]] VoxelIndex FromLinear(std::int64_t i) const;
   [[nodiscard]] VoxelIndex IndexOf(const Vec3& p_m) const;  // may be out of bounds
   [[nodiscard]] Vec3 Center(const VoxelIndex& v) const;
-  // Point in voxel units (the frame of WalkSegment).
+  // Point in voxel units (the frame of map::TraverseSegment).
   [[nodiscard]] Vec3 ToVoxelUnits(const Vec3& p_m) const { return (p_m - origin_m_) / voxel_size_m_; }
 
   [[nodiscard]] VoxelState At(const VoxelIndex& v) const {

@@ -11,10 +11,7 @@ sim::PlannerOutput HoverPlanner::Tick(const sim::Observation& observation) {
     has_target_ = true;
   }
   sim::PlannerOutput out;
-  sim::Setpoint setpoint;
-  setpoint.position_m = target_m_;
-  setpoint.yaw_rad = yaw_rad_;
-  out.setpoint = setpoint;
+  out.setpoint = sim::Setpoint::HoldAt(target_m_, yaw_rad_);
   out.gimbal = sim::GimbalCommand{};
   out.status = "hover above the spawn";
   return out;

@@ -182,9 +182,7 @@ sim::PlannerOutput WaypointsPlanner::Tick(const sim::Observation& obs) {
   sim::GimbalCommand gimbal;
   if (next_ >= plan_.size()) {
     const Waypoint& last = plan_.back();
-    setpoint.position_m = last.position_m;
-    setpoint.yaw_rad = last.yaw_rad;
-    out.setpoint = setpoint;
+    out.setpoint = sim::Setpoint::HoldAt(last.position_m, last.yaw_rad);
     out.gimbal = gimbal;
     out.status = "hold at the last waypoint";
     return out;

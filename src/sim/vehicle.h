@@ -16,6 +16,14 @@ struct Setpoint {
   Vec3 velocity_mps = Vec3::Zero();
   Vec3 acceleration_mps2 = Vec3::Zero();
   double yaw_rad = 0.0;
+
+  // "Hold here": still at position_m, facing yaw_rad. Every planner holds with this.
+  static Setpoint HoldAt(const Vec3& position_m, double yaw_rad) {
+    Setpoint s;
+    s.position_m = position_m;
+    s.yaw_rad = yaw_rad;
+    return s;
+  }
 };
 
 // The true state of one vehicle in the world frame. R_world_body = Rz(yaw) Ry(pitch) Rx(roll).
@@ -37,7 +45,7 @@ struct ControllerState {
   double yaw_error_integral = 0.0;
   Vec3 commanded_acceleration_mps2 = Vec3::Zero();  // including gravity compensation: the thrust direction
   double commanded_yaw_rate_rps = 0.0;
-  bool holding = false;                 // position hold (no command for > 0.1 s, or an all-zero setpoint)
+  bool holding = false;  // position hold (no command for > 0.1 s, or an all-zero setpoint)
   Vec3 hold_position_m = Vec3::Zero();
 };
 

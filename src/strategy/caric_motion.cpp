@@ -161,8 +161,7 @@ void MoveAndAim(CaricVehicle& v, const sim::Observation& obs, sim::PlannerOutput
       motion.hold_m = motion.aim_position_m;
       motion.hold_yaw_rad = yaw;
     } else {
-      sp.position_m = motion.aim_position_m;
-      sp.yaw_rad = aim.world_yaw_rad;
+      sp = sim::Setpoint::HoldAt(motion.aim_position_m, aim.world_yaw_rad);
       g.yaw = aim.gimbal_yaw_rad;
       g.pitch = aim.pitch_rad;
       out.setpoint = sp;
@@ -245,8 +244,7 @@ void MoveAndAim(CaricVehicle& v, const sim::Observation& obs, sim::PlannerOutput
   }
 
   if (motion.path.empty()) {
-    sp.position_m = motion.hold_m;
-    sp.yaw_rad = motion.hold_yaw_rad;
+    sp = sim::Setpoint::HoldAt(motion.hold_m, motion.hold_yaw_rad);
   } else {
     const Vec3 to = motion.path.front() - v.position_m;
     const double d = to.norm();

@@ -73,16 +73,17 @@ void CaricVehiclePlanner::KeepSeparation(sim::PlannerOutput& out) {
     separation_hold_m_.reset();
     return;
   }
-  sim::Setpoint s;
-  s.yaw_rad = out.setpoint->yaw_rad;
+  const double yaw_rad = out.setpoint->yaw_rad;
   if (action.kind == search::SeparationAction::Kind::kBackAway) {
     separation_hold_m_.reset();
+    sim::Setpoint s;
     s.velocity_mps = action.velocity_mps;
+    s.yaw_rad = yaw_rad;
+    out.setpoint = s;
   } else {
     if (!separation_hold_m_) separation_hold_m_ = v.position_m;
-    s.position_m = *separation_hold_m_;
+    out.setpoint = sim::Setpoint::HoldAt(*separation_hold_m_, yaw_rad);
   }
-  out.setpoint = s;
 }
 
 void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Observation& obs, sim::PlannerOutput& out) {
