@@ -31,40 +31,17 @@ std::vector<std::string> VehicleColors(const sim::MissionResult& r) {
   return colors;
 }
 
+// The GCS score over mission time, from 0 at the start to the time limit (or the last sample).
 std::string ScorePlot(const sim::MissionResult& r) {
-  constexpr double kW = 720, kH = 300, kLeft = 60, kRight = 20, kTop = 16, kBottom = 40;
-  const double t_max = std::max(r.time_limit_s, r.timeline.empty() ? 1.0 : r.timeline.back().first);
-  double s_max = 1.0;
-  for (const auto& [t, s] : r.timeline) s_max = std::max(s_max, s);
-  const double s_step = bench::NiceTickStep(s_max, 5);
-  s_max = std::ceil(s_max / s_step) * s_step;
-  const double t_step = bench::NiceTickStep(t_max, 6);
-  auto x = [&](double t) { return kLeft + (kW - kLeft - kRight) * t / t_max; };
-  auto y = [&](double s) { return kH - kBottom - (kH - kTop - kBottom) * s / s_max; };
-  std::string svg = fmt::format(
-      "<svg id=\"score-plot\" viewBox=\"0 0 {} {}\" width=\"{}\" height=\"{}\" role=\"img\" "
-      "aria-label=\"score versus mission time\">\n",
-      kW, kH, kW, kH);
-  for (double s = 0; s <= s_max + 1e-9; s += s_step) {
-    svg += fmt::format("<line class=\"grid\" x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\"/>", kLeft, y(s),
-                       kW - kRight, y(s));
-    svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{:g}</text>\n", kLeft - 6, y(s) + 4, s);
-  }
-  for (double t = 0; t <= t_max + 1e-9; t += t_step) {
-    svg += fmt::format("<line class=\"grid\" x1=\"{:.1f}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\"/>", x(t), kTop,
-                       x(t), kH - kBottom);
-    svg +=
-        fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{:g}</text>\n", x(t), kH - kBottom + 16, t);
-  }
-  svg += fmt::format("<text x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">mission time (s)</text>\n",
-                     (kLeft + kW - kRight) / 2, kH - 6);
-  svg += fmt::format("<text transform=\"translate(14 {:.1f}) rotate(-90)\" text-anchor=\"middle\">GCS score</text>\n",
-                     (kTop + kH - kBottom) / 2);
-  svg += "<polyline class=\"score\" points=\"";
-  svg += fmt::format("{:.1f},{:.1f} ", x(0), y(0));
-  for (const auto& [t, s] : r.timeline) svg += fmt::format("{:.1f},{:.1f} ", x(t), y(s));
-  svg += "\"/>\n</svg>\n";
-  return svg;
+  bench::Series score{"GCS score", {{0.0, 0.0}}};
+  score.points.insert(score.points.end(), r.timeline.begin(), r.timeline.end());
+  bench::PlotStyle style;
+  style.id = "score-plot";
+  style.standalone = false;
+  style.legend = false;
+  style.x_max = r.time_limit_s;
+  style.height_px = 320;
+  return bench::LinePlotSvg("", "mission time (s)", "GCS score", {score}, style);
 }
 
 std::string TopDown(const sim::MissionResult& r, const sim::Replay& replay) {
@@ -152,7 +129,8 @@ std::string TopDown(const sim::MissionResult& r, const sim::Replay& replay) {
     svg += "\"/>\n";
     if (last != nullptr) {
       svg += fmt::format("<circle cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"4\" fill=\"{}\"><title>{}</title></circle>\n",
-                         sx(last->position_m.x()), sy(last->position_m.y()), colors[i], bench::XmlEscape(r.vehicles[i].name));
+                         sx(last->position_m.x()), sy(last->position_m.y()), colors[i],
+                         bench::XmlEscape(r.vehicles[i].name));
     }
   }
   svg +=
@@ -171,7 +149,7 @@ h1{font-size:20px;margin:0 0 4px}h2{font-size:16px;margin:24px 0 8px}
 table{border-collapse:collapse}td,th{padding:3px 10px;border-bottom:1px solid #dee2e6;text-align:right}
 th:first-child,td:first-child,.text{text-align:left}.muted{color:#868e96}
 .plots{display:flex;flex-wrap:wrap;gap:24px}svg{background:#fff;border:1px solid #dee2e6}
-svg text{font-size:11px;fill:#495057}.grid{stroke:#e9ecef}.score{fill:none;stroke:#2f9e44;stroke-width:2}
+svg text{font-size:11px;fill:#495057}
 .mesh path{fill:#adb5bd;fill-opacity:.35;stroke:#868e96;stroke-width:.3}
 .boxes polygon{fill:none;stroke:#495057;stroke-dasharray:4 3}.trail{fill:none;stroke-width:1.5;stroke-opacity:.85}
 .gcs{fill:#212529}.scale{stroke:#212529;stroke-width:2}.swatch{display:inline-block;width:10px;height:10px;margin-right:6px}
@@ -182,10 +160,11 @@ svg text{font-size:11px;fill:#495057}.grid{stroke:#e9ecef}.score{fill:none;strok
 std::string ReportHtml(const sim::MissionResult& r, const sim::Replay& replay) {
   const double percent = r.max_score > 0 ? 100.0 * r.score / r.max_score : 0.0;
   std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-  html += fmt::format("<title>swarm-inspect: {} / {} / {}</title>\n", bench::XmlEscape(r.scenario), bench::XmlEscape(r.fleet),
-                      bench::XmlEscape(r.strategy));
+  html += fmt::format("<title>swarm-inspect: {} / {} / {}</title>\n", bench::XmlEscape(r.scenario),
+                      bench::XmlEscape(r.fleet), bench::XmlEscape(r.strategy));
   html += std::string("<style>\n") + kStyle + "\n</style>\n</head>\n<body>\n";
-  html += fmt::format("<h1>{} / {} / {}</h1>\n", bench::XmlEscape(r.scenario), bench::XmlEscape(r.fleet), bench::XmlEscape(r.strategy));
+  html += fmt::format("<h1>{} / {} / {}</h1>\n", bench::XmlEscape(r.scenario), bench::XmlEscape(r.fleet),
+                      bench::XmlEscape(r.strategy));
   html += fmt::format("<p class=\"muted\">time limit {:g} s, comm {}, seed {}, {} replay frames</p>\n", r.time_limit_s,
                       bench::XmlEscape(r.comm_mode), r.seed, replay.frames.size());
   html += "<h2>Result</h2>\n<table id=\"result\">\n";
@@ -206,14 +185,15 @@ std::string ReportHtml(const sim::MissionResult& r, const sim::Replay& replay) {
     html += fmt::format(
         "<tr><td><span class=\"swatch\" style=\"background:{}\"></span>{}</td><td class=\"text\">{}</td>"
         "<td{}>{}</td><td>{:.0f}</td><td>{:.1f}</td><td>{:.1f}</td></tr>\n",
-        colors[i], bench::XmlEscape(v.name), bench::XmlEscape(v.role), v.alive ? "" : " class=\"dead\"", v.alive ? "yes" : "no",
-        v.distance_m, v.best_record_sum, static_cast<double>(v.comm_bytes_sent) / 1e3);
+        colors[i], bench::XmlEscape(v.name), bench::XmlEscape(v.role), v.alive ? "" : " class=\"dead\"",
+        v.alive ? "yes" : "no", v.distance_m, v.best_record_sum, static_cast<double>(v.comm_bytes_sent) / 1e3);
   }
   html += "</table>\n";
   if (!r.collisions.empty() || !r.warnings.empty()) {
     html += "<ul>\n";
     for (const auto& c : r.collisions) {
-      html += fmt::format("<li>collision at {:.1f} s: {} hit {}</li>\n", c.time_s, bench::XmlEscape(c.vehicle), bench::XmlEscape(c.other));
+      html += fmt::format("<li>collision at {:.1f} s: {} hit {}</li>\n", c.time_s, bench::XmlEscape(c.vehicle),
+                          bench::XmlEscape(c.other));
     }
     for (const auto& w : r.warnings) html += "<li>warning: " + bench::XmlEscape(w) + "</li>\n";
     html += "</ul>\n";

@@ -9,25 +9,41 @@ namespace si::bench {
 namespace {
 
 constexpr double kWidth = 720;
-constexpr double kHeight = 440;
 constexpr double kLeft = 70;
-constexpr double kRight = 180;  // legend
+constexpr double kLegend = 180;  // the right margin with a legend
+constexpr double kNoLegend = 20;
 constexpr double kTop = 40;
 constexpr double kBottom = 55;
 constexpr const char* kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#ff7f0e", "#9467bd",
                                     "#8c564b", "#e377c2", "#7f7f7f", "#bcbd22", "#17becf"};
 
-std::string Header(const std::string& title) {
-  return fmt::format(
-      "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" "
-      "font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"{0}\" height=\"{1}\" fill=\"white\"/>\n"
-      "<text x=\"{2}\" y=\"22\" font-size=\"15\" text-anchor=\"middle\">{3}</text>\n",
-      kWidth, kHeight, (kLeft + kWidth - kRight) / 2, XmlEscape(title));
+// The plot area inside the margins.
+struct Frame {
+  double height = 440;
+  double right = kLegend;
+  [[nodiscard]] double pw() const { return kWidth - kLeft - right; }
+  [[nodiscard]] double ph() const { return height - kTop - kBottom; }
+};
+
+std::string Header(const std::string& title, const Frame& f, const PlotStyle& style) {
+  std::string out = "<svg";
+  if (!style.id.empty()) out += fmt::format(" id=\"{}\"", XmlEscape(style.id));
+  if (style.standalone) out += " xmlns=\"http://www.w3.org/2000/svg\"";
+  out += fmt::format(" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" role=\"img\"", kWidth, f.height);
+  if (style.standalone) out += " font-family=\"sans-serif\" font-size=\"12\"";
+  out += ">\n";
+  if (style.standalone) out += fmt::format("<rect width=\"{0}\" height=\"{1}\" fill=\"white\"/>\n", kWidth, f.height);
+  if (!title.empty()) {
+    out += fmt::format("<text x=\"{0}\" y=\"22\" font-size=\"15\" text-anchor=\"middle\">{1}</text>\n",
+                       (kLeft + kWidth - f.right) / 2, XmlEscape(title));
+  }
+  return out;
 }
 
-std::string Axes(double x_max, double y_max, const std::string& x_label, const std::string& y_label, bool x_ticks) {
-  const double pw = kWidth - kLeft - kRight;
-  const double ph = kHeight - kTop - kBottom;
+std::string Axes(const Frame& f, double x_max, double y_max, const std::string& x_label, const std::string& y_label,
+                 bool x_ticks) {
+  const double pw = f.pw();
+  const double ph = f.ph();
   std::string out = fmt::format(
       "<g class=\"axes\" stroke=\"black\" fill=\"none\"><line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\"/>"
       "<line x1=\"{0}\" y1=\"{1}\" x2=\"{0}\" y2=\"{3}\"/></g>\n",
@@ -47,11 +63,18 @@ std::string Axes(double x_max, double y_max, const std::string& x_label, const s
       out += fmt::format("<text x=\"{0:.1f}\" y=\"{1}\" text-anchor=\"middle\">{2:g}</text>\n", px, kTop + ph + 16, x);
     }
   }
-  out += fmt::format("<text x=\"{0}\" y=\"{1}\" text-anchor=\"middle\">{2}</text>\n", kLeft + pw / 2, kHeight - 12,
+  out += fmt::format("<text x=\"{0}\" y=\"{1}\" text-anchor=\"middle\">{2}</text>\n", kLeft + pw / 2, f.height - 12,
                      XmlEscape(x_label));
   out += fmt::format("<text x=\"16\" y=\"{0}\" text-anchor=\"middle\" transform=\"rotate(-90 16 {0})\">{1}</text>\n",
                      kTop + ph / 2, XmlEscape(y_label));
   return out;
+}
+
+// A nice round top for an axis showing values up to `max` (with 5% headroom); 1 when max <= 0.
+double AxisTop(double max) {
+  if (!(max > 0)) return 1.0;
+  const double step = NiceTickStep(max * 1.05, 5);
+  return step * std::ceil(max * 1.05 / step);
 }
 
 }  // namespace
@@ -90,8 +113,8 @@ std::string XmlEscape(const std::string& text) {
 }
 
 std::string LinePlotSvg(const std::string& title, const std::string& x_label, const std::string& y_label,
-                        const std::vector<Series>& series) {
-  double x_max = 0.0;
+                        const std::vector<Series>& series, const PlotStyle& style) {
+  double x_max = std::isfinite(style.x_max) ? std::max(0.0, style.x_max) : 0.0;
   double y_max = 0.0;
   for (const auto& s : series) {
     for (const auto& [x, y] : s.points) {
@@ -100,10 +123,12 @@ std::string LinePlotSvg(const std::string& title, const std::string& x_label, co
     }
   }
   if (!(x_max > 0)) x_max = 1.0;
-  y_max = y_max > 0 ? NiceTickStep(y_max * 1.05, 5) * std::ceil(y_max * 1.05 / NiceTickStep(y_max * 1.05, 5)) : 1.0;
-  const double pw = kWidth - kLeft - kRight;
-  const double ph = kHeight - kTop - kBottom;
-  std::string out = Header(title) + Axes(x_max, y_max, x_label, y_label, true);
+  y_max = AxisTop(y_max);
+  const Frame f{std::isfinite(style.height_px) && style.height_px > kTop + kBottom + 10 ? style.height_px : 440,
+                style.legend ? kLegend : kNoLegend};
+  const double pw = f.pw();
+  const double ph = f.ph();
+  std::string out = Header(title, f, style) + Axes(f, x_max, y_max, x_label, y_label, true);
   for (std::size_t i = 0; i < series.size(); ++i) {
     const char* colour = kColours[i % std::size(kColours)];
     std::string points;
@@ -116,11 +141,12 @@ std::string LinePlotSvg(const std::string& title, const std::string& x_label, co
         "<polyline class=\"curve\" data-label=\"{0}\" fill=\"none\" stroke=\"{1}\" stroke-width=\"2\" "
         "points=\"{2}\"/>\n",
         XmlEscape(series[i].label), colour, points);
+    if (!style.legend) continue;
     const double ly = kTop + 10 + 20.0 * static_cast<double>(i);
     out += fmt::format(
         "<line x1=\"{0}\" y1=\"{1}\" x2=\"{2}\" y2=\"{1}\" stroke=\"{3}\" stroke-width=\"3\"/><text x=\"{4}\" "
         "y=\"{5}\">{6}</text>\n",
-        kWidth - kRight + 12, ly, kWidth - kRight + 36, colour, kWidth - kRight + 42, ly + 4,
+        kWidth - kLegend + 12, ly, kWidth - kLegend + 36, colour, kWidth - kLegend + 42, ly + 4,
         XmlEscape(series[i].label));
   }
   return out + "</svg>\n";
@@ -131,10 +157,11 @@ std::string BarChartSvg(const std::string& title, const std::string& y_label, co
   for (const auto& b : bars) {
     if (std::isfinite(b.value)) y_max = std::max(y_max, b.value);
   }
-  y_max = y_max > 0 ? NiceTickStep(y_max * 1.05, 5) * std::ceil(y_max * 1.05 / NiceTickStep(y_max * 1.05, 5)) : 1.0;
-  const double pw = kWidth - kLeft - kRight;
-  const double ph = kHeight - kTop - kBottom;
-  std::string out = Header(title) + Axes(1.0, y_max, "", y_label, false);
+  y_max = AxisTop(y_max);
+  const Frame f;
+  const double pw = f.pw();
+  const double ph = f.ph();
+  std::string out = Header(title, f, PlotStyle{}) + Axes(f, 1.0, y_max, "", y_label, false);
   const double slot = bars.empty() ? pw : pw / static_cast<double>(bars.size());
   for (std::size_t i = 0; i < bars.size(); ++i) {
     const double v = std::isfinite(bars[i].value) ? std::max(0.0, bars[i].value) : 0.0;

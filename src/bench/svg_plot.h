@@ -1,7 +1,8 @@
 #pragma once
-// Plots as standalone SVG text (no dependencies): a line plot with one <polyline class="curve"> per
-// series and a legend, and a bar chart with one <rect class="bar"> per value; and the text escaping and
-// axis steps that `report.html` (apps/cli/report_html.cpp) uses too.
+// Plots as SVG text (no dependencies): a line plot with one <polyline class="curve"> per series and a
+// legend, and a bar chart with one <rect class="bar"> per value, and their text escaping and axis steps.
+// The bench report's plots are files of their own; `report.html` (apps/cli/report_html.cpp) embeds a
+// line plot and uses the escaping and steps for its map.
 
 #include <string>
 #include <utility>
@@ -14,8 +15,17 @@ struct Series {
   std::vector<std::pair<double, double>> points;  // (x, y), x increasing
 };
 
+// How a line plot is drawn. The defaults make a standalone file with a title and a legend.
+struct PlotStyle {
+  std::string id;          // the <svg> element's id attribute (none when empty)
+  bool standalone = true;  // a file of its own: the SVG namespace, a white background, a font
+  bool legend = true;      // series labels at the right
+  double x_max = 0.0;      // the x axis ends here (at least the largest x); 0: at the largest x
+  double height_px = 440;  // width 720
+};
+
 std::string LinePlotSvg(const std::string& title, const std::string& x_label, const std::string& y_label,
-                        const std::vector<Series>& series);
+                        const std::vector<Series>& series, const PlotStyle& style = {});
 
 struct Bar {
   std::string label;

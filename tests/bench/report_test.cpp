@@ -74,7 +74,8 @@ TEST(ReportTest, FilesAreWrittenWithFailuresRecorded) {
   auto csv = ReadFile(dir / "summary.csv");
   ASSERT_TRUE(csv.ok());
   EXPECT_EQ(Count(*csv, "\n"), 4u);
-  EXPECT_NE(csv->find("t-c,e,,0,1E0P,c,0,0,failed,,,,,,,,,,,,,,,\"exit code 1: boom, twice\""), std::string::npos) << *csv;
+  EXPECT_NE(csv->find("t-c,e,,0,1E0P,c,0,0,failed,,,,,,,,,,,,,,,\"exit code 1: boom, twice\""), std::string::npos)
+      << *csv;
   auto jsonl = ReadFile(dir / "trials.jsonl");
   ASSERT_TRUE(jsonl.ok());
   EXPECT_EQ(Count(*jsonl, "\n"), 3u);
@@ -95,6 +96,23 @@ TEST(SvgTest, LinePlotHasOneCurvePerSeriesAndEscapesLabels) {
   EXPECT_NE(svg.find("points=\"70.0,385.0 540.0,"), std::string::npos) << svg;
   const std::string bars = BarChartSvg("b", "score", {{"1E0P", 10}, {"2E3P", 20}});
   EXPECT_EQ(Count(bars, "<rect class=\"bar\""), 2u);
+}
+
+TEST(SvgTest, AnEmbeddedPlotHasItsIdNoNamespaceNoLegendAndItsOwnXRange) {
+  PlotStyle style;
+  style.id = "score-plot";
+  style.standalone = false;
+  style.legend = false;
+  style.x_max = 20.0;
+  style.height_px = 300;
+  const std::string svg = LinePlotSvg("", "t", "score", {{"only", {{0, 0}, {10, 5}}}}, style);
+  EXPECT_EQ(svg.rfind("<svg id=\"score-plot\" width=\"720\" height=\"300\"", 0), 0u) << svg;
+  EXPECT_EQ(svg.find("http://"), std::string::npos);
+  EXPECT_EQ(svg.find(">only<"), std::string::npos);  // no legend entry
+  // Without a legend the plot area runs to 720 - 20; x = 10 is half of x_max = 20: 70 + 630 / 2.
+  // y = 5 on an axis to 6 (5.25 with 5% headroom, rounded up to a multiple of the step, 2):
+  // 40 + 205 * (1 - 5 / 6).
+  EXPECT_NE(svg.find("points=\"70.0,245.0 385.0,74.2\""), std::string::npos) << svg;
 }
 
 }  // namespace
