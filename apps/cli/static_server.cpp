@@ -1,25 +1,30 @@
 #include "static_server.h"
 
-#include <arpa/inet.h>
-#include <fcntl.h>
-#include <netinet/in.h>
-#include <poll.h>
-#include <sys/sendfile.h>
+// The only file that includes httplib.h (Debian's libcpp-httplib-dev: declarations only, the code is in
+// libcpp-httplib.so; its CPPHTTPLIB_* macros come from pkg-config and must match the library's).
+#include <httplib.h>
 #include <sys/socket.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cerrno>
+#include <chrono>
 #include <csignal>
 #include <cstring>
+#include <fstream>
 #include <memory>
 #include <thread>
 #include <utility>
 
 namespace si::cli {
 namespace {
+
+// Requests are handled by this many threads at most; more connections wait for one in httplib's queue.
+constexpr std::size_t kThreads = 8;
+// After SIGINT or SIGTERM, the requests in progress get this long to finish.
+constexpr auto kStopGrace = std::chrono::seconds(2);
 
 volatile std::sig_atomic_t g_stop = 0;
 
@@ -67,6 +72,20 @@ std::optional<std::vector<std::string>> SafeSegments(const std::string& path) {
   return segments;
 }
 
+// `file` with every symlink resolved, if it is a regular file whose real path lies inside `root`'s.
+std::optional<std::filesystem::path> RegularFileInside(const std::filesystem::path& root,
+                                                       const std::filesystem::path& file) {
+  std::error_code ec;
+  const auto real_root = std::filesystem::canonical(root, ec);
+  if (ec) return std::nullopt;
+  auto real = std::filesystem::canonical(file, ec);
+  if (ec || !std::filesystem::is_regular_file(real, ec)) return std::nullopt;
+  if (std::mismatch(real_root.begin(), real_root.end(), real.begin(), real.end()).first != real_root.end()) {
+    return std::nullopt;
+  }
+  return real;
+}
+
 const char* ContentType(const std::filesystem::path& file) {
   const std::string ext = file.extension().string();
   if (ext == ".html") return "text/html; charset=utf-8";
@@ -80,83 +99,32 @@ const char* ContentType(const std::filesystem::path& file) {
   return "application/octet-stream";
 }
 
-bool SendAll(int fd, const std::string& bytes) {
-  std::size_t sent = 0;
-  while (sent < bytes.size()) {
-    const ssize_t n = ::send(fd, bytes.data() + sent, bytes.size() - sent, MSG_NOSIGNAL);
-    if (n <= 0) return false;
-    sent += static_cast<std::size_t>(n);
+// httplib's Server leaves its socket open when it is destroyed without having listened.
+class ClosingServer : public httplib::Server {
+ public:
+  ~ClosingServer() override {
+    if (svr_sock_ != INVALID_SOCKET) ::close(svr_sock_);
   }
-  return true;
-}
+};
 
-void SendStatus(int fd, const char* status, bool head) {
-  const std::string body = std::string(status) + "\n";
-  std::string response = std::string("HTTP/1.0 ") + status +
-                         "\r\nContent-Type: text/plain; charset=utf-8\r\nConnection: close\r\nContent-Length: " +
-                         std::to_string(body.size()) + "\r\n\r\n";
-  if (!head) response += body;
-  SendAll(fd, response);
-}
-
-void SendFile(int fd, const std::filesystem::path& file, bool head) {
-  const int in = ::open(file.c_str(), O_RDONLY | O_CLOEXEC);
-  if (in < 0) return SendStatus(fd, "404 Not Found", head);
-  struct stat st {};
-  if (::fstat(in, &st) != 0 || !S_ISREG(st.st_mode)) {
-    ::close(in);
-    return SendStatus(fd, "404 Not Found", head);
-  }
-  const auto size = static_cast<std::size_t>(st.st_size);
-  const std::string header =
-      std::string("HTTP/1.0 200 OK\r\nContent-Type: ") + ContentType(file) +
-      "\r\nCache-Control: no-store\r\nConnection: close\r\nContent-Length: " + std::to_string(size) + "\r\n\r\n";
-  if (SendAll(fd, header) && !head) {
-    off_t offset = 0;
-    while (static_cast<std::size_t>(offset) < size) {
-      const ssize_t n = ::sendfile(fd, in, &offset, size - static_cast<std::size_t>(offset));
-      if (n <= 0) break;
-    }
-  }
-  ::close(in);
-}
-
-void HandleConnection(const ServerConfig& config, int fd) {
-  timeval timeout{5, 0};
-  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &timeout, sizeof timeout);
-  ::setsockopt(fd, SOL_SOCKET, SO_SNDTIMEO, &timeout, sizeof timeout);
-  std::string request;
-  std::array<char, 4096> buffer{};
-  while (request.find("\r\n\r\n") == std::string::npos && request.size() < 16384) {
-    const ssize_t n = ::recv(fd, buffer.data(), buffer.size(), 0);
-    if (n <= 0) break;
-    request.append(buffer.data(), static_cast<std::size_t>(n));
-  }
-  const std::size_t line_end = request.find("\r\n");
-  if (line_end == std::string::npos) {
-    SendStatus(fd, "400 Bad Request", false);
+// GET and HEAD (httplib routes HEAD to the GET handler and sends no body).
+void ServeFile(const ServerConfig& config, const httplib::Request& request, httplib::Response& response) {
+  const auto file = ResolveRequestPath(config, request.target);
+  auto in = file ? std::make_shared<std::ifstream>(*file, std::ios::binary) : nullptr;
+  std::error_code ec;
+  const auto size = in && *in ? std::filesystem::file_size(*file, ec) : 0;
+  if (!in || !*in || ec) {
+    response.status = 404;
     return;
   }
-  const std::string line = request.substr(0, line_end);
-  const std::size_t sp1 = line.find(' ');
-  const std::size_t sp2 = sp1 == std::string::npos ? std::string::npos : line.find(' ', sp1 + 1);
-  if (sp2 == std::string::npos) {
-    SendStatus(fd, "400 Bad Request", false);
-    return;
-  }
-  const std::string method = line.substr(0, sp1);
-  const std::string target = line.substr(sp1 + 1, sp2 - sp1 - 1);
-  const bool head = method == "HEAD";
-  if (method != "GET" && !head) {
-    SendStatus(fd, "405 Method Not Allowed", false);
-    return;
-  }
-  const auto file = ResolveRequestPath(config, target);
-  if (!file) {
-    SendStatus(fd, "404 Not Found", head);
-    return;
-  }
-  SendFile(fd, *file, head);
+  response.set_header("Cache-Control", "no-store");
+  response.set_content_provider(
+      size, ContentType(*file), [in](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
+        std::array<char, 65536> buffer{};
+        in->seekg(static_cast<std::streamoff>(offset));
+        in->read(buffer.data(), static_cast<std::streamsize>(std::min(length, buffer.size())));
+        return in->gcount() > 0 && sink.write(buffer.data(), in->gcount());
+      });
 }
 
 }  // namespace
@@ -167,18 +135,18 @@ std::optional<std::filesystem::path> ResolveRequestPath(const ServerConfig& conf
   if (!decoded) return std::nullopt;
   const auto segments = SafeSegments(*decoded);
   if (!segments) return std::nullopt;
-  if (segments->empty()) return config.viewer_dir / "index.html";
+  if (segments->empty()) return RegularFileInside(config.viewer_dir, config.viewer_dir / "index.html");
   if ((*segments)[0] == "run") {
     if (segments->size() != 2) return std::nullopt;
     const auto& name = (*segments)[1];
     if (std::find(config.run_files.begin(), config.run_files.end(), name) == config.run_files.end()) {
       return std::nullopt;
     }
-    return config.run_dir / name;
+    return RegularFileInside(config.run_dir, config.run_dir / name);
   }
   std::filesystem::path file = config.viewer_dir;
   for (const auto& segment : *segments) file /= segment;
-  return file;
+  return RegularFileInside(config.viewer_dir, file);
 }
 
 Expected<StaticServer> StaticServer::Listen(ServerConfig config) {
@@ -190,60 +158,74 @@ Expected<StaticServer> StaticServer::Listen(ServerConfig config) {
   ::sigaction(SIGTERM, &action, nullptr);
   // A closed stdout or a client that went away must not kill the server.
   ::signal(SIGPIPE, SIG_IGN);
-  const std::string address = "127.0.0.1:" + std::to_string(config.port);
-  const int fd = ::socket(AF_INET, SOCK_STREAM | SOCK_CLOEXEC, 0);
-  if (fd < 0) return Error{"cannot create a socket: " + std::string(std::strerror(errno))};
-  const int yes = 1;
-  ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_port = htons(config.port);
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);  // never any other interface
-  if (::bind(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0) {
+
+  std::unique_ptr<httplib::Server> server = std::make_unique<ClosingServer>();
+  server->new_task_queue = [] { return new httplib::ThreadPool(kThreads); };
+  // SO_REUSEADDR only: httplib's default would add SO_REUSEPORT, letting another process share the port.
+  server->set_socket_options([](socket_t fd) {
+    const int yes = 1;
+    ::setsockopt(fd, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+  });
+  // An idle connection holds a thread (and delays the stop) for at most a second.
+  server->set_keep_alive_timeout(1);
+  server->set_pre_routing_handler([](const httplib::Request& request, httplib::Response& response) {
+    if (request.method == "GET" || request.method == "HEAD") return httplib::Server::HandlerResponse::Unhandled;
+    response.status = 405;
+    response.set_header("Allow", "GET, HEAD");
+    return httplib::Server::HandlerResponse::Handled;
+  });
+  server->Get(".*", [config](const httplib::Request& request, httplib::Response& response) {
+    ServeFile(config, request, response);
+  });
+  server->set_error_handler([](const httplib::Request& /*request*/, httplib::Response& response) {
+    response.set_content(std::to_string(response.status) + "\n", "text/plain; charset=utf-8");
+  });
+
+  const std::string host = "127.0.0.1";  // never any other interface
+  const std::string address = host + ":" + std::to_string(config.port);
+  errno = 0;
+  const int port =
+      config.port == 0 ? server->bind_to_any_port(host) : (server->bind_to_port(host, config.port) ? config.port : -1);
+  if (port <= 0) {
     const int err = errno;
-    ::close(fd);
     if (err == EADDRINUSE)
       return Error{"--port " + std::to_string(config.port) + ": " + address +
                    " is already in use (--port 0 picks a free port)"};
-    return Error{"--port " + std::to_string(config.port) + ": cannot bind " + address + ": " + std::strerror(err)};
+    return Error{"--port " + std::to_string(config.port) + ": cannot bind and listen on " + address + ": " +
+                 (err != 0 ? std::strerror(err) : "unknown error")};
   }
-  if (::listen(fd, 64) != 0) {
-    const int err = errno;
-    ::close(fd);
-    return Error{"cannot listen on " + address + ": " + std::strerror(err)};
-  }
-  socklen_t length = sizeof addr;
-  ::getsockname(fd, reinterpret_cast<sockaddr*>(&addr), &length);
-  return StaticServer(std::move(config), fd, ntohs(addr.sin_port));
+  return StaticServer(std::move(server), static_cast<std::uint16_t>(port));
 }
 
-StaticServer::StaticServer(ServerConfig config, int fd, std::uint16_t port)
-    : config_(std::move(config)), fd_(fd), port_(port) {}
+StaticServer::StaticServer(std::unique_ptr<httplib::Server> server, std::uint16_t port)
+    : server_(std::move(server)), port_(port) {}
 
-StaticServer::StaticServer(StaticServer&& other) noexcept
-    : config_(std::move(other.config_)), fd_(std::exchange(other.fd_, -1)), port_(other.port_) {}
+StaticServer::StaticServer(StaticServer&& other) noexcept = default;
 
-StaticServer::~StaticServer() {
-  if (fd_ >= 0) ::close(fd_);
-}
+StaticServer::~StaticServer() = default;
 
 void StaticServer::ServeUntilSignal() {
-  // Connection threads only read the config, which outlives them: it is shared and kept alive here.
-  auto config = std::make_shared<const ServerConfig>(config_);
-  while (g_stop == 0) {
-    pollfd p{fd_, POLLIN, 0};
-    const int ready = ::poll(&p, 1, 200);
-    if (ready <= 0) continue;  // timeout, or EINTR from the signal
-    const int client = ::accept4(fd_, nullptr, nullptr, SOCK_CLOEXEC);
-    if (client < 0) continue;
-    std::thread([config, client] {
-      HandleConnection(*config, client);
-      ::shutdown(client, SHUT_WR);
-      ::close(client);
-    }).detach();
+  using Clock = std::chrono::steady_clock;
+  // Shared with the listener thread, which may outlive this call (below).
+  auto done = std::make_shared<std::atomic<bool>>(false);
+  std::thread listener([server = server_.get(), done] {
+    server->listen_after_bind();
+    *done = true;
+  });
+  auto deadline = Clock::time_point::max();
+  while (!*done && Clock::now() < deadline) {
+    // stop() acts only once the accept loop runs; the loop then waits for the requests in progress.
+    if (g_stop != 0 && deadline == Clock::time_point::max() && server_->is_running()) {
+      server_->stop();
+      deadline = Clock::now() + kStopGrace;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
-  ::close(fd_);
-  fd_ = -1;
+  if (*done) return listener.join();
+  // A client that still holds a thread (e.g. sending its request a byte at a time) must not keep the
+  // process alive: that thread and the server it uses are left running for the process's exit.
+  listener.detach();
+  (void)server_.release();
 }
 
 }  // namespace si::cli

@@ -1,16 +1,23 @@
 #pragma once
-// A minimal HTTP/1.0 file server for `swarm-inspect view`: GET and HEAD only, bound to 127.0.0.1 only,
-// one thread per connection, no keep-alive. It serves two roots: the built viewer under "/" and the run's
-// own files (a fixed list) under "/run/". Paths are percent-decoded and any ".." segment, NUL or
-// backslash is refused, so nothing outside the two roots is ever opened.
+// The file server of `swarm-inspect view`, on Debian's cpp-httplib (included by static_server.cpp only):
+// GET and HEAD only (any other method: 405), bound to 127.0.0.1 only, at most 8 threads serving requests.
+// It serves two roots: the built viewer under "/" and the run's own files (a fixed list) under "/run/".
+// ResolveRequestPath alone decides which file a request gets: paths are percent-decoded, any "..", "."
+// or hidden segment, NUL or backslash is refused, and a file whose real path (symlinks resolved) is
+// outside its root is refused, so nothing outside the two roots is ever served.
 
 #include <cstdint>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/error.h"
+
+namespace httplib {
+class Server;
+}
 
 namespace si::cli {
 
@@ -33,18 +40,19 @@ class StaticServer {
   ~StaticServer();
 
   [[nodiscard]] std::uint16_t port() const { return port_; }
-  // Serves until SIGINT or SIGTERM, then closes the socket and returns.
+  // Serves until SIGINT or SIGTERM, then closes the socket, lets the requests in progress finish and
+  // returns.
   void ServeUntilSignal();
 
  private:
-  StaticServer(ServerConfig config, int fd, std::uint16_t port);
-  ServerConfig config_;
-  int fd_ = -1;
+  StaticServer(std::unique_ptr<httplib::Server> server, std::uint16_t port);
+  std::unique_ptr<httplib::Server> server_;
   std::uint16_t port_ = 0;
 };
 
-// The file a request path maps to, or nothing (404) when it is outside the roots or not allowed.
-// Exposed for the tests. `target` is the raw request target, e.g. "/assets/index.js?x=1".
+// The file a request path maps to (its real path), or nothing (404) when it is missing, not a regular
+// file, outside the roots (also through a symlink) or not allowed. `target` is the raw request target, e.g.
+// "/assets/index.js?x=1".
 std::optional<std::filesystem::path> ResolveRequestPath(const ServerConfig& config, const std::string& target);
 
 }  // namespace si::cli

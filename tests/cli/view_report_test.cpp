@@ -1,5 +1,6 @@
 // report.html after `run --out`, and `swarm-inspect view`: loopback only, the fixed run files, no path
-// traversal, clean exit on SIGTERM, one-line errors with exit code 2.
+// traversal nor symlink escape, GET and HEAD only, bounded threads, clean exit on SIGTERM and SIGINT,
+// one-line errors with exit code 2.
 
 #include <arpa/inet.h>
 #include <fmt/format.h>
@@ -12,11 +13,14 @@
 
 #include <array>
 #include <chrono>
+#include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <thread>
+#include <vector>
 
 #include "cli/cli_run.h"
 #include "test_util.h"
@@ -103,10 +107,11 @@ class ViewProcess {
   ViewProcess& operator=(const ViewProcess&) = delete;
 
   [[nodiscard]] int port() const { return port_; }
+  [[nodiscard]] pid_t pid() const { return pid_; }
   [[nodiscard]] const std::string& first_line() const { return first_line_; }
-  // SIGTERM, then the exit code (-1 if it did not exit normally within 5 s).
-  int Terminate() {
-    kill(pid_, SIGTERM);
+  // SIGTERM (or `signal`), then the exit code (-1 if it did not exit normally within 5 s).
+  int Terminate(int signal = SIGTERM) {
+    kill(pid_, signal);
     for (int i = 0; i < 500; ++i) {
       int status = 0;
       if (waitpid(pid_, &status, WNOHANG) == pid_) {
@@ -125,8 +130,8 @@ class ViewProcess {
   std::string first_line_;
 };
 
-// A raw HTTP/1.0 GET (the target is sent as is, so ".." reaches the server unnormalised).
-std::string Get(int port, const std::string& target) {
+// A connected socket to 127.0.0.1:port, or -1.
+int Connect(int port) {
   const int fd = socket(AF_INET, SOCK_STREAM, 0);
   sockaddr_in addr{};
   addr.sin_family = AF_INET;
@@ -134,9 +139,15 @@ std::string Get(int port, const std::string& target) {
   addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
   if (connect(fd, reinterpret_cast<const sockaddr*>(&addr), sizeof addr) != 0) {
     close(fd);
-    return "";
+    return -1;
   }
-  const std::string request = "GET " + target + " HTTP/1.0\r\nHost: 127.0.0.1\r\n\r\n";
+  return fd;
+}
+
+// Sends `request` as is and returns all the server answers until it closes the connection.
+std::string Exchange(int port, const std::string& request) {
+  const int fd = Connect(port);
+  if (fd < 0) return "";
   (void)!write(fd, request.data(), request.size());
   std::string response;
   std::array<char, 4096> buffer{};
@@ -145,6 +156,12 @@ std::string Get(int port, const std::string& target) {
   close(fd);
   return response;
 }
+
+// A raw HTTP/1.0 request (the target is sent as is, so ".." reaches the server unnormalised).
+std::string Request(int port, const std::string& method, const std::string& target) {
+  return Exchange(port, method + " " + target + " HTTP/1.0\r\nHost: 127.0.0.1\r\n\r\n");
+}
+std::string Get(int port, const std::string& target) { return Request(port, "GET", target); }
 
 // The local addresses of the TCP sockets listening on `port` (from /proc/net/tcp and tcp6), e.g. "0100007F".
 std::vector<std::string> ListeningAddresses(int port) {
@@ -165,6 +182,13 @@ std::vector<std::string> ListeningAddresses(int port) {
   return addresses;
 }
 
+// A 404 for `target`, with none of `markers` (contents of files that must not be served) in it.
+void ExpectRefused(int port, const std::string& target, std::initializer_list<const char*> markers) {
+  const std::string response = Get(port, target);
+  EXPECT_EQ(response.rfind("HTTP/1.1 404", 0), 0u) << target << "\n" << response;
+  for (const char* marker : markers) EXPECT_EQ(response.find(marker), std::string::npos) << target << ": " << marker;
+}
+
 TEST(ViewTest, ServesTheViewerAndTheRunOnLoopbackOnly) {
   testing::TempDir dir;
   dir.Write("viewer/index.html", "<!DOCTYPE html><title>viewer</title>");
@@ -182,25 +206,146 @@ TEST(ViewTest, ServesTheViewerAndTheRunOnLoopbackOnly) {
   EXPECT_EQ(listening[0], "0100007F");  // 127.0.0.1, not 00000000 (0.0.0.0)
 
   const std::string index = Get(view.port(), "/");
-  EXPECT_EQ(index.rfind("HTTP/1.0 200", 0), 0u) << index;
+  EXPECT_EQ(index.rfind("HTTP/1.1 200", 0), 0u) << index;
   EXPECT_NE(index.find("<title>viewer</title>"), std::string::npos);
   EXPECT_NE(index.find("text/html"), std::string::npos);
   EXPECT_NE(Get(view.port(), "/assets/app.js?v=1").find("console.log(1);"), std::string::npos);
   EXPECT_NE(Get(view.port(), "/run/mission.replay").find("REPLAYBYTES"), std::string::npos);
   EXPECT_NE(Get(view.port(), "/run/result.json").find("{}"), std::string::npos);
-  EXPECT_EQ(Get(view.port(), "/run/timeline.csv").rfind("HTTP/1.0 404", 0), 0u);  // allowed but absent
+  EXPECT_EQ(Get(view.port(), "/run/timeline.csv").rfind("HTTP/1.1 404", 0), 0u);  // allowed but absent
 
   for (const char* target :
        {"/run/secret.txt", "/../outside.txt", "/run/../outside.txt", "/assets/../../outside.txt", "/%2e%2e/outside.txt",
         "/%2E%2E%2Foutside.txt", "/run/..%2fsecret.txt", "/..%5coutside.txt", "/../../../../../../etc/passwd",
         "/run/../../outside.txt", "outside.txt", "/.%2e/outside.txt"}) {
-    const std::string response = Get(view.port(), target);
-    EXPECT_EQ(response.rfind("HTTP/1.0 404", 0), 0u) << target << "\n" << response;
-    EXPECT_EQ(response.find("OUTSIDE"), std::string::npos) << target;
-    EXPECT_EQ(response.find("SECRET"), std::string::npos) << target;
-    EXPECT_EQ(response.find("root:"), std::string::npos) << target;
+    ExpectRefused(view.port(), target, {"OUTSIDE", "SECRET", "root:"});
   }
   EXPECT_EQ(view.Terminate(), 0);
+}
+
+TEST(ViewTest, RefusesSymlinksOutOfTheRoots) {
+  testing::TempDir dir;
+  dir.Write("viewer/index.html", "<!DOCTYPE html><title>viewer</title>");
+  dir.Write("viewer/assets/app.js", "console.log(1);");
+  dir.Write("run/mission.replay", "REPLAYBYTES");
+  dir.Write("outside/secret.txt", "OUTSIDE");
+  namespace fs = std::filesystem;
+  fs::create_symlink(dir / "outside/secret.txt", dir / "viewer/absolute.txt");  // out of the viewer
+  fs::create_symlink("../outside/secret.txt", dir / "viewer/assets/relative.js");
+  fs::create_symlink("../outside", dir / "viewer/folder");               // a folder out of the viewer
+  fs::create_symlink("../outside/secret.txt", dir / "run/result.json");  // an allowed name, out of the run
+  fs::create_symlink("../viewer/index.html", dir / "run/report.html");   // out of the run, into the viewer
+  fs::create_symlink("assets/app.js", dir / "viewer/alias.js");          // inside the viewer: served
+  fs::create_directories(dir / "links");
+  fs::create_directory_symlink(dir / "viewer", dir / "links/viewer");  // a root reached through a symlink
+  ViewProcess view((dir / "run").string(), (dir / "links/viewer").string());
+  ASSERT_GT(view.port(), 0) << view.first_line();
+
+  EXPECT_EQ(Get(view.port(), "/").rfind("HTTP/1.1 200", 0), 0u);
+  EXPECT_NE(Get(view.port(), "/alias.js").find("console.log(1);"), std::string::npos);
+  EXPECT_NE(Get(view.port(), "/run/mission.replay").find("REPLAYBYTES"), std::string::npos);
+  for (const char* target :
+       {"/absolute.txt", "/assets/relative.js", "/folder/secret.txt", "/run/result.json", "/run/report.html"}) {
+    ExpectRefused(view.port(), target, {"OUTSIDE", "<title>"});
+  }
+  EXPECT_EQ(view.Terminate(), 0);
+}
+
+TEST(ViewTest, GetAndHeadOnlyWithTheContentTypes) {
+  testing::TempDir dir;
+  dir.Write("viewer/index.html", "<!DOCTYPE html>");
+  dir.Write("viewer/assets/app.js", "console.log(1);");
+  dir.Write("viewer/assets/style.css", "body{}");
+  dir.Write("run/mission.replay", "REPLAYBYTES");
+  dir.Write("run/result.json", "{}");
+  dir.Write("run/timeline.csv", "t\n");
+  ViewProcess view((dir / "run").string(), (dir / "viewer").string());
+  ASSERT_GT(view.port(), 0) << view.first_line();
+
+  const struct {
+    const char* target;
+    const char* type;
+  } files[] = {{"/", "text/html; charset=utf-8"},
+               {"/assets/app.js", "text/javascript; charset=utf-8"},
+               {"/assets/style.css", "text/css; charset=utf-8"},
+               {"/run/mission.replay", "application/octet-stream"},
+               {"/run/result.json", "application/json"},
+               {"/run/timeline.csv", "text/csv; charset=utf-8"}};
+  for (const auto& f : files) {
+    const std::string response = Get(view.port(), f.target);
+    EXPECT_EQ(response.rfind("HTTP/1.1 200", 0), 0u) << f.target << "\n" << response;
+    EXPECT_NE(response.find(std::string("\r\nContent-Type: ") + f.type + "\r\n"), std::string::npos) << response;
+    EXPECT_NE(response.find("\r\nCache-Control: no-store\r\n"), std::string::npos) << response;
+  }
+  // HEAD: the headers of the GET, no body.
+  const std::string head = Request(view.port(), "HEAD", "/run/mission.replay");
+  EXPECT_EQ(head.rfind("HTTP/1.1 200", 0), 0u) << head;
+  EXPECT_NE(head.find("\r\nContent-Length: 11\r\n"), std::string::npos) << head;
+  EXPECT_EQ(head.find("\r\n\r\n"), head.size() - 4) << head;
+  EXPECT_EQ(Request(view.port(), "HEAD", "/run/secret.txt").rfind("HTTP/1.1 404", 0), 0u);
+  // Any other method is refused, whatever the target, and a body sent with it is never served back.
+  for (const char* method : {"POST", "PUT", "DELETE", "PATCH", "OPTIONS"}) {
+    const std::string response = Request(view.port(), method, "/run/mission.replay");
+    EXPECT_EQ(response.rfind("HTTP/1.1 405", 0), 0u) << method << "\n" << response;
+    EXPECT_NE(response.find("\r\nAllow: GET, HEAD\r\n"), std::string::npos) << response;
+    EXPECT_EQ(response.find("REPLAYBYTES"), std::string::npos) << method;
+  }
+  const std::string body = "GET /run/mission.replay HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n";
+  const std::string post =
+      Exchange(view.port(), "POST / HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\nContent-Length: " +
+                                std::to_string(body.size()) + "\r\n\r\n" + body);
+  EXPECT_EQ(post.rfind("HTTP/1.1 405", 0), 0u) << post;
+  EXPECT_EQ(post.find("REPLAYBYTES"), std::string::npos) << post;
+  const std::string brew = Request(view.port(), "BREW", "/");
+  EXPECT_EQ(brew.rfind("HTTP/1.1 4", 0), 0u) << brew;
+  EXPECT_EQ(view.Terminate(), 0);
+}
+
+TEST(ViewTest, APortHeldByAnotherViewIsRefused) {
+  testing::TempDir dir;
+  dir.Write("viewer/index.html", "<!DOCTYPE html>");
+  dir.Write("run/mission.replay", "x");
+  ViewProcess view((dir / "run").string(), (dir / "viewer").string());
+  ASSERT_GT(view.port(), 0) << view.first_line();
+  // Two servers never share a port (no SO_REUSEPORT).
+  const auto run = RunCli("view " + (dir / "run").string() + " --port " + std::to_string(view.port()),
+                          "SWARM_INSPECT_VIEWER_DIR=" + (dir / "viewer").string() + " ");
+  EXPECT_EQ(run.exit_code, 2) << run.out;
+  EXPECT_EQ(CountLines(run.out), 1) << run.out;
+  EXPECT_NE(run.out.find(fmt::format("127.0.0.1:{} is already in use", view.port())), std::string::npos) << run.out;
+  EXPECT_EQ(ListeningAddresses(view.port()).size(), 1u);
+  EXPECT_EQ(view.Terminate(), 0);
+}
+
+// The threads of `pid` (from /proc/PID/task).
+int ThreadCount(pid_t pid) {
+  const auto tasks = std::filesystem::path("/proc") / std::to_string(pid) / "task";
+  return static_cast<int>(std::distance(std::filesystem::directory_iterator(tasks), {}));
+}
+
+TEST(ViewTest, ThreadsAreBoundedAndSigintStopsWhileClientsHoldConnections) {
+  testing::TempDir dir;
+  dir.Write("viewer/index.html", "<!DOCTYPE html><title>viewer</title>");
+  dir.Write("run/mission.replay", "x");
+  ViewProcess view((dir / "run").string(), (dir / "viewer").string());
+  ASSERT_GT(view.port(), 0) << view.first_line();
+  // The URL is printed before the request threads start: wait (up to 20 s) until the process has its
+  // 8 request threads, the accept loop and main.
+  constexpr int kAllThreads = 10;
+  for (int i = 0; i < 200 && ThreadCount(view.pid()) < kAllThreads; ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  EXPECT_EQ(ThreadCount(view.pid()), kAllThreads);
+  // One connection that never finishes its request line, then 40 that say nothing: no thread more.
+  std::vector<int> clients{Connect(view.port())};
+  (void)!write(clients.back(), "GET / HT", 8);
+  for (int i = 0; i < 40; ++i) clients.push_back(Connect(view.port()));
+  for (const int fd : clients) EXPECT_GE(fd, 0);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  EXPECT_EQ(ThreadCount(view.pid()), kAllThreads);
+  // Stopped while they hold their connections, it still exits cleanly.
+  EXPECT_EQ(view.Terminate(SIGINT), 0);
+  for (const int fd : clients) close(fd);
 }
 
 TEST(ViewTest, BadInputIsOneLineAndExitCode2) {
