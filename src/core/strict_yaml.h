@@ -53,6 +53,18 @@ YAML::Node LoadYamlFile(const std::string& file);
 // Parses YAML text that came from `file` (errors name it and the line, as LoadYamlFile's do).
 YAML::Node ParseYamlText(const std::string& text, const std::string& file);
 
+// A config file read by `parse(root_node, file_name)` (which throws InputError on bad input), or the
+// error naming the file and line: every config loader of the project is this.
+template <class Parse>
+auto LoadYamlConfig(const std::string& file, Parse&& parse) {
+  return Capture([&] { return parse(LoadYamlFile(file), file); });
+}
+// The same for YAML text that came from `file`.
+template <class Parse>
+auto ParseYamlConfig(const std::string& text, const std::string& file, Parse&& parse) {
+  return Capture([&] { return parse(ParseYamlText(text, file), file); });
+}
+
 // Calls fn(item_map, index) for each mapping in the list `list` found under `key` of `parent`.
 template <class Fn>
 void ForEachYamlItem(StrictYamlMap& parent, const YAML::Node& list, const std::string& key, Fn&& fn) {

@@ -72,7 +72,8 @@ Status CoverageConfig::Validate() const {
   if (!positive(mapping_speed_mps) || !positive(transit_speed_mps) || !positive(braking_mps2))
     return fail("speeds must be > 0");
   if (!(mapping_time_share > 0.0 && mapping_time_share < 1.0)) return fail("mapping_time_share must be in (0, 1)");
-  if (early_plan_after_loops < 0 || early_plan_after_loops > 100) return fail("early_plan_after_loops must be in [0, 100]");
+  if (early_plan_after_loops < 0 || early_plan_after_loops > 100)
+    return fail("early_plan_after_loops must be in [0, 100]");
   if (!(early_plan_time_share >= 0.0 && early_plan_time_share < 1.0))
     return fail("early_plan_time_share must be in [0, 1)");
   if (!(main_view_share >= 0.0 && main_view_share <= 1.0)) return fail("main_view_share must be in [0, 1]");
@@ -83,7 +84,8 @@ Status CoverageConfig::Validate() const {
   if (!positive(min_view_depth_m)) return fail("min_view_depth_m must be > 0");
   if (!(max_incidence_deg > 0.0 && max_incidence_deg < 90.0)) return fail("max_incidence_deg must be in (0, 90)");
   if (!(fov_margin_deg >= 0.0 && fov_margin_deg < 30.0)) return fail("fov_margin_deg must be in [0, 30)");
-  if (candidate_stride_voxels < 1 || candidate_stride_voxels > 16) return fail("candidate_stride_voxels must be in [1, 16]");
+  if (candidate_stride_voxels < 1 || candidate_stride_voxels > 16)
+    return fail("candidate_stride_voxels must be in [1, 16]");
   if (min_new_coverage < 1) return fail("min_new_coverage must be >= 1");
   if (!(dwell_s >= 0.0 && std::isfinite(dwell_s))) return fail("dwell_s must be >= 0");
   if (!positive(settle_speed_mps) || !positive(aim_tolerance_rad)) return fail("settle and aim tolerances must be > 0");
@@ -93,7 +95,8 @@ Status CoverageConfig::Validate() const {
   if (!positive(teammate_lost_after_s)) return fail("teammate_lost_after_s must be > 0");
   if (!(follow_distance_m == 0.0 || (follow_distance_m >= separation_m && follow_distance_m <= 50.0)))
     return fail("follow_distance_m must be 0 or in [separation_m, 50]");
-  if (!(upload_period_s >= 0.0 && std::isfinite(upload_period_s)) || !(upload_visit_max_m >= 0.0 && std::isfinite(upload_visit_max_m)))
+  if (!(upload_period_s >= 0.0 && std::isfinite(upload_period_s)) ||
+      !(upload_visit_max_m >= 0.0 && std::isfinite(upload_visit_max_m)))
     return fail("upload_period_s and upload_visit_max_m must be >= 0");
   if (!positive(replan_period_s) || !positive(give_up_stop_s) || !positive(tour_repeat_period_s) ||
       !positive(rendezvous_timeout_s))
@@ -103,11 +106,11 @@ Status CoverageConfig::Validate() const {
 }
 
 Expected<CoverageConfig> LoadCoverageConfig(const std::filesystem::path& path) {
-  return Capture([&] { return ParseNode(LoadYamlFile(path.string()), path.string()); });
+  return LoadYamlConfig(path.string(), ParseNode);
 }
 
 Expected<CoverageConfig> ParseCoverageConfig(const std::string& yaml_text, const std::string& file_name) {
-  return Capture([&] { return ParseNode(ParseYamlText(yaml_text, file_name), file_name); });
+  return ParseYamlConfig(yaml_text, file_name, ParseNode);
 }
 
 }  // namespace si::coverage

@@ -57,24 +57,25 @@ Status CyclopsConfig::Validate() const {
   if (!positive(gcs_period_s) || !positive(broadcast_period_s) || !positive(position_period_s) ||
       !positive(in_sight_timeout_s) || !positive(retry_period_s))
     return fail("periods must be > 0");
-  if (!non_negative(lattice_wait_s) || !non_negative(home_before_end_s) || !non_negative(home_way_factor) || !non_negative(takeoff_stagger_s) ||
-      !non_negative(takeoff_clearance_m))
+  if (!non_negative(lattice_wait_s) || !non_negative(home_before_end_s) || !non_negative(home_way_factor) ||
+      !non_negative(takeoff_stagger_s) || !non_negative(takeoff_clearance_m))
     return fail("waits and the take-off clearance must be >= 0");
   if (merged_change_voxels < 0) return fail("merged_change_voxels must be >= 0");
   if (!positive(mapping_speed_mps) || !positive(explorer_tour_speed_mps) || !positive(photographer_tour_speed_mps) ||
       !positive(explorer_speed_floor_mps) || !positive(photographer_speed_floor_mps))
     return fail("speeds must be > 0");
   if (!non_negative(speed_step_mps)) return fail("speed_step_mps must be >= 0");
-  if (!positive(velocity_gain) || !positive(arrival_radius_m)) return fail("velocity_gain and arrival_radius_m must be > 0");
+  if (!positive(velocity_gain) || !positive(arrival_radius_m))
+    return fail("velocity_gain and arrival_radius_m must be > 0");
   return Ok{};
 }
 
 Expected<CyclopsConfig> LoadCyclopsConfig(const std::filesystem::path& path) {
-  return Capture([&] { return ParseNode(LoadYamlFile(path.string()), path.string()); });
+  return LoadYamlConfig(path.string(), ParseNode);
 }
 
 Expected<CyclopsConfig> ParseCyclopsConfig(const std::string& yaml_text, const std::string& file_name) {
-  return Capture([&] { return ParseNode(ParseYamlText(yaml_text, file_name), file_name); });
+  return ParseYamlConfig(yaml_text, file_name, ParseNode);
 }
 
 }  // namespace si::cyclops

@@ -29,7 +29,8 @@ FrontierPlannerConfig ParseNode(const YAML::Node& root, const std::string& file,
   number("separation_m", c.separation_m);
   number("end_hold_s", c.end_hold_s);
   c.map.clearance_voxels = m.Integer("clearance_voxels", c.map.clearance_voxels);
-  c.viewpoints.unknown_outside_scope_safe = m.Bool("unknown_outside_scope_safe", c.viewpoints.unknown_outside_scope_safe);
+  c.viewpoints.unknown_outside_scope_safe =
+      m.Bool("unknown_outside_scope_safe", c.viewpoints.unknown_outside_scope_safe);
   m.Finish();
   return c;
 }
@@ -37,12 +38,14 @@ FrontierPlannerConfig ParseNode(const YAML::Node& root, const std::string& file,
 }  // namespace
 
 Expected<FrontierPlannerConfig> LoadPeerConfig(const std::filesystem::path& path, const FrontierPlannerConfig& base) {
-  return Capture([&] { return ParseNode(LoadYamlFile(path.string()), path.string(), base); });
+  return LoadYamlConfig(path.string(),
+                        [&](const YAML::Node& root, const std::string& file) { return ParseNode(root, file, base); });
 }
 
 Expected<FrontierPlannerConfig> ParsePeerConfig(const std::string& yaml_text, const std::string& file_name,
                                                 const FrontierPlannerConfig& base) {
-  return Capture([&] { return ParseNode(ParseYamlText(yaml_text, file_name), file_name, base); });
+  return ParseYamlConfig(yaml_text, file_name,
+                         [&](const YAML::Node& root, const std::string& file) { return ParseNode(root, file, base); });
 }
 
 Status ValidatePeerConfig(const FrontierPlannerConfig& c) {

@@ -58,11 +58,11 @@ nlohmann::json End(double t_s) { return std::isfinite(t_s) ? nlohmann::json(t_s)
 }  // namespace
 
 Expected<FaultSchedule> LoadFaultSchedule(const std::filesystem::path& path) {
-  return Capture([&] { return ParseNode(LoadYamlFile(path.string()), path.string()); });
+  return LoadYamlConfig(path.string(), ParseNode);
 }
 
 Expected<FaultSchedule> ParseFaultSchedule(const std::string& yaml_text, const std::string& file_name) {
-  return Capture([&] { return ParseNode(ParseYamlText(yaml_text, file_name), file_name); });
+  return ParseYamlConfig(yaml_text, file_name, ParseNode);
 }
 
 std::string FaultScheduleJson(const FaultSchedule& faults) {

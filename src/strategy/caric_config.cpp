@@ -170,11 +170,11 @@ Status CaricConfig::Validate() const {
 }
 
 Expected<CaricConfig> LoadCaricConfig(const std::filesystem::path& path) {
-  return Capture([&] { return ParseNode(LoadYamlFile(path.string()), path.string()); });
+  return LoadYamlConfig(path.string(), ParseNode);
 }
 
 Expected<CaricConfig> ParseCaricConfig(const std::string& yaml_text, const std::string& file_name) {
-  return Capture([&] { return ParseNode(ParseYamlText(yaml_text, file_name), file_name); });
+  return ParseYamlConfig(yaml_text, file_name, ParseNode);
 }
 
 }  // namespace si::strategy
