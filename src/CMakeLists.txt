@@ -74,6 +74,14 @@ add_library(si_sim
 add_library(si::sim ALIAS si_sim)
 target_link_libraries(si_sim PUBLIC si::scenario PRIVATE TBB::tbb yaml-cpp nlohmann_json::nlohmann_json si_options)
 
+# CARIC's interface on the simulator, without ROS (the `ros` command's ROS node converts its values).
+add_library(si_bridge
+  bridge/caric_bridge.cpp
+  bridge/caric_commands.cpp
+  bridge/ppcom_router.cpp)
+add_library(si::bridge ALIAS si_bridge)
+target_link_libraries(si_bridge PUBLIC si::sim PRIVATE si_options)
+
 add_library(si_planners
   planners/hover.cpp
   planners/registry.cpp

@@ -99,6 +99,10 @@ si_add_test(caric_mission_tests
   strategy/caric_golden_test.cpp)
 target_link_libraries(caric_mission_tests PRIVATE si::planners)
 
+si_add_test(bridge_tests
+  bridge/bridge_test.cpp)
+target_link_libraries(bridge_tests PRIVATE si::bridge)
+
 si_add_test(planners_tests
   planners/registry_test.cpp
   planners/waypoints_test.cpp)

@@ -1,0 +1,187 @@
+// The CARIC interface on the simulator, without ROS: command conversion, the ppcom router, and the
+// bridge stepping a mission with commands as a CARIC node sends them.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "bridge/caric_bridge.h"
+#include "bridge/caric_commands.h"
+#include "bridge/ppcom_router.h"
+#include "scenario/builtin/builtin.h"
+
+namespace si::bridge {
+namespace {
+
+constexpr double kNan = std::numeric_limits<double>::quiet_NaN();
+
+TEST(CaricCommands, YawOfAQuaternionByHand) {
+  // A rotation of 90 degrees about z: (0, 0, sin 45, cos 45).
+  const double h = std::sqrt(0.5);
+  EXPECT_NEAR(*YawOf({0, 0, h, h}), kPi / 2, 1e-12);
+  EXPECT_NEAR(*YawOf({0, 0, 0, 1}), 0.0, 1e-12);
+  // Yaw 30 degrees with pitch 10 and roll 5: the yaw survives the round trip through QuaternionOf.
+  EXPECT_NEAR(*YawOf(QuaternionOf(DegToRad(30), DegToRad(10), DegToRad(5))), DegToRad(30), 1e-12);
+  EXPECT_FALSE(YawOf({0, 0, 0, 0}).ok());  // not a rotation
+  EXPECT_FALSE(YawOf({0, 0, kNan, 1}).ok());
+}
+
+TEST(CaricCommands, QuaternionOfYawPitchRollByHand) {
+  // Pitch 90 degrees alone: (0, sin 45, 0, cos 45).
+  const Quaternion q = QuaternionOf(0, kPi / 2, 0);
+  EXPECT_NEAR(q.x, 0.0, 1e-12);
+  EXPECT_NEAR(q.y, std::sqrt(0.5), 1e-12);
+  EXPECT_NEAR(q.z, 0.0, 1e-12);
+  EXPECT_NEAR(q.w, std::sqrt(0.5), 1e-12);
+}
+
+TEST(CaricCommands, TheFirstTrajectoryPointIsTheSetpoint) {
+  TrajectoryCommand c;
+  const double h = std::sqrt(0.5);
+  c.points.push_back({Vec3(1, 2, 3), {0, 0, h, h}, Vec3(0.5, 0, 0), Vec3(0, 0, 0.1)});
+  c.points.push_back({Vec3(9, 9, 9), {}, Vec3::Zero(), Vec3::Zero()});
+  const auto s = ToSetpoint(c);
+  ASSERT_TRUE(s.ok()) << s.error().message;
+  EXPECT_EQ(s->position_m, Vec3(1, 2, 3));
+  EXPECT_EQ(s->velocity_mps, Vec3(0.5, 0, 0));
+  EXPECT_EQ(s->acceleration_mps2, Vec3(0, 0, 0.1));
+  EXPECT_NEAR(s->yaw_rad, kPi / 2, 1e-12);
+}
+
+TEST(CaricCommands, MalformedCommandsAreErrorsThatSayWhy) {
+  EXPECT_NE(ToSetpoint({}).error().message.find("no point"), std::string::npos);
+  TrajectoryCommand nan;
+  nan.points.push_back({Vec3(kNan, 0, 0), {}, Vec3::Zero(), Vec3::Zero()});
+  EXPECT_NE(ToSetpoint(nan).error().message.find("non-finite"), std::string::npos);
+  GimbalTwist unknown;
+  unknown.linear = Vec3(0.5, 0.1, 0.2);
+  EXPECT_NE(ToGimbalCommand(unknown).error().message.find("unknown gimbal mode"), std::string::npos);
+  GimbalTwist bad_rate;
+  bad_rate.linear = Vec3(-1, 0, 0);
+  bad_rate.angular = Vec3(0, kNan, 0);
+  EXPECT_FALSE(ToGimbalCommand(bad_rate).ok());
+}
+
+TEST(CaricCommands, GimbalAnglesAndRates) {
+  GimbalTwist angle;
+  angle.linear = Vec3(1, 0.3, -0.2);
+  const auto a = ToGimbalCommand(angle);
+  ASSERT_TRUE(a.ok());
+  EXPECT_EQ(a->mode, sim::GimbalCommand::Mode::kAngle);
+  EXPECT_EQ(a->pitch, 0.3);
+  EXPECT_EQ(a->yaw, -0.2);
+  GimbalTwist rate;
+  rate.linear = Vec3(-1, 7, 7);  // ignored in rate mode
+  rate.angular = Vec3(0, 0.1, 0.4);
+  const auto r = ToGimbalCommand(rate);
+  ASSERT_TRUE(r.ok());
+  EXPECT_EQ(r->mode, sim::GimbalCommand::Mode::kRate);
+  EXPECT_EQ(r->pitch, 0.1);
+  EXPECT_EQ(r->yaw, 0.4);
+}
+
+TEST(PpcomRouter, RelaysToLinkedAliveTargetsNeverBackToTheSource) {
+  PpcomRouter router({"gcs", "jurong", "raffles", "changi"});
+  ASSERT_TRUE(router.Register("jurong", {"all"}, "/broadcast").ok());
+  ASSERT_TRUE(router.Register("gcs", {"raffles", "changi", "raffles"}, "/task_assign").ok());
+  EXPECT_FALSE(router.Register("nobody", {"all"}, "/x").ok());
+  EXPECT_FALSE(router.Register("jurong", {"sentosa"}, "/x").ok());
+  EXPECT_FALSE(router.Register("jurong", {}, "/x").ok());
+  EXPECT_FALSE(router.Register("jurong", {"all"}, "").ok());
+
+  sim::Topology topology;  // with `unlimited`, every pair of alive nodes is linked
+  std::vector<sim::CommNode> nodes(4);
+  nodes[2].alive = false;  // raffles is dead
+  const RayCaster caster(TriangleMesh{});
+  topology.Update(caster, nodes, true);
+  const std::vector<bool> alive{true, true, false, true};
+  EXPECT_EQ(router.Route("jurong", "/broadcast", topology, alive), (std::vector<std::size_t>{0, 3}));
+  EXPECT_EQ(router.Route("gcs", "/task_assign", topology, alive), (std::vector<std::size_t>{3}));
+  EXPECT_TRUE(router.Route("jurong", "/unregistered", topology, alive).empty());
+  topology.Cut(1, 3);
+  EXPECT_EQ(router.Route("jurong", "/broadcast", topology, alive), (std::vector<std::size_t>{0}));
+  EXPECT_EQ(router.RelayTopic("/broadcast", 3), "/broadcast/changi");
+}
+
+std::unique_ptr<CaricBridge> TowersBridge(double time_limit_s) {
+  static const auto scenario = [] {
+    auto spec = MakeBuiltinScenario("towers");
+    return std::move(*Scenario::Build(*spec));
+  }();
+  sim::MissionConfig config;
+  config.fleet = sim::FleetSize{1, 1};
+  config.time_limit_s = time_limit_s;
+  auto bridge = CaricBridge::Make(*scenario, config);
+  EXPECT_TRUE(bridge.ok());
+  return std::move(*bridge);
+}
+
+TEST(CaricBridge, AVehicleFliesToItsTrajectoryAndIsSeenAsCaricPublishesIt) {
+  auto bridge = TowersBridge(30.0);
+  ASSERT_EQ(bridge->node_names().front(), "gcs");
+  ASSERT_EQ(bridge->vehicle_count(), 2u);
+  const Vec3 start = bridge->OdometryOf(0).position_m;
+  TrajectoryCommand up;
+  up.points.push_back({start + Vec3(0, 0, 5), {}, Vec3::Zero(), Vec3::Zero()});
+  std::size_t scans = 0;
+  for (int tick = 0; tick < 8 * 400; ++tick) {  // 8 s, the command resent at 20 Hz as a node would
+    if (tick % 20 == 0) bridge->Trajectory(0, up);
+    bridge->Step();
+    scans += bridge->TakeScans(0).size();
+    EXPECT_TRUE(bridge->TakeScans(1).empty());  // a photographer has no lidar
+  }
+  const Odometry o = bridge->OdometryOf(0);
+  EXPECT_NEAR((o.position_m - (start + Vec3(0, 0, 5))).norm(), 0.0, 0.3);
+  EXPECT_NEAR(o.stamp_s, 8.0, 1e-9);
+  EXPECT_EQ(scans, 80u);  // 10 Hz
+  // The mission clock started at the take-off: less than the whole limit is left.
+  EXPECT_LT(bridge->TimeLeft_s(), 30.0);
+  EXPECT_GT(bridge->TimeLeft_s(), 20.0);
+  // Itself, the GCS and the photographer on the ground next to it are in its neighbour cloud.
+  const std::vector<NeighbourRow> rows = bridge->NeighboursOf(0);
+  ASSERT_FALSE(rows.empty());
+  bool self = false;
+  for (const NeighbourRow& r : rows) self = self || r.node == 1;
+  EXPECT_TRUE(self);
+  // The explorer commanded every 20 ticks is never without a command; the photographer always is.
+  EXPECT_EQ(bridge->counters(0).trajectories, 160u);
+  EXPECT_EQ(bridge->counters(0).ticks_without_command, 0u);
+  EXPECT_EQ(bridge->counters(1).ticks_without_command, bridge->counters(1).ticks_alive);
+}
+
+TEST(CaricBridge, MalformedCommandsAreCountedAndTheVehicleHolds) {
+  auto bridge = TowersBridge(30.0);
+  const Vec3 start = bridge->OdometryOf(1).position_m;
+  TrajectoryCommand nan;
+  nan.points.push_back({Vec3(kNan, 0, 0), {}, Vec3::Zero(), Vec3::Zero()});
+  GimbalTwist unknown;
+  unknown.linear = Vec3(3, 0, 0);
+  for (int tick = 0; tick < 400; ++tick) {
+    if (tick % 20 == 0) {
+      bridge->Trajectory(1, nan);
+      bridge->Trajectory(1, TrajectoryCommand{});
+      bridge->Gimbal(1, unknown);
+    }
+    bridge->Step();
+  }
+  EXPECT_EQ(bridge->counters(1).rejected, 60u);
+  EXPECT_EQ(bridge->counters(1).trajectories, 0u);
+  EXPECT_NEAR((bridge->OdometryOf(1).position_m - start).norm(), 0.0, 1e-6);
+  const sim::MissionResult r = bridge->Result(1.0);
+  std::size_t named = 0;
+  for (const std::string& w : r.warnings) named += w.find("dropped") != std::string::npos ? 1 : 0;
+  EXPECT_EQ(named, 6u);  // five kept, then one line with the total
+}
+
+TEST(CaricBridge, TheBoxVerticesAreEightPerBox) {
+  auto spec = MakeBuiltinScenario("towers");
+  auto scenario = Scenario::Build(*spec);
+  ASSERT_TRUE(scenario.ok());
+  const std::vector<Vec3> v = BoxVertices(**scenario);
+  ASSERT_EQ(v.size(), 8 * (*scenario)->boxes().size());
+  const OrientedBox& first = (*scenario)->boxes().front();
+  for (std::size_t k = 0; k < 8; ++k) EXPECT_TRUE(first.Contains(v[k] + 1e-9 * (first.center_m - v[k])));
+}
+
+}  // namespace
+}  // namespace si::bridge
