@@ -10,6 +10,7 @@ si_no_pch(si_static_server)
 add_executable(swarm-inspect
   cli/main.cpp
   cli/progress_line.cpp
+  cli/mission_outputs.cpp
   cli/report_html.cpp
   cli/run_command.cpp
   cli/scenario_commands.cpp

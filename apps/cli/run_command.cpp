@@ -1,7 +1,5 @@
 #include "run_command.h"
 
-#include "progress_line.h"
-
 #include <fmt/format.h>
 #include <unistd.h>
 
@@ -14,8 +12,8 @@
 
 #include "core/file.h"
 #include "exit_codes.h"
+#include "mission_outputs.h"
 #include "planners/registry.h"
-#include "report_html.h"
 #include "scenario/load.h"
 #include "scenario/single_box.h"
 #include "sim/faults_yaml.h"
@@ -45,32 +43,6 @@ struct RunArgs {
   bool quiet = false;
 };
 
-// The run's progress (progress_line.h): every update on a terminal, one line per 10% in logs.
-class Progress {
- public:
-  explicit Progress(bool enabled) : line_(enabled) {}
-  void operator()(double t_s, double limit_s, double score) {
-    if (!line_.enabled()) return;
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    const double rtf = wall > 0 ? t_s / wall : 0.0;
-    const double fraction = limit_s > 0 ? std::min(1.0, t_s / limit_s) : 1.0;
-    const int percent = static_cast<int>(fraction * 100.0);
-    if (!line_.tty() && percent / 10 == last_decile_) return;
-    last_decile_ = percent / 10;
-    constexpr int kWidth = 30;
-    const int filled = static_cast<int>(fraction * kWidth);
-    std::string bar(static_cast<std::size_t>(filled), '#');
-    bar.resize(kWidth, '.');
-    line_.Update(fmt::format("[{}] {:>6.0f}/{:.0f} s  score {:>8.1f}  {:>5.0f}x real time", bar, t_s, limit_s, score, rtf));
-  }
-  void Done() { line_.Done(); }
-
- private:
-  ProgressLine line_;
-  int last_decile_ = -1;
-  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
-};
-
 std::string ConfigJson(const RunArgs& args, const Scenario& scenario, const sim::MissionConfig& config) {
   nlohmann::json j;
   j["scenario"] = scenario.name();
@@ -86,8 +58,12 @@ std::string ConfigJson(const RunArgs& args, const Scenario& scenario, const sim:
   j["single_box"] = args.single_box;
   if (config.depth_camera.enabled) {
     const auto& c = config.depth_camera;
-    j["depth_camera"] = {{"hfov_deg", c.hfov_deg},   {"vfov_deg", c.vfov_deg},       {"width_px", c.width_px},
-                         {"height_px", c.height_px}, {"max_range_m", c.max_range_m}, {"rate_hz", c.rate_hz},
+    j["depth_camera"] = {{"hfov_deg", c.hfov_deg},
+                         {"vfov_deg", c.vfov_deg},
+                         {"width_px", c.width_px},
+                         {"height_px", c.height_px},
+                         {"max_range_m", c.max_range_m},
+                         {"rate_hz", c.rate_hz},
                          {"mount", sim::DepthMountName(c.mount)}};
   } else {
     j["depth_camera"] = nullptr;
@@ -100,39 +76,6 @@ std::string ConfigJson(const RunArgs& args, const Scenario& scenario, const sim:
     roster.push_back({{"name", v.name}, {"role", RoleName(v.role)}});
   j["vehicles"] = roster;
   return j.dump();
-}
-
-// One verdict line per vehicle: alive, where it ended (home, holding still or moving), the boxes it flew
-// in, its distance and score, the closest it came to the structure.
-void PrintSummary(const sim::MissionResult& r, std::size_t box_count) {
-  std::cout << fmt::format("mission  {} / {} / {}  ({:g} s, comm {})\n", r.scenario, r.fleet, r.strategy,
-                           r.time_limit_s, r.comm_mode);
-  std::cout << fmt::format("score    {:.1f} of {:.0f}  ({:.1f}%), {} points detected\n", r.score, r.max_score,
-                           r.max_score > 0 ? 100.0 * r.score / r.max_score : 0.0, r.points_detected);
-  std::cout << fmt::format("time     {:.1f} s wall, {:.0f}x real time; planner tick median {:.3f} ms, p99 {:.2f} ms\n",
-                           r.wall_time_s, r.real_time_factor, r.profile.planner_tick_median_ms,
-                           r.profile.planner_tick_p99_ms);
-  std::cout << fmt::format("  {:<14} {:<12} {:>7} {:>6} {:>9} {:>9} {:>10} {:>9} {:>11}\n", "vehicle", "role", "alive",
-                           "end", "boxes in", "flown m", "own score", "sent kB", "closest m");
-  for (const auto& v : r.vehicles) {
-    const char* end = !v.alive ? "-" : v.ended_home ? "home" : v.ended_still ? "still" : "moving";
-    const std::string closest = v.min_structure_distance_m < sim::kNearMissRange_m
-                                    ? fmt::format("{:.2f}", v.min_structure_distance_m)
-                                    : fmt::format(">= {:g}", sim::kNearMissRange_m);
-    std::cout << fmt::format("  {:<14} {:<12} {:>7} {:>6} {:>9} {:>9.0f} {:>10.1f} {:>9.1f} {:>11}\n", v.name, v.role,
-                             v.alive ? "yes" : (v.killed_by_fault ? "killed" : "NO"), end,
-                             fmt::format("{}/{}", v.boxes_entered.size(), box_count), v.distance_m, v.best_record_sum,
-                             static_cast<double>(v.comm_bytes_sent) / 1000.0, closest);
-  }
-  if (r.min_separation_m < sim::kNearMissRange_m) {
-    std::cout << fmt::format("  closest two vehicles came: {:.2f} m (centre to centre)\n", r.min_separation_m);
-  }
-  for (const auto& c : r.collisions) {
-    std::cout << fmt::format("  collision at {:.1f} s: {} hit {} at ({:.1f}, {:.1f}, {:.1f})\n", c.time_s, c.vehicle,
-                             c.other, c.position_m.x(), c.position_m.y(), c.position_m.z());
-  }
-  for (const auto& f : r.faults) std::cout << fmt::format("  fault at {:.1f} s: {}\n", f.time_s, f.what);
-  for (const auto& w : r.warnings) std::cout << "  warning: " << w << "\n";
 }
 
 int Run(const RunArgs& args) {
@@ -205,15 +148,7 @@ int Run(const RunArgs& args) {
     if (auto s = WriteFileAtomic(args.result_file, json + "\n"); !s) return Fail(s.error().message);
   }
   if (replay) {
-    if (auto s = replay->Close(); !s) return Fail(s.error().message);
-    if (auto s = WriteFileAtomic(out / "timeline.csv", sim::TimelineCsv(*result)); !s) return Fail(s.error().message);
-    // report.html reads the trajectories back from the replay just written.
-    auto written = sim::LoadReplay(out / "mission.replay");
-    if (!written) return Fail(written.error().message);
-    if (auto s = WriteFileAtomic(out / "report.html", ReportHtml(*result, *written)); !s)
-      return Fail(s.error().message);
-    // result.json last: its presence means the run finished and every other file is complete.
-    if (auto s = WriteFileAtomic(out / "result.json", json + "\n"); !s) return Fail(s.error().message);
+    if (auto s = WriteMissionFiles(out, *result, json, *replay); !s) return Fail(s.error().message);
   }
   if (args.json) {
     std::cout << json << "\n";
@@ -235,7 +170,8 @@ void AddRunCommand(CLI::App& app, std::function<int()>& action) {
   run->add_option("--caric", args->caric_dir, "a caric_mission checkout")->check(CLI::ExistingDirectory);
   run->add_option("--fleet", args->fleet, "aEbP, e.g. 2E3P (default: the scenario's vehicles)");
   std::string strategies = "the planners every node runs (swarm-inspect strategy list):";
-  for (const planners::StrategyRow& row : planners::Strategies()) strategies += "\n  " + std::string(row.name) + ": " + row.summary;
+  for (const planners::StrategyRow& row : planners::Strategies())
+    strategies += "\n  " + std::string(row.name) + ": " + row.summary;
   run->add_option("--strategy", args->strategy, strategies)
       ->check(CLI::IsMember(planners::StrategyNames()))
       ->capture_default_str();

@@ -1,0 +1,39 @@
+#pragma once
+// What `run` (and `ros`) show and write for a mission: the progress line while it flies, the summary
+// table, and the files under --out (result.json last, so that its presence means the rest is complete).
+
+#include <chrono>
+#include <cstddef>
+#include <filesystem>
+#include <string>
+
+#include "core/error.h"
+#include "progress_line.h"
+#include "sim/replay.h"
+#include "sim/result.h"
+
+namespace si::cli {
+
+// The run's progress (progress_line.h): every update on a terminal, one line per 10% in logs.
+class Progress {
+ public:
+  explicit Progress(bool enabled) : line_(enabled) {}
+  void operator()(double t_s, double limit_s, double score);
+  void Done() { line_.Done(); }
+
+ private:
+  ProgressLine line_;
+  int last_decile_ = -1;
+  std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+// One verdict line per vehicle: alive, where it ended (home, holding still or moving), the boxes it flew
+// in, its distance and score, the closest it came to the structure.
+void PrintSummary(const sim::MissionResult& r, std::size_t box_count);
+
+// Closes the replay and writes timeline.csv, report.html (from the replay just written) and, last,
+// result.json (`result_json`) under `out`.
+Status WriteMissionFiles(const std::filesystem::path& out, const sim::MissionResult& result,
+                         const std::string& result_json, sim::ReplayWriter& replay);
+
+}  // namespace si::cli
