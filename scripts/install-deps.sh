@@ -15,20 +15,15 @@ packages=(
   slurmctld slurmd slurm-client munge
 )
 
-missing=()
-for p in "${packages[@]}"; do
-  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
-    missing+=("$p")
-  fi
-done
+# shellcheck source=apt-missing.sh
+source "$(dirname "$0")/apt-missing.sh"
+mapfile -t missing < <(apt_missing "${packages[@]}")
 
 # The web viewer (viewer/) needs Node.js >= 20.19 with npm (Vite's minimum). Debian's nodejs and npm
 # are installed when there is no node or npm at all; Debian 12's nodejs is 18, too old for the viewer:
 # then everything else is built and tested and the viewer is skipped, with one line saying so (below).
 if ! command -v node >/dev/null 2>&1 || ! command -v npm >/dev/null 2>&1; then
-  for p in nodejs npm; do
-    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then missing+=("$p"); fi
-  done
+  mapfile -t -O "${#missing[@]}" missing < <(apt_missing nodejs npm)
 fi
 
 viewer_note() {
@@ -45,17 +40,5 @@ if [ ${#missing[@]} -eq 0 ]; then
   exit 0
 fi
 
-echo "install-deps: installing ${missing[*]}"
-sudo_cmd=()
-if [ "$(id -u)" -ne 0 ]; then
-  if command -v sudo >/dev/null 2>&1; then
-    sudo_cmd=(sudo)
-  else
-    echo "install-deps: missing packages (${missing[*]}) and not root; run as root or install sudo" >&2
-    exit 1
-  fi
-fi
-export DEBIAN_FRONTEND=noninteractive
-"${sudo_cmd[@]}" apt-get update -qq
-"${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+apt_install install-deps "${missing[@]}"
 viewer_note

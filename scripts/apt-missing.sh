@@ -1,0 +1,30 @@
+# Sourced by install-deps.sh and install-ros-deps.sh: the Debian packages that are not installed, and
+# installing them (root, or sudo when not root).
+
+# Prints, one per line, the packages of "$@" that dpkg does not list as installed.
+apt_missing() {
+  local p
+  for p in "$@"; do
+    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then echo "$p"; fi
+  done
+}
+
+# apt_install TAG PACKAGE...: apt-get update, then installs the packages without recommends (they add
+# GUI tools and documentation nothing here needs). Not root and no sudo: one line naming them, exit 1.
+apt_install() {
+  local tag=$1
+  shift
+  echo "$tag: installing $*"
+  local sudo_cmd=()
+  if [ "$(id -u)" -ne 0 ]; then
+    if command -v sudo >/dev/null 2>&1; then
+      sudo_cmd=(sudo)
+    else
+      echo "$tag: missing packages ($*) and not root; run as root or install sudo" >&2
+      exit 1
+    fi
+  fi
+  export DEBIAN_FRONTEND=noninteractive
+  "${sudo_cmd[@]}" apt-get update -qq
+  "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "$@"
+}
