@@ -94,6 +94,31 @@ TEST(VoxelTraversal, ThroughAnEdgeTheEarlierAxisStepsFirst) {
   EXPECT_EQ(Walk(Vec3(0.5, 0.5, 0.5), Vec3(1.5, 1.5, 1.5), VoxelIndex{2, 2, 2}), corner);
 }
 
+TEST(VoxelTraversal, AnEndOnAFaceEdgeOrCornerEndsInItsOwnVoxel) {
+  // b on a face: voxel 2 is entered exactly at b, and b belongs to it.
+  EXPECT_EQ(Walk(Vec3(0.5, 0.5, 0.5), Vec3(2.0, 0.5, 0.5)), (std::vector<VoxelIndex>{{0, 0, 0}, {1, 0, 0}, {2, 0, 0}}));
+  // b on an edge: the segment touches neither (1, 0) nor (0, 1); b is in (1, 1).
+  const std::vector<VoxelIndex> edge = {{0, 0, 0}, {1, 1, 0}};
+  EXPECT_EQ(Walk(Vec3(0.5, 0.5, 0.5), Vec3(1.0, 1.0, 0.5)), edge);
+  EXPECT_EQ(Walk(Vec3(0.5, 0.5, 0.5), Vec3(1.0, 1.0, 0.5), VoxelIndex{4, 4, 4}), edge);
+  // b on a corner, backwards: b = (1, 1, 1) is in (1, 1, 1), where the segment starts.
+  EXPECT_EQ(Walk(Vec3(1.5, 1.5, 1.5), Vec3(1.0, 1.0, 1.0)), (std::vector<VoxelIndex>{{1, 1, 1}}));
+  // b on the grid's far face lies outside it: the walk ends in the last voxel inside.
+  EXPECT_EQ(Walk(Vec3(0.5, 0.5, 0.5), Vec3(2.0, 0.5, 0.5), VoxelIndex{2, 1, 1}),
+            (std::vector<VoxelIndex>{{0, 0, 0}, {1, 0, 0}}));
+}
+
+TEST(VoxelTraversal, FarEndsAreBoundedAndDoNotOverflow) {
+  // Corner to corner of the accepted range: billions of voxels; the walk stops at 2^24.
+  int calls = 0;
+  const int visited = TraverseSegment(Vec3(-5e8, -5e8, -5e8), Vec3(5e8, 5e8, 5e8), [&](const VoxelIndex&) {
+    ++calls;
+    return true;
+  });
+  EXPECT_EQ(visited, 1 << 24);
+  EXPECT_EQ(calls, 1 << 24);
+}
+
 TEST(VoxelTraversal, StopsWhenTheVisitSaysSoAndCountsWhatItVisited) {
   int calls = 0;
   const int visited = TraverseSegment(Vec3(0.5, 0.5, 0.5), Vec3(9.5, 0.5, 0.5), [&](const VoxelIndex& v) {
