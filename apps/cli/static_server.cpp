@@ -99,6 +99,18 @@ const char* ContentType(const std::filesystem::path& file) {
   return "application/octet-stream";
 }
 
+// A Host header naming this server: 127.0.0.1 or localhost, with our port or none. Anything else is a page
+// that rebound its own host name to 127.0.0.1 (DNS rebinding) to read the run's files.
+bool HostIsUs(const std::string& host, std::uint16_t port) {
+  std::string name = host;
+  const std::size_t colon = host.rfind(':');
+  if (colon != std::string::npos) {
+    if (host.substr(colon + 1) != std::to_string(port)) return false;
+    name = host.substr(0, colon);
+  }
+  return name == "127.0.0.1" || name == "localhost";
+}
+
 // httplib's Server leaves its socket open when it is destroyed without having listened.
 class ClosingServer : public httplib::Server {
  public:
@@ -168,7 +180,13 @@ Expected<StaticServer> StaticServer::Listen(ServerConfig config) {
   });
   // An idle connection holds a thread (and delays the stop) for at most a second.
   server->set_keep_alive_timeout(1);
-  server->set_pre_routing_handler([](const httplib::Request& request, httplib::Response& response) {
+  // The port is known once bound; the handler only runs after that.
+  auto bound_port = std::make_shared<std::uint16_t>(0);
+  server->set_pre_routing_handler([bound_port](const httplib::Request& request, httplib::Response& response) {
+    if (request.has_header("Host") && !HostIsUs(request.get_header_value("Host"), *bound_port)) {
+      response.status = 403;
+      return httplib::Server::HandlerResponse::Handled;
+    }
     if (request.method == "GET" || request.method == "HEAD") return httplib::Server::HandlerResponse::Unhandled;
     response.status = 405;
     response.set_header("Allow", "GET, HEAD");
@@ -194,6 +212,7 @@ Expected<StaticServer> StaticServer::Listen(ServerConfig config) {
     return Error{"--port " + std::to_string(config.port) + ": cannot bind and listen on " + address + ": " +
                  (err != 0 ? std::strerror(err) : "unknown error")};
   }
+  *bound_port = static_cast<std::uint16_t>(port);
   return StaticServer(std::move(server), static_cast<std::uint16_t>(port));
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The file server of `swarm-inspect view`, on Debian's cpp-httplib (included by static_server.cpp only):
-// GET and HEAD only (any other method: 405), bound to 127.0.0.1 only, at most 8 threads serving requests.
+// GET and HEAD only (any other method: 405), bound to 127.0.0.1 only, at most 8 threads serving requests,
+// and only for a Host header of 127.0.0.1 or localhost (403 otherwise: no DNS rebinding).
 // It serves two roots: the built viewer under "/" and the run's own files (a fixed list) under "/run/".
 // ResolveRequestPath alone decides which file a request gets: paths are percent-decoded, any "..", "."
 // or hidden segment, NUL or backslash is refused, and a file whose real path (symlinks resolved) is
@@ -40,8 +41,9 @@ class StaticServer {
   ~StaticServer();
 
   [[nodiscard]] std::uint16_t port() const { return port_; }
-  // Serves until SIGINT or SIGTERM, then closes the socket, lets the requests in progress finish and
-  // returns.
+  // Serves until SIGINT or SIGTERM, then closes the socket, gives the requests in progress 2 s to finish
+  // and returns (a request still running then is left to the process's exit). Once per process: the
+  // signal it saw is not cleared.
   void ServeUntilSignal();
 
  private:

@@ -298,6 +298,20 @@ TEST(ViewTest, GetAndHeadOnlyWithTheContentTypes) {
   EXPECT_EQ(post.find("REPLAYBYTES"), std::string::npos) << post;
   const std::string brew = Request(view.port(), "BREW", "/");
   EXPECT_EQ(brew.rfind("HTTP/1.1 4", 0), 0u) << brew;
+  // A page that rebound its own name to 127.0.0.1 gets nothing; our own names (with our port) do.
+  const std::string port = std::to_string(view.port());
+  const auto with_host = [&](const std::string& host) {
+    return Exchange(view.port(), "GET /run/mission.replay HTTP/1.1\r\nHost: " + host + "\r\nConnection: close\r\n\r\n");
+  };
+  for (const std::string& host :
+       std::vector<std::string>{"evil.example:" + port, "evil.example", "127.0.0.1:1", "localhost.evil:" + port}) {
+    const std::string response = with_host(host);
+    EXPECT_EQ(response.rfind("HTTP/1.1 403", 0), 0u) << host << "\n" << response;
+    EXPECT_EQ(response.find("REPLAYBYTES"), std::string::npos) << host;
+  }
+  for (const std::string& host : {"127.0.0.1:" + port, "localhost:" + port, std::string("localhost")}) {
+    EXPECT_NE(with_host(host).find("REPLAYBYTES"), std::string::npos) << host;
+  }
   EXPECT_EQ(view.Terminate(), 0);
 }
 
