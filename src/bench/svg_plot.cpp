@@ -25,11 +25,13 @@ struct Frame {
   [[nodiscard]] double ph() const { return height - kTop - kBottom; }
 };
 
-std::string Header(const std::string& title, const Frame& f, const PlotStyle& style) {
+// `label` names the plot for screen readers.
+std::string Header(const std::string& title, const std::string& label, const Frame& f, const PlotStyle& style) {
   std::string out = "<svg";
   if (!style.id.empty()) out += fmt::format(" id=\"{}\"", XmlEscape(style.id));
   if (style.standalone) out += " xmlns=\"http://www.w3.org/2000/svg\"";
-  out += fmt::format(" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" role=\"img\"", kWidth, f.height);
+  out += fmt::format(" width=\"{0}\" height=\"{1}\" viewBox=\"0 0 {0} {1}\" role=\"img\" aria-label=\"{2}\"", kWidth,
+                     f.height, XmlEscape(label));
   if (style.standalone) out += " font-family=\"sans-serif\" font-size=\"12\"";
   out += ">\n";
   if (style.standalone) out += fmt::format("<rect width=\"{0}\" height=\"{1}\" fill=\"white\"/>\n", kWidth, f.height);
@@ -128,7 +130,8 @@ std::string LinePlotSvg(const std::string& title, const std::string& x_label, co
                 style.legend ? kLegend : kNoLegend};
   const double pw = f.pw();
   const double ph = f.ph();
-  std::string out = Header(title, f, style) + Axes(f, x_max, y_max, x_label, y_label, true);
+  const std::string label = title.empty() ? y_label + " versus " + x_label : title;
+  std::string out = Header(title, label, f, style) + Axes(f, x_max, y_max, x_label, y_label, true);
   for (std::size_t i = 0; i < series.size(); ++i) {
     const char* colour = kColours[i % std::size(kColours)];
     std::string points;
@@ -161,7 +164,7 @@ std::string BarChartSvg(const std::string& title, const std::string& y_label, co
   const Frame f;
   const double pw = f.pw();
   const double ph = f.ph();
-  std::string out = Header(title, f, PlotStyle{}) + Axes(f, 1.0, y_max, "", y_label, false);
+  std::string out = Header(title, title, f, PlotStyle{}) + Axes(f, 1.0, y_max, "", y_label, false);
   const double slot = bars.empty() ? pw : pw / static_cast<double>(bars.size());
   for (std::size_t i = 0; i < bars.size(); ++i) {
     const double v = std::isfinite(bars[i].value) ? std::max(0.0, bars[i].value) : 0.0;

@@ -54,7 +54,7 @@ YAML::Node LoadYamlFile(const std::string& file);
 YAML::Node ParseYamlText(const std::string& text, const std::string& file);
 
 // A config file read by `parse(root_node, file_name)` (which throws InputError on bad input), or the
-// error naming the file and line: every config loader of the project is this.
+// error naming the file and line: the strategies' and the fault schedule's loaders are this.
 template <class Parse>
 auto LoadYamlConfig(const std::string& file, Parse&& parse) {
   return Capture([&] { return parse(LoadYamlFile(file), file); });

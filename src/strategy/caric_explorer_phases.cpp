@@ -112,7 +112,7 @@ void ExplorerTransfer(CaricVehicle& v, const PhaseTick& tick, sim::PlannerOutput
 }
 
 void ExplorerExploreRegion(CaricVehicle& v, const PhaseTick& tick, sim::PlannerOutput& /*out*/) {
-  if (!LayerTaskFinished(v, tick)) return;
+  if (!AdvanceLayerTask(v, tick)) return;
   msg::TeamCommand c = CommandFor(msg::TeamCommand::Kind::kInspectRegion, v.box);
   const map::LayerRange region = TeamRegions(v, v.BoxMap())[v.region];
   c.layer_begin = region.begin;
@@ -149,7 +149,7 @@ void ExplorerDeliverCommand(CaricVehicle& v, const PhaseTick& tick, sim::Planner
 }
 
 void ExplorerInspect(CaricVehicle& v, const PhaseTick& tick, sim::PlannerOutput& /*out*/) {
-  if (!LayerTaskFinished(v, tick)) return;
+  if (!AdvanceLayerTask(v, tick)) return;
   if (const std::optional<map::LayerRange> region = v.ledger.PopQueuedRegion()) {
     StartInspecting(v, v.BoxMap(), *region);
     return;

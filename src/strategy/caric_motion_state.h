@@ -29,7 +29,6 @@ struct CaricMotionState {
   double aim_start_s = 0.0;
   Vec3 aim_position_m = Vec3::Zero();
 
-  [[nodiscard]] bool PathDone() const { return path.empty(); }
   // No path to fly and nothing to aim at.
   [[nodiscard]] bool Idle() const { return path.empty() && aim_targets.empty(); }
   void ClearPath() {

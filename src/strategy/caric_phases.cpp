@@ -1,21 +1,33 @@
 #include "strategy/caric_phases.h"
 
 namespace si::strategy {
+namespace {
 
-const std::array<PhaseRow, kCaricPhaseCount>& CaricPhaseTable() {
-  using P = CaricPhase;
-  static constexpr std::array<PhaseRow, kCaricPhaseCount> kTable = {{
-      {P::kWaitAssignment, "wait assignment", nullptr, nullptr},
-      {P::kTransfer, "transfer", ExplorerTransfer, PhotographerTransfer},
-      {P::kWaitAtEntry, "wait at entry", nullptr, PhotographerWait},
-      {P::kExploreRegion, "explore region", ExplorerExploreRegion, nullptr},
-      {P::kDeliverCommand, "deliver cmd", ExplorerDeliverCommand, nullptr},
-      {P::kInspect, "inspect", ExplorerInspect, PhotographerInspect},
-      {P::kWaitTeam, "wait team", ExplorerWaitTeam, PhotographerWait},
-      {P::kReturnHome, "return home", StepReturnHome, StepReturnHome},
-      {P::kHome, "home", nullptr, nullptr},
-  }};
-  return kTable;
+using P = CaricPhase;
+
+constexpr std::array<PhaseRow, kCaricPhaseCount> kTable = {{
+    {P::kWaitAssignment, "wait assignment", nullptr, nullptr},
+    {P::kTransfer, "transfer", ExplorerTransfer, PhotographerTransfer},
+    {P::kWaitAtEntry, "wait at entry", nullptr, PhotographerWait},
+    {P::kExploreRegion, "explore region", ExplorerExploreRegion, nullptr},
+    {P::kDeliverCommand, "deliver cmd", ExplorerDeliverCommand, nullptr},
+    {P::kInspect, "inspect", ExplorerInspect, PhotographerInspect},
+    {P::kWaitTeam, "wait team", ExplorerWaitTeam, PhotographerWait},
+    {P::kReturnHome, "return home", StepReturnHome, StepReturnHome},
+    {P::kHome, "home", nullptr, nullptr},
+}};
+
+// Row i is phase i: the planner indexes the table by phase.
+constexpr bool RowsInPhaseOrder() {
+  for (std::size_t i = 0; i < kTable.size(); ++i) {
+    if (static_cast<std::size_t>(kTable[i].phase) != i) return false;
+  }
+  return true;
 }
+static_assert(RowsInPhaseOrder(), "kTable's row i must be phase i");
+
+}  // namespace
+
+const std::array<PhaseRow, kCaricPhaseCount>& CaricPhaseTable() { return kTable; }
 
 }  // namespace si::strategy

@@ -22,7 +22,7 @@ struct PhaseRow {
   PhaseHandler photographer;  // null: likewise
 };
 
-inline constexpr std::size_t kCaricPhaseCount = 9;
+inline constexpr std::size_t kCaricPhaseCount = static_cast<std::size_t>(CaricPhase::kHome) + 1;
 // Indexed by phase: row i is phase i.
 const std::array<PhaseRow, kCaricPhaseCount>& CaricPhaseTable();
 

@@ -57,7 +57,7 @@ void PhotographerWait(CaricVehicle& v, const PhaseTick& tick, sim::PlannerOutput
 }
 
 void PhotographerInspect(CaricVehicle& v, const PhaseTick& tick, sim::PlannerOutput& /*out*/) {
-  if (!LayerTaskFinished(v, tick)) return;
+  if (!AdvanceLayerTask(v, tick)) return;
   if (v.SilentSince(v.team->team.leader, -1e18, v.config.leader_lost_after_s)) {
     StartReturnHome(v);  // no one to wait for: what was mapped is done
     return;

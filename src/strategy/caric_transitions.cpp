@@ -222,7 +222,7 @@ VoxelIndex EntryColumnTarget(const CaricVehicle& v, std::uint16_t map_id, const 
   return voxel ? *voxel : entry;
 }
 
-bool LayerTaskFinished(CaricVehicle& v, const PhaseTick& tick) {
+bool AdvanceLayerTask(CaricVehicle& v, const PhaseTick& tick) {
   if (!tick.idle) return false;
   if (StepLayerTask(v, tick.obs)) return false;
   return v.motion.Idle();

@@ -1,6 +1,6 @@
 #pragma once
-// How a `caric` UAV enters each phase, and the work both roles share (seed-strategy.md sections 3-7):
-// the assignment, transfer to a box, the team's layer regions, inspecting a region layer by layer,
+// How a `caric` UAV enters the phases more than one handler leads to, and the work both roles share (seed-strategy.md
+// sections 3-7): the assignment, transfer to a box, the team's layer regions, inspecting a region layer by layer,
 // waiting for the team in the entry column, and the way home.
 
 #include <cstddef>
@@ -41,8 +41,9 @@ void StartRegionWork(CaricVehicle& v, const sim::Observation& obs);
 // The free voxel of the entry column of submap `map_id` nearest to `position`'s height.
 map::VoxelIndex EntryColumnTarget(const CaricVehicle& v, std::uint16_t map_id, const Vec3& position);
 
-// Steps the layer task when idle; true once it is finished and the vehicle is idle.
-bool LayerTaskFinished(CaricVehicle& v, const PhaseTick& tick);
+// Steps the layer task when idle (plans the next path or aim); true once the task is finished and the
+// vehicle is idle.
+bool AdvanceLayerTask(CaricVehicle& v, const PhaseTick& tick);
 // kWaitTeam, from the entry column of the current box.
 void WaitForTeam(CaricVehicle& v, const sim::Observation& obs);
 // kReturnHome's handler, both roles: plan home (raised a little more after each failed plan).

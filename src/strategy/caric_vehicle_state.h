@@ -78,7 +78,7 @@ struct CaricVehicle {
 
   // Team and maps.
   std::optional<TaskArea> team;
-  std::size_t member_index = 0;  // photographer: its index in team.members (its region)
+  std::size_t member_index = 0;  // photographer: its index in team.photographers (its region)
   std::unique_ptr<map::MapSet> maps;
   std::uint32_t map_acknowledged = 0;  // follower: map log entries applied
   double assigned_s = 0.0;
@@ -119,7 +119,7 @@ struct CaricVehicle {
                                                        const std::vector<std::string>& ignore = {}) const;
   // The positions of the others heard in the last 5 s (the lidar ignores returns on them).
   [[nodiscard]] std::vector<Vec3> OtherPositions() const;
-  // True when `name` has not been heard since max(its last message, since_s, the assignment) for longer
+  // True when `other` has not been heard since max(its last message, since_s, the assignment) for longer
   // than timeout_s.
   [[nodiscard]] bool SilentSince(const std::string& other, double since_s, double timeout_s) const;
   // The team's explorer as heard, or null.

@@ -107,6 +107,7 @@ TEST(SvgTest, AnEmbeddedPlotHasItsIdNoNamespaceNoLegendAndItsOwnXRange) {
   style.height_px = 300;
   const std::string svg = LinePlotSvg("", "t", "score", {{"only", {{0, 0}, {10, 5}}}}, style);
   EXPECT_EQ(svg.rfind("<svg id=\"score-plot\" width=\"720\" height=\"300\"", 0), 0u) << svg;
+  EXPECT_NE(svg.find("aria-label=\"score versus t\""), std::string::npos);  // named for screen readers
   EXPECT_EQ(svg.find("http://"), std::string::npos);
   EXPECT_EQ(svg.find(">only<"), std::string::npos);  // no legend entry
   // Without a legend the plot area runs to 720 - 20; x = 10 is half of x_max = 20: 70 + 630 / 2.
