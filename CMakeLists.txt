@@ -11,6 +11,7 @@ option(SI_BUILD_TESTS "Build the test suite" ON)
 option(SI_BUILD_MISSION_TESTS "Build the long mission-tier tests (ctest -L mission, -L slurm)" ON)
 option(SI_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(SI_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(SI_ROS "Build swarm-inspect ros, CARIC's ROS 1 interface (needs scripts/install-ros-deps.sh)" OFF)
 option(SI_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; libraries get ASan+UBSan+fuzzer coverage)" OFF)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)

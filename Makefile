@@ -2,7 +2,7 @@
 JOBS ?= $(shell nproc)
 CLI := build/bin/swarm-inspect
 
-.PHONY: demo test build viewer screenshots deps clean asan fuzz
+.PHONY: demo test build viewer screenshots deps clean asan fuzz ros ros-test
 
 deps:
 	@bash scripts/install-deps.sh
@@ -50,6 +50,19 @@ screenshots: demo
 test: build
 	@ctest --preset release -j $(JOBS)
 
+# `swarm-inspect ros`, CARIC's ROS 1 interface (docs/ros.md): ROS 1 from Debian (scripts/install-ros-deps.sh,
+# about 1.3 GB), then the ros preset (build-ros/). The two commands above never need it.
+ros: deps
+	@bash scripts/install-ros-deps.sh
+	@cmake --preset ros > /dev/null
+	@cmake --build --preset ros -j $(JOBS) --target swarm-inspect bridge_tests
+
+# The unmodified CARIC baseline flies in the bridge: towers 2E3P, 240 s of mission at 1x real time
+# (tests/ros/baseline_flight_test.sh says what it checks); about 6 minutes.
+ros-test: ros
+	@build-ros/bin/bridge_tests --gtest_brief=1
+	@bash tests/ros/baseline_flight_test.sh
+
 # The unit tier (ctest -L unit) under AddressSanitizer + UBSan: modules, tiny-world missions, the golden
 # hashes. The long mission tier is a benchmark of the Release build and is not run here.
 asan: deps
@@ -68,4 +81,4 @@ fuzz: deps
 	@FUZZ_SECONDS=$(FUZZ_SECONDS) FUZZ_JOBS=$(JOBS) bash scripts/fuzz.sh
 
 clean:
-	@rm -rf build build-dev build-asan build-fuzz viewer/dist
+	@rm -rf build build-dev build-asan build-fuzz build-ros viewer/dist

@@ -18,8 +18,37 @@ add_executable(swarm-inspect
   cli/score_view_command.cpp
   cli/view_command.cpp
   cli/bench_command.cpp
+  cli/ros_command.cpp
   cli/trial_runner.cpp)
-target_link_libraries(swarm-inspect PRIVATE si::planners si::bench CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt
-                                            si_options Threads::Threads si_static_server)
+target_link_libraries(swarm-inspect PRIVATE si::planners si::bench si::bridge CLI11::CLI11 nlohmann_json::nlohmann_json
+                                            fmt::fmt si_options Threads::Threads si_static_server)
 # `swarm-inspect view` serves the viewer built in the source tree (make build runs npm ci + vite build).
 target_compile_definitions(swarm-inspect PRIVATE SI_VIEWER_DIST_DIR="${PROJECT_SOURCE_DIR}/viewer/dist")
+
+# `swarm-inspect ros` (-DSI_ROS=ON, `make ros`): the ROS 1 node of apps/ros, on Debian's ROS packages
+# (scripts/install-ros-deps.sh). Only ros_node.cpp sees ROS headers; the ppcom service type is generated
+# at build time from our own ros/shims/caric_mission/srv/CreatePPComTopic.srv with Debian's gencpp.
+if(SI_ROS)
+  pkg_check_modules(ROS1 REQUIRED IMPORTED_TARGET roscpp rosgraph_msgs std_msgs geometry_msgs nav_msgs sensor_msgs
+                    trajectory_msgs topic_tools)
+  set(si_srv ${PROJECT_SOURCE_DIR}/ros/shims/caric_mission/srv/CreatePPComTopic.srv)
+  set(si_srv_out ${CMAKE_CURRENT_BINARY_DIR}/ros_generated/caric_mission)
+  add_custom_command(
+    OUTPUT ${si_srv_out}/CreatePPComTopic.h ${si_srv_out}/CreatePPComTopicRequest.h
+           ${si_srv_out}/CreatePPComTopicResponse.h
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${si_srv_out}
+    COMMAND /usr/bin/python3 /usr/lib/gencpp/gen_cpp.py ${si_srv} -p caric_mission -o ${si_srv_out} -e /usr/share/gencpp
+    DEPENDS ${si_srv}
+    COMMENT "gencpp: caric_mission/CreatePPComTopic")
+  # ROS 1's generated message headers do not compile as C++20: ros_node.cpp is C++17 and sees the bridge
+  # through bridge_port.h only (bridge_port.cpp, C++20, implements it).
+  add_library(si_ros_node OBJECT ros/ros_node.cpp ${si_srv_out}/CreatePPComTopic.h)
+  set_target_properties(si_ros_node PROPERTIES CXX_STANDARD 17)
+  target_include_directories(si_ros_node PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/ros_generated)
+  target_link_libraries(si_ros_node PRIVATE PkgConfig::ROS1 si_options)
+  si_no_pch(si_ros_node)
+  target_sources(swarm-inspect PRIVATE ros/bridge_port.cpp)
+  target_link_libraries(swarm-inspect PRIVATE si_ros_node)
+  target_include_directories(swarm-inspect PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  set_source_files_properties(cli/ros_command.cpp PROPERTIES COMPILE_DEFINITIONS SI_HAVE_ROS)
+endif()

@@ -9,6 +9,7 @@
 
 #include "bench_command.h"
 #include "exit_codes.h"
+#include "ros_command.h"
 #include "run_command.h"
 #include "scenario_commands.h"
 #include "score_view_command.h"
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   AddScoreViewCommand(app, action);
   AddViewCommand(app, action);
   AddBenchCommand(app, action);
+  AddRosCommand(app, action);
 
   try {
     app.parse(argc, argv);

@@ -84,11 +84,11 @@ void CaricBridge::Step() {
   recorder_.AfterStep(*model_, state_);
   for (std::size_t i = 0; i < model_->vehicles.size(); ++i) {
     const sim::VehicleSimState& v = state_.vehicles[i];
-    if (!v.alive) continue;
+    if (!v.alive || !v.setpoint) continue;  // dead, or its node has not commanded it yet
     CommandCounters& c = counters_[i];
-    ++c.ticks_alive;
+    ++c.ticks_commanded;
     // The tick just stepped is state_.tick - 1; the simulator holds after kCommandTimeoutTicks.
-    if (!v.setpoint || state_.tick - 1 - v.setpoint_tick > sim::kCommandTimeoutTicks) ++c.ticks_without_command;
+    if (state_.tick - 1 - v.setpoint_tick > sim::kCommandTimeoutTicks) ++c.ticks_without_command;
   }
   // The mailboxes: scans go to the nodes; our own message bus carries nothing here (ppcom does).
   for (std::size_t node = 0; node < state_.mailboxes.size(); ++node) {

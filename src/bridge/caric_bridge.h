@@ -49,7 +49,7 @@ struct CommandCounters {
   std::size_t trajectories = 0;           // accepted
   std::size_t gimbal_commands = 0;        // accepted
   std::size_t rejected = 0;               // malformed trajectories and gimbal commands (each also a warning)
-  std::size_t ticks_alive = 0;            // ticks stepped with the vehicle alive
+  std::size_t ticks_commanded = 0;        // ticks stepped alive since its first accepted setpoint
   std::size_t ticks_without_command = 0;  // of those, with no accepted setpoint in the last 0.1 s
 };
 

@@ -124,8 +124,9 @@ TEST(CaricBridge, AVehicleFliesToItsTrajectoryAndIsSeenAsCaricPublishesIt) {
   TrajectoryCommand up;
   up.points.push_back({start + Vec3(0, 0, 5), {}, Vec3::Zero(), Vec3::Zero()});
   std::size_t scans = 0;
-  for (int tick = 0; tick < 8 * 400; ++tick) {  // 8 s, the command resent at 20 Hz as a node would
-    if (tick % 20 == 0) bridge->Trajectory(0, up);
+  for (int tick = 0; tick < 8 * 400; ++tick) {  // 8 s, the command resent at 20 Hz as a node would,
+    // but for a gap of 0.3 s from 4 s on: the last command ages past 0.1 s for 0.2 s (80 ticks).
+    if (tick % 20 == 0 && (tick < 1600 || tick >= 1720)) bridge->Trajectory(0, up);
     bridge->Step();
     scans += bridge->TakeScans(0).size();
     EXPECT_TRUE(bridge->TakeScans(1).empty());  // a photographer has no lidar
@@ -143,10 +144,13 @@ TEST(CaricBridge, AVehicleFliesToItsTrajectoryAndIsSeenAsCaricPublishesIt) {
   bool self = false;
   for (const NeighbourRow& r : rows) self = self || r.node == 1;
   EXPECT_TRUE(self);
-  // The explorer commanded every 20 ticks is never without a command; the photographer always is.
-  EXPECT_EQ(bridge->counters(0).trajectories, 160u);
-  EXPECT_EQ(bridge->counters(0).ticks_without_command, 0u);
-  EXPECT_EQ(bridge->counters(1).ticks_without_command, bridge->counters(1).ticks_alive);
+  // Commanded from the first tick, the explorer went without a command for the 0.3 s gap less the
+  // 0.1 s a command stays fresh: the commands of ticks 1580 (fresh through 1620), then 1720.
+  EXPECT_EQ(bridge->counters(0).trajectories, 160u - 6u);
+  EXPECT_EQ(bridge->counters(0).ticks_commanded, 8u * 400u);
+  EXPECT_EQ(bridge->counters(0).ticks_without_command, 1720u - 1621u);
+  // The photographer was never commanded: none of its ticks count.
+  EXPECT_EQ(bridge->counters(1).ticks_commanded, 0u);
 }
 
 TEST(CaricBridge, MalformedCommandsAreCountedAndTheVehicleHolds) {

@@ -1,0 +1,102 @@
+#!/usr/bin/env bash
+# make ros-test: the unmodified CARIC reference baseline flies in `swarm-inspect ros`. Builds it
+# (scripts/build-caric-baseline.sh), starts roscore on a free port, the bridge on towers 2E3P for
+# ROS_TEST_MISSION_S (240) s of mission at ROS_TEST_RATE (1) x real time, gcs_task and five
+# baseline_planners (scripts/run-caric-node.sh); then checks what the bridge printed and wrote:
+# every node registered with ppcom, each vehicle got the GCS's task message, the explorers sent their
+# maps, the vehicles the GCS gave a team took off, the score is > 0 and rising, no collision, and each
+# commanded vehicle went without a fresh setpoint for less than ROS_TEST_MAX_GAP_SHARE (25) % of its
+# ticks. Everything started is stopped by PID at the end, pass or fail.
+set -euo pipefail
+repo=$(cd "$(dirname "$0")/../.." && pwd)
+cli=$repo/build-ros/bin/swarm-inspect
+mission_s=${ROS_TEST_MISSION_S:-240}
+rate=${ROS_TEST_RATE:-1}
+max_gap_share=${ROS_TEST_MAX_GAP_SHARE:-25}
+vehicles=(jurong raffles sentosa changi nanyang)
+system_path=/usr/sbin:/usr/bin:/sbin:/bin
+
+[ -x "$cli" ] || { echo "ros-test: $cli is missing; run make ros" >&2; exit 2; }
+work=$(mktemp -d /tmp/si-ros-test.XXXXXX)
+echo "ros-test: logs in $work"
+ws=$repo/build-ros/caric-baseline-ws
+bash "$repo/scripts/build-caric-baseline.sh" "$ws" > "$work/baseline-build.log" 2>&1 ||
+  { echo "ros-test: the baseline did not build (log: $work/baseline-build.log)" >&2; exit 1; }
+bin=$ws/devel/lib/caric_baseline
+
+# A free port for the master: the first in 11400..11599 nobody listens on.
+port=
+for p in $(seq 11400 11599); do
+  if ! (exec 3<>"/dev/tcp/127.0.0.1/$p") 2>/dev/null; then port=$p; break; fi
+done
+[ -n "$port" ] || { echo "ros-test: no free port in 11400..11599" >&2; exit 1; }
+export ROS_MASTER_URI=http://127.0.0.1:$port ROS_HOME=$work/home ROS_LOG_DIR=$work/log
+
+pids=()
+cleanup() {
+  for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
+  sleep 1
+  for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
+  wait 2>/dev/null || true
+}
+trap cleanup EXIT
+
+PATH=$system_path roscore -p "$port" > "$work/roscore.log" 2>&1 &
+pids+=($!)
+for _ in $(seq 1 100); do
+  if PATH=$system_path rosparam get /run_id > /dev/null 2>&1; then break; fi
+  sleep 0.2
+done
+PATH=$system_path rosparam get /run_id > /dev/null 2>&1 || { echo "ros-test: roscore did not start" >&2; exit 1; }
+
+"$cli" ros --scenario towers --fleet 2E3P --time-limit "$mission_s" --rate "$rate" --startup-wait 10 \
+  --out "$work/out" --quiet > "$work/bridge.log" 2>&1 &
+bridge=$!
+pids+=("$bridge")
+sleep 1
+"$repo/scripts/run-caric-node.sh" gcs "$bin/gcs_task" > "$work/gcs_task.log" 2>&1 &
+pids+=($!)
+for v in "${vehicles[@]}"; do
+  "$repo/scripts/run-caric-node.sh" "$v" "$bin/baseline_planner" > "$work/$v.log" 2>&1 &
+  pids+=($!)
+done
+if ! wait "$bridge"; then
+  echo "ros-test: the bridge failed:" >&2
+  cat "$work/bridge.log" >&2
+  exit 1
+fi
+cat "$work/bridge.log"
+
+/usr/bin/python3 - "$work" "$max_gap_share" "${vehicles[@]}" <<'PY'
+import csv, json, re, sys
+work, max_gap, vehicles = sys.argv[1], float(sys.argv[2]), sys.argv[3:]
+log = open(f"{work}/bridge.log").read()
+result = json.load(open(f"{work}/out/result.json"))
+failures = []
+def check(ok, what):
+    print(("ok    " if ok else "FAIL  ") + what)
+    if not ok: failures.append(what)
+registered = set(re.findall(r"registered: (\S+) ->", log))
+check(registered == set(vehicles) | {"gcs"}, f"every node registered with ppcom ({sorted(registered)})")
+for v in vehicles:
+    m = re.search(rf"to /task_assign/{v}: (\d+)", log)
+    check(m is not None and int(m.group(1)) > 0, f"{v} got the GCS's task message")
+for e in ("jurong", "raffles"):
+    m = re.search(rf"from {e} /broadcast: (\d+)", log)
+    check(m is not None and int(m.group(1)) > 0, f"explorer {e} sent its map and state on /broadcast")
+teamed = [v for v in vehicles if re.search(rf"^/{v}$", open(f"{work}/gcs_task.log").read(), re.M)]
+flown = {r["name"]: r["distance_m"] for r in result["vehicles"]}
+for v in teamed:
+    check(flown.get(v, 0.0) > 1.0, f"{v}, in a team of the GCS, took off ({flown.get(v, 0.0):.0f} m flown)")
+check(len(teamed) >= 4, f"the GCS put {len(teamed)} of 5 vehicles in teams ({teamed})")
+rows = list(csv.reader(open(f"{work}/out/timeline.csv")))[1:]
+scores = [float(r[1]) for r in rows]
+check(result["score"] > 0 and len(scores) > 2 and scores[-1] > scores[len(scores) // 2] > 0,
+      f"the score is > 0 and rising ({scores[len(scores) // 2] if scores else 0:.1f} at half time, {result['score']:.1f} at the end)")
+check(not result["collisions"], f"no collision ({len(result['collisions'])})")
+for m in re.finditer(r"^  (\w+)\s+(\d+)\s+(\d+)\s+(\d+)\s+(\d+) \(([\d.]+)%\)$", log, re.M):
+    name, trajectories, share = m.group(1), int(m.group(2)), float(m.group(6))
+    if trajectories > 0:
+        check(share < max_gap, f"{name} went without a fresh setpoint for {share}% of its ticks (< {max_gap}%)")
+sys.exit(1 if failures else 0)
+PY
