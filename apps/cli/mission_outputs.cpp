@@ -58,6 +58,17 @@ void PrintSummary(const sim::MissionResult& r, std::size_t box_count) {
   for (const auto& w : r.warnings) std::cout << "  warning: " << w << "\n";
 }
 
+Expected<std::unique_ptr<sim::ReplayWriter>> OpenMissionFolder(const std::string& out_dir,
+                                                               const std::string& config_json,
+                                                               const Scenario& scenario) {
+  if (out_dir.empty()) return std::unique_ptr<sim::ReplayWriter>();
+  const std::filesystem::path out(out_dir);
+  std::error_code ec;
+  std::filesystem::create_directories(out, ec);
+  if (ec) return Error{"--out " + out_dir + ": cannot create the folder: " + ec.message()};
+  return sim::ReplayWriter::Open(out / "mission.replay", config_json, scenario);
+}
+
 Status WriteMissionFiles(const std::filesystem::path& out, const sim::MissionResult& result,
                          const std::string& result_json, sim::ReplayWriter& replay) {
   if (auto s = replay.Close(); !s) return s;

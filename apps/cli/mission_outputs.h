@@ -5,10 +5,12 @@
 #include <chrono>
 #include <cstddef>
 #include <filesystem>
+#include <memory>
 #include <string>
 
 #include "core/error.h"
 #include "progress_line.h"
+#include "scenario/scenario.h"
 #include "sim/replay.h"
 #include "sim/result.h"
 
@@ -30,6 +32,11 @@ class Progress {
 // One verdict line per vehicle: alive, where it ended (home, holding still or moving), the boxes it flew
 // in, its distance and score, the closest it came to the structure.
 void PrintSummary(const sim::MissionResult& r, std::size_t box_count);
+
+// With --out DIR (`out_dir` not empty): creates the folder and opens its mission.replay; else null.
+Expected<std::unique_ptr<sim::ReplayWriter>> OpenMissionFolder(const std::string& out_dir,
+                                                               const std::string& config_json,
+                                                               const Scenario& scenario);
 
 // Closes the replay and writes timeline.csv, report.html (from the replay just written) and, last,
 // result.json (`result_json`) under `out`.

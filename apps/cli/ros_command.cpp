@@ -57,9 +57,9 @@ void PrintBridgeReport(const bridge::CaricBridge& bridge, const rosnode::ServeSt
                            "ticks without command");
   for (std::size_t i = 0; i < bridge.vehicle_count(); ++i) {
     const bridge::CommandCounters& c = bridge.counters(i);
-    const double share = c.ticks_commanded > 0
-                             ? 100.0 * static_cast<double>(c.ticks_without_command) / static_cast<double>(c.ticks_commanded)
-                             : 0.0;
+    const double share = c.ticks_commanded > 0 ? 100.0 * static_cast<double>(c.ticks_without_command) /
+                                                     static_cast<double>(c.ticks_commanded)
+                                               : 0.0;
     std::cout << fmt::format("  {:<14} {:>12} {:>8} {:>9} {:>15} ({:.1f}%)\n", bridge.node_names()[i + 1],
                              c.trajectories, c.gimbal_commands, c.rejected, c.ticks_without_command, share);
   }
@@ -92,16 +92,10 @@ int RunRos(const RosArgs& args) {
     config.fleet = *fleet;
   }
   const std::string config_json = ConfigJson(args, **scenario, config);
-  std::unique_ptr<sim::ReplayWriter> replay;
   const std::filesystem::path out(args.out_dir);
-  if (!args.out_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(out, ec);
-    if (ec) return Fail("--out " + args.out_dir + ": cannot create the folder: " + ec.message());
-    auto writer = sim::ReplayWriter::Open(out / "mission.replay", config_json, **scenario);
-    if (!writer) return Fail(writer.error().message);
-    replay = std::move(*writer);
-  }
+  auto opened = OpenMissionFolder(args.out_dir, config_json, **scenario);
+  if (!opened) return Fail(opened.error().message);
+  std::unique_ptr<sim::ReplayWriter> replay = std::move(*opened);
   Progress progress(!args.quiet);
   auto bridge = bridge::CaricBridge::Make(**scenario, config, replay.get(),
                                           [&](double t, double limit, double score) { progress(t, limit, score); });

@@ -125,16 +125,10 @@ int Run(const RunArgs& args) {
   const sim::PlannerFactory* factory = &setup->factory;
 
   const std::string config_json = ConfigJson(args, **scenario, config);
-  std::unique_ptr<sim::ReplayWriter> replay;
   const std::filesystem::path out(args.out_dir);
-  if (!args.out_dir.empty()) {
-    std::error_code ec;
-    std::filesystem::create_directories(out, ec);
-    if (ec) return Fail("--out " + args.out_dir + ": cannot create the folder: " + ec.message());
-    auto writer = sim::ReplayWriter::Open(out / "mission.replay", config_json, **scenario);
-    if (!writer) return Fail(writer.error().message);
-    replay = std::move(*writer);
-  }
+  auto opened = OpenMissionFolder(args.out_dir, config_json, **scenario);
+  if (!opened) return Fail(opened.error().message);
+  std::unique_ptr<sim::ReplayWriter> replay = std::move(*opened);
 
   Progress progress(!args.quiet);
   auto result = sim::RunMission(
