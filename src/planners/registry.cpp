@@ -51,7 +51,7 @@ const std::array<StrategyRow, 12> kStrategies = {{
     {"racer-plus-surface", "racer-plus with the gimbal aimed at the nearest mapped surface (the same flight)",
      "a peer strategy config", UnlimitedDepth, [](const ConfigFile& f) { return peers::MakeRacerFactory(GimbalAim::kSurface, f); },
      "racer-plus"},
-    {"coverage", "map from outside, then every drone tours a set cover of views of the mapped surface (in progress)",
+    {"coverage", "map from outside, then every drone tours a set cover of views of the mapped surface",
      "a coverage strategy config", Nothing, coverage::MakeCoverageFactory, nullptr},
     {"cyclops", "the CDC 2023 CARIC winner (clean-room): map once along a fixed route, then tour the faces of a 6 m lattice",
      "a cyclops strategy config", Nothing, cyclops::MakeCyclopsFactory, nullptr},
