@@ -1,3 +1,4 @@
+# shellcheck shell=bash
 # Sourced by install-deps.sh and install-ros-deps.sh: the Debian packages that are not installed, and
 # installing them (root, or sudo when not root).
 
@@ -5,7 +6,8 @@
 apt_missing() {
   local p
   for p in "$@"; do
-    if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then echo "$p"; fi
+    # No pipe into grep -q: under pipefail its early exit could fail the pipeline (SIGPIPE).
+    if [[ "$(dpkg-query -W -f='${Status}' "$p" 2>/dev/null)" != *"install ok installed"* ]]; then echo "$p"; fi
   done
 }
 

@@ -19,12 +19,12 @@ done
 for old in v18.19.0 v20.18.3 v8.0.0 garbage; do
   fake "$old"
   out=$(PATH="$work/bin:$PATH" bash "$src/scripts/node-check.sh") && fail "node $old accepted"
-  echo "$out" | grep -q "${old#v}" || fail "node $old: the reason does not name it: $out"
+  grep -q "${old#v}" <<< "$out" || fail "node $old: the reason does not name it: $out"
 done
 
 fake v18.19.0
 out=$(PATH="$work/bin:$PATH" bash "$src/scripts/install-deps.sh" 2>&1) || fail "install-deps exited non-zero: $out"
-echo "$out" | grep -q "Node.js 18.19.0 found.*the web viewer and its browser tests are skipped" ||
+grep -q "Node.js 18.19.0 found.*the web viewer and its browser tests are skipped" <<< "$out" ||
   fail "install-deps did not say the viewer is skipped: $out"
 out=$(PATH="$work/bin:$PATH" make --no-print-directory -C "$src" viewer 2>&1) || fail "make viewer exited non-zero: $out"
 [ "$out" = "viewer: skipped (Node.js 18.19.0 found, the viewer needs >= 20.19); everything else is built and tested" ] ||
@@ -35,6 +35,6 @@ PATH="$work/bin:$PATH" cmake -S "$src" -B "$work/build" -G Ninja -DCMAKE_BUILD_T
   { cat "$work/configure.txt" >&2; fail "configure failed"; }
 grep -q "viewer browser tests skipped: Node.js 18.19.0 found" "$work/configure.txt" || fail "configure did not say why"
 tests=$(cd "$work/build" && ctest -N)
-echo "$tests" | grep -q "core_tests" || fail "core_tests not registered"
-echo "$tests" | grep -q "viewer_tests" && fail "viewer_tests registered with node 18"
+grep -q "core_tests" <<< "$tests" || fail "core_tests not registered"
+grep -q "viewer_tests" <<< "$tests" && fail "viewer_tests registered with node 18"
 echo "old_node_test: node 18 skips the viewer with one line, exit 0; $(echo "$tests" | grep -c 'Test #') tests registered"
