@@ -34,7 +34,8 @@ out=$(PATH="$work/bin:$PATH" make --no-print-directory -C "$src" viewer 2>&1) ||
 PATH="$work/bin:$PATH" cmake -S "$src" -B "$work/build" -G Ninja -DCMAKE_BUILD_TYPE=Release > "$work/configure.txt" 2>&1 ||
   { cat "$work/configure.txt" >&2; fail "configure failed"; }
 grep -q "viewer browser tests skipped: Node.js 18.19.0 found" "$work/configure.txt" || fail "configure did not say why"
-tests=$(cd "$work/build" && ctest -N)
-grep -q "core_tests" <<< "$tests" || fail "core_tests not registered"
+tests=$(cd "$work/build" && ctest -N 2>&1) || fail "ctest -N failed: $tests"
+grep -q "core_tests" <<< "$tests" ||
+  fail "core_tests not registered; ctest -N said: $tests; the configure said: $(tail -20 "$work/configure.txt")"
 grep -q "viewer_tests" <<< "$tests" && fail "viewer_tests registered with node 18"
 echo "old_node_test: node 18 skips the viewer with one line, exit 0; $(echo "$tests" | grep -c 'Test #') tests registered"
