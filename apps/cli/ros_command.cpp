@@ -10,6 +10,7 @@
 
 #include "bridge/caric_bridge.h"
 #include "exit_codes.h"
+#include "mission_options.h"
 #include "mission_outputs.h"
 #include "scenario/load.h"
 #include "sim/fleet.h"
@@ -129,12 +130,8 @@ int RunRos(const RosArgs& args) {
 void AddRosCommand(CLI::App& app, std::function<int()>& action) {
   auto args = std::make_shared<RosArgs>();
   CLI::App* ros = app.add_subcommand("ros", "serve CARIC's ROS 1 interface: participants' nodes fly in our simulator");
-  ros->add_option("--scenario", args->scenario, "built-in name, CARIC name with --caric, or a scenario YAML file")
-      ->capture_default_str();
-  ros->add_option("--caric", args->caric_dir, "a caric_mission checkout")->check(CLI::ExistingDirectory);
-  ros->add_option("--fleet", args->fleet, "aEbP, e.g. 2E3P (default: the scenario's vehicles)");
-  ros->add_option("--time-limit", args->time_limit_s, "mission time limit in s (default: the scenario's)")
-      ->check(CLI::Range(1e-3, 1e6));
+  AddScenarioOptions(ros, args->scenario, args->caric_dir, args->fleet);
+  AddTimeLimitOption(ros, args->time_limit_s);
   ros->add_option("--rate", args->rate, "target real-time factor (0: as fast as the bridge steps)")
       ->check(CLI::Range(0.0, 1000.0))
       ->capture_default_str();

@@ -12,6 +12,7 @@
 
 #include "core/file.h"
 #include "exit_codes.h"
+#include "mission_options.h"
 #include "mission_outputs.h"
 #include "planners/registry.h"
 #include "scenario/load.h"
@@ -159,10 +160,7 @@ int Run(const RunArgs& args) {
 void AddRunCommand(CLI::App& app, std::function<int()>& action) {
   auto args = std::make_shared<RunArgs>();
   CLI::App* run = app.add_subcommand("run", "fly one mission and score it as CARIC does");
-  run->add_option("--scenario", args->scenario, "built-in name, CARIC name with --caric, or a scenario YAML file")
-      ->capture_default_str();
-  run->add_option("--caric", args->caric_dir, "a caric_mission checkout")->check(CLI::ExistingDirectory);
-  run->add_option("--fleet", args->fleet, "aEbP, e.g. 2E3P (default: the scenario's vehicles)");
+  AddScenarioOptions(run, args->scenario, args->caric_dir, args->fleet);
   std::string strategies = "the planners every node runs (swarm-inspect strategy list):";
   for (const planners::StrategyRow& row : planners::Strategies())
     strategies += "\n  " + std::string(row.name) + ": " + row.summary;
@@ -173,8 +171,7 @@ void AddRunCommand(CLI::App& app, std::function<int()>& action) {
       ->check(CLI::ExistingFile);
   run->add_option("--faults", args->faults, "a fault schedule YAML (kill, cut_links, stop_lidar)")
       ->check(CLI::ExistingFile);
-  run->add_option("--time-limit", args->time_limit_s, "mission time limit in s (default: the scenario's)")
-      ->check(CLI::Range(1e-3, 1e6));
+  AddTimeLimitOption(run, args->time_limit_s);
   run->add_option("--seed", args->seed, "random seed")->capture_default_str();
   run->add_option("--out", args->out_dir, "write result.json, timeline.csv, mission.replay and report.html here");
   run->add_option("--comm", args->comm, "communication model (peer strategies set their own)")
