@@ -8,6 +8,8 @@
 #   browser  the web viewer in headless Chromium and the replay reader in Node;
 #   slurm    the quick bench suite through a one-node Slurm cluster (root, Debian's slurm packages).
 
+include(GoogleTest)
+
 function(si_add_test name)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -183,6 +185,16 @@ if(SI_BUILD_MISSION_TESTS)
                    "coverage > caric" "coverage > caric-reference" "coverage > frontier-plus"
                    "coverage > racer-plus" "coverage > cyclops")
   set_tests_properties(safety_slice_tests PROPERTIES LABELS mission TIMEOUT 600)
+
+  # Every inspection strategy on the public CARIC sites (mbs 852.585 s, crane 180 s, 2E3P), from
+  # $CARIC_DIR or ../shared/caric_mission; SKIPPED without them. One CTest entry per strategy, so that
+  # ctest -j runs them side by side. Known failures: bench/caric_known_failures.inc.
+  add_executable(caric_sites_tests bench/caric_sites_test.cpp)
+  target_include_directories(caric_sites_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(caric_sites_tests PRIVATE si::bench GTest::gtest_main si_options)
+  target_compile_definitions(caric_sites_tests PRIVATE SI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  gtest_discover_tests(caric_sites_tests
+    PROPERTIES LABELS caric TIMEOUT 1200 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 
   # The quick suite through a real one-node Slurm cluster on 127.0.0.1 (scripts/slurm-local.sh; root and
   # Debian's slurm and munge packages, which scripts/install-deps.sh installs): sbatch, bench collect, and

@@ -58,8 +58,8 @@ int Report(const std::vector<bench::Trial>& trials, const std::filesystem::path&
   const auto safety = bench::SafetyRows(outcomes);
   std::cout << bench::SafetyMarkdown(safety) << "\n";
   std::cout << fmt::format("safety: {}\n", bench::SafetyBarMet(safety)
-                                                 ? "no collision, every survivor home or holding still"
-                                                 : "NOT MET (collisions, moving survivors or failed trials above)");
+                                                 ? "MET (no collision, every vehicle off the ground, every survivor home or holding still)"
+                                                 : "NOT MET (collisions, moving survivors, vehicles on the ground or failed trials above)");
   std::cout << fmt::format(
       "{} trials: {} ok, {} failed, {} missing; wrote {}/trials.jsonl, summary.csv, "
       "comparison.md, safety.md, structures.md and the SVG plots\n",
@@ -73,7 +73,12 @@ int Report(const std::vector<bench::Trial>& trials, const std::filesystem::path&
 int Run(const BenchArgs& args) {
   auto suite = bench::LoadSuite(args.suite);
   if (!suite) return Fail("--suite: " + suite.error().message);
-  if (!args.caric_dir.empty()) suite = bench::WithCaricScenarios(*suite);
+  if (!args.caric_dir.empty()) {
+    suite = bench::WithCaricScenarios(*suite);
+  } else if (const auto caric = bench::CaricScenariosOf(*suite); !caric.empty()) {
+    return Fail("--suite " + args.suite + ": scenario '" + caric.front() +
+                "' is a CARIC site: give the caric_mission checkout with --caric DIR");
+  }
   const std::vector<bench::Trial> trials = bench::ExpandTrials(*suite, args.seeds);
   const std::filesystem::path out(args.out_dir.empty() ? "out/bench-" + suite->name : args.out_dir);
   std::error_code ec;
@@ -132,7 +137,7 @@ void AddBenchCommand(CLI::App& app, std::function<int()>& action) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* bench = app.add_subcommand("bench", "run a matrix of trials (scenario x fleet x strategy x seed)");
   bench->require_subcommand(0, 1);
-  bench->add_option("--suite", args->suite, "built-in suite (paper, quick, safety, structures) or a suite YAML file");
+  bench->add_option("--suite", args->suite, "built-in suite (paper, quick, safety, structures, caric) or a suite YAML file");
   bench->add_option("--jobs", args->jobs, "trials at a time (default: the number of cores)")->check(CLI::Range(1, 256));
   bench->add_option("--out", args->out_dir, "output folder (default out/bench-SUITE)");
   bench->add_option("--seeds", args->seeds, "seeds per configuration (default: the suite's)")

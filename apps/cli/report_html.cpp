@@ -189,8 +189,17 @@ std::string ReportHtml(const sim::MissionResult& r, const sim::Replay& replay) {
         v.alive ? "yes" : "no", v.distance_m, v.best_record_sum, static_cast<double>(v.comm_bytes_sent) / 1e3);
   }
   html += "</table>\n";
-  if (!r.collisions.empty() || !r.warnings.empty()) {
+  const bool grounded = std::any_of(r.vehicles.begin(), r.vehicles.end(),
+                                    [](const sim::VehicleResult& v) { return v.never_left_ground(); });
+  if (!r.collisions.empty() || !r.warnings.empty() || !r.planner_errors.empty() || grounded) {
     html += "<ul>\n";
+    for (const auto& v : r.vehicles) {
+      if (v.never_left_ground()) html += "<li>never left the ground: " + bench::XmlEscape(v.name) + "</li>\n";
+    }
+    for (const auto& e : r.planner_errors) {
+      html += fmt::format("<li>planner error at {:.1f} s: {} threw: {}</li>\n", e.time_s, bench::XmlEscape(e.node),
+                          bench::XmlEscape(e.what));
+    }
     for (const auto& c : r.collisions) {
       html += fmt::format("<li>collision at {:.1f} s: {} hit {}</li>\n", c.time_s, bench::XmlEscape(c.vehicle),
                           bench::XmlEscape(c.other));

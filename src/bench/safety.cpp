@@ -1,6 +1,7 @@
 #include "bench/safety.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 
@@ -30,6 +31,7 @@ std::vector<SafetyRow> SafetyRows(const std::vector<TrialOutcome>& outcomes) {
     SafetyRow& r = *it;
     if (o.status != TrialStatus::kOk) {
       ++r.failed;
+      r.problem_trials.push_back(fmt::format("{}: {}: {}", o.trial.id, TrialStatusName(o.status), o.error));
       continue;
     }
     ++r.trials;
@@ -38,7 +40,14 @@ std::vector<SafetyRow> SafetyRows(const std::vector<TrialOutcome>& outcomes) {
     r.gcs_collisions += o.gcs_collisions;
     r.vehicle_collisions += o.collisions - o.structure_collisions - o.gcs_collisions;
     r.survivors_moving += o.survivors_moving;
-    if (o.collisions > 0 || o.survivors_moving > 0) r.collision_trials.push_back(o.trial.id);
+    r.never_left_ground += o.never_left_ground.size();
+    if (!o.planner_errors.empty()) ++r.failed;
+    std::vector<std::string> why;
+    if (o.collisions > 0) why.push_back(fmt::format("{} collision events", o.collisions));
+    if (o.survivors_moving > 0) why.push_back(fmt::format("{} survivors moving", o.survivors_moving));
+    if (!o.never_left_ground.empty()) why.push_back("never left the ground: " + fmt::format("{}", fmt::join(o.never_left_ground, ", ")));
+    for (const auto& e : o.planner_errors) why.push_back("planner error: " + e);
+    if (!why.empty()) r.problem_trials.push_back(fmt::format("{}: {}", o.trial.id, fmt::join(why, "; ")));
     if (o.min_structure_distance_m < r.min_structure_distance_m) {
       r.min_structure_distance_m = o.min_structure_distance_m;
       r.closest_structure_trial = o.trial.id;
@@ -54,21 +63,22 @@ std::vector<SafetyRow> SafetyRows(const std::vector<TrialOutcome>& outcomes) {
 std::string SafetyMarkdown(const std::vector<SafetyRow>& rows) {
   std::string out =
       "| strategy | trials | vehicles | hit structure | hit vehicle | hit GCS | survivors moving at the end | "
-      "closest to structure [m] | closest two vehicles [m] |\n"
-      "|---|---|---|---|---|---|---|---|---|\n";
+      "never left the ground | closest to structure [m] | closest two vehicles [m] |\n"
+      "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
-    out += fmt::format("| {} | {}{} | {} | {} | {} | {} | {} | {} | {} |\n", r.strategy, r.trials,
+    out += fmt::format("| {} | {}{} | {} | {} | {} | {} | {} | {} | {} | {} |\n", r.strategy, r.trials,
                        r.failed > 0 ? fmt::format(" ({} failed)", r.failed) : "", r.vehicles, r.structure_collisions,
-                       r.vehicle_collisions, r.gcs_collisions, r.survivors_moving, Metres(r.min_structure_distance_m),
-                       Metres(r.min_separation_m));
+                       r.vehicle_collisions, r.gcs_collisions, r.survivors_moving, r.never_left_ground,
+                       Metres(r.min_structure_distance_m), Metres(r.min_separation_m));
   }
   out += "\nDistances are from a body's centre (its cylinder: radius 0.63 m, half height 0.16 m on the CARIC vehicles), at 10 Hz while airborne.\n";
+  out += "A trial counts as failed when it left no result or a planner threw (the vehicle then holds).\n";
   bool any = false;
   for (const auto& r : rows) {
-    if (r.collision_trials.empty()) continue;
-    if (!any) out += "\nTrials with a collision or a survivor still moving:\n\n";
+    if (r.problem_trials.empty()) continue;
+    if (!any) out += "\nTrials that miss the bar:\n\n";
     any = true;
-    for (const auto& id : r.collision_trials) out += "- " + id + "\n";
+    for (const auto& line : r.problem_trials) out += "- " + line + "\n";
   }
   for (const auto& r : rows) {
     if (r.closest_structure_trial.empty()) continue;
@@ -81,7 +91,7 @@ std::string SafetyMarkdown(const std::vector<SafetyRow>& rows) {
 bool SafetyBarMet(const std::vector<SafetyRow>& rows) {
   return std::all_of(rows.begin(), rows.end(), [](const SafetyRow& r) {
     return r.failed == 0 && r.structure_collisions + r.vehicle_collisions + r.gcs_collisions == 0 &&
-           r.survivors_moving == 0;
+           r.survivors_moving == 0 && r.never_left_ground == 0;
   });
 }
 

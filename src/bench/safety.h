@@ -1,7 +1,9 @@
 #pragma once
 // The bench's safety table (safety.md): per strategy over all its trials, the collisions by kind, the
-// closest any vehicle came to the structure and to another vehicle, and the survivors that ended neither
-// home nor holding still. The `safety` suite's bar is no collision and no survivor moving.
+// closest any vehicle came to the structure and to another vehicle, the survivors that ended neither
+// home nor holding still, the vehicles that never left the ground and the trials whose planner threw.
+// The bar: no collision, no survivor moving, every vehicle off the ground, no planner error, no trial
+// without a result.
 
 #include <string>
 #include <vector>
@@ -13,8 +15,9 @@ namespace si::bench {
 struct SafetyRow {
   std::string strategy;
   int trials = 0;  // with a result
-  int failed = 0;  // without one (failed or missing)
+  int failed = 0;  // without one (failed or missing), or with a planner that threw
   std::size_t vehicles = 0;
+  std::size_t never_left_ground = 0;  // vehicles that stayed on the ground the whole mission
   std::size_t structure_collisions = 0;
   std::size_t vehicle_collisions = 0;  // vehicles lost to another vehicle
   std::size_t gcs_collisions = 0;
@@ -23,14 +26,17 @@ struct SafetyRow {
   std::string closest_structure_trial;  // where that was
   double min_separation_m = 0.0;
   std::string closest_separation_trial;
-  std::vector<std::string> collision_trials;  // ids of the trials with a collision
+  // "id: why" of every trial that misses the bar: a collision, a survivor moving, a vehicle that never
+  // left the ground, a planner error, no result.
+  std::vector<std::string> problem_trials;
 };
 
 // One row per strategy, in order of first appearance.
 std::vector<SafetyRow> SafetyRows(const std::vector<TrialOutcome>& outcomes);
-// The table and, below it, the trials with collisions or moving survivors.
+// The table and, below it, the trials that miss the bar and why.
 std::string SafetyMarkdown(const std::vector<SafetyRow>& rows);
-// True when no trial failed, nothing collided and every survivor ended home or still.
+// True when no trial failed, nothing collided, every vehicle left the ground and every survivor ended
+// home or still.
 bool SafetyBarMet(const std::vector<SafetyRow>& rows);
 
 }  // namespace si::bench

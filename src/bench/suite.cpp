@@ -1,6 +1,7 @@
 #include "bench/suite.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <optional>
@@ -8,6 +9,8 @@
 
 #include "planners/registry.h"
 #include "core/strict_yaml.h"
+#include "scenario/builtin/builtin.h"
+#include "scenario/caric/caric_scenario.h"
 #include "sim/fleet.h"
 
 namespace si::bench {
@@ -71,6 +74,22 @@ Suite StructuresSuite() {
   return s;
 }
 
+// Issue 25: every inspection strategy on the public CARIC sites (bench --suite caric --caric DIR), 2E3P:
+// mbs for 852.585 s (the mission the CARIC baseline's published 812.354 was scored in; the public launch
+// file gives 1800 s) and crane at 180 s (its own limit) and 600 s.
+constexpr double kMbsLimit_s = 852.585;
+Suite CaricSuite() {
+  Suite s;
+  s.name = "caric";
+  const std::vector<std::string> all = InspectionStrategies();
+  s.experiments = {
+      {"mbs", {"mbs"}, false, kMbsLimit_s, {"2E3P"}, all},
+      {"crane-180", {"crane"}, false, 180.0, {"2E3P"}, all},
+      {"crane-600", {"crane"}, false, 600.0, {"2E3P"}, all},
+  };
+  return s;
+}
+
 Suite QuickSuite() {
   Suite s;
   s.name = "quick";
@@ -112,7 +131,7 @@ std::vector<std::string> StringList(StrictYamlMap& map, const std::string& key, 
 }  // namespace
 
 const std::vector<std::string>& BuiltinSuiteNames() {
-  static const std::vector<std::string> names = {"paper", "quick", "safety", "structures"};
+  static const std::vector<std::string> names = {"paper", "quick", "safety", "structures", "caric"};
   return names;
 }
 
@@ -223,14 +242,17 @@ Expected<Suite> LoadSuite(const std::string& name_or_file) {
   if (name_or_file == "quick") return QuickSuite();
   if (name_or_file == "safety") return SafetySuite();
   if (name_or_file == "structures") return StructuresSuite();
+  if (name_or_file == "caric") return CaricSuite();
   std::error_code ec;
   if (!std::filesystem::is_regular_file(name_or_file, ec)) {
-    return Error{"suite '" + name_or_file + "' is neither a built-in suite (paper, quick, safety, structures) nor a file"};
+    return Error{"suite '" + name_or_file + "' is neither a built-in suite (" +
+                 fmt::format("{}", fmt::join(BuiltinSuiteNames(), ", ")) + ") nor a file"};
   }
   return LoadSuiteFile(name_or_file);
 }
 
 Suite WithCaricScenarios(Suite suite) {
+  if (!CaricScenariosOf(suite).empty()) return suite;  // it names its CARIC sites itself
   for (auto& e : suite.experiments) {
     for (auto& scenario : e.scenarios) {
       if (scenario == "towers") scenario = "mbs";
@@ -238,6 +260,18 @@ Suite WithCaricScenarios(Suite suite) {
     }
   }
   return suite;
+}
+
+std::vector<std::string> CaricScenariosOf(const Suite& suite) {
+  std::vector<std::string> out;
+  const auto& caric = CaricScenarioNames();
+  for (const auto& e : suite.experiments) {
+    for (const auto& scenario : e.scenarios) {
+      const bool caric_only = std::find(caric.begin(), caric.end(), scenario) != caric.end() && !IsBuiltinScenario(scenario);
+      if (caric_only && std::find(out.begin(), out.end(), scenario) == out.end()) out.push_back(scenario);
+    }
+  }
+  return out;
 }
 
 std::vector<Trial> ExpandTrials(const Suite& suite, int seeds) {

@@ -2,8 +2,9 @@
 // A benchmark suite: experiments, each a scenario with fleets x strategies, expanded with seeds into the
 // trial matrix (scenario x fleet x strategy x seed) in a fixed order. Built-in suites `paper`, `quick`,
 // `safety` (every inspection strategy on 30 random structures and the built-ins: collisions, near misses,
-// where the survivors end) and `structures` (the ablation fleets and the peers on 30 random structures),
-// or a strict YAML file:
+// where the survivors end), `structures` (the ablation fleets and the peers on 30 random structures) and
+// `caric` (every inspection strategy on the public CARIC sites mbs and crane: needs --caric DIR), or a
+// strict YAML file:
 //
 //   name: my-suite
 //   seeds: 1                      # optional; --seeds overrides
@@ -59,9 +60,14 @@ Expected<Suite> LoadSuiteFile(const std::filesystem::path& file);
 // Checks names, fleets and strategies.
 Status ValidateSuite(const Suite& suite, const std::string& source);
 
-// For `--caric DIR`: the built-in scenarios replaced by the CARIC ones they stand for (towers -> mbs,
-// cranes -> crane, hangar -> hangar); other names (files, CARIC names) are kept.
+// For `--caric DIR` on a suite that names no CARIC scenario (paper, quick, a file of built-ins): the
+// built-in scenarios replaced by the CARIC ones they stand for (towers -> mbs, cranes -> crane, hangar
+// -> hangar); other names (files) are kept. A suite that names a CARIC scenario (caric, or a file that
+// mixes them with built-ins) is returned as it is: its built-ins stay built-ins.
 Suite WithCaricScenarios(Suite suite);
+// The scenarios of the suite that exist only in a CARIC checkout (mbs, crane; not hangar, which is also
+// a built-in), in order of first appearance: the ones that need --caric DIR.
+std::vector<std::string> CaricScenariosOf(const Suite& suite);
 
 // The strategies a whole-mission suite runs: the strategy table without the demos (waypoints, hover)
 // and without the rows that fly as another one does (StrategyRow::same_flight_as): one per flight.

@@ -1,5 +1,7 @@
 #include "bench/trial_result.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <nlohmann/json.hpp>
 
@@ -67,6 +69,13 @@ bool ParseResult(const std::string& text, TrialOutcome& o) {
             std::min(o.min_structure_distance_m, v.value("min_structure_distance_m", sim::kNearMissRange_m));
         const bool settled = v.value("ended_home", false) || v.value("ended_still", false);
         o.survivors_moving += v.value("alive", false) && !settled ? 1 : 0;
+        if (v.value("never_left_ground", false)) o.never_left_ground.push_back(v.value("name", std::string("?")));
+      }
+    }
+    if (j.contains("planner_errors")) {
+      for (const auto& e : j.at("planner_errors")) {
+        o.planner_errors.push_back(fmt::format("{} at {:.1f} s: {}", e.value("node", std::string("?")),
+                                               e.value("time_s", 0.0), e.value("what", std::string())));
       }
     }
     o.comm_bytes = j.value("comm_bytes", std::size_t{0});

@@ -55,6 +55,34 @@ Status VoxelMapConfig::Validate() const {
   return Error{"voxel map config: " + s.str()};
 }
 
+VoxelMapConfig FitGlobalMap(VoxelMapConfig config, const Aabb& site_m, double margin_m) {
+  if (site_m.Empty()) return config;
+  const Vec3 want_min(site_m.min_m.x() - margin_m, site_m.min_m.y() - margin_m, config.global_min_W_m.z());
+  const Vec3 want_max(site_m.max_m.x() + margin_m, site_m.max_m.y() + margin_m,
+                      std::max(config.global_max_W_m.z(), site_m.max_m.z() + margin_m));
+  if ((want_min.array() >= config.global_min_W_m.array()).all() &&
+      (want_max.array() <= config.global_max_W_m.array()).all()) {
+    return config;
+  }
+  const double s = config.voxel_size_m;
+  const Vec3 old_min = config.global_min_W_m;
+  for (int a = 0; a < 3; ++a) {
+    // Whole voxels along the axis: the old length, or the site's if longer.
+    const double voxels = std::max(std::round((config.global_max_W_m[a] - old_min[a]) / s),
+                                   std::ceil((want_max[a] - want_min[a]) / s));
+    if (a == 2) {
+      config.global_max_W_m[a] = old_min[a] + voxels * s;
+      continue;
+    }
+    // Centred on the site, moved from the old minimum by a whole number of voxels.
+    const double centre = 0.5 * (want_min[a] + want_max[a]);
+    const double shift = std::round((centre - 0.5 * voxels * s - old_min[a]) / s);
+    config.global_min_W_m[a] = old_min[a] + shift * s;
+    config.global_max_W_m[a] = config.global_min_W_m[a] + voxels * s;
+  }
+  return config;
+}
+
 GridFrame GlobalGridFrame(const VoxelMapConfig& config) {
   const Vec3 extent_m = config.global_max_W_m - config.global_min_W_m;
   GridFrame frame;

@@ -53,6 +53,14 @@ struct VoxelMapConfig {
   [[nodiscard]] Status Validate() const;
 };
 
+// The global map of `config` moved, and grown where needed, to hold `site_m` (the boxes, spawns and GCS
+// of a mission) with `margin_m` to spare on every horizontal side and above. A site that already lies
+// inside with that margin leaves the config as it is (the reference's ±200 m around the origin holds
+// every CARIC site), so a map fitted this way only differs where the fixed one would fail: a site far
+// from the origin or larger than the map. The map moves by whole voxels, so voxel centres stay where
+// they were, and keeps its z range unless the site is taller.
+[[nodiscard]] VoxelMapConfig FitGlobalMap(VoxelMapConfig config, const Aabb& site_m, double margin_m);
+
 // Indices are sent as int16 (map_update.h): no map may be longer than this along an axis.
 constexpr int kMaxVoxelsPerAxis = 32767;
 

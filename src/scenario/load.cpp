@@ -25,13 +25,7 @@ Expected<ScenarioSpec> LoadScenarioSpec(const std::string& name_or_file,
                                         const std::optional<std::filesystem::path>& caric_dir) {
   if (name_or_file.empty()) return Error{"scenario: the name is empty"};
   const bool is_caric_name = Contains(CaricScenarioNames(), name_or_file);
-  if (caric_dir) {
-    if (!is_caric_name) {
-      return Error{"--caric " + caric_dir->string() + ": scenario '" + name_or_file + "' is not a CARIC scenario (" +
-                   JoinNames(CaricScenarioNames()) + ")"};
-    }
-    return LoadCaricScenario(*caric_dir, name_or_file);
-  }
+  if (caric_dir && is_caric_name) return LoadCaricScenario(*caric_dir, name_or_file);
   if (IsBuiltinScenario(name_or_file)) return MakeBuiltinScenario(name_or_file);
   std::error_code ec;
   if (std::filesystem::exists(name_or_file, ec)) return LoadScenarioYaml(name_or_file);

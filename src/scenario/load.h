@@ -15,7 +15,8 @@ namespace si {
 constexpr const char* kDefaultScenario = "towers";
 
 // With `caric_dir`, the CARIC names load from that checkout (CARIC's `hangar` wins over the built-in
-// one). Otherwise built-in names are generated, and anything else is read as a YAML file.
+// one); every other name loads as it does without it (bench suites mix CARIC sites, built-ins and
+// files). Built-in names are generated, and anything else is read as a YAML file.
 Expected<ScenarioSpec> LoadScenarioSpec(const std::string& name_or_file,
                                         const std::optional<std::filesystem::path>& caric_dir);
 Expected<std::shared_ptr<const Scenario>> LoadScenario(const std::string& name_or_file,

@@ -64,6 +64,7 @@ void StepVehicles(const Model& model, State& state) {
     if (v.alive) {
       m.gimbal.Step(kPhysicsStep_s, v.gimbal);
       v.result.distance_m += (v.body.position_m - before).norm();
+      v.result.max_climb_m = std::max(v.result.max_climb_m, v.body.position_m.z() - m.spawn.position_m.z());
     }
   }
 }

@@ -81,6 +81,7 @@ MissionResult Recorder::Result(const Model& model, const State& state, std::vect
   r.collisions = state.collisions;
   r.min_separation_m = state.min_separation_m;
   r.faults = state.faults;
+  r.planner_errors = state.planner_errors;
   r.comm_bytes = state.comm_bytes;
   r.timeline = timeline_;
   r.warnings = state.warnings;

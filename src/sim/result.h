@@ -21,6 +21,16 @@ struct CollisionEvent {
 };
 
 constexpr double kStillSpeed_mps = 0.2;  // "holding still" at the end of a mission
+// A vehicle whose body never rose this far above its spawn never left the ground: a failure of its
+// planner (bench's safety table counts it beside collisions), unless a fault killed it first.
+constexpr double kLeftGroundClimb_m = 1.0;
+
+// A planner that threw: it is stopped for good and its vehicle holds (the GCS's node is "gcs").
+struct PlannerError {
+  double time_s = 0.0;  // mission time
+  std::string node;
+  std::string what;
+};
 
 struct VehicleResult {
   std::string name;
@@ -41,6 +51,9 @@ struct VehicleResult {
   double best_record_sum = 0.0;    // Σ of this vehicle's own best captures (uploaded or not)
   std::vector<int> boxes_entered;  // indices of the inspection boxes its true position was inside (10 Hz)
   bool killed_by_fault = false;
+  double max_climb_m = 0.0;  // the highest its body rose above its spawn while alive
+  // It stayed on the ground the whole mission (and no fault killed it first).
+  [[nodiscard]] bool never_left_ground() const { return max_climb_m < kLeftGroundClimb_m && !killed_by_fault; }
 };
 
 // A fault of the schedule as it took effect.
@@ -83,6 +96,7 @@ struct MissionResult {
   std::size_t points_detected = 0;
   std::vector<CollisionEvent> collisions;
   std::vector<FaultEvent> faults;
+  std::vector<PlannerError> planner_errors;  // in the order they happened
   // Closest two airborne vehicles' centres came (a take-off beside a neighbour on the ground is not
   // counted); kNearMissRange_m if never nearer.
   double min_separation_m = kNearMissRange_m;

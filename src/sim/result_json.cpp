@@ -31,6 +31,9 @@ std::string ResultToJson(const MissionResult& r, const std::string& config_json,
   nlohmann::json faults = nlohmann::json::array();
   for (const auto& f : r.faults) faults.push_back({{"time_s", f.time_s}, {"what", f.what}});
   j["faults"] = faults;
+  nlohmann::json errors = nlohmann::json::array();
+  for (const auto& e : r.planner_errors) errors.push_back({{"time_s", e.time_s}, {"node", e.node}, {"what", e.what}});
+  j["planner_errors"] = errors;
   j["min_separation_m"] = r.min_separation_m;
   j["vehicles_alive"] = r.vehicles_alive;
   j["comm_bytes"] = r.comm_bytes;
@@ -51,7 +54,9 @@ std::string ResultToJson(const MissionResult& r, const std::string& config_json,
                         {"min_structure_distance_m", v.min_structure_distance_m},
                         {"best_record_sum", v.best_record_sum},
                         {"boxes_entered", v.boxes_entered},
-                        {"killed_by_fault", v.killed_by_fault}});
+                        {"killed_by_fault", v.killed_by_fault},
+                        {"max_climb_m", v.max_climb_m},
+                        {"never_left_ground", v.never_left_ground()}});
   }
   j["vehicles"] = vehicles;
   j["warnings"] = r.warnings;

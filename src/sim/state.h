@@ -66,6 +66,7 @@ struct State {
   ScoreBoard board{0, 0};
   std::vector<CollisionEvent> collisions;
   std::vector<FaultEvent> faults;
+  std::vector<PlannerError> planner_errors;
   std::vector<std::string> warnings;
   std::size_t comm_bytes = 0;
   double min_separation_m = kNearMissRange_m;  // MissionResult::min_separation_m so far

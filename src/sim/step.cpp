@@ -33,8 +33,7 @@ bool Finite(const GimbalCommand& g) { return std::isfinite(g.pitch) && std::isfi
 void ApplyInput(const Model& model, State& state, std::size_t node, NodeInput& input) {
   VehicleSimState* v = node == 0 ? nullptr : &state.vehicles[node - 1];
   if (input.failure) {
-    state.warnings.push_back("planner of '" + model.roster[node].name +
-                             "' threw at t = " + std::to_string(TicksToSeconds(state.tick)) + " s: " + *input.failure);
+    state.planner_errors.push_back(PlannerError{state.mission_time_s(), model.roster[node].name, *input.failure});
     if (v != nullptr) {
       v->result.planner_error = *input.failure;
       v->setpoint.reset();  // hold from now on

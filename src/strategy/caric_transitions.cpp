@@ -13,6 +13,10 @@ namespace {
 using map::VoxelIndex;
 using map::VoxelMap;
 
+// Space kept around the boxes when the global map has to move to a site: the spawns, the GCS and the
+// ways between them and the boxes lie within it on the CARIC sites and the generated ones.
+constexpr double kSiteMargin_m = 100.0;
+
 // A layer a vehicle can fly: some voxel centre a voxel above the ground voxels.
 bool LayerFlyable(const map::Submap& sub, int layer, const CaricConfig& config) {
   for (const VoxelIndex& voxel : sub.VoxelsInLayer(layer)) {
@@ -113,7 +117,13 @@ void OnAssignment(CaricVehicle& v, const TaskAssignment& assignment, const sim::
     }
   }
   v.assigned_s = obs.time_s;
-  v.maps = std::make_unique<map::MapSet>(v.config.map);
+  // The reference's global map is fixed around the origin; a site elsewhere, or larger, gets the same
+  // map moved (and grown) over its boxes, the same for every vehicle, since all know the same boxes.
+  Aabb site;
+  for (const OrientedBox& box : *obs.boxes) {
+    for (const Vec3& corner : box.Corners()) site.Extend(corner);
+  }
+  v.maps = std::make_unique<map::MapSet>(map::FitGlobalMap(v.config.map, site, kSiteMargin_m));
   if (!v.team) {
     StartReturnHome(v);
     return;

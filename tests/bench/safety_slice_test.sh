@@ -2,7 +2,7 @@
 # ctest -L mission: a slice of `bench --suite safety` and `--suite structures`
 # (tests/bench/safety_slice.yaml): every inspection strategy on a sample of random structures nobody
 # tuned for, 2E3P, 300 s. Fails unless the safety bar holds (no collision of any kind, every survivor
-# home or holding still, no failed trial) and each CLAIM ("coverage > caric") holds on every structure of
+# home or holding still, every vehicle off the ground, no failed trial or planner error) and each CLAIM ("coverage > caric") holds on every structure of
 # the sample (its row in structures.md reads "N of N").
 #   usage: safety_slice_test.sh CLI SUITE_FILE [CLAIM ...]
 set -uo pipefail
@@ -17,7 +17,7 @@ trap 'rm -rf "$work"' EXIT
   exit 1
 }
 sed -n '/^| strategy |/,/^safety:/p' "$work/report.txt"
-grep -q '^safety: no collision, every survivor home or holding still$' "$work/report.txt" || {
+grep -q '^safety: MET ' "$work/report.txt" || {
   echo "safety_slice_test: FAIL: the safety bar is not met (table above)" >&2
   exit 1
 }

@@ -41,21 +41,43 @@ TEST(SafetyTest, RowsSumCollisionsByKindAndKeepTheClosestApproaches) {
   EXPECT_EQ(rows[0].closest_structure_trial, "t1");
   EXPECT_DOUBLE_EQ(rows[0].min_separation_m, 2.4);
   EXPECT_EQ(rows[0].closest_separation_trial, "t0");
-  EXPECT_TRUE(rows[0].collision_trials.empty());
+  EXPECT_TRUE(rows[0].problem_trials.empty());
   EXPECT_EQ(rows[1].trials, 1);
   EXPECT_EQ(rows[1].failed, 1);
   EXPECT_EQ(rows[1].structure_collisions, 1u);
   EXPECT_EQ(rows[1].vehicle_collisions, 2u);
   EXPECT_EQ(rows[1].gcs_collisions, 0u);
   EXPECT_EQ(rows[1].survivors_moving, 1u);
-  EXPECT_EQ(rows[1].collision_trials, std::vector<std::string>{"t2"});
+  ASSERT_EQ(rows[1].problem_trials.size(), 2u);
+  EXPECT_EQ(rows[1].problem_trials[0], "t2: 3 collision events; 1 survivors moving");
+  EXPECT_EQ(rows[1].problem_trials[1].rfind("t3: failed", 0), 0u) << rows[1].problem_trials[1];
   EXPECT_FALSE(SafetyBarMet(rows));
   EXPECT_TRUE(SafetyBarMet({rows[0]}));
 
   const std::string md = SafetyMarkdown(rows);
-  EXPECT_NE(md.find("| a | 2 | 10 | 0 | 0 | 0 | 0 | 1.20 | 2.40 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("| b | 1 (1 failed) | 5 | 1 | 2 | 0 | 1 | >= 10 | >= 10 |"), std::string::npos) << md;
-  EXPECT_NE(md.find("- t2\n"), std::string::npos) << md;
+  EXPECT_NE(md.find("| a | 2 | 10 | 0 | 0 | 0 | 0 | 0 | 1.20 | 2.40 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| b | 1 (1 failed) | 5 | 1 | 2 | 0 | 1 | 0 | >= 10 | >= 10 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("- t2: 3 collision events; 1 survivors moving\n"), std::string::npos) << md;
+}
+
+TEST(SafetyTest, AVehicleOnTheGroundOrAPlannerErrorFailsTheBar) {
+  std::vector<TrialOutcome> outcomes = {Trial("t0", "a"), Trial("t1", "a"), Trial("t2", "b")};
+  outcomes[1].never_left_ground = {"changi", "sentosa"};
+  outcomes[2].planner_errors = {"jurong at 3.0 s: voxel index outside the map"};
+  const auto rows = SafetyRows(outcomes);
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_EQ(rows[0].trials, 2);
+  EXPECT_EQ(rows[0].failed, 0);
+  EXPECT_EQ(rows[0].never_left_ground, 2u);
+  ASSERT_EQ(rows[0].problem_trials.size(), 1u);
+  EXPECT_EQ(rows[0].problem_trials[0], "t1: never left the ground: changi, sentosa");
+  EXPECT_FALSE(SafetyBarMet({rows[0]}));
+  EXPECT_EQ(rows[1].failed, 1);  // the planner threw: the trial counts as failed
+  ASSERT_EQ(rows[1].problem_trials.size(), 1u);
+  EXPECT_EQ(rows[1].problem_trials[0], "t2: planner error: jurong at 3.0 s: voxel index outside the map");
+  EXPECT_FALSE(SafetyBarMet({rows[1]}));
+  const std::string md = SafetyMarkdown(rows);
+  EXPECT_NE(md.find("| a | 2 | 10 | 0 | 0 | 0 | 0 | 2 |"), std::string::npos) << md;
 }
 
 TEST(SafetyTest, AFailedTrialAloneFailsTheBar) {

@@ -131,6 +131,39 @@ TEST(SuiteTest, CaricRunsTheSameSuiteOnTheCaricScenarios) {
   EXPECT_NE(std::find(args.begin(), args.end(), "--caric"), args.end());
 }
 
+TEST(SuiteTest, CaricSuiteFliesEveryInspectionStrategyOnMbsAndCrane) {
+  auto suite = LoadSuite("caric");
+  ASSERT_TRUE(suite.ok()) << suite.error().message;
+  const std::size_t n = InspectionStrategies().size();
+  ASSERT_EQ(suite->experiments.size(), 3u);
+  EXPECT_EQ(CaricScenariosOf(*suite), (std::vector<std::string>{"mbs", "crane"}));
+  const auto trials = ExpandTrials(*suite, 1);
+  ASSERT_EQ(trials.size(), 3 * n);
+  EXPECT_EQ(trials[0].scenario, "mbs");
+  EXPECT_EQ(trials[0].fleet, "2E3P");
+  EXPECT_DOUBLE_EQ(trials[0].time_limit_s, 852.585);
+  EXPECT_EQ(trials[n].scenario, "crane");
+  EXPECT_DOUBLE_EQ(trials[n].time_limit_s, 180.0);
+  EXPECT_DOUBLE_EQ(trials[2 * n].time_limit_s, 600.0);
+  // It names its CARIC sites: --caric leaves it as it is.
+  EXPECT_EQ(ExpandTrials(WithCaricScenarios(*suite), 1)[0].id, trials[0].id);
+}
+
+TEST(SuiteTest, ASuiteThatMixesCaricSitesAndBuiltinsKeepsTheBuiltins) {
+  testing::TempDir dir;
+  const auto path = dir.Write("mixed.yaml",
+                              "name: mixed\nexperiments:\n  - name: a\n    scenarios: [towers, mbs, random:3]\n"
+                              "    strategies: [caric]\n");
+  auto suite = LoadSuiteFile(path);
+  ASSERT_TRUE(suite.ok()) << suite.error().message;
+  EXPECT_EQ(CaricScenariosOf(*suite), std::vector<std::string>{"mbs"});
+  const auto trials = ExpandTrials(WithCaricScenarios(*suite), 1);
+  ASSERT_EQ(trials.size(), 3u);
+  EXPECT_EQ(trials[0].scenario, "towers");
+  EXPECT_EQ(trials[1].scenario, "mbs");
+  EXPECT_EQ(trials[2].scenario, "random:3");
+}
+
 TEST(SuiteTest, MatrixOrderIsFleetsThenStrategiesThenSeeds) {
   Suite s;
   s.name = "t";

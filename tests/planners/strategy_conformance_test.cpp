@@ -56,8 +56,30 @@ struct Flight {
   std::string json;
 };
 
-Flight Fly(const std::string& strategy, double time_limit_s, const sim::FaultSchedule& faults, TickLog* log) {
-  auto scenario = Scenario::Build(sim::testing::WallSpec());
+// The wall world moved by `offset_m` and turned by `yaw_rad` about the origin: the same site anywhere.
+ScenarioSpec Moved(ScenarioSpec spec, const Vec3& offset_m, double yaw_rad) {
+  const Mat3 R = Eigen::AngleAxisd(yaw_rad, Vec3::UnitZ()).toRotationMatrix();
+  const auto move = [&](const Vec3& p) -> Vec3 { return R * p + offset_m; };
+  for (Vec3f& v : spec.mesh.vertices_m) v = move(v.cast<double>()).cast<float>();
+  for (OrientedBox& b : spec.boxes) {
+    b.center_m = move(b.center_m);
+    b.R_world_box = R * b.R_world_box;
+  }
+  for (InterestPoint& p : spec.interest_points) {
+    p.position_m = move(p.position_m);
+    p.normal_W = R * p.normal_W;
+  }
+  spec.gcs_position_m = move(spec.gcs_position_m);
+  for (VehicleSpawn& v : spec.vehicles) {
+    v.position_m = move(v.position_m);
+    v.yaw_rad += yaw_rad;
+  }
+  return spec;
+}
+
+Flight Fly(const std::string& strategy, double time_limit_s, const sim::FaultSchedule& faults, TickLog* log,
+           const ScenarioSpec& spec = sim::testing::WallSpec()) {
+  auto scenario = Scenario::Build(spec);
   auto setup = MakeStrategy(strategy, std::nullopt);
   if (!scenario.ok() || !setup.ok()) {
     ADD_FAILURE() << "no scenario or no strategy '" << strategy << "'";
@@ -126,6 +148,18 @@ TEST_P(StrategyConformance, HearingNothingItStillEndsHomeOrHoldingStill) {
       EXPECT_TRUE(v.ended_home || v.ended_still) << v.name << " ends at " << v.final_speed_mps << " m/s";
     }
   }
+}
+
+// Issue 25: a site far from the origin (CARIC's reference map spans ±200 m around it) and turned, in
+// float mesh coordinates 7 km out: every strategy flies it as it flies the wall at home, with no planner
+// error and nobody left on the ground.
+TEST_P(StrategyConformance, FliesASiteSevenKilometresOutAndTurned) {
+  const Flight f = Fly(GetParam(), 60.0, {}, nullptr, Moved(sim::testing::WallSpec(), Vec3(7300, -4100, 0), 2.3));
+  ASSERT_EQ(f.result.vehicles.size(), 2u);
+  EXPECT_TRUE(f.result.planner_errors.empty()) << f.result.planner_errors.front().node << ": "
+                                                << f.result.planner_errors.front().what;
+  EXPECT_TRUE(f.result.collisions.empty());
+  for (const auto& v : f.result.vehicles) EXPECT_FALSE(v.never_left_ground()) << v.name;
 }
 
 std::string Name(const ::testing::TestParamInfo<std::string>& info) {

@@ -25,14 +25,22 @@ TEST(LoadScenarioTest, UnknownNameListsTheBuiltins) {
   EXPECT_NE(unknown.error().message.find("towers, cranes, hangar"), std::string::npos) << unknown.error().message;
 }
 
-TEST(LoadScenarioTest, WithCheckoutOnlyCaricNames) {
+TEST(LoadScenarioTest, WithCheckoutCaricNamesComeFromItAndTheRestAsWithout) {
   testing::TempDir dir;
-  auto towers = LoadScenario("towers", dir.path());
-  ASSERT_FALSE(towers.ok());
-  EXPECT_NE(towers.error().message.find("not a CARIC scenario"), std::string::npos) << towers.error().message;
+  auto towers = LoadScenario("towers", dir.path());  // a built-in beside --caric: generated as usual
+  ASSERT_TRUE(towers.ok()) << towers.error().message;
+  EXPECT_EQ((*towers)->name(), "towers");
+  EXPECT_EQ((*towers)->spec().source, "builtin");
+  const auto path = dir.Write("short.yaml", "format_version: 1\ngenerator: {name: towers}\ntime_limit_s: 90\n");
+  auto file = LoadScenario(path.string(), dir.path());  // and a file is read
+  ASSERT_TRUE(file.ok()) << file.error().message;
+  EXPECT_DOUBLE_EQ((*file)->time_limit_s(), 90);
   auto mbs = LoadScenario("mbs", dir.path());
   ASSERT_FALSE(mbs.ok());  // an empty folder: the error names the first missing file
   EXPECT_NE(mbs.error().message.find("mbs"), std::string::npos) << mbs.error().message;
+  auto unknown = LoadScenario("castle", dir.path());
+  ASSERT_FALSE(unknown.ok());
+  EXPECT_NE(unknown.error().message.find("no such file"), std::string::npos) << unknown.error().message;
 }
 
 TEST(LoadScenarioTest, FilesAreReadAsYaml) {

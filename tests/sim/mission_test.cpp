@@ -167,7 +167,11 @@ TEST(MissionTest, ThrowingPlannerIsIsolatedAndNanSetpointsRejected) {
   EXPECT_GT(result->vehicles[0].final_position_m.z(), 1.0);  // held in the air
   EXPECT_GT(result->vehicles[1].rejected_setpoints, 100u);
   EXPECT_TRUE(result->vehicles[1].final_position_m.allFinite());
-  EXPECT_FALSE(result->warnings.empty());
+  ASSERT_EQ(result->planner_errors.size(), 1u);
+  EXPECT_EQ(result->planner_errors[0].node, "jurong");
+  EXPECT_EQ(result->planner_errors[0].what, "planner bug");
+  EXPECT_GT(result->planner_errors[0].time_s, 0.0);
+  EXPECT_FALSE(result->warnings.empty());  // the rejected setpoints
 }
 
 TEST(MissionTest, MessagesNeedLineOfSightUnlessUnlimited) {

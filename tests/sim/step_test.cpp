@@ -209,8 +209,9 @@ TEST_F(StepTest, APlannerFailureStopsTheCommandsAndIsReported) {
   Step(*model_, state, For(0, failed));
   EXPECT_FALSE(state.vehicles[0].setpoint.has_value());
   EXPECT_EQ(state.vehicles[0].result.planner_error, "boom");
-  ASSERT_EQ(state.warnings.size(), 1u);
-  EXPECT_NE(state.warnings[0].find("jurong"), std::string::npos);
+  ASSERT_EQ(state.planner_errors.size(), 1u);
+  EXPECT_EQ(state.planner_errors[0].node, "jurong");
+  EXPECT_EQ(state.planner_errors[0].what, "boom");
 }
 
 TEST_F(StepTest, AScheduledKillTakesEffectAtItsMissionTime) {
