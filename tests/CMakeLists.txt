@@ -138,7 +138,8 @@ si_add_test(bench_tests
   bench/suite_test.cpp
   bench/report_test.cpp
   bench/safety_test.cpp
-  bench/structures_test.cpp)
+  bench/structures_test.cpp
+  bench/trial_result_test.cpp)
 target_link_libraries(bench_tests PRIVATE si::bench)
 
 # The mission tier and the Slurm run: long, Release only. Not built where they are not run (the asan

@@ -59,7 +59,7 @@ VoxelMapConfig FitGlobalMap(VoxelMapConfig config, const Aabb& site_m, double ma
   if (site_m.Empty()) return config;
   const Vec3 want_min(site_m.min_m.x() - margin_m, site_m.min_m.y() - margin_m, config.global_min_W_m.z());
   const Vec3 want_max(site_m.max_m.x() + margin_m, site_m.max_m.y() + margin_m,
-                      std::max(config.global_max_W_m.z(), site_m.max_m.z() + margin_m));
+                      std::max(config.global_max_W_m.z(), site_m.max_m.z() + 2.0 * config.voxel_size_m));
   if ((want_min.array() >= config.global_min_W_m.array()).all() &&
       (want_max.array() <= config.global_max_W_m.array()).all()) {
     return config;

@@ -54,7 +54,7 @@ struct VoxelMapConfig {
 };
 
 // The global map of `config` moved, and grown where needed, to hold `site_m` (the boxes, spawns and GCS
-// of a mission) with `margin_m` to spare on every horizontal side and above. A site that already lies
+// of a mission) with `margin_m` to spare on every horizontal side and two voxels above. A site that already lies
 // inside with that margin leaves the config as it is (the reference's ±200 m around the origin holds
 // every CARIC site), so a map fitted this way only differs where the fixed one would fail: a site far
 // from the origin or larger than the map. The map moves by whole voxels, so voxel centres stay where

@@ -373,5 +373,44 @@ TEST(VoxelMapTest, InsertScanAppendsInPointOrderAndAcceptsNull) {
   EXPECT_TRUE(map.IsOccupied({2, 2, 2}));
 }
 
+
+Aabb SiteBox(const Vec3& lo, const Vec3& hi) {
+  Aabb a;
+  a.Extend(lo);
+  a.Extend(hi);
+  return a;
+}
+
+TEST(FitGlobalMapTest, ASiteInsideWithTheMarginLeavesTheMapAsItIs) {
+  const VoxelMapConfig config;  // the reference's ±200 / ±200 / ±100 m
+  const VoxelMapConfig fitted = FitGlobalMap(config, SiteBox(Vec3(-45, -35, 0), Vec3(97, 31, 60)), 100.0);
+  EXPECT_EQ(fitted.global_min_W_m, config.global_min_W_m);
+  EXPECT_EQ(fitted.global_max_W_m, config.global_max_W_m);
+  EXPECT_EQ(FitGlobalMap(config, Aabb{}, 100.0).global_min_W_m, config.global_min_W_m);  // no boxes
+}
+
+TEST(FitGlobalMapTest, AFarSiteMovesTheMapByWholeVoxels) {
+  const VoxelMapConfig config;
+  // A 40 x 20 m site centred at (1000, -700): 240 x 220 m with the margin, under the map's 400 m, so
+  // the length stays and the map is centred on it, on the old lattice of 2.5 m voxels.
+  const VoxelMapConfig fitted = FitGlobalMap(config, SiteBox(Vec3(980, -710, 0), Vec3(1020, -690, 30)), 100.0);
+  EXPECT_EQ(fitted.global_min_W_m, Vec3(800, -900, -100));
+  EXPECT_EQ(fitted.global_max_W_m, Vec3(1200, -500, 100));
+  EXPECT_TRUE(fitted.Validate().ok());
+  VoxelMap map(fitted, GlobalGridFrame(fitted));
+  EXPECT_TRUE(map.Contains(map.IndexOf(Vec3(1000, -700, 10))));
+}
+
+TEST(FitGlobalMapTest, ALargeSiteGrowsTheMap) {
+  const VoxelMapConfig config;
+  // 1 km along x plus 100 m each side: 1200 m, 480 voxels, centred at x = 500; y keeps its 400 m; a
+  // 150 m tall site raises the top to two voxels above it on the old lattice: 155 m (z from -100 m:
+  // 102 voxels).
+  const VoxelMapConfig fitted = FitGlobalMap(config, SiteBox(Vec3(0, -10, 0), Vec3(1000, 10, 150)), 100.0);
+  EXPECT_EQ(fitted.global_min_W_m, Vec3(-100, -200, -100));
+  EXPECT_EQ(fitted.global_max_W_m, Vec3(1100, 200, 155));
+  EXPECT_TRUE(fitted.Validate().ok());
+}
+
 }  // namespace
 }  // namespace si::map
