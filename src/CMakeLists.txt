@@ -31,6 +31,7 @@ add_library(si_scenario
   scenario/export.cpp
   scenario/load.cpp
   scenario/single_box.cpp
+  scenario/site_measures.cpp
   scenario/caric/box_description.cpp
   scenario/caric/launch_file.cpp
   scenario/caric/world_file.cpp
@@ -41,6 +42,8 @@ add_library(si_scenario
   scenario/builtin/towers.cpp
   scenario/builtin/cranes.cpp
   scenario/builtin/random_structure.cpp
+  scenario/builtin/random_parts.cpp
+  scenario/builtin/random_clutter.cpp
   scenario/builtin/hangar.cpp
   scenario/builtin/facade.cpp
   scenario/builtin/sky_deck.cpp

@@ -40,7 +40,10 @@ si_add_test(scenario_tests
   scenario/caric_import_test.cpp
   scenario/scenario_yaml_test.cpp
   scenario/export_test.cpp
-  scenario/load_test.cpp)
+  scenario/load_test.cpp
+  scenario/site_measures_test.cpp)
+# The CARIC checkout beside the repository, if any (site_measures_test.cpp skips without it).
+target_compile_definitions(scenario_tests PRIVATE SI_CARIC_MISSION_DIR="${PROJECT_SOURCE_DIR}/../shared/caric_mission")
 
 # The built-in generators and their sanity checks take a few seconds: a test target of their own so
 # that CTest runs it beside the others.

@@ -1,9 +1,15 @@
-// `random:<seed>`: a structure nobody tuned for, drawn from a seed. One to three groups of parts stand
-// north of the spawns, each of one kind that kills drones — a lattice tower with thin braces and
-// guy cables, a deck on columns (an overhang to fly under), a slanted block beside a curved tank, a
-// courtyard with a narrow gate — with a low part near the ground beside it. Each group has one or two
-// inspection boxes (a tall group is cut in two), so there are 1–6. The draw is a splitmix64 stream of
-// the seed: the same seed gives the same scenario on every machine.
+// `random:<seed>`: a site nobody tuned for, drawn from a seed (issue 25 §2 measured what CARIC's
+// sites have and the old draw lacked). One to three groups stand north of the spawn row, each of one
+// kind (random_parts.cpp: lattice tower, deck on columns, slanted block and tank, courtyard, towers
+// facing each other, a deck over towers, a dense lattice), side by side with gaps of 8–25 m or so
+// close that their boxes overlap, each in one to three boxes. Per seed, independently: the spawns
+// stand in a tight cluster (some 1.0–1.5 m apart) or 4–8 m apart; a canopy stands over them (its box
+// overhead, its sides open); clutter stands outside the boxes (a shed or a machine in front of a
+// spawn, fences, footings, low walls); neighbouring buildings stand beside and behind the groups; the
+// site is big (footprints ×1.6–2.2) and/or the time limit short (150–260 s instead of 300 s); members
+// are round and curved parts finely tessellated (20k+ triangles); and the whole site is moved
+// 250–700 m from the origin and turned by an arbitrary yaw. The draw is a splitmix64 stream of the
+// seed: the same seed gives the same scenario on every machine.
 
 #include <algorithm>
 #include <cmath>
@@ -11,188 +17,199 @@
 #include <string>
 #include <vector>
 
-#include "scenario/builtin/solids.h"
+#include "scenario/builtin/random_parts.h"
+#include "scenario/site_measures.h"
 
 namespace si::builtin {
 namespace {
 
+using random_site::Draw;
+using random_site::Moved;
+using random_site::Pieces;
+using random_site::Yaw;
+
 constexpr double kPointSpacing_m = 1.0;
-constexpr double kGroupSpacing_m = 48.0;  // between group centres, along x
-constexpr double kGroupY_m = 40.0;        // the groups' centre line; spawns at y = kSpawnY_m
-constexpr double kSpawnY_m = -12.0;
-constexpr double kRandomBoxMargin_m = 1.5;
-constexpr double kTallGroup_m = 24.0;  // a group taller than this gets a lower and an upper box
+constexpr double kClearOfStands_m = 3.5;  // clutter keeps this far from spawns and the GCS
 
-class Draw {
- public:
-  explicit Draw(std::uint64_t seed) : state_(seed) {}
-  std::uint64_t Next() {  // splitmix64
-    std::uint64_t z = (state_ += 0x9E3779B97F4A7C15ULL);
-    z = (z ^ (z >> 30)) * 0xBF58476D1CE4E5B9ULL;
-    z = (z ^ (z >> 27)) * 0x94D049BB133111EBULL;
-    return z ^ (z >> 31);
-  }
-  double Uniform(double lo, double hi) {
-    return lo + (hi - lo) * static_cast<double>(Next() >> 11) * (1.0 / 9007199254740992.0);
-  }
-  int Integer(int lo, int hi) {  // inclusive
-    return lo + static_cast<int>(Next() % static_cast<std::uint64_t>(hi - lo + 1));
-  }
-
- private:
-  std::uint64_t state_;
+struct Flags {
+  bool tight, canopy, clutter, big, short_limit, fine, overlap, far, neighbours;
 };
 
-Mat3 Yaw(double rad) { return Eigen::AngleAxisd(rad, Vec3::UnitZ()).toRotationMatrix(); }
-
-void Add(std::vector<Part>& parts, Frustum solid, bool inspectable = true) {
-  parts.push_back(Part{std::move(solid), inspectable});
+Flags DrawFlags(Draw& d) {
+  Flags f{};
+  f.tight = d.Chance(0.55);
+  f.canopy = d.Chance(0.45);
+  f.clutter = d.Chance(0.65);
+  f.big = d.Chance(0.35);
+  f.short_limit = d.Chance(0.35);
+  f.fine = d.Chance(0.4);
+  f.overlap = d.Chance(0.4);
+  f.far = d.Chance(0.35);
+  f.neighbours = d.Chance(0.8);
+  return f;
 }
 
-// Four tapered legs, horizontal rings and diagonal braces every few metres, and guy cables to the
-// ground (obstacles only: a cable carries no points).
-void LatticeTower(Draw& d, const Vec3& c, std::vector<Part>& parts) {
-  const double height = d.Uniform(20.0, 45.0);
-  const double foot = d.Uniform(4.0, 6.0);
-  const double head = d.Uniform(1.5, 3.0);
-  const double leg = d.Uniform(0.3, 0.5);
-  const double brace = d.Uniform(0.12, 0.25);
-  const auto corner = [&](int k, double z) -> Vec3 {
-    const double half = 0.5 * (foot + (head - foot) * z / height);
-    const double sx = (k == 0 || k == 3) ? -1.0 : 1.0;
-    const double sy = k < 2 ? -1.0 : 1.0;
-    return c + Vec3(sx * half, sy * half, z);
-  };
-  for (int k = 0; k < 4; ++k) Add(parts, Frustum::Beam(corner(k, 0.0), corner(k, height), leg, leg, Vec3::UnitX()));
-  const double panel = d.Uniform(3.0, 5.0);
-  for (double z = panel; z < height - 0.5; z += panel) {
-    for (int k = 0; k < 4; ++k) {
-      const Vec3 a = corner(k, z);
-      const Vec3 b = corner((k + 1) % 4, z);
-      const Vec3 low = corner((k + 1) % 4, z - panel);
-      Add(parts, Frustum::Beam(a, b, brace, brace, Vec3::UnitZ()));
-      Add(parts, Frustum::Beam(low, a, brace, brace, (b - a).normalized()));
+// The spawn row's x positions, west to east: some gaps 1.0–1.5 m in a tight cluster, else 4–8 m.
+std::vector<double> SpawnRow(Draw& d, bool tight) {
+  std::vector<double> xs = {0.0};
+  const int tight_gap = d.Integer(0, 3);
+  for (int k = 0; k < 4; ++k) {
+    const bool close = tight && (k == tight_gap || d.Chance(0.5));
+    xs.push_back(xs.back() + (close ? d.Uniform(1.0, 1.5) : tight ? d.Uniform(2.0, 5.0) : d.Uniform(4.0, 8.0)));
+  }
+  const double mid = 0.5 * xs.back();
+  for (double& x : xs) x -= mid;
+  return xs;
+}
+
+Aabb Bounds(const std::vector<Part>& parts) {
+  Aabb b;
+  for (const auto& p : parts) {
+    b.Extend(p.solid.bounds().min_m);
+    b.Extend(p.solid.bounds().max_m);
+  }
+  return b;
+}
+
+void Append(Pieces& site, const Pieces& more, const Mat3& R, const Vec3& t) {
+  for (const auto& p : more.parts) site.parts.push_back(Part{Moved(p.solid, R, t), p.inspectable});
+  for (const auto& b : more.boxes) site.boxes.push_back(Moved(b, R, t));
+}
+
+// The groups side by side north of front_y, centred on x = 0.
+void PlaceGroups(Draw& d, const Flags& f, double front_y, Pieces& site) {
+  const int n = d.Integer(1, 3);
+  std::vector<Pieces> groups;
+  std::vector<Aabb> extents;
+  bool heavy = false;
+  for (int g = 0; g < n; ++g) {
+    random_site::Style style{f.big ? d.Uniform(1.6, 2.2) : 1.0, f.fine, f.overlap};
+    int kind = d.Integer(0, random_site::kGroupKinds - 1);
+    if (f.fine && !heavy && g == n - 1) kind = 6;  // a heavy site has a dense lattice at least
+    heavy = heavy || kind == 6;
+    Pieces raw = random_site::DrawGroup(d, kind, style);
+    Pieces turned;
+    Append(turned, raw, Yaw(d.Chance(0.5) ? d.Uniform(-0.4, 0.4) : 0.0), Vec3::Zero());
+    extents.push_back(Bounds(turned.parts));
+    groups.push_back(std::move(turned));
+  }
+  std::vector<double> gaps;
+  double width = 0.0;
+  for (int g = 0; g < n; ++g) {
+    width += extents[g].max_m.x() - extents[g].min_m.x();
+    gaps.push_back(f.overlap ? d.Uniform(1.0, 2.5) : d.Uniform(8.0, 25.0));
+    if (g + 1 < n) width += gaps.back();
+  }
+  double x = -0.5 * width;
+  for (int g = 0; g < n; ++g) {
+    const Vec3 t(x - extents[g].min_m.x(), front_y + d.Uniform(0.0, 8.0) - extents[g].min_m.y(), 0.0);
+    Append(site, groups[g], Mat3::Identity(), t);
+    x += extents[g].max_m.x() - extents[g].min_m.x() + gaps[g];
+  }
+}
+
+// The footprint of solids as a box with yaw `yaw` (for the placement checks).
+OrientedBox Footprint(const std::vector<Frustum>& solids, double yaw) {
+  std::vector<Part> parts;
+  for (const auto& s : solids) parts.push_back(Part{s, false});
+  return EnclosingBox(parts, Yaw(yaw), 0.0);
+}
+
+// Adds the solids (not inspectable) if their footprint overlaps no box and keeps clear of the stands.
+bool TryPlace(const std::vector<Frustum>& solids, double yaw, const std::vector<Vec3>& stands, Pieces& site) {
+  OrientedBox foot = Footprint(solids, yaw);
+  for (const auto& box : site.boxes) {
+    if (BoxesOverlap(box, foot, -0.5)) return false;
+  }
+  for (const Vec3& s : stands) {
+    const Vec3 q = foot.ToBox(s);
+    const double dx = std::max(0.0, std::abs(q.x()) - 0.5 * foot.size_m.x());
+    const double dy = std::max(0.0, std::abs(q.y()) - 0.5 * foot.size_m.y());
+    if (std::hypot(dx, dy) < kClearOfStands_m) return false;
+  }
+  for (const auto& s : solids) site.Add(s, false);
+  return true;
+}
+
+void PlaceNeighbours(Draw& d, const Flags& f, const std::vector<Vec3>& stands, Pieces& site) {
+  const Aabb all = Bounds(site.parts);
+  const double top = all.max_m.z();
+  const int n = d.Integer(2, 5);
+  for (int k = 0; k < n; ++k) {
+    for (int attempt = 0; attempt < 6; ++attempt) {
+      const int side = d.Integer(0, 2);  // west, north, east
+      const double reach = d.Uniform(10.0, 22.0);
+      const Vec3 at = side == 1 ? Vec3(d.Uniform(all.min_m.x(), all.max_m.x()), all.max_m.y() + reach, 0)
+                                : Vec3(side == 0 ? all.min_m.x() - reach : all.max_m.x() + reach,
+                                       d.Uniform(0.5 * (all.min_m.y() + all.max_m.y()), all.max_m.y()), 0);
+      const auto solids = random_site::DrawNeighbour(d, at, std::max(8.0, top * d.Uniform(0.6, 1.1)), f.fine);
+      if (TryPlace(solids, 0.0, stands, site)) break;
     }
   }
-  const int cables = d.Integer(0, 3);
-  for (int k = 0; k < cables; ++k) {
-    const double angle = d.Uniform(0.0, 2.0 * kPi);
-    const double reach = d.Uniform(10.0, 16.0);
-    const Vec3 anchor = c + Vec3(reach * std::cos(angle), std::max(-8.0, reach * std::sin(angle)), 0.0);
-    const Vec3 top = c + Vec3(0, 0, height * d.Uniform(0.6, 0.95));
-    Add(parts, Frustum::Beam(anchor, top, 0.1, 0.1, Vec3::UnitZ().cross(top - anchor).normalized()), false);
-  }
 }
 
-// A slab on columns, high enough to fly under, sometimes with a second, smaller slab above.
-void Deck(Draw& d, const Vec3& c, std::vector<Part>& parts) {
-  const Mat3 R = Yaw(d.Uniform(0.0, kPi));
-  const Vec3 size(d.Uniform(14.0, 24.0), d.Uniform(10.0, 16.0), d.Uniform(0.8, 1.5));
-  const double height = d.Uniform(6.0, 14.0);
-  Add(parts, Frustum::Cuboid(c + Vec3(0, 0, height + 0.5 * size.z()), size, R));
-  const double column = d.Uniform(0.6, 1.2);
-  for (int k = 0; k < 4; ++k) {
-    const Vec3 local(((k & 1) != 0 ? 0.4 : -0.4) * size.x(), ((k & 2) != 0 ? 0.4 : -0.4) * size.y(), 0.0);
-    const Vec3 foot = c + R * local;
-    Add(parts, Frustum::Cuboid(foot + Vec3(0, 0, 0.5 * (height + 0.2)), Vec3(column, column, height + 0.2), R));
+// A shed or a machine in front of a spawn (it hides a box from there), then a few more things.
+void PlaceClutter(Draw& d, double front_y, const std::vector<Vec3>& stands, Pieces& site) {
+  const Aabb all = Bounds(site.parts);
+  const int n = d.Integer(3, 8);
+  for (int k = 0; k <= n; ++k) {
+    for (int attempt = 0; attempt < 10; ++attempt) {
+      const Vec3& s = stands[static_cast<std::size_t>(d.Integer(1, static_cast<int>(stands.size()) - 1))];
+      const Vec3 at = k == 0 ? Vec3(s.x() + d.Uniform(-2.0, 2.0), s.y() + d.Uniform(6.0, 12.0), 0.0)
+                             : Vec3(d.Uniform(all.min_m.x() - 12.0, all.max_m.x() + 12.0),
+                                    d.Uniform(-20.0, front_y + 10.0), 0.0);
+      const double yaw = d.Uniform(0.0, kPi);
+      const auto solids = random_site::DrawClutter(d, k == 0 ? 2 * d.Integer(0, 1) : d.Integer(0, 4), at, yaw);
+      if (TryPlace(solids, yaw, stands, site)) break;
+    }
   }
-  if (d.Integer(0, 1) == 1) {
-    const Vec3 upper(0.6 * size.x(), 0.6 * size.y(), size.z());
-    const double gap = d.Uniform(4.0, 7.0);
-    Add(parts, Frustum::Cuboid(c + Vec3(0, 0, height + size.z() + gap + 0.5 * upper.z()), upper, R));
-    const double post = column * 0.8;
-    Add(parts, Frustum::Cuboid(c + Vec3(0, 0, height + size.z() + 0.5 * gap), Vec3(post, post, gap + 0.2), R));
-  }
-}
-
-// A block with slanted, leaning faces, and a curved tank (a many-sided prism) beside it.
-void SlantedAndCurved(Draw& d, const Vec3& c, std::vector<Part>& parts) {
-  const double w = d.Uniform(8.0, 14.0);
-  const double l = d.Uniform(8.0, 14.0);
-  const std::vector<Vec3> base = {c + Vec3(-6 - w, -0.5 * l, 0), c + Vec3(-6, -0.5 * l, 0), c + Vec3(-6, 0.5 * l, 0),
-                                  c + Vec3(-6 - w, 0.5 * l, 0)};
-  Add(parts, Frustum(base, Vec3(d.Uniform(-4.0, 4.0), d.Uniform(-4.0, 4.0), d.Uniform(12.0, 30.0)), d.Uniform(0.4, 0.9)));
-  const double radius = d.Uniform(3.0, 6.0);
-  const std::vector<Vec3> ring = RegularPolygon(c + Vec3(4.0 + radius, 0, 0), Vec3::UnitZ(), Vec3::UnitX(), radius, d.Integer(12, 16));
-  Add(parts, Frustum(ring, Vec3(0, 0, d.Uniform(10.0, 30.0)), d.Uniform(0.7, 1.0)));
-}
-
-// Four walls around a court with a gate a few metres wide in one of them.
-void Courtyard(Draw& d, const Vec3& c, std::vector<Part>& parts) {
-  const double side = d.Uniform(16.0, 24.0);
-  const double height = d.Uniform(8.0, 15.0);
-  const double thick = 1.0;
-  const double gate = d.Uniform(4.0, 6.0);
-  const double h = 0.5 * side;
-  const Vec3 z(0, 0, 0.5 * height);
-  Add(parts, Frustum::Cuboid(c + Vec3(0, h, 0) + z, Vec3(side + thick, thick, height)));
-  Add(parts, Frustum::Cuboid(c + Vec3(-h, 0, 0) + z, Vec3(thick, side - thick, height)));
-  Add(parts, Frustum::Cuboid(c + Vec3(h, 0, 0) + z, Vec3(thick, side - thick, height)));
-  // The south wall in two pieces around the gate.
-  const double piece = 0.5 * (side + thick - gate);
-  Add(parts, Frustum::Cuboid(c + Vec3(-h - 0.5 * thick + 0.5 * piece, -h, 0) + z, Vec3(piece, thick, height)));
-  Add(parts, Frustum::Cuboid(c + Vec3(h + 0.5 * thick - 0.5 * piece, -h, 0) + z, Vec3(piece, thick, height)));
-}
-
-double Top(const std::vector<Part>& parts, std::size_t from) {
-  double top = 0.0;
-  for (std::size_t i = from; i < parts.size(); ++i) {
-    if (parts[i].inspectable) top = std::max(top, parts[i].solid.bounds().max_m.z());
-  }
-  return top;
 }
 
 }  // namespace
 
 ScenarioSpec MakeRandomScenario(std::uint64_t seed, double point_spacing_m) {
   Draw d(seed);
-  ScenarioSpec spec = BuiltinSpec("random:" + std::to_string(seed), 300.0, 1.5);
-  std::vector<Part> parts;
-  std::vector<OrientedBox> boxes;
-  const int groups = d.Integer(1, 3);
-  for (int g = 0; g < groups; ++g) {
-    const Vec3 c(kGroupSpacing_m * (g - 0.5 * (groups - 1)) + d.Uniform(-5.0, 5.0), kGroupY_m + d.Uniform(-6.0, 6.0), 0.0);
-    const std::size_t first = parts.size();
-    switch (d.Integer(0, 3)) {
-      case 0: LatticeTower(d, c, parts); break;
-      case 1: Deck(d, c, parts); break;
-      case 2: SlantedAndCurved(d, c, parts); break;
-      default: Courtyard(d, c, parts); break;
-    }
-    // A low part near the ground beside it.
-    const Vec3 low(d.Uniform(3.0, 6.0), d.Uniform(3.0, 6.0), d.Uniform(0.8, 2.0));
-    Add(parts, Frustum::Cuboid(c + Vec3(d.Uniform(-14.0, 14.0), -16.0, 0.5 * low.z()), low, Yaw(d.Uniform(0.0, kPi))));
-    std::vector<Part> inspectable;
-    for (std::size_t i = first; i < parts.size(); ++i) {
-      if (parts[i].inspectable) inspectable.push_back(parts[i]);
-    }
-    const OrientedBox whole = EnclosingBox(inspectable, Mat3::Identity(), kRandomBoxMargin_m);
-    const double top = Top(parts, first);
-    if (top > kTallGroup_m) {
-      // A lower and an upper box, meeting at half the height.
-      const double bottom = whole.center_m.z() - 0.5 * whole.size_m.z();
-      const double cut = 0.5 * top;
-      const double upper_top = whole.center_m.z() + 0.5 * whole.size_m.z();
-      boxes.push_back(OrientedBox{Vec3(whole.center_m.x(), whole.center_m.y(), 0.5 * (bottom + cut)),
-                                  Vec3(whole.size_m.x(), whole.size_m.y(), cut - bottom), Mat3::Identity()});
-      boxes.push_back(OrientedBox{Vec3(whole.center_m.x(), whole.center_m.y(), 0.5 * (cut + upper_top)),
-                                  Vec3(whole.size_m.x(), whole.size_m.y(), upper_top - cut), Mat3::Identity()});
-    } else {
-      boxes.push_back(whole);
-    }
+  const Flags f = DrawFlags(d);
+  const double limit = f.short_limit ? 10.0 * std::round(d.Uniform(15.0, 26.0)) : 300.0;
+  ScenarioSpec spec = BuiltinSpec("random:" + std::to_string(seed), limit, 1.5);
+  const std::vector<double> xs = SpawnRow(d, f.tight);
+  const Vec3 gcs(xs.front() - d.Uniform(3.0, 8.0), d.Uniform(-2.0, 2.0), kSpawnHeight_m);
+  std::vector<Vec3> stands = {gcs};
+  for (double x : xs) stands.emplace_back(x, 0.0, kSpawnHeight_m);
+  Pieces site;
+  double front_y = d.Uniform(14.0, 26.0);
+  if (f.canopy) {
+    Append(site, random_site::DrawCanopy(d, gcs.x(), xs.back(), f.fine), Mat3::Identity(), Vec3::Zero());
+    const OrientedBox& roof = site.boxes.back();
+    front_y = roof.center_m.y() + 0.5 * roof.size_m.y() + d.Uniform(6.0, 12.0);
   }
-  Structure structure = AssembleStructure(parts, boxes, point_spacing_m > 0.0 ? point_spacing_m : kPointSpacing_m);
+  PlaceGroups(d, f, front_y, site);
+  if (f.neighbours) PlaceNeighbours(d, f, stands, site);
+  if (f.clutter) PlaceClutter(d, front_y, stands, site);
+  // The whole site far from the origin and turned, or where it was drawn.
+  const double yaw = f.far ? d.Uniform(0.0, 2.0 * kPi) : 0.0;
+  const double bearing = d.Uniform(0.0, 2.0 * kPi);
+  Vec3 t = Vec3::Zero();
+  if (f.far) t = d.Uniform(250.0, 700.0) * Vec3(std::cos(bearing), std::sin(bearing), 0.0);
+  Pieces world;
+  Append(world, site, Yaw(yaw), t);
+  for (Vec3& s : stands) s = Yaw(yaw) * s + t;
+  Structure structure =
+      AssembleStructure(world.parts, world.boxes, point_spacing_m > 0.0 ? point_spacing_m : kPointSpacing_m);
   spec.mesh = std::move(structure.mesh);
   spec.interest_points = std::move(structure.interest_points);
-  spec.boxes = std::move(boxes);
-  const double half_site = kGroupSpacing_m * 1.5 + 30.0;
-  AppendGroundQuad(spec.mesh, -half_site, kSpawnY_m - 30.0, half_site, kGroupY_m + 50.0);
-  spec.gcs_position_m = GroundStation(-16.0, kSpawnY_m);
-  spec.vehicles = {GroundSpawn("jurong", Role::kExplorer, -10.0, kSpawnY_m),
-                   GroundSpawn("raffles", Role::kExplorer, -4.0, kSpawnY_m),
-                   GroundSpawn("sentosa", Role::kPhotographer, 2.0, kSpawnY_m),
-                   GroundSpawn("changi", Role::kPhotographer, 8.0, kSpawnY_m),
-                   GroundSpawn("nanyang", Role::kPhotographer, 14.0, kSpawnY_m)};
+  spec.boxes = std::move(world.boxes);
+  Aabb ground = Bounds(world.parts);
+  for (const Vec3& s : stands) ground.Extend(s);
+  AppendGroundQuad(spec.mesh, ground.min_m.x() - 30.0, ground.min_m.y() - 30.0, ground.max_m.x() + 30.0,
+                   ground.max_m.y() + 30.0);
+  spec.gcs_position_m = stands[0];
+  const char* names[] = {"jurong", "raffles", "sentosa", "changi", "nanyang"};
+  for (int k = 0; k < 5; ++k) {
+    spec.vehicles.push_back(GroundSpawn(names[k], k < 2 ? Role::kExplorer : Role::kPhotographer,
+                                        stands[static_cast<std::size_t>(k) + 1].x(),
+                                        stands[static_cast<std::size_t>(k) + 1].y()));
+  }
   return spec;
 }
 
