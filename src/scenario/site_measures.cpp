@@ -18,11 +18,11 @@ namespace si {
 namespace {
 
 constexpr double kGroundTolerance_m = 0.05;
-constexpr double kSurfaceFloor_m = 0.3;     // surface below this height is not counted
-constexpr double kSurfaceCell_m = 1.0;      // triangles are cut into cells of about this edge
-constexpr double kHiddenReach_m = 30.0;     // a face is hidden if structure lies this close ahead
-constexpr double kHiddenStart_m = 0.05;     // the ray starts this far off the face
-constexpr double kSightRaise_m = 0.2;       // segments start this high above spawns and the GCS
+constexpr double kSurfaceFloor_m = 0.3;  // surface below this height is not counted
+constexpr double kSurfaceCell_m = 1.0;   // triangles are cut into cells of about this edge
+constexpr double kHiddenReach_m = 30.0;  // a face is hidden if structure lies this close ahead
+constexpr double kHiddenStart_m = 0.05;  // the ray starts this far off the face
+constexpr double kSightRaise_m = 0.2;    // segments start this high above spawns and the GCS
 
 bool IsGround(const TriangleMesh& mesh, std::uint32_t t) {
   for (int k = 0; k < 3; ++k) {
@@ -172,8 +172,8 @@ SiteMeasures MeasureSite(const Scenario& s) {
   std::vector<Vec3> stands = {s.gcs_position_m()};
   for (const auto& v : vehicles) stands.push_back(v.position_m);
   for (const Vec3& p : stands) {
-    const bool under = std::any_of(s.boxes().begin(), s.boxes().end(),
-                                   [&](const OrientedBox& b) { return InFootprint(b, p); });
+    const bool under =
+        std::any_of(s.boxes().begin(), s.boxes().end(), [&](const OrientedBox& b) { return InFootprint(b, p); });
     m.spawns_or_gcs_under_box += under ? 1 : 0;
   }
   const RayCaster caster(s.mesh());

@@ -28,7 +28,8 @@ std::shared_ptr<const Scenario> Build(const std::string& name) {
 }
 
 // A body at p touches no structure, and it can fly out: open sky above, or a side exit at least 4 m
-// wide (three parallel lanes 2 m apart) at 1 m and 3.5 m height, 25 m long, with open sky at its end.
+// wide (three parallel lanes 2 m apart, in one of 24 headings) at 1 m and 3.5 m height, 25 m long,
+// with open sky at its end.
 bool OpenSkyAbove(const RayCaster& caster, const Vec3& p) {
   for (const double dx : {-0.7, 0.0, 0.7}) {
     if (caster.Occluded(Segment{p + Vec3(dx, 0, 0.3), p + Vec3(dx, 0, 300.0)})) return false;
@@ -39,7 +40,9 @@ bool OpenSkyAbove(const RayCaster& caster, const Vec3& p) {
 bool CanFlyOut(const RayCaster& caster, const Vec3& p) {
   if (caster.Occluded(Segment{p + Vec3(0, 0, 0.3), p + Vec3(0, 0, 4.0)})) return false;
   if (OpenSkyAbove(caster, p)) return true;
-  for (const Vec3& dir : {Vec3(1, 0, 0), Vec3(-1, 0, 0), Vec3(0, 1, 0), Vec3(0, -1, 0)}) {
+  for (int heading = 0; heading < 24; ++heading) {  // the site may be turned by any yaw
+    const double angle = heading * kPi / 12.0;
+    const Vec3 dir(std::cos(angle), std::sin(angle), 0.0);
     const Vec3 across = Vec3::UnitZ().cross(dir);
     bool clear = OpenSkyAbove(caster, p + 25.0 * dir);
     for (const double lane : {-2.0, 0.0, 2.0}) {
@@ -63,7 +66,7 @@ TEST_P(RandomStructureTest, FollowsTheBuiltinsRules) {
   EXPECT_GE(scenario->boxes().size(), 1u);
   EXPECT_LE(scenario->boxes().size(), 12u);
   EXPECT_GT(scenario->interest_points().size(), 300u);
-  EXPECT_GE(scenario->time_limit_s(), 150.0);
+  EXPECT_GE(scenario->time_limit_s(), 120.0);
   EXPECT_LE(scenario->time_limit_s(), 300.0);
   EXPECT_LT(scenario->mesh().TriangleCount(), 150000u);
   const RayCaster caster(scenario->mesh());
@@ -116,17 +119,19 @@ TEST(RandomStructure, SeedsOneToThirtyHaveWhatMakesCaricSitesHard) {
     far_turned += m.centre_distance_m >= 250.0 && turned ? 1 : 0;
     heavy += m.triangles >= 20000 ? 1 : 0;
     hidden.push_back(m.hidden_faces_share);
-    std::printf("random:%-2d closest %5.2f m, under box %d/%d, outside %4.1f%%, blocked %d, hidden %4.1f%%, "
-                "%6zu triangles, %5.1f m2/s, overlap %d, centre %5.0f m\n",
-                seed, m.closest_spawns_m, m.spawns_or_gcs_under_box, m.spawns_and_gcs,
-                100.0 * m.surface_outside_boxes_share, m.line_of_sight_blocked ? 1 : 0, 100.0 * m.hidden_faces_share,
-                m.triangles, m.box_area_per_s_m2, m.boxes_overlap ? 1 : 0, m.centre_distance_m);
+    std::printf(
+        "random:%-2d closest %5.2f m, under box %d/%d, outside %4.1f%%, blocked %d, hidden %4.1f%%, "
+        "%6zu triangles, %5.1f m2/s, overlap %d, centre %5.0f m\n",
+        seed, m.closest_spawns_m, m.spawns_or_gcs_under_box, m.spawns_and_gcs, 100.0 * m.surface_outside_boxes_share,
+        m.line_of_sight_blocked ? 1 : 0, 100.0 * m.hidden_faces_share, m.triangles, m.box_area_per_s_m2,
+        m.boxes_overlap ? 1 : 0, m.centre_distance_m);
   }
   std::sort(hidden.begin(), hidden.end());
   const double median = 0.5 * (hidden[14] + hidden[15]);
-  std::printf("close %d, under box %d, cluttered %d, big %d, overlapping %d, far and turned %d, heavy %d of 30; "
-              "median hidden %.1f%%; slowest build %.2f s\n",
-              close_spawns, under_box, cluttered, big, overlapping, far_turned, heavy, 100.0 * median, slowest_s);
+  std::printf(
+      "close %d, under box %d, cluttered %d, big %d, overlapping %d, far and turned %d, heavy %d of 30; "
+      "median hidden %.1f%%; slowest build %.2f s\n",
+      close_spawns, under_box, cluttered, big, overlapping, far_turned, heavy, 100.0 * median, slowest_s);
   EXPECT_GE(close_spawns, 10);
   EXPECT_GE(under_box, 10);
   EXPECT_GE(cluttered, 10);

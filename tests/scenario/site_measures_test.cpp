@@ -70,7 +70,7 @@ TEST(SiteMeasures, BoxesOverlapOnlyWhenTheyShareAVolume) {
     return OrientedBox{Vec3(x, 0, 0), Vec3::Ones(), Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix()};
   };
   EXPECT_TRUE(BoxesOverlap(unit, at(0.5, 0.0)));
-  EXPECT_FALSE(BoxesOverlap(unit, at(1.0, 0.0)));  // touching
+  EXPECT_FALSE(BoxesOverlap(unit, at(1.0, 0.0)));     // touching
   EXPECT_TRUE(BoxesOverlap(unit, at(1.1, kPi / 4)));  // 0.5 + 0.707 > 1.1
   EXPECT_FALSE(BoxesOverlap(unit, at(1.25, kPi / 4)));
 }

@@ -1,8 +1,8 @@
 // The surroundings of a `random:<seed>` site: a canopy on columns over the spawn row (its box holds
 // the spawns; its sides stay open, so a drone flies out under it at 5 m or more), clutter outside the
 // boxes (sheds with hip roofs, fences with posts, parked machines with a boom, footings, low walls)
-// and neighbouring buildings (blocks, slabs, round towers) that stand beside the groups and hide
-// their faces. Only the canopy is inspectable.
+// and neighbouring buildings (a block, a row of blocks, a round tower) as long as the group's side
+// they stand beside, which hide its faces. Only the canopy is inspectable.
 
 #include <algorithm>
 #include <cmath>
@@ -66,8 +66,8 @@ Pieces DrawCanopy(Draw& d, double x_lo_m, double x_hi_m, bool fine) {
   Pieces c;
   const double x0 = x_lo_m - d.Uniform(3.0, 6.0);
   const double x1 = x_hi_m + d.Uniform(3.0, 6.0);
-  const double y0 = -d.Uniform(5.0, 8.0);
-  const double y1 = d.Uniform(5.0, 8.0);
+  const double y0 = -d.Uniform(3.5, 5.0);
+  const double y1 = d.Uniform(3.5, 5.0);
   const double under = d.Uniform(5.0, 9.0);
   const double thick = d.Uniform(0.5, 1.0);
   const double column = d.Uniform(0.5, 0.8);
@@ -79,7 +79,8 @@ Pieces DrawCanopy(Draw& d, double x_lo_m, double x_hi_m, bool fine) {
   }
   if (fine) {  // rafters under the roof, across the row
     const double step = d.Uniform(1.5, 3.0);
-    for (double x = x0 + step; x < x1 - 0.5 * step; x += step) c.Add(Block(x, 0.5 * (y0 + y1), under - 0.4, 0.2, y1 - y0, 0.45));
+    for (double x = x0 + step; x < x1 - 0.5 * step; x += step)
+      c.Add(Block(x, 0.5 * (y0 + y1), under - 0.4, 0.2, y1 - y0, 0.45));
   }
   c.boxes.push_back(EnclosingBox(c.parts, Mat3::Identity(), kBoxMargin_m));
   return c;
@@ -88,24 +89,50 @@ Pieces DrawCanopy(Draw& d, double x_lo_m, double x_hi_m, bool fine) {
 std::vector<Frustum> DrawClutter(Draw& d, int kind, const Vec3& at, double yaw) {
   std::vector<Frustum> local;
   switch (kind) {
-    case 0: Shed(d, local); break;
-    case 1: Fence(d, local); break;
-    case 2: Machine(d, local); break;
-    case 3: Footings(d, local); break;
-    default: LowWall(d, local); break;
+    case 0:
+      Shed(d, local);
+      break;
+    case 1:
+      Fence(d, local);
+      break;
+    case 2:
+      Machine(d, local);
+      break;
+    case 3:
+      Footings(d, local);
+      break;
+    default:
+      LowWall(d, local);
+      break;
   }
   std::vector<Frustum> out;
   for (const auto& f : local) out.push_back(Moved(f, Yaw(yaw), at));
   return out;
 }
 
-std::vector<Frustum> DrawNeighbour(Draw& d, const Vec3& at, double height_m, bool fine) {
+std::vector<Frustum> DrawNeighbour(Draw& d, const Vec3& at, double length_m, bool along_x, double height_m, bool fine) {
   std::vector<Frustum> out;
-  switch (d.Integer(0, 2)) {
-    case 0: out.push_back(Block(at.x(), at.y(), 0, d.Uniform(8.0, 20.0), d.Uniform(6.0, 14.0), height_m)); break;
-    case 1: out.push_back(Block(at.x(), at.y(), 0, d.Uniform(16.0, 30.0), d.Uniform(3.0, 6.0), height_m)); break;
+  const double depth = d.Uniform(4.0, 10.0);
+  const double wx = along_x ? length_m : depth;
+  const double wy = along_x ? depth : length_m;
+  switch (length_m < 14.0 ? 2 : d.Integer(0, 1)) {
+    case 0:
+      out.push_back(Block(at.x(), at.y(), 0, wx, wy, height_m));
+      break;
+    case 1: {  // a row of two or three blocks with narrow gaps, of different heights
+      const int n = d.Integer(2, 3);
+      const double piece = (length_m - 2.0 * (n - 1)) / n;
+      for (int k = 0; k < n; ++k) {
+        const double offset = -0.5 * length_m + 0.5 * piece + k * (piece + 2.0);
+        const Vec3 c = at + (along_x ? Vec3(offset, 0, 0) : Vec3(0, offset, 0));
+        out.push_back(
+            Block(c.x(), c.y(), 0, along_x ? piece : depth, along_x ? depth : piece, height_m * d.Uniform(0.8, 1.1)));
+      }
+      break;
+    }
     default: {
-      const auto ring = RegularPolygon(at, Vec3::UnitZ(), Vec3::UnitX(), d.Uniform(4.0, 8.0), fine ? 64 : 20);
+      const double r = 0.5 * std::max(length_m, 8.0);
+      const auto ring = RegularPolygon(at, Vec3::UnitZ(), Vec3::UnitX(), r, fine ? 64 : 20);
       out.push_back(Frustum(ring, Vec3(0, 0, height_m), d.Uniform(0.7, 1.0)));
       break;
     }

@@ -2,14 +2,14 @@
 // lattice tower with braces and guy cables, a deck on columns, a slanted block beside a curved tank,
 // a courtyard with a narrow gate, two tall towers facing each other across a gap of 8–30 m (sometimes
 // joined by a sky bridge), a deck on top of two or three towers (boxes that overlap), and a dense
-// lattice of members that hide each other (a scaffold). `Style` makes them bigger (big sites), round
-// and finely tessellated (heavy meshes) or boxed in overlapping boxes.
+// lattice of members that hide each other (a scaffold), and a cluster of towers 8–16 m apart. `Style` makes them bigger
+// (big sites), round and finely tessellated (heavy meshes) or boxed in overlapping boxes.
+
+#include "scenario/builtin/random_parts.h"
 
 #include <algorithm>
 #include <cmath>
 #include <vector>
-
-#include "scenario/builtin/random_parts.h"
 
 namespace si::builtin::random_site {
 namespace {
@@ -40,7 +40,9 @@ void RoundTower(Draw& d, const Vec3& c, double radius_m, double height_m, int si
 // A tower standing on the ground: a block, a tapered block or a round tower.
 void Tower(Draw& d, const Style& s, const Vec3& c, double wx, double wy, double height, Pieces& g) {
   switch (d.Integer(0, 2)) {
-    case 0: g.Add(Frustum::Cuboid(c + Vec3(0, 0, 0.5 * height), Vec3(wx, wy, height))); break;
+    case 0:
+      g.Add(Frustum::Cuboid(c + Vec3(0, 0, 0.5 * height), Vec3(wx, wy, height)));
+      break;
     case 1: {
       const std::vector<Vec3> base = {c + Vec3(-0.5 * wx, -0.5 * wy, 0), c + Vec3(0.5 * wx, -0.5 * wy, 0),
                                       c + Vec3(0.5 * wx, 0.5 * wy, 0), c + Vec3(-0.5 * wx, 0.5 * wy, 0)};
@@ -111,13 +113,13 @@ void SlantedAndCurved(Draw& d, const Style& s, Pieces& g) {
                                   Vec3(-6 - w, 0.5 * l, 0)};
   g.Add(Frustum(base, Vec3(d.Uniform(-4.0, 4.0), d.Uniform(-4.0, 4.0), d.Uniform(12.0, 30.0)), d.Uniform(0.4, 0.9)));
   const double radius = d.Uniform(3.0, 6.0) * s.scale;
-  RoundTower(d, Vec3(4.0 + radius, 0, 0), radius, d.Uniform(10.0, 30.0), s.fine ? d.Integer(64, 128) : d.Integer(12, 16),
-             s.fine ? d.Integer(6, 12) : 1, g);
+  RoundTower(d, Vec3(4.0 + radius, 0, 0), radius, d.Uniform(10.0, 30.0),
+             s.fine ? d.Integer(64, 128) : d.Integer(12, 16), s.fine ? d.Integer(6, 12) : 1, g);
 }
 
 // Four walls around a court with a gate a few metres wide in the south wall, sometimes a kiosk inside.
 void Courtyard(Draw& d, const Style& s, Pieces& g) {
-  const double side = d.Uniform(16.0, 24.0) * s.scale;
+  const double side = d.Uniform(16.0, 24.0) * std::min(s.scale, 1.2);  // inner walls within 30 m
   const double height = d.Uniform(8.0, 15.0);
   const double thick = 1.0;
   const double gate = d.Uniform(4.0, 6.0);
@@ -181,11 +183,26 @@ void DeckOverTowers(Draw& d, const Style& s, Pieces& g) {
   g.boxes.push_back(EnclosingBox(std::span(g.parts).subspan(from), Mat3::Identity(), kBoxMargin_m));
 }
 
+// A grid of 2×2 to 3×4 towers of different heights 8–16 m apart (more of them on a big site), in one
+// box: their faces hide each other.
+void TowerCluster(Draw& d, const Style& s, Pieces& g) {
+  const int nx = s.scale > 1.0 ? d.Integer(3, 4) : d.Integer(2, 3);
+  const int ny = d.Integer(2, 3);
+  const double gap = d.Uniform(8.0, 16.0);
+  const double w = d.Uniform(5.0, 10.0);
+  for (int i = 0; i < nx; ++i) {
+    for (int j = 0; j < ny; ++j) {
+      Tower(d, s, Vec3(i * (w + gap), j * (w + gap), 0), w * d.Uniform(0.7, 1.0), w * d.Uniform(0.7, 1.0),
+            d.Uniform(12.0, 40.0), g);
+    }
+  }
+}
+
 // A scaffold: a grid of bays with posts, ledgers and a few diagonal braces and plank floors.
 void DenseLattice(Draw& d, const Style& s, Pieces& g) {
-  const int nx = static_cast<int>(d.Integer(3, 6) * s.scale);
-  const int ny = d.Integer(3, 5);
-  const int nz = d.Integer(4, 10);
+  const int nx = static_cast<int>((s.fine ? d.Integer(5, 8) : d.Integer(3, 6)) * std::min(s.scale, 1.5));
+  const int ny = s.fine ? d.Integer(4, 6) : d.Integer(3, 5);
+  const int nz = s.fine ? d.Integer(6, 12) : d.Integer(4, 10);
   const double bay = d.Uniform(2.5, 4.5);
   const double storey = d.Uniform(3.0, 4.0);
   const double member = d.Uniform(0.2, 0.35);
@@ -198,7 +215,7 @@ void DenseLattice(Draw& d, const Style& s, Pieces& g) {
         if (k == 0) continue;
         if (i + 1 < nx) g.Add(Member(node(i, j, k), node(i + 1, j, k), member, sides));
         if (j + 1 < ny) g.Add(Member(node(i, j, k), node(i, j + 1, k), member, sides));
-        if (i + 1 < nx && j + 1 < ny && d.Chance(0.15)) {
+        if (i + 1 < nx && j + 1 < ny && d.Chance(0.35)) {
           g.Add(Frustum::Cuboid(node(i, j, k) + Vec3(0.5 * bay, 0.5 * bay, 0.5 * member + 0.05),
                                 Vec3(bay - member, bay - member, 0.1)));
         }
@@ -266,13 +283,30 @@ void BoxTheGroup(Draw& d, const Style& style, std::size_t from, Pieces& group) {
 Pieces DrawGroup(Draw& d, int kind, const Style& style) {
   Pieces g;
   switch (kind) {
-    case 0: LatticeTower(d, style, g); break;
-    case 1: Deck(d, style, g); break;
-    case 2: SlantedAndCurved(d, style, g); break;
-    case 3: Courtyard(d, style, g); break;
-    case 4: TwinTowers(d, style, g); return g;
-    case 5: DeckOverTowers(d, style, g); return g;
-    default: DenseLattice(d, style, g); break;
+    case 0:
+      LatticeTower(d, style, g);
+      break;
+    case 1:
+      Deck(d, style, g);
+      break;
+    case 2:
+      SlantedAndCurved(d, style, g);
+      break;
+    case 3:
+      Courtyard(d, style, g);
+      break;
+    case 4:
+      TwinTowers(d, style, g);
+      return g;
+    case 5:
+      DeckOverTowers(d, style, g);
+      return g;
+    case 6:
+      DenseLattice(d, style, g);
+      break;
+    default:
+      TowerCluster(d, style, g);
+      break;
   }
   BoxTheGroup(d, style, 0, g);
   return g;

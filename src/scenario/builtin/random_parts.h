@@ -58,7 +58,7 @@ struct Style {
 constexpr double kBoxMargin_m = 1.5;
 
 // One group around the origin (z up, its front towards -y), with its boxes. kind in [0, kGroupKinds).
-constexpr int kGroupKinds = 7;
+constexpr int kGroupKinds = 8;
 Pieces DrawGroup(Draw& d, int kind, const Style& style);
 
 // The box around parts[from..] (inspectable ones), cut in a lower and an upper box when taller than
@@ -74,8 +74,8 @@ Pieces DrawCanopy(Draw& d, double x_lo_m, double x_hi_m, bool fine);
 constexpr int kClutterKinds = 5;
 std::vector<Frustum> DrawClutter(Draw& d, int kind, const Vec3& at, double yaw);
 
-// A neighbouring building (not inspectable): a block, a slab or a round tower, its base centred on
-// `at`, about `height_m` tall.
-std::vector<Frustum> DrawNeighbour(Draw& d, const Vec3& at, double height_m, bool fine);
+// A neighbouring building (not inspectable): a block, a row of blocks or a round tower, its base
+// centred on `at`, length_m long along x (along_x) or y, about `height_m` tall, 4–10 m deep.
+std::vector<Frustum> DrawNeighbour(Draw& d, const Vec3& at, double length_m, bool along_x, double height_m, bool fine);
 
 }  // namespace si::builtin::random_site
