@@ -90,7 +90,7 @@ TEST_P(RandomStructureTest, FollowsTheBuiltinsRules) {
     EXPECT_FALSE(caster.Overlaps(VerticalCylinder{p, 0.63 + 0.3, 0.16 + 0.3})) << name << " " << vehicles[i].name;
     EXPECT_TRUE(CanFlyOut(caster, p)) << name << " " << vehicles[i].name;
     for (std::size_t j = i + 1; j < vehicles.size(); ++j) {
-      EXPECT_GE((p - vehicles[j].position_m).head<2>().norm(), 1.0 - 1e-9) << name;
+      EXPECT_GE((p - vehicles[j].position_m).head<2>().norm(), 2 * 0.63 + 0.03) << name;  // bodies apart
     }
   }
 }
@@ -107,7 +107,7 @@ TEST(RandomStructure, SeedsOneToThirtyHaveWhatMakesCaricSitesHard) {
     const auto scenario = Build("random:" + std::to_string(seed));
     slowest_s = std::max(slowest_s, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     const SiteMeasures m = MeasureSite(*scenario);
-    EXPECT_GE(m.closest_spawns_m, 1.0 - 1e-9) << seed;
+    EXPECT_GE(m.closest_spawns_m, 2 * 0.63 + 0.03) << seed;
     EXPECT_LT(m.triangles, 150000u) << seed;
     close_spawns += m.closest_spawns_m <= 1.5 ? 1 : 0;
     under_box += m.spawns_or_gcs_under_box > 0 ? 1 : 0;

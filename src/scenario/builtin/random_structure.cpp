@@ -3,7 +3,7 @@
 // kind (random_parts.cpp: lattice tower, deck on columns, slanted block and tank, courtyard, towers
 // facing each other, a deck over towers, a dense lattice, a cluster of towers), side by side with gaps of 8–25 m or so
 // close that their boxes overlap, each in one to three boxes. Per seed, independently: the spawns
-// stand in a tight cluster (some 1.0–1.5 m apart) or 4–8 m apart; a canopy stands over them (its box
+// stand in a tight cluster (some 1.3–1.5 m apart) or 4–8 m apart; a canopy stands over them (its box
 // overhead, its sides open); clutter stands outside the boxes (a shed or a machine in front of a
 // spawn, fences, footings, low walls); neighbouring buildings stand beside and behind the groups; the
 // site is big (footprints ×1.8–2.6) and/or the time limit short (120–240 s instead of 300 s); members
@@ -49,13 +49,14 @@ Flags DrawFlags(Draw& d) {
   return f;
 }
 
-// The spawn row's x positions, west to east: some gaps 1.0–1.5 m in a tight cluster, else 4–8 m.
+// The spawn row's x positions, west to east: some gaps 1.3–1.5 m in a tight cluster (bodies of radius
+// 0.63 m collide at 1.26 m between centres), else 4–8 m.
 std::vector<double> SpawnRow(Draw& d, bool tight) {
   std::vector<double> xs = {0.0};
   const int tight_gap = d.Integer(0, 3);
   for (int k = 0; k < 4; ++k) {
     const bool close = tight && (k == tight_gap || d.Chance(0.5));
-    xs.push_back(xs.back() + (close ? d.Uniform(1.0, 1.5) : tight ? d.Uniform(2.0, 5.0) : d.Uniform(4.0, 8.0)));
+    xs.push_back(xs.back() + (close ? d.Uniform(1.3, 1.5) : tight ? d.Uniform(2.0, 5.0) : d.Uniform(4.0, 8.0)));
   }
   const double mid = 0.5 * xs.back();
   for (double& x : xs) x -= mid;
