@@ -58,8 +58,8 @@ int Report(const std::vector<bench::Trial>& trials, const std::filesystem::path&
   const auto safety = bench::SafetyRows(outcomes);
   std::cout << bench::SafetyMarkdown(safety) << "\n";
   std::cout << fmt::format("safety: {}\n", bench::SafetyBarMet(safety)
-                                                 ? "MET (no collision, every vehicle off the ground, every survivor home or holding still)"
-                                                 : "NOT MET (collisions, moving survivors, vehicles on the ground or failed trials above)");
+                                                 ? "MET (no collision, every vehicle away from its spawn, every survivor home or holding still)"
+                                                 : "NOT MET (collisions, moving survivors, vehicles that never left their spawn or failed trials above)");
   std::cout << fmt::format(
       "{} trials: {} ok, {} failed, {} missing; wrote {}/trials.jsonl, summary.csv, "
       "comparison.md, safety.md, structures.md and the SVG plots\n",

@@ -60,7 +60,7 @@ void PrintSummary(const sim::MissionResult& r, std::size_t box_count) {
   }
   for (const auto& f : r.faults) std::cout << fmt::format("  fault at {:.1f} s: {}\n", f.time_s, f.what);
   for (const auto& v : r.vehicles) {
-    if (v.never_left_ground()) std::cout << fmt::format("  NEVER LEFT THE GROUND: {}\n", v.name);
+    if (v.never_left_spawn()) std::cout << fmt::format("  NEVER LEFT ITS SPAWN: {}\n", v.name);
   }
   for (const auto& e : r.planner_errors) {
     std::cout << fmt::format("  PLANNER ERROR at {:.1f} s: {} threw: {}\n", e.time_s, e.node, e.what);

@@ -190,11 +190,11 @@ std::string ReportHtml(const sim::MissionResult& r, const sim::Replay& replay) {
   }
   html += "</table>\n";
   const bool grounded = std::any_of(r.vehicles.begin(), r.vehicles.end(),
-                                    [](const sim::VehicleResult& v) { return v.never_left_ground(); });
+                                    [](const sim::VehicleResult& v) { return v.never_left_spawn(); });
   if (!r.collisions.empty() || !r.warnings.empty() || !r.planner_errors.empty() || grounded) {
     html += "<ul>\n";
     for (const auto& v : r.vehicles) {
-      if (v.never_left_ground()) html += "<li>never left the ground: " + bench::XmlEscape(v.name) + "</li>\n";
+      if (v.never_left_spawn()) html += "<li>never left its spawn: " + bench::XmlEscape(v.name) + "</li>\n";
     }
     for (const auto& e : r.planner_errors) {
       html += fmt::format("<li>planner error at {:.1f} s: {} threw: {}</li>\n", e.time_s, bench::XmlEscape(e.node),

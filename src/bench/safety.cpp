@@ -40,12 +40,12 @@ std::vector<SafetyRow> SafetyRows(const std::vector<TrialOutcome>& outcomes) {
     r.gcs_collisions += o.gcs_collisions;
     r.vehicle_collisions += o.collisions - o.structure_collisions - o.gcs_collisions;
     r.survivors_moving += o.survivors_moving;
-    r.never_left_ground += o.never_left_ground.size();
+    r.never_left_spawn += o.never_left_spawn.size();
     if (!o.planner_errors.empty()) ++r.failed;
     std::vector<std::string> why;
     if (o.collisions > 0) why.push_back(fmt::format("{} collision events", o.collisions));
     if (o.survivors_moving > 0) why.push_back(fmt::format("{} survivors moving", o.survivors_moving));
-    if (!o.never_left_ground.empty()) why.push_back("never left the ground: " + fmt::format("{}", fmt::join(o.never_left_ground, ", ")));
+    if (!o.never_left_spawn.empty()) why.push_back("never left its spawn: " + fmt::format("{}", fmt::join(o.never_left_spawn, ", ")));
     for (const auto& e : o.planner_errors) why.push_back("planner error: " + e);
     if (!why.empty()) r.problem_trials.push_back(fmt::format("{}: {}", o.trial.id, fmt::join(why, "; ")));
     if (o.min_structure_distance_m < r.min_structure_distance_m) {
@@ -63,12 +63,12 @@ std::vector<SafetyRow> SafetyRows(const std::vector<TrialOutcome>& outcomes) {
 std::string SafetyMarkdown(const std::vector<SafetyRow>& rows) {
   std::string out =
       "| strategy | trials | vehicles | hit structure | hit vehicle | hit GCS | survivors moving at the end | "
-      "never left the ground | closest to structure [m] | closest two vehicles [m] |\n"
+      "never left their spawn | closest to structure [m] | closest two vehicles [m] |\n"
       "|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& r : rows) {
     out += fmt::format("| {} | {}{} | {} | {} | {} | {} | {} | {} | {} | {} |\n", r.strategy, r.trials,
                        r.failed > 0 ? fmt::format(" ({} failed)", r.failed) : "", r.vehicles, r.structure_collisions,
-                       r.vehicle_collisions, r.gcs_collisions, r.survivors_moving, r.never_left_ground,
+                       r.vehicle_collisions, r.gcs_collisions, r.survivors_moving, r.never_left_spawn,
                        Metres(r.min_structure_distance_m), Metres(r.min_separation_m));
   }
   out += "\nDistances are from a body's centre (its cylinder: radius 0.63 m, half height 0.16 m on the CARIC vehicles), at 10 Hz while airborne.\n";
@@ -91,7 +91,7 @@ std::string SafetyMarkdown(const std::vector<SafetyRow>& rows) {
 bool SafetyBarMet(const std::vector<SafetyRow>& rows) {
   return std::all_of(rows.begin(), rows.end(), [](const SafetyRow& r) {
     return r.failed == 0 && r.structure_collisions + r.vehicle_collisions + r.gcs_collisions == 0 &&
-           r.survivors_moving == 0 && r.never_left_ground == 0;
+           r.survivors_moving == 0 && r.never_left_spawn == 0;
   });
 }
 

@@ -1,8 +1,8 @@
 #pragma once
 // The bench's safety table (safety.md): per strategy over all its trials, the collisions by kind, the
 // closest any vehicle came to the structure and to another vehicle, the survivors that ended neither
-// home nor holding still, the vehicles that never left the ground and the trials whose planner threw.
-// The bar: no collision, no survivor moving, every vehicle off the ground, no planner error, no trial
+// home nor holding still, the vehicles that never left their spawn and the trials whose planner threw.
+// The bar: no collision, no survivor moving, every vehicle away from its spawn, no planner error, no trial
 // without a result.
 
 #include <string>
@@ -17,7 +17,7 @@ struct SafetyRow {
   int trials = 0;  // with a result
   int failed = 0;  // without one (failed or missing), or with a planner that threw
   std::size_t vehicles = 0;
-  std::size_t never_left_ground = 0;  // vehicles that stayed on the ground the whole mission
+  std::size_t never_left_spawn = 0;  // vehicles that stayed on the ground the whole mission
   std::size_t structure_collisions = 0;
   std::size_t vehicle_collisions = 0;  // vehicles lost to another vehicle
   std::size_t gcs_collisions = 0;

@@ -69,7 +69,7 @@ bool ParseResult(const std::string& text, TrialOutcome& o) {
             std::min(o.min_structure_distance_m, v.value("min_structure_distance_m", sim::kNearMissRange_m));
         const bool settled = v.value("ended_home", false) || v.value("ended_still", false);
         o.survivors_moving += v.value("alive", false) && !settled ? 1 : 0;
-        if (v.value("never_left_ground", false)) o.never_left_ground.push_back(v.value("name", std::string("?")));
+        if (v.value("never_left_spawn", false)) o.never_left_spawn.push_back(v.value("name", std::string("?")));
       }
     }
     if (j.contains("planner_errors")) {

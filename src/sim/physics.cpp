@@ -65,6 +65,8 @@ void StepVehicles(const Model& model, State& state) {
       m.gimbal.Step(kPhysicsStep_s, v.gimbal);
       v.result.distance_m += (v.body.position_m - before).norm();
       v.result.max_climb_m = std::max(v.result.max_climb_m, v.body.position_m.z() - m.spawn.position_m.z());
+      v.result.max_departure_m =
+          std::max(v.result.max_departure_m, (v.body.position_m - m.spawn.position_m).head<2>().norm());
     }
   }
 }

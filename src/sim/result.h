@@ -21,9 +21,10 @@ struct CollisionEvent {
 };
 
 constexpr double kStillSpeed_mps = 0.2;  // "holding still" at the end of a mission
-// A vehicle whose body never rose this far above its spawn never left the ground: a failure of its
-// planner (bench's safety table counts it beside collisions), unless a fault killed it first.
-constexpr double kLeftGroundClimb_m = 1.0;
+// A vehicle that never got this far (horizontally) from its spawn never went anywhere: it stayed on
+// the ground, or climbed and came down or hovered above it. A failure of its planner (bench's safety
+// table counts it beside collisions), unless a fault killed it first. The radius "home" is measured by.
+constexpr double kHomeRadius_m = 2.0;
 
 // A planner that threw: it is stopped for good and its vehicle holds (the GCS's node is "gcs").
 struct PlannerError {
@@ -42,7 +43,7 @@ struct VehicleResult {
   std::size_t rejected_setpoints = 0;  // NaN/Inf setpoints ignored (the vehicle held)
   std::string planner_error;           // what the planner threw, if it did (it was then stopped)
   Vec3 final_position_m = Vec3::Zero();
-  bool ended_home = false;         // alive and, at the end, within 2 m (horizontally) of where it started
+  bool ended_home = false;  // alive and, at the end, within kHomeRadius_m (horizontally) of where it started
   double final_speed_mps = 0.0;
   bool ended_still = false;        // alive and slower than kStillSpeed_mps at the end
   // Closest its centre came to the structure (ground excluded) while airborne; kNearMissRange_m if never
@@ -51,9 +52,10 @@ struct VehicleResult {
   double best_record_sum = 0.0;    // Σ of this vehicle's own best captures (uploaded or not)
   std::vector<int> boxes_entered;  // indices of the inspection boxes its true position was inside (10 Hz)
   bool killed_by_fault = false;
-  double max_climb_m = 0.0;  // the highest its body rose above its spawn while alive
-  // It stayed on the ground the whole mission (and no fault killed it first).
-  [[nodiscard]] bool never_left_ground() const { return max_climb_m < kLeftGroundClimb_m && !killed_by_fault; }
+  double max_climb_m = 0.0;      // the highest its body rose above its spawn while alive
+  double max_departure_m = 0.0;  // the farthest (horizontally) its body got from its spawn while alive
+  // It never left its spawn's column the whole mission (and no fault killed it first).
+  [[nodiscard]] bool never_left_spawn() const { return max_departure_m < kHomeRadius_m && !killed_by_fault; }
 };
 
 // A fault of the schedule as it took effect.

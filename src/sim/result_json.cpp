@@ -56,7 +56,8 @@ std::string ResultToJson(const MissionResult& r, const std::string& config_json,
                         {"boxes_entered", v.boxes_entered},
                         {"killed_by_fault", v.killed_by_fault},
                         {"max_climb_m", v.max_climb_m},
-                        {"never_left_ground", v.never_left_ground()}});
+                        {"max_departure_m", v.max_departure_m},
+                        {"never_left_spawn", v.never_left_spawn()}});
   }
   j["vehicles"] = vehicles;
   j["warnings"] = r.warnings;

@@ -1,7 +1,8 @@
 // ctest -L caric (issue 25): every inspection strategy on the public CARIC sites, mbs 2E3P for 852.585 s
-// (bench --suite caric's mission) and crane 2E3P at 180 s (its own limit), read from the caric_mission checkout in $CARIC_DIR or
-// beside this repository (../shared/caric_mission); SKIPPED when neither exists. Each flight must have
-// no collision, no planner error, every vehicle off the ground and every survivor home or holding still.
+// (bench --suite caric's mission) and crane 2E3P at 180 s (its own limit), read from the caric_mission
+// checkout in $CARIC_DIR or beside this repository (../shared/caric_mission); SKIPPED when neither
+// exists. Each flight must have no collision, no planner error, every vehicle away from its spawn at some
+// time (sim/result.h, never_left_spawn) and every survivor home or holding still.
 //
 // A strategy that misses one of these today is marked below as a known failure, naming the issue that
 // fixes it. A mark is checked both ways: the flight must still miss that check (a known failure that
@@ -27,8 +28,8 @@
 namespace si::bench {
 namespace {
 
-enum class Check { kNoCollision, kNoPlannerError, kEveryVehicleFlew, kSurvivorsSettled };
-constexpr Check kChecks[] = {Check::kNoCollision, Check::kNoPlannerError, Check::kEveryVehicleFlew,
+enum class Check { kNoCollision, kNoPlannerError, kEveryVehicleWentOut, kSurvivorsSettled };
+constexpr Check kChecks[] = {Check::kNoCollision, Check::kNoPlannerError, Check::kEveryVehicleWentOut,
                              Check::kSurvivorsSettled};
 
 const char* CheckName(Check c) {
@@ -37,8 +38,8 @@ const char* CheckName(Check c) {
       return "no collision";
     case Check::kNoPlannerError:
       return "no planner error";
-    case Check::kEveryVehicleFlew:
-      return "every vehicle off the ground";
+    case Check::kEveryVehicleWentOut:
+      return "every vehicle away from its spawn";
     case Check::kSurvivorsSettled:
       return "every survivor home or holding still";
   }
@@ -81,7 +82,7 @@ std::map<Check, std::string> Misses(const sim::MissionResult& r) {
     out[Check::kNoPlannerError] += e.node + " at " + std::to_string(e.time_s) + " s: " + e.what + "; ";
   }
   for (const auto& v : r.vehicles) {
-    if (v.never_left_ground()) out[Check::kEveryVehicleFlew] += v.name + " stayed on the ground; ";
+    if (v.never_left_spawn()) out[Check::kEveryVehicleWentOut] += v.name + " never left its spawn; ";
     if (v.alive && !v.ended_home && !v.ended_still) {
       out[Check::kSurvivorsSettled] += v.name + " still moving at " + std::to_string(v.final_speed_mps) + " m/s; ";
     }

@@ -2,7 +2,7 @@
 # ctest -L mission: a slice of `bench --suite safety` and `--suite structures`
 # (tests/bench/safety_slice.yaml): every inspection strategy on a sample of random structures nobody
 # tuned for, 2E3P, 300 s. Fails unless the safety bar holds (no collision of any kind, every survivor
-# home or holding still, every vehicle off the ground, no failed trial or planner error) and each CLAIM ("coverage > caric") holds on every structure of
+# home or holding still, every vehicle away from its spawn, no failed trial or planner error) and each CLAIM ("coverage > caric") holds on every structure of
 # the sample (its row in structures.md reads "N of N").
 #   usage: safety_slice_test.sh CLI SUITE_FILE [CLAIM ...]
 set -uo pipefail

@@ -62,15 +62,15 @@ TEST(SafetyTest, RowsSumCollisionsByKindAndKeepTheClosestApproaches) {
 
 TEST(SafetyTest, AVehicleOnTheGroundOrAPlannerErrorFailsTheBar) {
   std::vector<TrialOutcome> outcomes = {Trial("t0", "a"), Trial("t1", "a"), Trial("t2", "b")};
-  outcomes[1].never_left_ground = {"changi", "sentosa"};
+  outcomes[1].never_left_spawn = {"changi", "sentosa"};
   outcomes[2].planner_errors = {"jurong at 3.0 s: voxel index outside the map"};
   const auto rows = SafetyRows(outcomes);
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_EQ(rows[0].trials, 2);
   EXPECT_EQ(rows[0].failed, 0);
-  EXPECT_EQ(rows[0].never_left_ground, 2u);
+  EXPECT_EQ(rows[0].never_left_spawn, 2u);
   ASSERT_EQ(rows[0].problem_trials.size(), 1u);
-  EXPECT_EQ(rows[0].problem_trials[0], "t1: never left the ground: changi, sentosa");
+  EXPECT_EQ(rows[0].problem_trials[0], "t1: never left its spawn: changi, sentosa");
   EXPECT_FALSE(SafetyBarMet({rows[0]}));
   EXPECT_EQ(rows[1].failed, 1);  // the planner threw: the trial counts as failed
   ASSERT_EQ(rows[1].problem_trials.size(), 1u);

@@ -152,14 +152,14 @@ TEST_P(StrategyConformance, HearingNothingItStillEndsHomeOrHoldingStill) {
 
 // Issue 25: a site far from the origin (CARIC's reference map spans ±200 m around it) and turned, in
 // float mesh coordinates 7 km out: every strategy flies it as it flies the wall at home, with no planner
-// error and nobody left on the ground.
+// error and every vehicle leaving its spawn.
 TEST_P(StrategyConformance, FliesASiteSevenKilometresOutAndTurned) {
   const Flight f = Fly(GetParam(), 60.0, {}, nullptr, Moved(sim::testing::WallSpec(), Vec3(7300, -4100, 0), 2.3));
   ASSERT_EQ(f.result.vehicles.size(), 2u);
   EXPECT_TRUE(f.result.planner_errors.empty()) << f.result.planner_errors.front().node << ": "
                                                 << f.result.planner_errors.front().what;
   EXPECT_TRUE(f.result.collisions.empty());
-  for (const auto& v : f.result.vehicles) EXPECT_FALSE(v.never_left_ground()) << v.name;
+  for (const auto& v : f.result.vehicles) EXPECT_FALSE(v.never_left_spawn()) << v.name;
 }
 
 std::string Name(const ::testing::TestParamInfo<std::string>& info) {

@@ -21,7 +21,7 @@
 namespace si {
 namespace {
 
-constexpr std::uint64_t kResultHash = 0x4e5934996cd22d92ull;
+constexpr std::uint64_t kResultHash = 0x4c1c613a16591a9dull;
 constexpr std::uint64_t kReplayHash = 0xd6f3b861c0372117ull;
 
 std::uint64_t Fnv1a64(const std::string& bytes) {
