@@ -2,7 +2,7 @@
 JOBS ?= $(shell nproc)
 CLI := build/bin/swarm-inspect
 
-.PHONY: demo test build viewer screenshots deps clean asan fuzz ros ros-test
+.PHONY: demo test build viewer screenshots deps clean asan fuzz ros ros-test ros-fidelity ros-fidelity-inputs
 
 deps:
 	@bash scripts/install-deps.sh
@@ -65,6 +65,16 @@ ros-test: ros
 	@build/bin/bridge_tests --gtest_brief=1
 	@build/bin/cli_tests --gtest_brief=1 --gtest_filter='*Ros*'
 	@bash tests/ros/baseline_flight_test.sh
+
+# The baseline on CARIC's public site mbs, 2E3P, 852.585 s of mission (about 8 min at 2x): passes when
+# its score is within +-15% of CARIC's published 812.354 (tests/ros/fidelity_test.sh; not in CI). The
+# inputs (the caric_mission files, the baseline's sources) are checked before make ros: without them,
+# one line and exit 2.
+ros-fidelity: ros-fidelity-inputs ros
+	@bash tests/ros/fidelity_test.sh
+
+ros-fidelity-inputs:
+	@bash tests/ros/fidelity_test.sh --inputs-only
 
 # The unit tier (ctest -L unit) under AddressSanitizer + UBSan: modules, tiny-world missions, the golden
 # hashes. The long mission tier is a benchmark of the Release build and is not run here.

@@ -9,79 +9,18 @@
 # own node sent in the last 0.5 s (the baseline's photographers fly into tower faces nobody scanned: reported, not
 # failed on), and each commanded vehicle went without a fresh setpoint for less than
 # ROS_TEST_MAX_GAP_SHARE (25) % of its ticks. Everything started is stopped by PID at the end, pass or
-# fail.
+# fail (tests/ros/baseline_lib.sh: the part ros-fidelity shares).
 set -euo pipefail
-repo=$(cd "$(dirname "$0")/../.." && pwd)
-cli=$repo/build/bin/swarm-inspect
 mission_s=${ROS_TEST_MISSION_S:-240}
 rate=${ROS_TEST_RATE:-2}
 max_gap_share=${ROS_TEST_MAX_GAP_SHARE:-25}
-vehicles=(jurong raffles sentosa changi nanyang)
-system_path=/usr/sbin:/usr/bin:/sbin:/bin
+# shellcheck source-path=SCRIPTDIR source=baseline_lib.sh
+source "$(dirname "$0")/baseline_lib.sh"
 
-[ -x "$cli" ] || { echo "ros-test: $cli is missing; run make ros" >&2; exit 2; }
-work=$(mktemp -d /tmp/si-ros-test.XXXXXX)
-echo "ros-test: logs in $work"
-ws=$repo/build/caric-baseline-ws
-bash "$repo/scripts/build-caric-baseline.sh" "$ws" > "$work/baseline-build.log" 2>&1 ||
-  { echo "ros-test: the baseline did not build (log: $work/baseline-build.log)" >&2; exit 1; }
-bin=$ws/devel/lib/caric_baseline
-
-# A free port for the master: the first in 11400..11599 nobody listens on.
-port=
-for p in $(seq 11400 11599); do
-  if ! (exec 3<>"/dev/tcp/127.0.0.1/$p") 2>/dev/null; then port=$p; break; fi
-done
-[ -n "$port" ] || { echo "ros-test: no free port in 11400..11599" >&2; exit 1; }
-export ROS_MASTER_URI=http://127.0.0.1:$port ROS_HOME=$work/home ROS_LOG_DIR=$work/log
-
-pids=()
-cleanup() {
-  for pid in "${pids[@]}"; do kill -TERM "$pid" 2>/dev/null || true; done
-  sleep 1
-  for pid in "${pids[@]}"; do kill -KILL "$pid" 2>/dev/null || true; done
-  wait 2>/dev/null || true
-}
-trap cleanup EXIT
-
-PATH=$system_path roscore -p "$port" > "$work/roscore.log" 2>&1 &
-pids+=($!)
-for _ in $(seq 1 100); do
-  if PATH=$system_path rosparam get /run_id > /dev/null 2>&1; then break; fi
-  sleep 0.2
-done
-PATH=$system_path rosparam get /run_id > /dev/null 2>&1 || { echo "ros-test: roscore did not start" >&2; exit 1; }
-
-"$cli" ros --scenario towers --fleet 2E3P --time-limit "$mission_s" --rate "$rate" --startup-wait 10 \
-  --out "$work/out" --quiet > "$work/bridge.log" 2>&1 &
-bridge=$!
-pids+=("$bridge")
-sleep 1
-declare -A node_pid
-"$repo/scripts/run-caric-node.sh" gcs "$bin/gcs_task" > "$work/gcs_task.log" 2>&1 &
-pids+=($!)
-node_pid[gcs]=$!
-for v in "${vehicles[@]}"; do
-  "$repo/scripts/run-caric-node.sh" "$v" "$bin/baseline_planner" > "$work/$v.log" 2>&1 &
-  pids+=($!)
-  node_pid[$v]=$!
-done
-if ! wait "$bridge"; then
-  echo "ros-test: the bridge failed:" >&2
-  cat "$work/bridge.log" >&2
-  exit 1
-fi
-cat "$work/bridge.log"
-# A node that died before the end: its vehicle held from then on (the mission went on without it).
-died=
-for n in gcs "${vehicles[@]}"; do
-  if ! kill -0 "${node_pid[$n]}" 2>/dev/null; then
-    status=0
-    wait "${node_pid[$n]}" 2>/dev/null || status=$?
-    echo "note  the node of $n exited with status $status before the end of the mission (log: $work/$n.log)"
-    died+="$n "
-  fi
-done
+bl_init ros-test
+bl_build_baseline
+bl_start_roscore "$work"
+bl_fly "$work" --scenario towers --fleet 2E3P --time-limit "$mission_s" --rate "$rate" --startup-wait 10
 
 /usr/bin/python3 - "$work" "$max_gap_share" "$died" "${vehicles[@]}" <<'PY'
 import csv, json, re, sys
