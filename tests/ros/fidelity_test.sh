@@ -85,7 +85,7 @@ fi
 import json, re, sys
 work, rate, published, mission_s, died = sys.argv[1], sys.argv[2], float(sys.argv[3]), sys.argv[4], sys.argv[5].split()
 lines = []
-for d in sorted(__import__("glob").glob(f"{work}/rate*")):
+for d in sorted(__import__("glob").glob(f"{work}/rate*"), reverse=True):  # in flight order: 2x, then 1x
     log = open(f"{d}/bridge.log").read()
     result = json.load(open(f"{d}/out/result.json"))
     m = re.search(r"^bridge +([\d.]+)x real time \(target ([^)]*)\), (\d+) of (\d+) ticks late", log, re.M)
