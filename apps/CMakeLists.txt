@@ -17,6 +17,7 @@ add_executable(swarm-inspect
   cli/strategy_commands.cpp
   cli/score_view_command.cpp
   cli/view_command.cpp
+  cli/replay_command.cpp
   cli/bench_command.cpp
   cli/ros_command.cpp
   cli/trial_runner.cpp)

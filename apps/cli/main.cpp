@@ -15,6 +15,7 @@
 #include "score_view_command.h"
 #include "strategy_commands.h"
 #include "view_command.h"
+#include "replay_command.h"
 
 int main(int argc, char** argv) {
   using namespace si::cli;
@@ -28,6 +29,7 @@ int main(int argc, char** argv) {
   AddStrategyCommands(app, action);
   AddScoreViewCommand(app, action);
   AddViewCommand(app, action);
+  AddReplayCommand(app, action);
   AddBenchCommand(app, action);
   AddRosCommand(app, action);
 
