@@ -185,7 +185,7 @@ if(SI_BUILD_MISSION_TESTS)
   # `bench --suite structures` hold on each of the three.
   add_test(NAME safety_slice_tests
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/safety_slice_test.sh $<TARGET_FILE:swarm-inspect>
-                   ${CMAKE_CURRENT_SOURCE_DIR}/bench/safety_slice.yaml
+                   ${CMAKE_CURRENT_SOURCE_DIR}/bench/safety_slice.yaml ${CMAKE_CURRENT_SOURCE_DIR}/bench/safety_slice_known.txt
                    "coverage > caric" "coverage > caric-reference" "coverage > frontier-plus"
                    "coverage > racer-plus" "coverage > cyclops")
   set_tests_properties(safety_slice_tests PROPERTIES LABELS mission TIMEOUT 600)
