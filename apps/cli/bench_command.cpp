@@ -57,9 +57,11 @@ int Report(const std::vector<bench::Trial>& trials, const std::filesystem::path&
   std::cout << bench::ComparisonMarkdown(bench::Curves(outcomes)) << "\n";
   const auto safety = bench::SafetyRows(outcomes);
   std::cout << bench::SafetyMarkdown(safety) << "\n";
-  std::cout << fmt::format("safety: {}\n", bench::SafetyBarMet(safety)
-                                                 ? "MET (no collision, every vehicle away from its spawn, every survivor home or holding still)"
-                                                 : "NOT MET (collisions, moving survivors, vehicles that never left their spawn or failed trials above)");
+  std::cout << fmt::format(
+      "safety: {}\n",
+      bench::SafetyBarMet(safety)
+          ? "MET (no collision, every vehicle away from its spawn, every survivor home or holding still)"
+          : "NOT MET (collisions, moving survivors, vehicles that never left their spawn or failed trials above)");
   std::cout << fmt::format(
       "{} trials: {} ok, {} failed, {} missing; wrote {}/trials.jsonl, summary.csv, "
       "comparison.md, safety.md, structures.md and the SVG plots\n",
@@ -137,7 +139,8 @@ void AddBenchCommand(CLI::App& app, std::function<int()>& action) {
   auto args = std::make_shared<BenchArgs>();
   CLI::App* bench = app.add_subcommand("bench", "run a matrix of trials (scenario x fleet x strategy x seed)");
   bench->require_subcommand(0, 1);
-  bench->add_option("--suite", args->suite, "built-in suite (paper, quick, safety, structures, caric) or a suite YAML file");
+  bench->add_option("--suite", args->suite,
+                    "built-in suite (paper, quick, safety, structures, caric) or a suite YAML file");
   bench->add_option("--jobs", args->jobs, "trials at a time (default: the number of cores)")->check(CLI::Range(1, 256));
   bench->add_option("--out", args->out_dir, "output folder (default out/bench-SUITE)");
   bench->add_option("--seeds", args->seeds, "seeds per configuration (default: the suite's)")

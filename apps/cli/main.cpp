@@ -9,13 +9,13 @@
 
 #include "bench_command.h"
 #include "exit_codes.h"
+#include "replay_command.h"
 #include "ros_command.h"
 #include "run_command.h"
 #include "scenario_commands.h"
 #include "score_view_command.h"
 #include "strategy_commands.h"
 #include "view_command.h"
-#include "replay_command.h"
 
 int main(int argc, char** argv) {
   using namespace si::cli;

@@ -27,8 +27,7 @@ std::vector<std::string> VehicleNames(const sim::Replay& replay, std::size_t cou
   const auto header = nlohmann::json::parse(replay.header_json, nullptr, false);
   if (header.is_object() && header.contains("vehicles") && header["vehicles"].is_array()) {
     for (const auto& v : header["vehicles"]) {
-      names.push_back(v.is_object() && v.contains("name") && v["name"].is_string() ? v["name"].get<std::string>()
-                                                                                     : "");
+      names.push_back(v.is_object() && v.contains("name") && v["name"].is_string() ? v["name"].get<std::string>() : "");
     }
   }
   names.resize(count);
@@ -77,7 +76,9 @@ void AddReplayCommand(CLI::App& app, std::function<int()>& action) {
   CLI::App* replay = app.add_subcommand("replay", "read a mission replay");
   replay->require_subcommand(1);
   CLI::App* dump = replay->add_subcommand("dump", "each vehicle's planner status changes (and positions) as text");
-  dump->add_option("RUN", args->run, "a run folder (run --out) or a mission.replay file")->required()->check(CLI::ExistingPath);
+  dump->add_option("RUN", args->run, "a run folder (run --out) or a mission.replay file")
+      ->required()
+      ->check(CLI::ExistingPath);
   dump->add_option("--vehicle", args->vehicle, "only this vehicle");
   dump->add_option("--every", args->every_s, "also print each vehicle's position every S seconds")
       ->check(CLI::Range(0.0, 1e6));

@@ -45,7 +45,8 @@ std::vector<SafetyRow> SafetyRows(const std::vector<TrialOutcome>& outcomes) {
     std::vector<std::string> why;
     if (o.collisions > 0) why.push_back(fmt::format("{} collision events", o.collisions));
     if (o.survivors_moving > 0) why.push_back(fmt::format("{} survivors moving", o.survivors_moving));
-    if (!o.never_left_spawn.empty()) why.push_back("never left its spawn: " + fmt::format("{}", fmt::join(o.never_left_spawn, ", ")));
+    if (!o.never_left_spawn.empty())
+      why.push_back("never left its spawn: " + fmt::format("{}", fmt::join(o.never_left_spawn, ", ")));
     for (const auto& e : o.planner_errors) why.push_back("planner error: " + e);
     if (!why.empty()) r.problem_trials.push_back(fmt::format("{}: {}", o.trial.id, fmt::join(why, "; ")));
     if (o.min_structure_distance_m < r.min_structure_distance_m) {

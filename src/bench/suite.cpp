@@ -7,8 +7,8 @@
 #include <optional>
 #include <set>
 
-#include "planners/registry.h"
 #include "core/strict_yaml.h"
+#include "planners/registry.h"
 #include "scenario/builtin/builtin.h"
 #include "scenario/caric/caric_scenario.h"
 #include "sim/fleet.h"
@@ -267,7 +267,8 @@ std::vector<std::string> CaricScenariosOf(const Suite& suite) {
   const auto& caric = CaricScenarioNames();
   for (const auto& e : suite.experiments) {
     for (const auto& scenario : e.scenarios) {
-      const bool caric_only = std::find(caric.begin(), caric.end(), scenario) != caric.end() && !IsBuiltinScenario(scenario);
+      const bool caric_only =
+          std::find(caric.begin(), caric.end(), scenario) != caric.end() && !IsBuiltinScenario(scenario);
       if (caric_only && std::find(out.begin(), out.end(), scenario) == out.end()) out.push_back(scenario);
     }
   }

@@ -30,7 +30,7 @@ struct TrialOutcome {
   double min_separation_m = 0.0;          // the closest two vehicles came
   std::size_t survivors_moving = 0;       // alive at the end, neither home nor holding still
   std::vector<std::string> never_left_spawn;  // vehicles that stayed on the ground the whole mission
-  std::vector<std::string> planner_errors;     // "node at t s: what", one per planner that threw
+  std::vector<std::string> planner_errors;    // "node at t s: what", one per planner that threw
   std::size_t vehicles_alive = 0;
   std::size_t vehicles = 0;
   std::size_t comm_bytes = 0;

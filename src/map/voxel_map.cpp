@@ -68,8 +68,8 @@ VoxelMapConfig FitGlobalMap(VoxelMapConfig config, const Aabb& site_m, double ma
   const Vec3 old_min = config.global_min_W_m;
   for (int a = 0; a < 3; ++a) {
     // Whole voxels along the axis: the old length, or the site's if longer.
-    const double voxels = std::max(std::round((config.global_max_W_m[a] - old_min[a]) / s),
-                                   std::ceil((want_max[a] - want_min[a]) / s));
+    const double voxels =
+        std::max(std::round((config.global_max_W_m[a] - old_min[a]) / s), std::ceil((want_max[a] - want_min[a]) / s));
     if (a == 2) {
       config.global_max_W_m[a] = old_min[a] + voxels * s;
       continue;

@@ -90,7 +90,8 @@ MissionResult Recorder::Result(const Model& model, const State& state, std::vect
     VehicleResult vr = v.result;
     vr.alive = v.alive;
     vr.final_position_m = v.body.position_m;
-    vr.ended_home = vr.alive && (vr.final_position_m - model.vehicles[i].spawn.position_m).head<2>().norm() < kHomeRadius_m;
+    vr.ended_home =
+        vr.alive && (vr.final_position_m - model.vehicles[i].spawn.position_m).head<2>().norm() < kHomeRadius_m;
     vr.final_speed_mps = v.body.velocity_mps.norm();
     vr.ended_still = vr.alive && vr.final_speed_mps < kStillSpeed_mps;
     for (double s : state.board.VehicleRecord(i)) vr.best_record_sum += s;

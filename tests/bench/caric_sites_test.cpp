@@ -111,8 +111,8 @@ TEST_P(CaricSites, FliesSafelyOnMbsAndCrane) {
     if (setup->comm) config.comm_mode = *setup->comm;
     auto result = sim::RunMission(**scenario, config, setup->factory);
     ASSERT_TRUE(result.ok()) << result.error().message;
-    std::cout << site.name << " / " << strategy << ": score " << result->score << " of " << result->max_score
-              << ", " << result->collisions.size() << " collision events\n";
+    std::cout << site.name << " / " << strategy << ": score " << result->score << " of " << result->max_score << ", "
+              << result->collisions.size() << " collision events\n";
     const auto misses = Misses(*result);
     for (const Check check : kChecks) {
       const auto known = std::find_if(kKnownFailures.begin(), kKnownFailures.end(), [&](const KnownFailure& k) {

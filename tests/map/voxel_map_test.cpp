@@ -373,7 +373,6 @@ TEST(VoxelMapTest, InsertScanAppendsInPointOrderAndAcceptsNull) {
   EXPECT_TRUE(map.IsOccupied({2, 2, 2}));
 }
 
-
 Aabb SiteBox(const Vec3& lo, const Vec3& hi) {
   Aabb a;
   a.Extend(lo);

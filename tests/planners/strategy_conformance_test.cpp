@@ -158,8 +158,7 @@ TEST_P(StrategyConformance, HearingNothingItStillEndsHomeOrHoldingStill) {
 TEST_P(StrategyConformance, FliesASiteSevenKilometresOutAsAtHome) {
   const Flight home = Fly(GetParam(), 60.0, {}, nullptr);
   const Flight far = Fly(GetParam(), 60.0, {}, nullptr, Moved(sim::testing::WallSpec(), Vec3(7300, -4100, 0), 0.0));
-  const Flight turned =
-      Fly(GetParam(), 60.0, {}, nullptr, Moved(sim::testing::WallSpec(), Vec3(-2900, 8800, 0), 2.3));
+  const Flight turned = Fly(GetParam(), 60.0, {}, nullptr, Moved(sim::testing::WallSpec(), Vec3(-2900, 8800, 0), 2.3));
   ASSERT_EQ(home.result.vehicles.size(), 2u);
   for (const Flight* f : {&far, &turned}) {
     ASSERT_EQ(f->result.vehicles.size(), 2u);
