@@ -13,6 +13,7 @@
 #include "scenario/caric/caric_scenario.h"
 #include "scenario/export.h"
 #include "scenario/load.h"
+#include "scenario/site_measures.h"
 
 namespace si::cli {
 namespace {
@@ -30,6 +31,18 @@ std::optional<std::filesystem::path> CaricDir(const ScenarioArgs& args) {
 }
 
 nlohmann::json ToJson(const Vec3& v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
+
+nlohmann::json MeasuresJson(const SiteMeasures& m) {
+  return {{"closest_spawns_m", m.closest_spawns_m},
+          {"spawns_or_gcs_under_box", m.spawns_or_gcs_under_box},
+          {"spawns_and_gcs", m.spawns_and_gcs},
+          {"surface_outside_boxes_share", m.surface_outside_boxes_share},
+          {"hidden_faces_share", m.hidden_faces_share},
+          {"box_area_per_s_m2", m.box_area_per_s_m2},
+          {"boxes_overlap", m.boxes_overlap},
+          {"centre_distance_m", m.centre_distance_m},
+          {"line_of_sight_blocked", m.line_of_sight_blocked}};
+}
 
 nlohmann::json InfoJson(const Scenario& s) {
   nlohmann::json boxes = nlohmann::json::array();
@@ -57,7 +70,8 @@ nlohmann::json InfoJson(const Scenario& s) {
           {"vehicles", vehicles},
           {"gcs_m", ToJson(s.gcs_position_m())},
           {"time_limit_s", s.time_limit_s()},
-          {"r_des_mm_per_px", s.r_des_mm_per_px()}};
+          {"r_des_mm_per_px", s.r_des_mm_per_px()},
+          {"site_measures", MeasuresJson(MeasureSite(s))}};
 }
 
 std::string Point(const Vec3& v) { return fmt::format("({:.1f}, {:.1f}, {:.1f})", v.x(), v.y(), v.z()); }
@@ -84,6 +98,15 @@ void PrintInfo(const Scenario& s) {
   }
   std::cout << fmt::format("  time limit       {:g} s\n", s.time_limit_s());
   std::cout << fmt::format("  r_des            {:g} mm/px\n", s.r_des_mm_per_px());
+  const SiteMeasures m = MeasureSite(s);
+  std::cout << fmt::format(
+      "  what is hard     closest spawns {:.1f} m apart; {} of {} spawns and GCS under a box; {:.0f}% of the "
+      "surface outside the boxes;\n                   {:.0f}% of the points face structure within 30 m; {:.1f} m2 of "
+      "box footprint per s; boxes {}overlap;\n                   centre {:.0f} m from the origin; line of sight "
+      "{}blocked (site_measures.h)\n",
+      m.closest_spawns_m, m.spawns_or_gcs_under_box, m.spawns_and_gcs, 100.0 * m.surface_outside_boxes_share,
+      100.0 * m.hidden_faces_share, m.box_area_per_s_m2, m.boxes_overlap ? "" : "do not ", m.centre_distance_m,
+      m.line_of_sight_blocked ? "" : "not ");
 }
 
 void AddScenarioOptions(CLI::App& command, ScenarioArgs& args) {
