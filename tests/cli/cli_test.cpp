@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "cli/cli_run.h"
+#include "core/file.h"
 #include "test_util.h"
 
 namespace si {
@@ -106,6 +107,41 @@ TEST(CliTest, RunJsonHasTheDocumentedKeysAndOutWritesFiles) {
     EXPECT_TRUE(std::filesystem::exists(dir / "r" / file)) << file;
   }
   EXPECT_FALSE(std::filesystem::exists(dir / "r" / "mission.replay.tmp"));
+}
+
+TEST(CliTest, RunNamesVehiclesThatNeverLeftTheirSpawnAndReplayDumpShowsTheirStatus) {
+  testing::TempDir dir;
+  // hover climbs straight up over its spawn: nobody goes 2 m out.
+  const CliRun run = RunCli("run --scenario hangar --strategy hover --time-limit 5 --quiet --out " + (dir / "r").string());
+  ASSERT_EQ(run.exit_code, 0) << run.out;
+  for (const char* name : {"jurong", "sentosa", "changi"}) {
+    EXPECT_NE(run.out.find(std::string("NEVER LEFT ITS SPAWN: ") + name + "\n"), std::string::npos) << run.out;
+  }
+  const auto result = nlohmann::json::parse(ReadFile(dir / "r" / "result.json").value());
+  EXPECT_TRUE(result["planner_errors"].empty());
+  EXPECT_TRUE(result["vehicles"][0]["never_left_spawn"].get<bool>());
+  EXPECT_GT(result["vehicles"][0]["max_climb_m"].get<double>(), 1.0);
+  EXPECT_LT(result["vehicles"][0]["max_departure_m"].get<double>(), 2.0);
+
+  const CliRun dump = RunCli("replay dump " + (dir / "r").string() + " --vehicle sentosa --every 1");
+  ASSERT_EQ(dump.exit_code, 0) << dump.out;
+  EXPECT_GE(CountLines(dump.out), 5) << dump.out;  // a line a second at least, for 5 s
+  EXPECT_NE(dump.out.find("sentosa"), std::string::npos) << dump.out;
+  EXPECT_EQ(dump.out.find("jurong"), std::string::npos) << dump.out;
+  const CliRun nobody = RunCli("replay dump " + (dir / "r").string() + " --vehicle nobody");
+  EXPECT_EQ(nobody.exit_code, 2) << nobody.out;
+  EXPECT_EQ(CountLines(nobody.out), 1) << nobody.out;
+  const CliRun missing = RunCli("replay dump " + (dir / "nothing").string());
+  EXPECT_EQ(missing.exit_code, 2) << missing.out;
+}
+
+TEST(CliTest, CaricSitesWithoutACheckoutAreOneLineAndExitCode2) {
+  for (const char* args : {"bench --suite caric --quiet", "run --scenario mbs --quiet"}) {
+    const CliRun run = RunCli(args);
+    EXPECT_EQ(run.exit_code, 2) << args << "\n" << run.out;
+    EXPECT_EQ(CountLines(run.out), 1) << args << "\n" << run.out;
+    EXPECT_NE(run.out.find("--caric DIR"), std::string::npos) << args << "\n" << run.out;
+  }
 }
 
 TEST(CliTest, RunRejectsBadFlagsWithExitCode2) {
