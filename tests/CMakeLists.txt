@@ -196,7 +196,7 @@ if(SI_BUILD_MISSION_TESTS)
   add_executable(caric_sites_tests bench/caric_sites_test.cpp)
   target_include_directories(caric_sites_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
   target_link_libraries(caric_sites_tests PRIVATE si::bench GTest::gtest_main si_options)
-  target_compile_definitions(caric_sites_tests PRIVATE SI_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_compile_definitions(caric_sites_tests PRIVATE SI_CARIC_MISSION_DIR="${PROJECT_SOURCE_DIR}/../shared/caric_mission")
   gtest_discover_tests(caric_sites_tests
     PROPERTIES LABELS caric TIMEOUT 1200 SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 

@@ -3,14 +3,31 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <string>
 #include <string_view>
 
 #include <unistd.h>
 
 namespace si::testing {
+
+// The public CARIC files the tests that fly real sites read: $CARIC_DIR if set (as it is: a wrong path
+// fails those tests with the loader's error, never skips them), else the caric_mission folder beside
+// this repository (../shared/caric_mission, given to the test target as SI_CARIC_MISSION_DIR); none
+// when that holds no worlds/ folder (those tests then skip).
+inline std::optional<std::filesystem::path> CaricMissionDir() {
+  if (const char* env = std::getenv("CARIC_DIR"); env != nullptr && *env != '\0') return std::filesystem::path(env);
+  std::filesystem::path dir;
+#ifdef SI_CARIC_MISSION_DIR
+  dir = SI_CARIC_MISSION_DIR;
+#endif
+  std::error_code ec;
+  if (dir.empty() || !std::filesystem::is_directory(dir / "worlds", ec)) return std::nullopt;
+  return dir;
+}
 
 // A fresh folder under the system temp dir, removed when the object goes out of scope.
 class TempDir {

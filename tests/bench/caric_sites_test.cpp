@@ -12,7 +12,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstdlib>
 #include <filesystem>
 #include <iostream>
 #include <map>
@@ -24,6 +23,7 @@
 #include "planners/registry.h"
 #include "scenario/load.h"
 #include "sim/mission.h"
+#include "test_util.h"
 
 namespace si::bench {
 namespace {
@@ -64,14 +64,6 @@ struct Site {
 };
 constexpr Site kSites[] = {{"mbs", 852.585}, {"crane", 180.0}};
 
-std::optional<std::filesystem::path> CaricDir() {
-  if (const char* env = std::getenv("CARIC_DIR"); env != nullptr && *env != '\0') return std::filesystem::path(env);
-  const std::filesystem::path beside = std::filesystem::path(SI_SOURCE_DIR) / ".." / "shared" / "caric_mission";
-  std::error_code ec;
-  if (std::filesystem::is_directory(beside, ec)) return beside;
-  return std::nullopt;
-}
-
 // What the flight missed, check by check, in words.
 std::map<Check, std::string> Misses(const sim::MissionResult& r) {
   std::map<Check, std::string> out;
@@ -93,7 +85,7 @@ std::map<Check, std::string> Misses(const sim::MissionResult& r) {
 class CaricSites : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(CaricSites, FliesSafelyOnMbsAndCrane) {
-  const auto dir = CaricDir();
+  const auto dir = testing::CaricMissionDir();
   if (!dir) GTEST_SKIP() << "no caric_mission checkout (set CARIC_DIR, or put it at ../shared/caric_mission)";
   const std::string strategy = GetParam();
   for (const Site& site : kSites) {

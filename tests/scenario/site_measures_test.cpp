@@ -8,6 +8,7 @@
 #include <filesystem>
 
 #include "scenario/load.h"
+#include "test_util.h"
 
 namespace si {
 namespace {
@@ -78,8 +79,9 @@ TEST(SiteMeasures, BoxesOverlapOnlyWhenTheyShareAVolume) {
 // Issue 25's table: closest spawns 1.0 / 4.0 m, 67,956 / 79,874 triangles, 67% / 73% hidden, 20% /
 // 15% of the surface outside the boxes.
 TEST(SiteMeasures, TheCaricSitesGiveTheIssuesNumbers) {
-  const std::filesystem::path dir = SI_CARIC_MISSION_DIR;
-  if (!std::filesystem::exists(dir / "worlds")) GTEST_SKIP() << "no CARIC checkout at " << dir;
+  const auto caric = testing::CaricMissionDir();
+  if (!caric) GTEST_SKIP() << "no caric_mission checkout (set CARIC_DIR, or put it at ../shared/caric_mission)";
+  const std::filesystem::path dir = *caric;
   struct Row {
     const char* name;
     double closest_m;
