@@ -156,6 +156,8 @@ add_library(si_cyclops
   cyclops/lattice.cpp
   cyclops/cyclops_config.cpp
   cyclops/cyclops_planner.cpp
+  cyclops/cyclops_escape.cpp
+  cyclops/escape_map.cpp
   cyclops/cyclops_strategy.cpp)
 add_library(si::cyclops ALIAS si_cyclops)
 target_link_libraries(si_cyclops PUBLIC si::sim si::search PRIVATE yaml-cpp fmt::fmt si_options)

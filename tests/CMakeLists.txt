@@ -134,7 +134,8 @@ target_link_libraries(coverage_tests PRIVATE si::coverage)
 # cyclops (the CDC 2023 winner as a peer): its lattice by hand, its config, a short towers mission.
 si_add_test(cyclops_tests
   cyclops/lattice_test.cpp
-  cyclops/cyclops_test.cpp)
+  cyclops/cyclops_test.cpp
+  cyclops/escape_test.cpp)
 target_link_libraries(cyclops_tests PRIVATE si::cyclops si::planners)
 
 si_add_test(bench_tests

@@ -39,6 +39,17 @@ CyclopsConfig ParseNode(const YAML::Node& root, const std::string& file) {
   number("retry_period_s", c.retry_period_s);
   number("takeoff_stagger_s", c.takeoff_stagger_s);
   number("takeoff_clearance_m", c.takeoff_clearance_m);
+  number("takeoff_wait_max_s", c.takeoff_wait_max_s);
+  number("escape_voxel_m", c.escape_voxel_m);
+  number("escape_half_width_m", c.escape_half_width_m);
+  number("escape_height_m", c.escape_height_m);
+  number("escape_speed_mps", c.escape_speed_mps);
+  c.escape_lookahead_voxels = m.Integer("escape_lookahead_voxels", c.escape_lookahead_voxels);
+  number("escape_ground_margin_m", c.escape_ground_margin_m);
+  number("separation_m", c.separation_m);
+  number("escape_map_period_s", c.escape_map_period_s);
+  number("escape_map_send_until_s", c.escape_map_send_until_s);
+  number("map_wait_s", c.map_wait_s);
   m.Finish();
   return c;
 }
@@ -60,6 +71,16 @@ Status CyclopsConfig::Validate() const {
   if (!non_negative(lattice_wait_s) || !non_negative(home_before_end_s) || !non_negative(home_way_factor) ||
       !non_negative(takeoff_stagger_s) || !non_negative(takeoff_clearance_m))
     return fail("waits and the take-off clearance must be >= 0");
+  if (!(escape_voxel_m >= 0.25 && escape_voxel_m <= 5.0)) return fail("escape_voxel_m must be in [0.25, 5]");
+  if (!positive(escape_half_width_m) || !positive(escape_height_m) || !positive(escape_speed_mps) ||
+      !positive(escape_map_period_s))
+    return fail("the escape map's sizes, speed and period must be > 0");
+  if (4.0 * std::pow(escape_half_width_m / escape_voxel_m, 2) * (escape_height_m / escape_voxel_m) > 2e6)
+    return fail("the escape map is too large (escape_half_width_m, escape_height_m, escape_voxel_m)");
+  if (escape_lookahead_voxels < 1) return fail("escape_lookahead_voxels must be >= 1");
+  if (!non_negative(escape_ground_margin_m) || !non_negative(separation_m) || !non_negative(takeoff_wait_max_s) ||
+      !non_negative(map_wait_s) || !std::isfinite(escape_map_send_until_s))
+    return fail("escape_ground_margin_m, separation_m and the waits must be >= 0");
   if (merged_change_voxels < 0) return fail("merged_change_voxels must be >= 0");
   if (!positive(mapping_speed_mps) || !positive(explorer_tour_speed_mps) || !positive(photographer_tour_speed_mps) ||
       !positive(explorer_speed_floor_mps) || !positive(photographer_speed_floor_mps))

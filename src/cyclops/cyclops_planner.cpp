@@ -112,6 +112,8 @@ void CyclopsVehiclePlanner::ReadInbox(const sim::Observation& obs) {
     } else if (const auto* b = m.payload.As<msg::BlockedList>()) {
       Block(b->def, b->cells);
       MarkSeen(b->def, b->seen_cells);
+    } else if (const auto* e = m.payload.As<msg::EscapeMap>()) {
+      escape_.Merge(*e);
     }
   }
 }
@@ -119,6 +121,7 @@ void CyclopsVehiclePlanner::ReadInbox(const sim::Observation& obs) {
 void CyclopsVehiclePlanner::Integrate(const sim::Observation& obs) {
   if (!lattice_) return;
   for (const auto& scan : obs.scans) {
+    escape_.AddScan(scan.origin_W_m, scan.points_W_m, start_m_->z() + config_.escape_ground_margin_m);
     if (config_.unseen_blocks) {
       // Every cell a ray crosses before the cell of its return, sampled at a third of a cell.
       const double step_m = lattice_->grid_m / 3.0;
@@ -157,7 +160,12 @@ void CyclopsVehiclePlanner::Share(const sim::Observation& obs, std::vector<sim::
     next_position_s_ = obs.time_s + config_.position_period_s;
     outbox.push_back({"", sim::kBroadcast, msg::Position{obs.state.position_m}});
   }
-  if (role_ != sim::NodeRole::kExplorer || !lattice_ || obs.time_s < next_broadcast_s_) return;
+  if (role_ != sim::NodeRole::kExplorer) return;
+  if (obs.time_s >= next_escape_send_s_ && obs.time_s < config_.escape_map_send_until_s && !escape_.Empty()) {
+    next_escape_send_s_ = obs.time_s + config_.escape_map_period_s;
+    outbox.push_back({"", sim::kBroadcast, escape_.Encode()});
+  }
+  if (!lattice_ || obs.time_s < next_broadcast_s_) return;
   next_broadcast_s_ = obs.time_s + config_.broadcast_period_s;
   // While mapping: every period. Afterwards: when enough of its own voxels changed.
   const bool mapping = phase_ == Phase::kMapping;
@@ -234,44 +242,8 @@ void CyclopsVehiclePlanner::StartTour(const sim::Observation& obs) {
   if (starts.empty()) starts.push_back(obs.state.position_m);
   tour_ = RoundRobinSplit(viewpoints_, starts)[slot];
   tour_index_ = 0;
+  reached_in_tour_ = 0;
   next_retry_s_ = obs.time_s + config_.retry_period_s;
-}
-
-std::optional<sim::Setpoint> CyclopsVehiclePlanner::Step(const sim::Observation& obs, int goal, double speed_mps) {
-  sim::Setpoint sp;
-  sp.yaw_rad = obs.state.yaw_rad;
-  // Take-off (our addition, see the README): straight up to the lowest layer of cells first, so that a
-  // drone leaving the ground does not sweep across a neighbour still on it.
-  const double first_layer_z_m = lattice_->origin_m.z() + 0.5 * lattice_->grid_m;
-  if (obs.state.position_m.z() < first_layer_z_m - config_.arrival_radius_m) {
-    // One after the other beside a neighbour: the i-th vehicle of the roster waits i x takeoff_stagger_s
-    // once it wants to go, and nobody climbs while a drone within takeoff_clearance_m is climbing.
-    if (!takeoff_since_s_) takeoff_since_s_ = obs.time_s;
-    bool wait = obs.time_s < *takeoff_since_s_ + config_.takeoff_stagger_s * vehicle_index_;
-    for (const auto& [name, p] : in_sight_) {
-      const bool climbing = p.z() > 0.2 && p.z() < first_layer_z_m + config_.arrival_radius_m;
-      wait = wait || (climbing && (p - obs.state.position_m).head<2>().norm() < config_.takeoff_clearance_m);
-    }
-    if (wait) {
-      sp.position_m = obs.state.position_m;
-      return sp;
-    }
-    sp.velocity_mps =
-        Vec3(0, 0, std::min(speed_mps, config_.velocity_gain * (first_layer_z_m - obs.state.position_m.z())));
-    return sp;
-  }
-  const int start = lattice_->NearestCell(obs.state.position_m);
-  if (config_.unseen_blocks && seen_[goal] == 0 && blocked_[goal] == 0) {
-    // Not seen yet (ours): toward the reachable seen cell nearest to it, while that is progress.
-    goal = NearestReachableCell(*lattice_, overlay_, start, goal);
-    if (goal == start) return std::nullopt;
-  }
-  const std::optional<int> next = NextCell(*lattice_, overlay_, start, goal);
-  if (!next) return std::nullopt;
-  Vec3 v = config_.velocity_gain * (lattice_->Centre(*next) - obs.state.position_m);
-  for (int a = 0; a < 3; ++a) v[a] = std::clamp(v[a], -speed_mps, speed_mps);
-  sp.velocity_mps = v;
-  return sp;
 }
 
 void CyclopsVehiclePlanner::Aim(const sim::Observation& obs, sim::PlannerOutput& out) const {
@@ -320,6 +292,7 @@ sim::PlannerOutput CyclopsVehiclePlanner::Hold(const sim::Observation& obs) {
 sim::PlannerOutput CyclopsVehiclePlanner::Tick(const sim::Observation& obs) {
   if (!start_m_) {
     start_m_ = obs.state.position_m;
+    escape_ = EscapeMap(*start_m_, config_.escape_voxel_m, config_.escape_half_width_m, config_.escape_height_m);
     if (obs.roster != nullptr) {
       for (const auto& node : *obs.roster) {
         if (node.name == name_) break;
@@ -344,7 +317,9 @@ sim::PlannerOutput CyclopsVehiclePlanner::Tick(const sim::Observation& obs) {
       phase_ = Phase::kWaitMap;
     }
   }
-  if (phase_ == Phase::kWaitMap && !blocked_cells_.empty()) {
+  if (phase_ == Phase::kWaitMap && !wait_map_since_s_) wait_map_since_s_ = obs.time_s;
+  // A blocked list, or (ours) none by map_wait_s: tour on what it knows (the escape map, its seen cells).
+  if (phase_ == Phase::kWaitMap && (!blocked_cells_.empty() || obs.time_s >= *wait_map_since_s_ + config_.map_wait_s)) {
     phase_ = Phase::kTouring;
     StartTour(obs);
   }
@@ -407,6 +382,7 @@ sim::PlannerOutput CyclopsVehiclePlanner::Tick(const sim::Observation& obs) {
         const Viewpoint& v = viewpoints_[tour_[tour_index_]];
         if ((v.position_m - obs.state.position_m).norm() < config_.arrival_radius_m) {
           ++tour_index_;
+          ++reached_in_tour_;
           continue;
         }
         if (auto sp = Step(obs, v.cell, speed)) {
@@ -417,7 +393,9 @@ sim::PlannerOutput CyclopsVehiclePlanner::Tick(const sim::Observation& obs) {
         ++tour_index_;  // blocked or cut off: skipped
       }
       if (tour_index_ >= tour_.size()) {
-        if (!tour_.empty()) {
+        // Ours: a tour of which no viewpoint was reached (all cut off) is not done; it is tried again
+        // after retry_period_s, as an empty one (it was computed again every tick, for good).
+        if (!tour_.empty() && reached_in_tour_ > 0) {
           ++tours_done_;
           StartTour(obs);
         } else if (obs.time_s >= next_retry_s_) {

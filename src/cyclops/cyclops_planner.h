@@ -15,6 +15,7 @@
 
 #include "cyclops/cyclops_config.h"
 #include "cyclops/cyclops_messages.h"
+#include "cyclops/escape_map.h"
 #include "cyclops/lattice.h"
 #include "sim/planner.h"
 
@@ -62,6 +63,14 @@ class CyclopsVehiclePlanner final : public sim::Planner {
   // On overlay_ (this tick's). Below the lowest layer: the take-off, straight up (our addition to
   // cyclops.md, see the README).
   [[nodiscard]] std::optional<sim::Setpoint> Step(const sim::Observation& obs, int goal, double speed_mps);
+  // Ours (cyclops_escape.cpp): on the ground or in a cell the overlay blocks, near the spawn: the way on
+  // the escape map to the nearest open cell at the lowest layer's height. A hold while on the ground
+  // and no way is known (or a neighbour climbs); none otherwise (the lattice steps on).
+  [[nodiscard]] std::optional<sim::Setpoint> Escape(const sim::Observation& obs, double speed_mps);
+  [[nodiscard]] bool TakeoffWait(const sim::Observation& obs, double first_layer_z_m);
+  // An escape-map voxel the path may cross: seen free (or unknown in a lattice cell known free), and
+  // not beside a drone in sight.
+  [[nodiscard]] bool Passable(int voxel) const;
   void Aim(const sim::Observation& obs, sim::PlannerOutput& out) const;
   [[nodiscard]] sim::PlannerOutput Hold(const sim::Observation& obs);
   // The nearer of the start and the GCS (cyclops.md, section 4).
@@ -76,8 +85,8 @@ class CyclopsVehiclePlanner final : public sim::Planner {
   std::optional<LatticeDef> lattice_;
   std::vector<std::uint8_t> blocked_;
   std::vector<std::uint32_t> blocked_cells_;  // the same, as a list (what is sent)
-  std::vector<std::uint8_t> seen_;             // unseen_blocks: cells a lidar ray crossed
-  std::vector<std::uint32_t> seen_cells_;      // the same, as a list
+  std::vector<std::uint8_t> seen_;            // unseen_blocks: cells a lidar ray crossed
+  std::vector<std::uint32_t> seen_cells_;     // the same, as a list
   std::vector<std::pair<LatticeDef, std::vector<std::uint32_t>>> early_lists_;  // heard before the lattice
   std::vector<std::pair<LatticeDef, std::vector<std::uint32_t>>> early_seen_;
   std::unordered_set<std::int64_t> occupied_;  // coarse occupancy voxels (explorers)
@@ -87,6 +96,10 @@ class CyclopsVehiclePlanner final : public sim::Planner {
   std::optional<Vec3> start_m_;
   int vehicle_index_ = 0;  // among the roster's vehicles
   std::optional<double> takeoff_since_s_;
+  EscapeMap escape_;
+  double next_escape_send_s_ = 0.0;
+  std::optional<double> wait_map_since_s_;
+  int reached_in_tour_ = 0;  // viewpoints reached in this tour (none: it does not count as done)
   std::vector<Vec3> route_;
   std::size_t route_index_ = 0;
   std::vector<Viewpoint> viewpoints_;  // this tour's, all drones'

@@ -1,0 +1,89 @@
+// The motion of a cyclops vehicle: the lattice step of cyclops.md and, ours, the way off the spawn
+// on the escape map (escape_map.h) with a bounded, staggered take-off.
+
+#include <algorithm>
+#include <cmath>
+
+#include "cyclops/cyclops_planner.h"
+
+namespace si::cyclops {
+
+bool CyclopsVehiclePlanner::TakeoffWait(const sim::Observation& obs, double first_layer_z_m) {
+  // One after the other beside a neighbour: the i-th vehicle of the roster waits i x takeoff_stagger_s
+  // once it wants to go, and while a drone within takeoff_clearance_m is climbing; never longer than
+  // takeoff_wait_max_s (a neighbour that cannot go on hovers at the lowest layer for good).
+  if (!takeoff_since_s_) takeoff_since_s_ = obs.time_s;
+  if (obs.time_s >= *takeoff_since_s_ + config_.takeoff_wait_max_s) return false;
+  bool wait = obs.time_s < *takeoff_since_s_ + config_.takeoff_stagger_s * vehicle_index_;
+  for (const auto& [name, p] : in_sight_) {
+    const bool climbing = p.z() > 0.2 && p.z() < first_layer_z_m + config_.arrival_radius_m;
+    wait = wait || (climbing && (p - obs.state.position_m).head<2>().norm() < config_.takeoff_clearance_m);
+  }
+  return wait;
+}
+
+bool CyclopsVehiclePlanner::Passable(int voxel) const {
+  const Vec3 c = escape_.Centre(voxel);
+  if (escape_.State(voxel) != EscapeMap::kFree) {
+    // Unknown here: free only when its lattice cell is known free (below the floor: the lowest layer's).
+    const int cell = lattice_->NearestCell(c);
+    if (blocked_[cell] != 0 || (config_.unseen_blocks && seen_[cell] == 0)) return false;
+  }
+  for (const auto& [name, p] : in_sight_) {
+    if ((p - c).head<2>().norm() < config_.separation_m && std::abs(p.z() - c.z()) < config_.escape_voxel_m) {
+      return false;
+    }
+  }
+  return true;
+}
+
+std::optional<sim::Setpoint> CyclopsVehiclePlanner::Escape(const sim::Observation& obs, double speed_mps) {
+  const Vec3& p = obs.state.position_m;
+  const double first_layer_z_m = lattice_->origin_m.z() + 0.5 * lattice_->grid_m;
+  const double exit_z_m = first_layer_z_m - config_.arrival_radius_m;
+  const auto open = [&](const Vec3& q) {
+    const std::optional<int> cell = lattice_->CellOf(q);
+    return cell && overlay_[*cell] == 0;
+  };
+  const bool low = p.z() < exit_z_m;
+  if (!low && open(p)) return std::nullopt;  // the lattice takes over
+  sim::Setpoint hold;
+  hold.yaw_rad = obs.state.yaw_rad;
+  hold.position_m = p;
+  if (!escape_.VoxelOf(p)) return low ? std::optional<sim::Setpoint>(hold) : std::nullopt;
+  if (low && TakeoffWait(obs, first_layer_z_m)) return hold;
+  const auto exit = [&](int v) {
+    const Vec3 c = escape_.Centre(v);
+    return c.z() >= exit_z_m && open(c);
+  };
+  const std::optional<Vec3> next = escape_.NextPoint(
+      p, [&](int v) { return Passable(v); }, exit, config_.escape_lookahead_voxels);
+  if (!next) return low ? std::optional<sim::Setpoint>(hold) : std::nullopt;
+  const double cap = std::min(speed_mps, config_.escape_speed_mps);
+  Vec3 v = config_.velocity_gain * (*next - p);
+  for (int a = 0; a < 3; ++a) v[a] = std::clamp(v[a], -cap, cap);
+  sim::Setpoint sp;
+  sp.yaw_rad = obs.state.yaw_rad;
+  sp.velocity_mps = v;
+  return sp;
+}
+
+std::optional<sim::Setpoint> CyclopsVehiclePlanner::Step(const sim::Observation& obs, int goal, double speed_mps) {
+  if (auto sp = Escape(obs, speed_mps)) return sp;
+  sim::Setpoint sp;
+  sp.yaw_rad = obs.state.yaw_rad;
+  const int start = lattice_->NearestCell(obs.state.position_m);
+  if (config_.unseen_blocks && seen_[goal] == 0 && blocked_[goal] == 0) {
+    // Not seen yet (ours): toward the reachable seen cell nearest to it, while that is progress.
+    goal = NearestReachableCell(*lattice_, overlay_, start, goal);
+    if (goal == start) return std::nullopt;
+  }
+  const std::optional<int> next = NextCell(*lattice_, overlay_, start, goal);
+  if (!next) return std::nullopt;
+  Vec3 v = config_.velocity_gain * (lattice_->Centre(*next) - obs.state.position_m);
+  for (int a = 0; a < 3; ++a) v[a] = std::clamp(v[a], -speed_mps, speed_mps);
+  sp.velocity_mps = v;
+  return sp;
+}
+
+}  // namespace si::cyclops
