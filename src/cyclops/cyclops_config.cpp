@@ -40,7 +40,6 @@ CyclopsConfig ParseNode(const YAML::Node& root, const std::string& file) {
   number("takeoff_stagger_s", c.takeoff_stagger_s);
   number("takeoff_clearance_m", c.takeoff_clearance_m);
   number("takeoff_wait_max_s", c.takeoff_wait_max_s);
-  number("takeoff_look_s", c.takeoff_look_s);
   number("escape_voxel_m", c.escape_voxel_m);
   number("escape_half_width_m", c.escape_half_width_m);
   number("escape_height_m", c.escape_height_m);
@@ -80,7 +79,7 @@ Status CyclopsConfig::Validate() const {
     return fail("the escape map is too large (escape_half_width_m, escape_height_m, escape_voxel_m)");
   if (escape_lookahead_voxels < 1) return fail("escape_lookahead_voxels must be >= 1");
   if (!non_negative(escape_ground_margin_m) || !non_negative(separation_m) || !non_negative(takeoff_wait_max_s) ||
-      !non_negative(takeoff_look_s) || !non_negative(map_wait_s) || !std::isfinite(escape_map_send_until_s))
+      !non_negative(map_wait_s) || !std::isfinite(escape_map_send_until_s))
     return fail("escape_ground_margin_m, separation_m and the waits must be >= 0");
   if (merged_change_voxels < 0) return fail("merged_change_voxels must be >= 0");
   if (!positive(mapping_speed_mps) || !positive(explorer_tour_speed_mps) || !positive(photographer_tour_speed_mps) ||

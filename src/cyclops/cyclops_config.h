@@ -48,7 +48,6 @@ struct CyclopsConfig {
   double takeoff_stagger_s = 0.5;    // the i-th vehicle of the roster waits i x this
   double takeoff_clearance_m = 3.0;  // and while a drone this near (horizontally) is climbing
   double takeoff_wait_max_s = 10.0;  // but no longer than this (a neighbour may hover there for good)
-  double takeoff_look_s = 3.0;       // an explorer whose column is not seen yet: looks this long first
   // Leaving the spawn (ours, escape_map.h): a fine voxel map around it, searched for the nearest open
   // lattice cell through space seen free, clear of points and of the drones in sight.
   double escape_voxel_m = 1.0;

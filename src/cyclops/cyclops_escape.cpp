@@ -37,67 +37,67 @@ bool CyclopsVehiclePlanner::Passable(int voxel) const {
   return true;
 }
 
-bool CyclopsVehiclePlanner::ColumnFree(const Vec3& p, double top_z_m) const {
-  // The lattice cell the climb ends in: seen and not blocked.
+bool CyclopsVehiclePlanner::ColumnBlocked(const Vec3& p, double top_z_m) const {
+  // The lattice cell the climb ends in is blocked (not merely unseen: open sky returns no lidar point,
+  // so a free column is never seen free).
   const std::optional<int> cell = lattice_->CellOf(Vec3(p.x(), p.y(), top_z_m));
-  if (!cell || blocked_[*cell] != 0 || (config_.unseen_blocks && seen_[*cell] == 0)) return false;
-  // No point of the escape map within a voxel of the column.
+  if (cell && blocked_[*cell] != 0) return true;
+  // A point of the escape map within a voxel of the column.
   const double step_m = config_.escape_voxel_m;
   for (double z_m = p.z(); z_m <= top_z_m + config_.arrival_radius_m; z_m += step_m) {
     for (int dx = -1; dx <= 1; ++dx) {
       for (int dy = -1; dy <= 1; ++dy) {
         const std::optional<int> v = escape_.VoxelOf(Vec3(p.x() + dx * step_m, p.y() + dy * step_m, z_m));
-        if (v && escape_.State(*v) == EscapeMap::kOccupied) return false;
+        if (v && escape_.State(*v) == EscapeMap::kOccupied) return true;
       }
     }
   }
-  // No drone in sight above it, near (a neighbour hovering there for good once the wait is over).
+  // A drone in sight above it, near (a neighbour hovering there for good once the wait is over).
   for (const auto& [name, q] : in_sight_) {
     const bool above = q.z() > p.z() + 0.5 && q.z() < top_z_m + 2.0 * config_.arrival_radius_m;
-    if (above && (q - p).head<2>().norm() < config_.takeoff_clearance_m) return false;
+    if (above && (q - p).head<2>().norm() < config_.takeoff_clearance_m) return true;
   }
-  return true;
+  return false;
 }
 
 std::optional<sim::Setpoint> CyclopsVehiclePlanner::Escape(const sim::Observation& obs, double speed_mps) {
   const Vec3& p = obs.state.position_m;
   const double first_layer_z_m = lattice_->origin_m.z() + 0.5 * lattice_->grid_m;
   const double exit_z_m = first_layer_z_m - config_.arrival_radius_m;
-  const auto open = [&](const Vec3& q) {
+  // Out: in an open cell, at least a voxel inside it horizontally (on a cell's edge or corner the
+  // lattice's next cell may be one no lidar ray crossed: hangar, for good).
+  const double inner_m = 0.5 * lattice_->grid_m - config_.escape_voxel_m;
+  const auto out = [&](const Vec3& q) {
     const std::optional<int> cell = lattice_->CellOf(q);
-    return cell && overlay_[*cell] == 0;
+    if (!cell || overlay_[*cell] != 0 || q.z() < exit_z_m) return false;
+    const Vec3 d = q - lattice_->Centre(*cell);
+    return std::abs(d.x()) <= inner_m && std::abs(d.y()) <= inner_m;
   };
   const bool low = p.z() < exit_z_m;
   sim::Setpoint hold;
   hold.yaw_rad = obs.state.yaw_rad;
   hold.position_m = p;
   if (!low) {
-    // Up: the lattice steps on, unless this drone is on its way out and not in an open cell yet.
-    if (!escaping_ || open(p)) {
+    // Up: the lattice steps on, unless this drone is on its way out and not out yet.
+    if (!escaping_ || out(p)) {
       escaping_ = false;
       return std::nullopt;
     }
   } else if (!escaping_) {
-    // The take-off: straight up, as before the escape, when the column is known free; else the escape.
+    // The take-off: straight up as before the escape, unless the column is known blocked.
     if (TakeoffWait(obs, first_layer_z_m)) return hold;
-    if (ColumnFree(p, first_layer_z_m)) {
+    if (!ColumnBlocked(p, first_layer_z_m)) {
       sim::Setpoint sp;
       sp.yaw_rad = obs.state.yaw_rad;
       sp.velocity_mps = Vec3(0, 0, std::min(speed_mps, config_.velocity_gain * (first_layer_z_m - p.z())));
       return sp;
     }
-    // An explorer looks around a while first: its own lidar may show the column free.
-    const bool look = role_ == sim::NodeRole::kExplorer && obs.time_s < *takeoff_since_s_ + config_.takeoff_look_s;
-    if (look) return hold;
     escaping_ = true;
   }
   if (!escape_.VoxelOf(p)) return low ? std::optional<sim::Setpoint>(hold) : std::nullopt;
-  const auto exit = [&](int v) {
-    const Vec3 c = escape_.Centre(v);
-    return c.z() >= exit_z_m && open(c);
-  };
   const std::optional<Vec3> next = escape_.NextPoint(
-      p, [&](int v) { return Passable(v); }, exit, config_.escape_lookahead_voxels);
+      p, [&](int v) { return Passable(v); }, [&](int v) { return out(escape_.Centre(v)); },
+      config_.escape_lookahead_voxels);
   if (!next) return low ? std::optional<sim::Setpoint>(hold) : std::nullopt;
   const double cap = std::min(speed_mps, config_.escape_speed_mps);
   Vec3 v = config_.velocity_gain * (*next - p);

@@ -68,9 +68,9 @@ class CyclopsVehiclePlanner final : public sim::Planner {
   // and no way is known (or a neighbour climbs); none otherwise (the lattice steps on).
   [[nodiscard]] std::optional<sim::Setpoint> Escape(const sim::Observation& obs, double speed_mps);
   [[nodiscard]] bool TakeoffWait(const sim::Observation& obs, double first_layer_z_m);
-  // The straight climb from `p` to `top_z_m` is known free: its lattice cell seen and not blocked, no
-  // escape-map point beside the column, no drone in sight above it.
-  [[nodiscard]] bool ColumnFree(const Vec3& p, double top_z_m) const;
+  // The straight climb from `p` to `top_z_m` is known blocked: its lattice cell blocked, an escape-map
+  // point beside the column, or a drone in sight above it.
+  [[nodiscard]] bool ColumnBlocked(const Vec3& p, double top_z_m) const;
   // An escape-map voxel the path may cross: seen free (or unknown in a lattice cell known free), and
   // not beside a drone in sight.
   [[nodiscard]] bool Passable(int voxel) const;
