@@ -242,7 +242,6 @@ void CyclopsVehiclePlanner::StartTour(const sim::Observation& obs) {
   if (starts.empty()) starts.push_back(obs.state.position_m);
   tour_ = RoundRobinSplit(viewpoints_, starts)[slot];
   tour_index_ = 0;
-  reached_in_tour_ = 0;
   next_retry_s_ = obs.time_s + config_.retry_period_s;
 }
 
@@ -382,7 +381,6 @@ sim::PlannerOutput CyclopsVehiclePlanner::Tick(const sim::Observation& obs) {
         const Viewpoint& v = viewpoints_[tour_[tour_index_]];
         if ((v.position_m - obs.state.position_m).norm() < config_.arrival_radius_m) {
           ++tour_index_;
-          ++reached_in_tour_;
           continue;
         }
         if (auto sp = Step(obs, v.cell, speed)) {
@@ -393,9 +391,7 @@ sim::PlannerOutput CyclopsVehiclePlanner::Tick(const sim::Observation& obs) {
         ++tour_index_;  // blocked or cut off: skipped
       }
       if (tour_index_ >= tour_.size()) {
-        // Ours: a tour of which no viewpoint was reached (all cut off) is not done; it is tried again
-        // after retry_period_s, as an empty one (it was computed again every tick, for good).
-        if (!tour_.empty() && reached_in_tour_ > 0) {
+        if (!tour_.empty()) {
           ++tours_done_;
           StartTour(obs);
         } else if (obs.time_s >= next_retry_s_) {

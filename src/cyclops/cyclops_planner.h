@@ -103,7 +103,6 @@ class CyclopsVehiclePlanner final : public sim::Planner {
   EscapeMap escape_;
   double next_escape_send_s_ = 0.0;
   std::optional<double> wait_map_since_s_;
-  int reached_in_tour_ = 0;  // viewpoints reached in this tour (none: it does not count as done)
   std::vector<Vec3> route_;
   std::size_t route_index_ = 0;
   std::vector<Viewpoint> viewpoints_;  // this tour's, all drones'
