@@ -182,13 +182,13 @@ if(SI_BUILD_MISSION_TESTS)
                  strategy_conformance_tests)
 
   # A slice of the safety and structures suites on three structures outside them (bench/safety_slice.yaml):
-  # no collision, every survivor home or still, and the claims that hold on 30 of 30 structures of
-  # `bench --suite structures` hold on each of the three.
+  # no collision, every survivor home or still, every vehicle away from its spawn, no planner error,
+  # less the known failures of bench/safety_slice_known.txt. The claims it once checked ("coverage >
+  # caric", ...) held on 30 of 30 of the old random structures; on the new ones none holds on all 30
+  # (docs/bench-safety-issue25/structures.md), so none is asserted on each of three.
   add_test(NAME safety_slice_tests
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/safety_slice_test.sh $<TARGET_FILE:swarm-inspect>
-                   ${CMAKE_CURRENT_SOURCE_DIR}/bench/safety_slice.yaml ${CMAKE_CURRENT_SOURCE_DIR}/bench/safety_slice_known.txt
-                   "coverage > caric" "coverage > caric-reference" "coverage > frontier-plus"
-                   "coverage > racer-plus" "coverage > cyclops")
+                   ${CMAKE_CURRENT_SOURCE_DIR}/bench/safety_slice.yaml ${CMAKE_CURRENT_SOURCE_DIR}/bench/safety_slice_known.txt)
   set_tests_properties(safety_slice_tests PROPERTIES LABELS mission TIMEOUT 600)
 
   # Every inspection strategy on the public CARIC sites (mbs 852.585 s, crane 180 s, 2E3P), from

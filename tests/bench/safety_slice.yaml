@@ -2,8 +2,8 @@
 # label mission): every inspection strategy, 2E3P, 300 s, on three random structures outside the
 # suites' random:1..30, drawn once (Python: random.seed(14); random.sample(range(31, 1001), 3)) so that
 # nobody tuned for them. The test checks the safety bar (no collision, every survivor home or holding
-# still) and the claims that hold on every structure of `bench --suite structures` (README, "Claims
-# over structures").
+# still, every vehicle away from its spawn, no planner error) less the known failures listed in
+# safety_slice_known.txt.
 name: safety-slice
 experiments:
   - name: sample
