@@ -117,6 +117,8 @@ add_library(si_strategy
   strategy/caric_vehicle_state.cpp
   strategy/caric_team_ledger.cpp
   strategy/caric_motion.cpp
+  strategy/caric_relay.cpp
+  strategy/caric_takeoff.cpp
   strategy/caric_transitions.cpp
   strategy/caric_phases.cpp
   strategy/caric_explorer_phases.cpp

@@ -95,6 +95,7 @@ si_add_test(strategy_tests
   strategy/team_assignment_test.cpp
   strategy/task_area_test.cpp
   strategy/caric_test.cpp
+  strategy/caric_issue25_test.cpp
   strategy/caric_team_ledger_test.cpp)
 target_link_libraries(strategy_tests PRIVATE si::strategy)
 

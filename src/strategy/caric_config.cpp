@@ -110,6 +110,12 @@ CaricConfig ParseNode(const YAML::Node& root, const std::string& file) {
     c.yield_rule = rule == "priority" ? YieldRule::kPriority : YieldRule::kBlockAll;
   }
   c.separation_m = top.Number("separation_m", false, c.separation_m);
+  c.takeoff_clearance_m = top.Number("takeoff_clearance_m", false, c.takeoff_clearance_m);
+  c.takeoff_wait_max_s = top.Number("takeoff_wait_max_s", false, c.takeoff_wait_max_s);
+  c.takeoff_climb_max_s = top.Number("takeoff_climb_max_s", false, c.takeoff_climb_max_s);
+  c.transfer_stall_s = top.Number("transfer_stall_s", false, c.transfer_stall_s);
+  c.relay_period_s = top.Number("relay_period_s", false, c.relay_period_s);
+  c.assignment_wait_max_s = top.Number("assignment_wait_max_s", false, c.assignment_wait_max_s);
   c.home_height_m = top.Number("home_height_m", false, c.home_height_m);
   c.explorer_home_raise_m = top.Number("explorer_home_raise_m", false, c.explorer_home_raise_m);
   c.photographer_home_raise_m = top.Number("photographer_home_raise_m", false, c.photographer_home_raise_m);
@@ -166,6 +172,11 @@ Status CaricConfig::Validate() const {
     return fail("home heights must be >= 0");
   if (!(return_home_margin_s >= 0)) return fail("return_home_margin_s must be >= 0");
   if (!(separation_m >= 0 && separation_m <= 50)) return fail("separation_m must be in [0, 50]");
+  if (!(takeoff_clearance_m >= 0)) return fail("takeoff_clearance_m must be >= 0");
+  if (!(takeoff_wait_max_s > 0) || !(takeoff_climb_max_s > 0)) return fail("take-off times must be > 0");
+  if (!(transfer_stall_s > 0)) return fail("transfer_stall_s must be > 0");
+  if (!(relay_period_s > 0)) return fail("relay_period_s must be > 0");
+  if (!(assignment_wait_max_s > 0)) return fail("assignment_wait_max_s must be > 0");
   return Ok{};
 }
 

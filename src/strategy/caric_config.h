@@ -112,6 +112,18 @@ struct CaricConfig {
   // 2.5 m (one voxel) lost two explorers to each other on random:19.
   double separation_m = 3.0;
 
+  // --- Take-off, late vehicles, progress (not in the paper or the reference: issue 25; both presets) ---
+  // A vehicle lifts only when no higher-ranked vehicle on the ground and no airborne vehicle below its
+  // climb height is within this horizontal distance of its spawn (two 0.63 m bodies touch at 1.26 m).
+  double takeoff_clearance_m = 2.0;
+  double takeoff_wait_max_s = 60.0;   // then it lifts unless an airborne vehicle is low in its column
+  double takeoff_climb_max_s = 20.0;  // the climb ends after this even short of its height
+  // A transfer that got no 1 m closer to its goal for this long re-plans from scratch (a new entry).
+  double transfer_stall_s = 30.0;
+  double relay_period_s = 1.0;  // late vehicles' reports to the GCS, the assignment to those without it
+  // An explorer the assignment does not name waits this long for a revision that does, then flies home.
+  double assignment_wait_max_s = 60.0;
+
   // --- Return home (section 6) ---
   double home_height_m = 3.0;          // start + this
   double explorer_home_raise_m = 2.0;  // raise the home target by this when A* fails

@@ -104,6 +104,19 @@ void ExplorerTransfer(CaricVehicle& v, const PhaseTick& tick, sim::PlannerOutput
     StartRegionWork(v, tick.obs);
     return;
   }
+  // Progress watch: no metre nearer the entry for transfer_stall_s (held by others, or a path that
+  // leads nowhere): drop the entry and the path and select again.
+  if (v.has_entry && (v.position_m - v.entry_m).norm() < v.transfer_best_m - 1.0) {
+    v.transfer_best_m = (v.position_m - v.entry_m).norm();
+    v.transfer_progress_s = v.now_s;
+  }
+  if (v.now_s - v.transfer_progress_s > v.config.transfer_stall_s) {
+    v.transfer_progress_s = v.now_s;
+    v.transfer_best_m = 1e18;
+    v.has_entry = false;
+    v.motion.ClearPath();
+    v.motion.last_plan_s = -1e9;
+  }
   const bool entry_bad = v.has_entry && (sm.IsOccupied(sm.IndexOf(v.entry_m)) || gm.IsOccupied(gm.IndexOf(v.entry_m)));
   if (v.now_s - v.motion.last_plan_s < v.config.replan_period_s) return;
   if (!tick.idle && !entry_bad && v.now_s - v.motion.last_plan_s < 2.0) return;

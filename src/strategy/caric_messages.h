@@ -5,6 +5,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "core/math.h"
@@ -33,6 +34,15 @@ struct RosterReport {
   static constexpr const char* kTypeName = "caric.roster";
   std::uint8_t role = 0;  // 1 explorer, 2 photographer
   Vec3 start_m = Vec3::Zero();
+  [[nodiscard]] std::size_t EncodedSizeBytes() const;
+};
+
+// Vehicle -> GCS: the RosterReport of vehicle `name`, heard by the sender and not named in the newest
+// assignment it holds (strategy/caric_relay.h).
+struct RosterRelay {
+  static constexpr const char* kTypeName = "caric.roster_relay";
+  std::string name;
+  RosterReport report;
   [[nodiscard]] std::size_t EncodedSizeBytes() const;
 };
 

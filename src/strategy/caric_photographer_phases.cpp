@@ -78,7 +78,10 @@ void PhotographerOnCommand(CaricVehicle& v, const msg::TeamCommand& c, const sim
     case msg::TeamCommand::Kind::kFollow:
       break;
     case msg::TeamCommand::Kind::kWaitAtEntry:
-      if (c.box == v.box && v.phase == CaricPhase::kTransfer) {
+      // In transfer a later box too: a photographer that joined late follows to whichever box its
+      // explorer is at when it takes it on.
+      if (c.box >= v.box && c.box < v.team->boxes.size() && v.phase == CaricPhase::kTransfer) {
+        v.box = c.box;
         v.entry_m = c.entry_m;
         v.has_entry = true;
         v.phase = CaricPhase::kWaitAtEntry;
@@ -87,7 +90,9 @@ void PhotographerOnCommand(CaricVehicle& v, const msg::TeamCommand& c, const sim
       }
       break;
     case msg::TeamCommand::Kind::kInspectRegion:
-      if (c.box == v.box && (v.phase == CaricPhase::kWaitAtEntry || v.phase == CaricPhase::kTransfer)) {
+      if ((c.box == v.box && v.phase == CaricPhase::kWaitAtEntry) ||
+          (c.box >= v.box && c.box < v.team->boxes.size() && v.phase == CaricPhase::kTransfer)) {
+        v.box = c.box;
         v.entry_m = c.entry_m;
         v.has_entry = true;
         v.motion.ClearPath();

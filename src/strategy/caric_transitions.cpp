@@ -105,8 +105,23 @@ std::vector<int> StrideLayers(const map::Submap& sub, int begin, int end, int st
   return layers;
 }
 
+namespace {
+
+// An explorer's team in a newer revision: members heard late join at its next box (StartTransfer).
+void OnRevision(CaricVehicle& v, const TaskAssignment& assignment) {
+  if (!v.IsExplorer()) return;
+  for (const TaskArea& t : assignment.areas) {
+    if (t.team.leader == v.name && t.team.photographers != v.team->team.photographers) v.next_team = t.team;
+  }
+}
+
+}  // namespace
+
 void OnAssignment(CaricVehicle& v, const TaskAssignment& assignment, const sim::Observation& obs) {
-  if (v.team) return;
+  if (v.team) {
+    OnRevision(v, assignment);
+    return;
+  }
   for (const TaskArea& t : assignment.areas) {
     if (t.team.leader == v.name) v.team = t;
     for (std::size_t i = 0; i < t.team.photographers.size(); ++i) {
@@ -116,6 +131,13 @@ void OnAssignment(CaricVehicle& v, const TaskAssignment& assignment, const sim::
       }
     }
   }
+  if (!v.team) {
+    // Not named (not heard by the GCS in time): a revision that names it may come (gcs_planner.h).
+    // A photographer waits for it on the ground for good (it cannot map for itself); an explorer waits
+    // assignment_wait_max_s (CaricVehiclePlanner::Tick), then flies home.
+    if (v.unnamed_since_s < 0) v.unnamed_since_s = obs.time_s;
+    return;
+  }
   v.assigned_s = obs.time_s;
   // The reference's global map is fixed around the origin; a site elsewhere, or larger, gets the same
   // map moved (and grown) over its boxes, the same for every vehicle, since all know the same boxes.
@@ -124,10 +146,6 @@ void OnAssignment(CaricVehicle& v, const TaskAssignment& assignment, const sim::
     for (const Vec3& corner : box.Corners()) site.Extend(corner);
   }
   v.maps = std::make_unique<map::MapSet>(map::FitGlobalMap(v.config.map, site, kSiteMargin_m));
-  if (!v.team) {
-    StartReturnHome(v);
-    return;
-  }
   for (const TaskBox& b : v.team->boxes) {
     // The axis flown is the one the GCS sent: a split part's longest side may be another.
     const int axis = static_cast<int>(b.axis);
@@ -142,6 +160,12 @@ void OnAssignment(CaricVehicle& v, const TaskAssignment& assignment, const sim::
 }
 
 void StartTransfer(CaricVehicle& v, std::size_t box, const sim::Observation& obs) {
+  if (v.next_team && v.team) {
+    v.team->team = *v.next_team;  // the members heard late join from this box on
+    v.next_team.reset();
+  }
+  v.transfer_best_m = 1e18;
+  v.transfer_progress_s = obs.time_s;
   v.moving_on = false;
   v.box = box;
   v.phase = CaricPhase::kTransfer;

@@ -8,6 +8,8 @@
 #include "strategy/caric_motion.h"
 #include "strategy/caric_phases.h"
 #include "strategy/caric_protocol.h"
+#include "strategy/caric_relay.h"
+#include "strategy/caric_takeoff.h"
 #include "strategy/caric_transitions.h"
 
 namespace si::strategy {
@@ -89,12 +91,12 @@ void CaricVehiclePlanner::KeepSeparation(sim::PlannerOutput& out) {
 void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Observation& obs, sim::PlannerOutput& out) {
   CaricVehicle& v = vehicle_;
   if (const auto* a = msg.payload.As<TaskAssignment>()) {
-    out.outbox.push_back(sim::Message{"", msg.from, msg::StatusFlag{kFlagAssignmentAck, 0}});
-    OnAssignment(v, *a, obs);
+    OnAssignmentHeard(v, msg.from, *a, out);
+    OnAssignment(v, *v.latest_assignment, obs);
     return;
   }
   if (const auto* rr = msg.payload.As<msg::RosterReport>()) {
-    v.starts[msg.from] = rr->start_m;
+    OnRosterReportHeard(v, msg.from, *rr, out);
     return;
   }
   if (const auto* p = msg.payload.As<msg::PositionReport>()) {
@@ -172,10 +174,13 @@ void CaricVehiclePlanner::Start(const sim::Observation& obs) {
   v.home_m = v.start_m + Vec3(0, 0, v.config.home_height_m);
   v.motion.hold_m = v.home_m;
   v.motion.hold_yaw_rad = v.yaw_rad;
+  v.takeoff.wait_began_s = v.now_s;
+  if (v.start_m.z() > kTakeoffStartedAirborne_m) v.takeoff.stage = TakeoffStage::kDone;  // in the air already
   if (obs.roster != nullptr) {
     for (const sim::RosterEntry& e : *obs.roster) {
       v.roles[e.name] = e.role;
       v.roster.push_back(e.name);
+      if (e.role == sim::NodeRole::kGcs && v.gcs_name.empty()) v.gcs_name = e.name;
     }
   }
 }
@@ -211,7 +216,7 @@ void CaricVehiclePlanner::MapAndShare(const sim::Observation& obs, sim::PlannerO
   };
   if (v.team && v.now_s - last_share_s_ >= v.config.replan_period_s) {
     last_share_s_ = v.now_s;
-    for (const std::string& member : v.team->team.photographers) {
+    for (const std::string& member : v.Followers()) {
       if (!heard_recently(member)) continue;
       std::optional<map::MapUpdate> update = share_.MakeUpdate(member);
       if (update) out.outbox.push_back(sim::Message{"", member, std::move(*update)});
@@ -258,11 +263,20 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
     report.start_m = v.start_m;
     out.outbox.push_back(sim::Message{"", sim::kBroadcast, report});
   }
+  RelayReports(v, out);
+  // Not named by the assignment for too long: an explorer flies home (a photographer waits on).
+  if (!v.team && v.IsExplorer() && v.phase == CaricPhase::kWaitAssignment && v.unnamed_since_s >= 0 &&
+      v.now_s - v.unnamed_since_s > v.config.assignment_wait_max_s)
+    StartReturnHome(v);
   MapAndShare(obs, out);
 
-  Decide(obs, out);
-  MoveAndAim(v, obs, out);
-  KeepSeparation(out);
+  if (StepTakeoff(v, out)) {
+    if (v.takeoff.stage == TakeoffStage::kClimb) KeepSeparation(out);
+  } else {
+    Decide(obs, out);
+    MoveAndAim(v, obs, out);
+    KeepSeparation(out);
+  }
   Broadcast(obs, out);
   out.status = Status();
   return out;
@@ -271,6 +285,9 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
 std::string CaricVehiclePlanner::Status() const {
   const CaricVehicle& v = vehicle_;
   std::string status = CaricPhaseTable()[static_cast<std::size_t>(v.phase)].name;
+  if (v.takeoff.stage == TakeoffStage::kGround && v.takeoff.blocker != nullptr)
+    return status + ", on the ground: " + v.takeoff.blocker;
+  if (v.takeoff.stage == TakeoffStage::kClimb) return status + ", take-off climb";
   if (v.team && v.phase != CaricPhase::kWaitAssignment && v.phase != CaricPhase::kReturnHome &&
       v.phase != CaricPhase::kHome) {
     status += " box " + std::to_string(v.box + 1) + "/" + std::to_string(v.team->boxes.size());

@@ -36,6 +36,7 @@ class CaricVehiclePlanner final : public sim::Planner {
   [[nodiscard]] Phase phase() const { return vehicle_.phase; }
   [[nodiscard]] std::size_t box() const { return vehicle_.box; }
   [[nodiscard]] const map::MapSet* maps() const { return vehicle_.maps.get(); }
+  [[nodiscard]] const CaricVehicle& state() const { return vehicle_; }
 
  private:
   void Start(const sim::Observation& obs);

@@ -64,4 +64,15 @@ const HeardVehicle* CaricVehicle::Leader() const {
   return it == others.end() ? nullptr : &it->second;
 }
 
+std::vector<std::string> CaricVehicle::Followers() const {
+  std::vector<std::string> out;
+  if (team) out = team->team.photographers;
+  if (next_team) {
+    for (const std::string& p : next_team->photographers) {
+      if (std::find(out.begin(), out.end(), p) == out.end()) out.push_back(p);
+    }
+  }
+  return out;
+}
+
 }  // namespace si::strategy

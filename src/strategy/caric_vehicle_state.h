@@ -15,6 +15,7 @@
 #include "search/grid.h"
 #include "sim/planner.h"
 #include "strategy/caric_config.h"
+#include "strategy/caric_messages.h"
 #include "strategy/caric_motion_state.h"
 #include "strategy/caric_team_ledger.h"
 #include "strategy/task_area.h"
@@ -53,6 +54,16 @@ struct LayerTask {
   int enter_attempts = 0;
 };
 
+// Take-off (strategy/caric_takeoff.h): on the ground, climbing the spawn column, or done.
+enum class TakeoffStage { kGround, kClimb, kDone };
+struct TakeoffState {
+  TakeoffStage stage = TakeoffStage::kGround;
+  double wait_began_s = 0.0;
+  double climb_began_s = 0.0;
+  Vec3 target_m = Vec3::Zero();
+  const char* blocker = nullptr;  // why it still waits on the ground (the replay's status)
+};
+
 // Others' intents older than this are ignored.
 inline constexpr double kCaricIntentValid_s = 2.0;
 
@@ -75,10 +86,21 @@ struct CaricVehicle {
   std::map<std::string, sim::NodeRole> roles;  // from the observation's roster
   std::vector<std::string> roster;             // names in roster order
   std::map<std::string, Vec3> starts;          // others' start positions, from their RosterReports
+  std::string gcs_name;                        // from the roster
+
+  // Relaying (strategy/caric_relay.h).
+  std::optional<TaskAssignment> latest_assignment;            // the newest revision heard
+  std::map<std::string, msg::RosterReport> unnamed_heard;     // reports of vehicles it does not name
+  double last_relay_s = -1e9;
+  double last_assignment_forward_s = -1e9;
+  double unnamed_since_s = -1.0;  // when an assignment not naming this vehicle first came (-1: none)
 
   // Team and maps.
   std::optional<TaskArea> team;
   std::size_t member_index = 0;  // photographer: its index in team.photographers (its region)
+  // Explorer: its team's members in a newer revision of the assignment (a photographer heard late),
+  // taken on at the next box, since the regions of a box are split among the members it began with.
+  std::optional<Team> next_team;
   std::unique_ptr<map::MapSet> maps;
   std::uint32_t map_acknowledged = 0;  // follower: map log entries applied
   double assigned_s = 0.0;
@@ -97,6 +119,10 @@ struct CaricVehicle {
   double wait_began_s = 0.0;       // when the current wait for the team began (kWaitTeam)
   Vec3 home_m = Vec3::Zero();
   int home_attempts = 0;
+  TakeoffState takeoff;
+  // Progress watch in kTransfer: the best distance to the goal so far, and when it last got 1 m better.
+  double transfer_best_m = 1e18;
+  double transfer_progress_s = 0.0;
 
   TeamLedger ledger;
   CaricMotionState motion;
@@ -124,6 +150,8 @@ struct CaricVehicle {
   [[nodiscard]] bool SilentSince(const std::string& other, double since_s, double timeout_s) const;
   // The team's explorer as heard, or null.
   [[nodiscard]] const HeardVehicle* Leader() const;
+  // Explorer: the photographers it shares its map with (its team's, and those joining at the next box).
+  [[nodiscard]] std::vector<std::string> Followers() const;
 };
 
 }  // namespace si::strategy

@@ -1,5 +1,6 @@
 #include "strategy/task_area.h"
 
+#include <algorithm>
 #include <limits>
 #include <sstream>
 
@@ -176,11 +177,20 @@ TaskAssignment AssignTaskAreas(const std::vector<OrientedBox>& boxes, const std:
 }
 
 std::size_t EncodedSizeBytes(const TaskAssignment& assignment) {
-  std::size_t bytes = kAreaCountBytes;
+  std::size_t bytes = kAreaCountBytes + sizeof(assignment.revision);
   for (const TaskArea& area : assignment.areas) {
     bytes += EncodedSizeBytes(area.team) + kAreaCountBytes + area.boxes.size() * kTaskBoxBytes;
   }
   return bytes;
+}
+
+bool AssignmentNames(const TaskAssignment& assignment, const std::string& name) {
+  for (const TaskArea& area : assignment.areas) {
+    if (area.team.leader == name) return true;
+    const auto& p = area.team.photographers;
+    if (std::find(p.begin(), p.end(), name) != p.end()) return true;
+  }
+  return false;
 }
 
 std::size_t TaskAssignment::EncodedSizeBytes() const { return ::si::strategy::EncodedSizeBytes(*this); }

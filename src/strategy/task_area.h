@@ -10,6 +10,8 @@
 // Pure functions on plain values: the GCS planner calls them on the boxes and the teams it knows.
 
 #include <cstddef>
+#include <cstdint>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -71,9 +73,14 @@ struct TaskArea {
 struct TaskAssignment {
   static constexpr const char* kTypeName = "caric.assignment";
   std::vector<TaskArea> areas;
+  // Raised by the GCS each time it adds a vehicle heard late (gcs_planner.h); vehicles keep the newest.
+  std::uint32_t revision = 0;
   [[nodiscard]] std::size_t EncodedSizeBytes() const;
   bool operator==(const TaskAssignment& other) const = default;
 };
+
+// True when some team of `assignment` is led by `name` or lists it.
+bool AssignmentNames(const TaskAssignment& assignment, const std::string& name);
 
 // Cuts `path` into consecutive task areas, team t's ending where the cumulative volume reaches the
 // fraction (vehicles in teams 0..t) / (all vehicles) of the total. A cut within
@@ -110,7 +117,7 @@ TaskAssignment AssignTaskAreas(const std::vector<OrientedBox>& boxes, const std:
 
 // Bytes of the assignment on a wire. Per box: centre and size as float32, the rotation as a float32
 // quaternion, the source index as uint16 and one byte for the axis and the entry side; the entry and
-// exit points are not sent because the receiver recomputes them as face centres.
+// exit points are not sent because the receiver recomputes them as face centres. The revision: 4 bytes.
 std::size_t EncodedSizeBytes(const TaskAssignment& assignment);
 
 }  // namespace si::strategy

@@ -355,11 +355,12 @@ TEST(TaskAssignmentTest, EncodedSize) {
   // Teams "a" (1 vehicle) and "b" (2: "b_p1") from the 1-and-2 split: 1 and 2 boxes.
   // Team a: "a" 2+1, count 2 = 5 -> area: 5 + box count 2 + 1 x 43 = 50.
   // Team b: "b" 2+1, count 2, "b_p1" 2+4 = 11 -> area: 11 + 2 + 2 x 43 = 99.
-  // Box: centre 12 + size 12 + quaternion 16 + source index 2 + axis/side 1 = 43. Total 2 + 50 + 99.
+  // Box: centre 12 + size 12 + quaternion 16 + source index 2 + axis/side 1 = 43. Total 2 + 4 (the
+  // revision) + 50 + 99.
   const TaskAssignment assignment =
       AssignTaskAreas(TwoEqualBoxes(), {TeamOfSize("a", 1), TeamOfSize("b", 2)}, Vec3(-10, 0, 5), TaskAreaConfig{});
-  EXPECT_EQ(EncodedSizeBytes(assignment), 151u);
-  EXPECT_EQ(EncodedSizeBytes(TaskAssignment{}), 2u);
+  EXPECT_EQ(EncodedSizeBytes(assignment), 155u);
+  EXPECT_EQ(EncodedSizeBytes(TaskAssignment{}), 6u);  // area count and revision
 }
 
 }  // namespace

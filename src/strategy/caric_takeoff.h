@@ -1,0 +1,39 @@
+#pragma once
+// Take-off of a `caric` UAV as a protocol (issue 25): vehicles spawn 1.0-1.5 m apart, closer than two
+// bodies plus a margin, and the old rule (everyone climbs at once to its home) left an explorer
+// yielding to the photographers beside it while they held for it (random:7). Now:
+//  - every vehicle waits on the ground (not airborne: it cannot collide) while its climb column, the
+//    vertical cylinder of radius takeoff_clearance_m over its spawn, is not clear: a vehicle that ranks
+//    higher (explorers first, then names) and is still on the ground within the clearance lifts first;
+//    an airborne vehicle within the clearance below the climb height must move off first;
+//  - a photographer also waits until it has a team and its leader has moved off beyond the follow
+//    distance (unless it already has a command past following);
+//  - each wait is bounded (takeoff_wait_max_s): then only airborne vehicles in the column still count,
+//    and the climb stops a vertical gap below the lowest of them (or waits while that is too low);
+//  - the climb itself goes straight up the column to the home height, bounded by takeoff_climb_max_s.
+// Only the vehicle's own state and what it heard (PositionReports) go in. A vehicle first listens
+// kTakeoffListen_s; one that starts in the air skips all this.
+
+#include "sim/planner.h"
+#include "strategy/caric_vehicle_state.h"
+
+namespace si::strategy {
+
+// Vertical gap kept below an airborne vehicle in the column when the bounded wait has ended.
+inline constexpr double kTakeoffVerticalGap_m = 1.0;
+// A vehicle higher than this above its own spawn height is airborne (the simulator: 0.1 m over the ground).
+inline constexpr double kTakeoffAirborne_m = 0.3;
+// A vehicle that starts higher than this is in the air already (hand-made worlds): no take-off.
+inline constexpr double kTakeoffStartedAirborne_m = 1.0;
+// Nothing lifts before it has listened this long for its neighbours' PositionReports (10 Hz).
+inline constexpr double kTakeoffListen_s = 1.0;
+
+// Why a vehicle still on the ground may not lift now (for the replay's status), or nullptr when it may;
+// `climb_to_z_m` gets the height to climb to.
+const char* TakeoffBlocker(const CaricVehicle& v, double& climb_to_z_m);
+
+// One tick of take-off: on the ground or climbing it sets the setpoint and returns true (the phase
+// handlers and the path following do not run this tick); once climbed it returns false for good.
+bool StepTakeoff(CaricVehicle& v, sim::PlannerOutput& out);
+
+}  // namespace si::strategy
