@@ -110,6 +110,7 @@ CaricConfig ParseNode(const YAML::Node& root, const std::string& file) {
     c.yield_rule = rule == "priority" ? YieldRule::kPriority : YieldRule::kBlockAll;
   }
   c.separation_m = top.Number("separation_m", false, c.separation_m);
+  c.separation_hold_max_s = top.Number("separation_hold_max_s", false, c.separation_hold_max_s);
   c.takeoff_clearance_m = top.Number("takeoff_clearance_m", false, c.takeoff_clearance_m);
   c.takeoff_wait_max_s = top.Number("takeoff_wait_max_s", false, c.takeoff_wait_max_s);
   c.takeoff_climb_max_s = top.Number("takeoff_climb_max_s", false, c.takeoff_climb_max_s);
@@ -175,6 +176,7 @@ Status CaricConfig::Validate() const {
   if (!(takeoff_clearance_m >= 0)) return fail("takeoff_clearance_m must be >= 0");
   if (!(takeoff_wait_max_s > 0) || !(takeoff_climb_max_s > 0)) return fail("take-off times must be > 0");
   if (!(transfer_stall_s > 0)) return fail("transfer_stall_s must be > 0");
+  if (!(separation_hold_max_s > 0)) return fail("separation_hold_max_s must be > 0");
   if (!(relay_period_s > 0)) return fail("relay_period_s must be > 0");
   if (!(assignment_wait_max_s > 0)) return fail("assignment_wait_max_s must be > 0");
   return Ok{};

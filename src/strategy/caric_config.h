@@ -111,6 +111,8 @@ struct CaricConfig {
   // higher-ranked vehicle (role, then name) back away, search/separation.h. 0: off (the reference).
   // 2.5 m (one voxel) lost two explorers to each other on random:19.
   double separation_m = 3.0;
+  // A hold for separation that lasts this long drops the path it held on (not in the paper: issue 25).
+  double separation_hold_max_s = 20.0;
 
   // --- Take-off, late vehicles, progress (not in the paper or the reference: issue 25; both presets) ---
   // A vehicle lifts only when no higher-ranked vehicle on the ground and no airborne vehicle below its

@@ -60,6 +60,10 @@ void SelectEntry(CaricVehicle& v) {
   const VoxelMap& gm = v.maps->global();
   const search::GridView view = v.View(sm);
   const VoxelIndex me = sm.IndexOf(v.position_m);
+  // A stalled transfer (the progress watch fired) searches with the flight home's budget.
+  const int budget = v.transfer_stalls > 0
+                         ? std::max(v.config.transfer_max_expansions, v.config.return_home_max_expansions)
+                         : v.config.transfer_max_expansions;
   int tries = 0;
   for (int layer = 0, usable = 0; layer < sm.dims().z && usable < v.config.entry_max_layers; ++layer) {
     bool layer_usable = false;
@@ -71,7 +75,7 @@ void SelectEntry(CaricVehicle& v) {
       layer_usable = true;
       if (gm.IsOccupied(gm.IndexOf(w))) continue;
       if (++tries > 4) break;
-      if (PlanTo(v, w, map::kGlobalMapId, v.config.transfer_max_expansions, {})) {
+      if (PlanTo(v, w, map::kGlobalMapId, budget, {})) {
         v.entry_m = w;
         v.has_entry = true;
         return;
@@ -113,6 +117,7 @@ void ExplorerTransfer(CaricVehicle& v, const PhaseTick& tick, sim::PlannerOutput
   if (v.now_s - v.transfer_progress_s > v.config.transfer_stall_s) {
     v.transfer_progress_s = v.now_s;
     v.transfer_best_m = 1e18;
+    ++v.transfer_stalls;
     v.has_entry = false;
     v.motion.ClearPath();
     v.motion.last_plan_s = -1e9;

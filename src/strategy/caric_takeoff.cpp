@@ -36,17 +36,21 @@ const char* TakeoffBlocker(const CaricVehicle& v, double& climb_to_z_m) {
   if (v.now_s - v.takeoff.wait_began_s < kTakeoffListen_s) return "listening";
   // A photographer without a team has nowhere to go: on the ground it is safe (and at home).
   if (!v.IsExplorer() && !v.team) return "no team";
+  // Airborne vehicles at or below the climb height count within a voxel more than the clearance (they
+  // may be flying past, as an explorer working a box beside the spawns); after the bound only those
+  // whose body would touch ours on the way up, and the climb stops below them.
+  const double near_m = v.config.takeoff_clearance_m + v.config.map.voxel_size_m;
   const char* blocker = nullptr;
   for (const auto& [other, o] : v.others) {
     if (v.now_s - o.heard_s > kCaricIntentValid_s) continue;
-    if (Horizontal(o.position_m, v.start_m) >= v.config.takeoff_clearance_m) continue;
+    const double h = Horizontal(o.position_m, v.start_m);
     const bool airborne = o.position_m.z() > v.start_m.z() + kTakeoffAirborne_m;
     if (airborne && o.position_m.z() < v.home_m.z() + kTakeoffVerticalGap_m) {
-      // In the column, at or below the climb height: it moves off first, or (after the bound) the climb
-      // stops below it.
-      if (!bounded_out) return "column occupied";
-      climb_to_z_m = std::min(climb_to_z_m, o.position_m.z() - kTakeoffVerticalGap_m);
-    } else if (!airborne && !bounded_out && search::HasPriority(RankOf(v, other), RankOf(v, v.name))) {
+      if (!bounded_out && h < near_m) return "airborne vehicle near";
+      if (bounded_out && h < kTakeoffContact_m)
+        climb_to_z_m = std::min(climb_to_z_m, o.position_m.z() - kTakeoffVerticalGap_m);
+    } else if (!airborne && !bounded_out && h < v.config.takeoff_clearance_m &&
+               search::HasPriority(RankOf(v, other), RankOf(v, v.name))) {
       blocker = "after a higher-ranked neighbour";
     }
   }
@@ -81,7 +85,8 @@ bool StepTakeoff(CaricVehicle& v, sim::PlannerOutput& out) {
     }
   }
   t.blocker = nullptr;
-  if ((v.position_m - t.target_m).norm() < kClimbReached_m || v.now_s - t.climb_began_s > v.config.takeoff_climb_max_s) {
+  if ((v.position_m - t.target_m).norm() < kClimbReached_m ||
+      v.now_s - t.climb_began_s > v.config.takeoff_climb_max_s) {
     t.stage = TakeoffStage::kDone;
     v.motion.hold_m = v.position_m;
     v.motion.ClearPath();

@@ -2,14 +2,15 @@
 // Take-off of a `caric` UAV as a protocol (issue 25): vehicles spawn 1.0-1.5 m apart, closer than two
 // bodies plus a margin, and the old rule (everyone climbs at once to its home) left an explorer
 // yielding to the photographers beside it while they held for it (random:7). Now:
-//  - every vehicle waits on the ground (not airborne: it cannot collide) while its climb column, the
-//    vertical cylinder of radius takeoff_clearance_m over its spawn, is not clear: a vehicle that ranks
-//    higher (explorers first, then names) and is still on the ground within the clearance lifts first;
-//    an airborne vehicle within the clearance below the climb height must move off first;
+//  - every vehicle waits on the ground (not airborne: it cannot collide) while its climb column is not
+//    clear: a vehicle that ranks higher (explorers first, then names) and is still on the ground within
+//    takeoff_clearance_m of its spawn lifts first; an airborne vehicle below the climb height within
+//    the clearance plus a voxel must move off first (it may be passing by);
 //  - a photographer also waits until it has a team and its leader has moved off beyond the follow
 //    distance (unless it already has a command past following);
-//  - each wait is bounded (takeoff_wait_max_s): then only airborne vehicles in the column still count,
-//    and the climb stops a vertical gap below the lowest of them (or waits while that is too low);
+//  - each wait is bounded (takeoff_wait_max_s): then only airborne vehicles that the climbing body
+//    would touch (kTakeoffContact_m) still count, and the climb stops a vertical gap below the lowest
+//    of them (or waits while that is too low);
 //  - the climb itself goes straight up the column to the home height, bounded by takeoff_climb_max_s.
 // Only the vehicle's own state and what it heard (PositionReports) go in. A vehicle first listens
 // kTakeoffListen_s; one that starts in the air skips all this.
@@ -25,6 +26,8 @@ inline constexpr double kTakeoffVerticalGap_m = 1.0;
 inline constexpr double kTakeoffAirborne_m = 0.3;
 // A vehicle that starts higher than this is in the air already (hand-made worlds): no take-off.
 inline constexpr double kTakeoffStartedAirborne_m = 1.0;
+// Two CARIC bodies (radius 0.63 m) touch closer than this between their vertical axes (with 2 cm).
+inline constexpr double kTakeoffContact_m = 1.28;
 // Nothing lifts before it has listened this long for its neighbours' PositionReports (10 Hz).
 inline constexpr double kTakeoffListen_s = 1.0;
 

@@ -107,11 +107,18 @@ std::vector<int> StrideLayers(const map::Submap& sub, int begin, int end, int st
 
 namespace {
 
-// An explorer's team in a newer revision: members heard late join at its next box (StartTransfer).
+// An explorer's team in a newer revision: members heard late join at once while it is still on its
+// way to a box (nothing is split among the members yet), else at its next box (StartTransfer).
 void OnRevision(CaricVehicle& v, const TaskAssignment& assignment) {
   if (!v.IsExplorer()) return;
   for (const TaskArea& t : assignment.areas) {
-    if (t.team.leader == v.name && t.team.photographers != v.team->team.photographers) v.next_team = t.team;
+    if (t.team.leader != v.name || t.team.photographers == v.team->team.photographers) continue;
+    if (v.phase == CaricPhase::kTransfer && !v.moving_on) {
+      v.team->team = t.team;
+      v.next_team.reset();
+    } else {
+      v.next_team = t.team;
+    }
   }
 }
 
@@ -166,6 +173,7 @@ void StartTransfer(CaricVehicle& v, std::size_t box, const sim::Observation& obs
   }
   v.transfer_best_m = 1e18;
   v.transfer_progress_s = obs.time_s;
+  v.transfer_stalls = 0;
   v.moving_on = false;
   v.box = box;
   v.phase = CaricPhase::kTransfer;

@@ -83,9 +83,27 @@ void CaricVehiclePlanner::KeepSeparation(sim::PlannerOutput& out) {
     s.yaw_rad = yaw_rad;
     out.setpoint = s;
   } else {
-    if (!separation_hold_m_) separation_hold_m_ = v.position_m;
+    if (!separation_hold_m_) {
+      separation_hold_m_ = v.position_m;
+      separation_hold_since_s_ = v.now_s;
+    }
     out.setpoint = sim::Setpoint::HoldAt(*separation_hold_m_, yaw_rad);
+    if (v.now_s - separation_hold_since_s_ > v.config.separation_hold_max_s) DropHeldGoal();
   }
+}
+
+void CaricVehiclePlanner::DropHeldGoal() {
+  // Held for separation too long (a vehicle that ranks higher waits where this one must go, random:750):
+  // a layer task gives up the voxel it was heading for and picks another; any other flight replans.
+  CaricMotionState& motion = vehicle_.motion;
+  const bool layer_work = vehicle_.phase == CaricPhase::kInspect || vehicle_.phase == CaricPhase::kExploreRegion;
+  if (layer_work && !motion.path_voxels.empty() && vehicle_.maps && motion.path_map != map::kGlobalMapId &&
+      motion.path_map < vehicle_.maps->MapCount())
+    vehicle_.maps->map(motion.path_map).MarkVisited(motion.path_voxels.back());
+  motion.hold_m = vehicle_.position_m;
+  motion.ClearPath();
+  motion.last_plan_s = vehicle_.now_s - vehicle_.config.replan_period_s;
+  separation_hold_since_s_ = vehicle_.now_s;  // a new bound for the next hold
 }
 
 void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Observation& obs, sim::PlannerOutput& out) {
@@ -242,6 +260,8 @@ void CaricVehiclePlanner::Broadcast(const sim::Observation& obs, sim::PlannerOut
     msg::MotionIntent intent;
     intent.current_m = gm.CenterOf(gm.IndexOf(v.position_m));
     intent.next_m = v.motion.path.empty() ? intent.current_m : gm.CenterOf(gm.IndexOf(v.motion.path.front()));
+    // Climbing its column: the top of the climb is where it goes next.
+    if (v.takeoff.stage == TakeoffStage::kClimb) intent.next_m = gm.CenterOf(gm.IndexOf(v.takeoff.target_m));
     out.outbox.push_back(sim::Message{"", sim::kBroadcast, intent});
   }
 }
@@ -270,9 +290,8 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
     StartReturnHome(v);
   MapAndShare(obs, out);
 
-  if (StepTakeoff(v, out)) {
-    if (v.takeoff.stage == TakeoffStage::kClimb) KeepSeparation(out);
-  } else {
+  // On the ground or climbing its column the take-off rules keep the distance (caric_takeoff.h).
+  if (!StepTakeoff(v, out)) {
     Decide(obs, out);
     MoveAndAim(v, obs, out);
     KeepSeparation(out);

@@ -48,6 +48,9 @@ class CaricVehiclePlanner final : public sim::Planner {
   // config.separation_m > 0: search::SeparationKeeper over the others' position reports, ranked by
   // role and name (search/priority.h).
   void KeepSeparation(sim::PlannerOutput& out);
+  // After a separation hold of separation_hold_max_s: the path is dropped (a layer task's goal voxel
+  // counted visited) so that the phase plans another.
+  void DropHeldGoal();
   // PositionReport and MotionIntent every intent_period_s.
   void Broadcast(const sim::Observation& obs, sim::PlannerOutput& out);
   // The phase, the box and the goal of the path, for the replay ("inspect box 2/3 to (75, 50, 31)").
@@ -60,6 +63,7 @@ class CaricVehiclePlanner final : public sim::Planner {
   double last_intent_s_ = -1e9;
   search::SeparationKeeper separation_;
   std::optional<Vec3> separation_hold_m_;  // where a hold for separation began
+  double separation_hold_since_s_ = 0.0;
 };
 
 }  // namespace si::strategy

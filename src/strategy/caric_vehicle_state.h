@@ -89,8 +89,8 @@ struct CaricVehicle {
   std::string gcs_name;                        // from the roster
 
   // Relaying (strategy/caric_relay.h).
-  std::optional<TaskAssignment> latest_assignment;            // the newest revision heard
-  std::map<std::string, msg::RosterReport> unnamed_heard;     // reports of vehicles it does not name
+  std::optional<TaskAssignment> latest_assignment;         // the newest revision heard
+  std::map<std::string, msg::RosterReport> unnamed_heard;  // reports of vehicles it does not name
   double last_relay_s = -1e9;
   double last_assignment_forward_s = -1e9;
   double unnamed_since_s = -1.0;  // when an assignment not naming this vehicle first came (-1: none)
@@ -123,6 +123,7 @@ struct CaricVehicle {
   // Progress watch in kTransfer: the best distance to the goal so far, and when it last got 1 m better.
   double transfer_best_m = 1e18;
   double transfer_progress_s = 0.0;
+  int transfer_stalls = 0;  // times the watch fired in this transfer: then the entry search gets more budget
 
   TeamLedger ledger;
   CaricMotionState motion;

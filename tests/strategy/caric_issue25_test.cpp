@@ -42,7 +42,7 @@ TEST(CaricLate, APhotographerGoesToTheTeamWithTheFewestPhotographersPerVolume) {
   ASSERT_TRUE(AddLateVehicle(a, "p3", Role::kPhotographer));
   EXPECT_EQ(a.revision, 1u);
   EXPECT_EQ(a.areas[1].team.photographers, (std::vector<std::string>{"p1", "p3"}));  // 1 per 4000 m3 < 1 per 2000
-  EXPECT_FALSE(AddLateVehicle(a, "p3", Role::kPhotographer));  // already named
+  EXPECT_FALSE(AddLateVehicle(a, "p3", Role::kPhotographer));                        // already named
   EXPECT_EQ(a.revision, 1u);
   ASSERT_TRUE(AddLateVehicle(a, "e4", Role::kExplorer));
   EXPECT_EQ(a.areas.back().team.leader, "e4");
@@ -130,9 +130,9 @@ TEST(CaricTakeoff, APhotographerDoesNotLiftWhileItsLeaderIsWithinContactDistance
   ASSERT_EQ(world.planner.phase(), CaricPhase::kTransfer);
   EXPECT_LE(world.TickWithLeaderAt(0.2, Vec3(0, 0, 0.1)), 0.1);  // e1 ranks higher: it lifts first
   EXPECT_EQ(world.planner.state().takeoff.stage, TakeoffStage::kGround);
-  EXPECT_LE(world.TickWithLeaderAt(2.0, Vec3(0, 0, 2.0)), 0.1);  // e1 climbing in the column
-  EXPECT_LE(world.TickWithLeaderAt(4.0, Vec3(0, 0, 3.1)), 0.1);  // hovering there
-  EXPECT_LE(world.TickWithLeaderAt(6.0, Vec3(5, 0, 3.1)), 0.1);  // within the follow distance
+  EXPECT_LE(world.TickWithLeaderAt(2.0, Vec3(0, 0, 2.0)), 0.1);           // e1 climbing in the column
+  EXPECT_LE(world.TickWithLeaderAt(4.0, Vec3(0, 0, 3.1)), 0.1);           // hovering there
+  EXPECT_LE(world.TickWithLeaderAt(6.0, Vec3(5, 0, 3.1)), 0.1);           // within the follow distance
   EXPECT_NEAR(world.TickWithLeaderAt(8.0, Vec3(12, 0, 3.1)), 3.1, 1e-9);  // gone: climb the column
   EXPECT_EQ(world.planner.state().takeoff.stage, TakeoffStage::kClimb);
 }
@@ -149,16 +149,19 @@ TEST(CaricTakeoff, TheWaitForTheLeaderEndsAfterItsBound) {
 TEST(CaricTakeoff, AfterTheBoundTheClimbStopsBelowAVehicleInTheColumn) {
   PhotographerBesideItsExplorer world;
   const double bound_s = CaricConfig{}.takeoff_wait_max_s;
-  EXPECT_LE(world.TickWithLeaderAt(bound_s + 1.0, Vec3(0, 0, 1.5)), 0.1);  // too low to climb under
-  EXPECT_NEAR(world.TickWithLeaderAt(bound_s + 2.0, Vec3(0, 0, 3.1)), 2.1, 1e-9);
+  // 1.4 m away (no contact on the way up): after the bound it no longer counts.
+  EXPECT_NEAR(PhotographerBesideItsExplorer{}.TickWithLeaderAt(bound_s + 1.0, Vec3(0, 0, 2.5)), 3.1, 1e-9);
+  // e1 hovering where the bodies would touch on the way up (1.0 m from p1's axis, as on mbs).
+  EXPECT_LE(world.TickWithLeaderAt(bound_s + 1.0, Vec3(0.4, 0, 1.5)), 0.1);  // too low to climb under
+  EXPECT_NEAR(world.TickWithLeaderAt(bound_s + 2.0, Vec3(0.4, 0, 3.1)), 2.1, 1e-9);
 }
 
-// The explorer learns of a photographer heard late from the next revision and takes it on at its next
-// box; meanwhile it shares its map with it.
-TEST(CaricLate, TheExplorerTakesOnALateMemberAtItsNextBox) {
+// The explorer forwards the report of a photographer it does not know to the GCS; the next revision
+// names it, and the explorer, still on its way to its first box, takes it on at once.
+TEST(CaricLate, TheExplorerRelaysALateReportAndTakesTheMemberOn) {
   const std::vector<sim::RosterEntry> roster = {
       {"gcs", sim::NodeRole::kGcs}, {"e1", sim::NodeRole::kExplorer}, {"p2", sim::NodeRole::kPhotographer}};
-  const std::vector<OrientedBox> boxes = {Box(Vec3(30, 0, 10), Vec3(10, 10, 20)), Box(Vec3(60, 0, 10), Vec3(10, 10, 20))};
+  const std::vector<OrientedBox> boxes = {Box(Vec3(30, 0, 10), Vec3(10, 10, 20))};
   CaricVehiclePlanner planner{CaricConfig{}, "e1", sim::NodeRole::kExplorer};
   sim::Observation obs;
   obs.name = "e1";
@@ -166,12 +169,12 @@ TEST(CaricLate, TheExplorerTakesOnALateMemberAtItsNextBox) {
   obs.boxes = &boxes;
   obs.state.position_m = Vec3(0, 0, 0.1);
   (void)planner.Tick(obs);
-  TaskAssignment a = MakeTaskAssignment({{"e1", Role::kExplorer, Vec3(0, 0, 0.1)}}, boxes, Vec3(0, 0, 0), TaskAreaConfig{});
+  TaskAssignment a =
+      MakeTaskAssignment({{"e1", Role::kExplorer, Vec3(0, 0, 0.1)}}, boxes, Vec3(0, 0, 0), TaskAreaConfig{});
   obs.time_s = 0.1;
   obs.inbox = {sim::Message{"gcs", "", a}};
   (void)planner.Tick(obs);
   ASSERT_TRUE(planner.state().team.has_value());
-  // p2 is heard reporting: e1 forwards it to the GCS.
   obs.time_s = 0.2;
   obs.inbox = {sim::Message{"p2", "", msg::RosterReport{2, Vec3(5, 0, 0.1)}}};
   bool relayed = false;
@@ -183,9 +186,20 @@ TEST(CaricLate, TheExplorerTakesOnALateMemberAtItsNextBox) {
   obs.time_s = 0.3;
   obs.inbox = {sim::Message{"gcs", "", a}};
   (void)planner.Tick(obs);
-  EXPECT_TRUE(planner.state().team->team.photographers.empty());  // not in this box's regions
+  ASSERT_EQ(planner.phase(), CaricPhase::kTransfer);
+  EXPECT_EQ(planner.state().team->team.photographers, std::vector<std::string>{"p2"});
   EXPECT_EQ(planner.state().Followers(), std::vector<std::string>{"p2"});
-  ASSERT_TRUE(planner.state().next_team.has_value());
+  EXPECT_FALSE(planner.state().next_team.has_value());
+}
+
+TEST(CaricLate, TheNewParametersAreReadAndValidated) {
+  const auto c = ParseCaricConfig("preset: reference\ntakeoff_clearance_m: 3\nrelay_period_s: 2\n", "t.yaml");
+  ASSERT_TRUE(c.ok()) << c.error().message;
+  EXPECT_DOUBLE_EQ(c->takeoff_clearance_m, 3.0);
+  EXPECT_DOUBLE_EQ(c->relay_period_s, 2.0);
+  EXPECT_DOUBLE_EQ(CaricConfig::Reference().takeoff_wait_max_s, CaricConfig{}.takeoff_wait_max_s);  // both rows
+  EXPECT_FALSE(ParseCaricConfig("takeoff_wait_max_s: 0\n", "t.yaml").ok());
+  EXPECT_FALSE(ParseCaricConfig("transfer_stall_s: -1\n", "t.yaml").ok());
 }
 
 }  // namespace
