@@ -60,14 +60,16 @@ void SelectEntry(CaricVehicle& v) {
   const VoxelMap& gm = v.maps->global();
   const search::GridView view = v.View(sm);
   const VoxelIndex me = sm.IndexOf(v.position_m);
-  // A stalled transfer (the progress watch fired) searches with the flight home's budget.
+  // A stalled transfer (the progress watch fired) searches with the flight home's budget, and from the
+  // nearest voxel over all rings (the reference's three rings from a corner found no entry on random:7).
+  const search::EntryOrderConfig order = v.transfer_stalls > 0 ? search::EntryOrderConfig{} : v.config.entry_order;
   const int budget = v.transfer_stalls > 0
                          ? std::max(v.config.transfer_max_expansions, v.config.return_home_max_expansions)
                          : v.config.transfer_max_expansions;
   int tries = 0;
   for (int layer = 0, usable = 0; layer < sm.dims().z && usable < v.config.entry_max_layers; ++layer) {
     bool layer_usable = false;
-    for (const VoxelIndex& c : search::EntryCandidates(view.bounds, layer, me, v.config.entry_order)) {
+    for (const VoxelIndex& c : search::EntryCandidates(view.bounds, layer, me, order)) {
       if (sm.IsOccupied(c)) continue;
       const Vec3 w = sm.CenterOf(c);
       // Not at ground level (a voxel above the ground voxels at least).

@@ -21,8 +21,8 @@
 namespace si {
 namespace {
 
-constexpr std::uint64_t kResultHash = 0x4c1c613a16591a9dull;
-constexpr std::uint64_t kReplayHash = 0xd6f3b861c0372117ull;
+constexpr std::uint64_t kResultHash = 0x8dbf50225d3dbbfeull;
+constexpr std::uint64_t kReplayHash = 0x489f58e178f32faeull;
 
 std::uint64_t Fnv1a64(const std::string& bytes) {
   std::uint64_t h = 0xcbf29ce484222325ull;
