@@ -114,6 +114,8 @@ CaricConfig ParseNode(const YAML::Node& root, const std::string& file) {
   c.takeoff_clearance_m = top.Number("takeoff_clearance_m", false, c.takeoff_clearance_m);
   c.takeoff_wait_max_s = top.Number("takeoff_wait_max_s", false, c.takeoff_wait_max_s);
   c.takeoff_climb_max_s = top.Number("takeoff_climb_max_s", false, c.takeoff_climb_max_s);
+  c.takeoff_listen_s = top.Number("takeoff_listen_s", false, c.takeoff_listen_s);
+  c.takeoff_vertical_gap_m = top.Number("takeoff_vertical_gap_m", false, c.takeoff_vertical_gap_m);
   c.transfer_stall_s = top.Number("transfer_stall_s", false, c.transfer_stall_s);
   c.relay_period_s = top.Number("relay_period_s", false, c.relay_period_s);
   c.assignment_wait_max_s = top.Number("assignment_wait_max_s", false, c.assignment_wait_max_s);
@@ -175,6 +177,8 @@ Status CaricConfig::Validate() const {
   if (!(separation_m >= 0 && separation_m <= 50)) return fail("separation_m must be in [0, 50]");
   if (!(takeoff_clearance_m >= 0)) return fail("takeoff_clearance_m must be >= 0");
   if (!(takeoff_wait_max_s > 0) || !(takeoff_climb_max_s > 0)) return fail("take-off times must be > 0");
+  if (!(takeoff_listen_s >= 0) || !(takeoff_vertical_gap_m > 0))
+    return fail("takeoff_listen_s must be >= 0 and takeoff_vertical_gap_m > 0");
   if (!(transfer_stall_s > 0)) return fail("transfer_stall_s must be > 0");
   if (!(separation_hold_max_s > 0)) return fail("separation_hold_max_s must be > 0");
   if (!(relay_period_s > 0)) return fail("relay_period_s must be > 0");

@@ -118,8 +118,10 @@ struct CaricConfig {
   // A vehicle lifts only when no higher-ranked vehicle on the ground and no airborne vehicle below its
   // climb height is within this horizontal distance of its spawn (two 0.63 m bodies touch at 1.26 m).
   double takeoff_clearance_m = 2.0;
-  double takeoff_wait_max_s = 60.0;   // then it lifts unless an airborne vehicle is low in its column
-  double takeoff_climb_max_s = 20.0;  // the climb ends after this even short of its height
+  double takeoff_wait_max_s = 60.0;     // then it lifts unless an airborne vehicle is low in its column
+  double takeoff_climb_max_s = 20.0;    // the climb ends after this even short of its height
+  double takeoff_listen_s = 1.0;        // nothing lifts before it listened this long for its neighbours
+  double takeoff_vertical_gap_m = 1.0;  // after the wait: the climb stops this far below a body above
   // A transfer that got no 1 m closer to its goal for this long re-plans from scratch (a new entry).
   double transfer_stall_s = 30.0;
   double relay_period_s = 1.0;  // late vehicles' reports to the GCS, the assignment to those without it

@@ -33,7 +33,7 @@ bool LeaderNear(const CaricVehicle& v) {
 const char* TakeoffBlocker(const CaricVehicle& v, double& climb_to_z_m) {
   climb_to_z_m = v.home_m.z();
   const bool bounded_out = v.now_s - v.takeoff.wait_began_s > v.config.takeoff_wait_max_s;
-  if (v.now_s - v.takeoff.wait_began_s < kTakeoffListen_s) return "listening";
+  if (v.now_s - v.takeoff.wait_began_s < v.config.takeoff_listen_s) return "listening";
   // A photographer without a team has nowhere to go: on the ground it is safe (and at home).
   if (!v.IsExplorer() && !v.team) return "no team";
   // Airborne vehicles at or below the climb height count within a voxel more than the clearance (they
@@ -45,17 +45,17 @@ const char* TakeoffBlocker(const CaricVehicle& v, double& climb_to_z_m) {
     if (v.now_s - o.heard_s > kCaricIntentValid_s) continue;
     const double h = Horizontal(o.position_m, v.start_m);
     const bool airborne = o.position_m.z() > v.start_m.z() + kTakeoffAirborne_m;
-    if (airborne && o.position_m.z() < v.home_m.z() + kTakeoffVerticalGap_m) {
+    if (airborne && o.position_m.z() < v.home_m.z() + v.config.takeoff_vertical_gap_m) {
       if (!bounded_out && h < near_m) return "airborne vehicle near";
       if (bounded_out && h < kTakeoffContact_m)
-        climb_to_z_m = std::min(climb_to_z_m, o.position_m.z() - kTakeoffVerticalGap_m);
+        climb_to_z_m = std::min(climb_to_z_m, o.position_m.z() - v.config.takeoff_vertical_gap_m);
     } else if (!airborne && !bounded_out && h < v.config.takeoff_clearance_m &&
                search::HasPriority(RankOf(v, other), RankOf(v, v.name))) {
       blocker = "after a higher-ranked neighbour";
     }
   }
   if (blocker != nullptr) return blocker;
-  if (climb_to_z_m < v.start_m.z() + kTakeoffVerticalGap_m) return "column occupied low";
+  if (climb_to_z_m < v.start_m.z() + v.config.takeoff_vertical_gap_m) return "column occupied low";
   if (!bounded_out && LeaderNear(v)) return "leader near";
   return nullptr;
 }

@@ -9,27 +9,23 @@
 //  - a photographer also waits until it has a team and its leader has moved off beyond the follow
 //    distance (unless it already has a command past following);
 //  - each wait is bounded (takeoff_wait_max_s): then only airborne vehicles that the climbing body
-//    would touch (kTakeoffContact_m) still count, and the climb stops a vertical gap below the lowest
-//    of them (or waits while that is too low);
+//    would touch (kTakeoffContact_m) still count, and the climb stops takeoff_vertical_gap_m below
+//    the lowest of them (or waits while that is too low);
 //  - the climb itself goes straight up the column to the home height, bounded by takeoff_climb_max_s.
 // Only the vehicle's own state and what it heard (PositionReports) go in. A vehicle first listens
-// kTakeoffListen_s; one that starts in the air skips all this.
+// takeoff_listen_s; one that starts in the air skips all this.
 
 #include "sim/planner.h"
 #include "strategy/caric_vehicle_state.h"
 
 namespace si::strategy {
 
-// Vertical gap kept below an airborne vehicle in the column when the bounded wait has ended.
-inline constexpr double kTakeoffVerticalGap_m = 1.0;
 // A vehicle higher than this above its own spawn height is airborne (the simulator: 0.1 m over the ground).
 inline constexpr double kTakeoffAirborne_m = 0.3;
 // A vehicle that starts higher than this is in the air already (hand-made worlds): no take-off.
 inline constexpr double kTakeoffStartedAirborne_m = 1.0;
 // Two CARIC bodies (radius 0.63 m) touch closer than this between their vertical axes (with 2 cm).
 inline constexpr double kTakeoffContact_m = 1.28;
-// Nothing lifts before it has listened this long for its neighbours' PositionReports (10 Hz).
-inline constexpr double kTakeoffListen_s = 1.0;
 
 // Why a vehicle still on the ground may not lift now (for the replay's status), or nullptr when it may;
 // `climb_to_z_m` gets the height to climb to.
