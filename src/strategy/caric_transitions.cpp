@@ -288,8 +288,18 @@ void StepReturnHome(CaricVehicle& v, const PhaseTick& tick, sim::PlannerOutput& 
   if (v.now_s - v.motion.last_plan_s < 1.0) return;
   const double raise = v.IsExplorer() ? v.config.explorer_home_raise_m : v.config.photographer_home_raise_m;
   const Vec3 target = v.home_m + Vec3(0, 0, raise * v.home_attempts);
-  if (PlanTo(v, target, map::kGlobalMapId, v.config.return_home_max_expansions, {})) {
+  // A vehicle that may fly only seen-free voxels in its box leaves the box through those (PlanTo's
+  // guard): towers 2E2P's changi left box 2 at 51 m through voxels no lidar had seen and hit a tower.
+  // With no such way out, it first goes back to the box's entry, where it came in.
+  const bool in_box = v.team && v.maps && v.box + 1 < v.maps->MapCount() &&
+                      v.maps->map(v.BoxMap()).Contains(v.maps->map(v.BoxMap()).IndexOf(v.position_m));
+  const bool at_entry = v.has_entry && (v.position_m - v.entry_m).norm() < v.config.map.voxel_size_m;
+  const std::uint16_t from_map = in_box && !at_entry ? v.BoxMap() : map::kGlobalMapId;
+  if (PlanTo(v, target, from_map, v.config.return_home_max_expansions, {})) {
     v.motion.path.back() = target;
+  } else if (from_map != map::kGlobalMapId && v.has_entry &&
+             PlanTo(v, v.entry_m, v.BoxMap(), v.config.transfer_max_expansions, {})) {
+    // To the entry first; from there home on the global map.
   } else if (v.home_attempts < 5) {
     ++v.home_attempts;
   } else {
