@@ -60,10 +60,16 @@ void SelectEntry(CaricVehicle& v) {
   const VoxelMap& gm = v.maps->global();
   const search::GridView view = v.View(sm);
   const VoxelIndex me = sm.IndexOf(v.position_m);
+  // A stalled transfer (the progress watch fired) searches with the flight home's budget, and from the
+  // nearest voxel over all rings (the reference's three rings from a corner found no entry on random:7).
+  const search::EntryOrderConfig order = v.transfer_stalls > 0 ? search::EntryOrderConfig{} : v.config.entry_order;
+  const int budget = v.transfer_stalls > 0
+                         ? std::max(v.config.transfer_max_expansions, v.config.return_home_max_expansions)
+                         : v.config.transfer_max_expansions;
   int tries = 0;
   for (int layer = 0, usable = 0; layer < sm.dims().z && usable < v.config.entry_max_layers; ++layer) {
     bool layer_usable = false;
-    for (const VoxelIndex& c : search::EntryCandidates(view.bounds, layer, me, v.config.entry_order)) {
+    for (const VoxelIndex& c : search::EntryCandidates(view.bounds, layer, me, order)) {
       if (sm.IsOccupied(c)) continue;
       const Vec3 w = sm.CenterOf(c);
       // Not at ground level (a voxel above the ground voxels at least).
@@ -71,7 +77,7 @@ void SelectEntry(CaricVehicle& v) {
       layer_usable = true;
       if (gm.IsOccupied(gm.IndexOf(w))) continue;
       if (++tries > 4) break;
-      if (PlanTo(v, w, map::kGlobalMapId, v.config.transfer_max_expansions, {})) {
+      if (PlanTo(v, w, map::kGlobalMapId, budget, {})) {
         v.entry_m = w;
         v.has_entry = true;
         return;
@@ -103,6 +109,20 @@ void ExplorerTransfer(CaricVehicle& v, const PhaseTick& tick, sim::PlannerOutput
     v.motion.ClearPath();
     StartRegionWork(v, tick.obs);
     return;
+  }
+  // Progress watch: no metre nearer the entry for transfer_stall_s (held by others, or a path that
+  // leads nowhere): drop the entry and the path and select again.
+  if (v.has_entry && (v.position_m - v.entry_m).norm() < v.transfer_best_m - 1.0) {
+    v.transfer_best_m = (v.position_m - v.entry_m).norm();
+    v.transfer_progress_s = v.now_s;
+  }
+  if (v.now_s - v.transfer_progress_s > v.config.transfer_stall_s) {
+    v.transfer_progress_s = v.now_s;
+    v.transfer_best_m = 1e18;
+    ++v.transfer_stalls;
+    v.has_entry = false;
+    v.motion.ClearPath();
+    v.motion.last_plan_s = -1e9;
   }
   const bool entry_bad = v.has_entry && (sm.IsOccupied(sm.IndexOf(v.entry_m)) || gm.IsOccupied(gm.IndexOf(v.entry_m)));
   if (v.now_s - v.motion.last_plan_s < v.config.replan_period_s) return;

@@ -105,8 +105,30 @@ std::vector<int> StrideLayers(const map::Submap& sub, int begin, int end, int st
   return layers;
 }
 
+namespace {
+
+// An explorer's team in a newer revision: members heard late join at once while it is still on its
+// way to a box (nothing is split among the members yet), else at its next box (StartTransfer).
+void OnRevision(CaricVehicle& v, const TaskAssignment& assignment) {
+  if (!v.IsExplorer()) return;
+  for (const TaskArea& t : assignment.areas) {
+    if (t.team.leader != v.name || t.team.photographers == v.team->team.photographers) continue;
+    if (v.phase == CaricPhase::kTransfer && !v.moving_on) {
+      v.team->team = t.team;
+      v.next_team.reset();
+    } else {
+      v.next_team = t.team;
+    }
+  }
+}
+
+}  // namespace
+
 void OnAssignment(CaricVehicle& v, const TaskAssignment& assignment, const sim::Observation& obs) {
-  if (v.team) return;
+  if (v.team) {
+    OnRevision(v, assignment);
+    return;
+  }
   for (const TaskArea& t : assignment.areas) {
     if (t.team.leader == v.name) v.team = t;
     for (std::size_t i = 0; i < t.team.photographers.size(); ++i) {
@@ -116,6 +138,13 @@ void OnAssignment(CaricVehicle& v, const TaskAssignment& assignment, const sim::
       }
     }
   }
+  if (!v.team) {
+    // Not named (not heard by the GCS in time): a revision that names it may come (gcs_planner.h).
+    // A photographer waits for it on the ground for good (it cannot map for itself); an explorer waits
+    // assignment_wait_max_s (CaricVehiclePlanner::Tick), then flies home.
+    if (v.unnamed_since_s < 0) v.unnamed_since_s = obs.time_s;
+    return;
+  }
   v.assigned_s = obs.time_s;
   // The reference's global map is fixed around the origin; a site elsewhere, or larger, gets the same
   // map moved (and grown) over its boxes, the same for every vehicle, since all know the same boxes.
@@ -124,10 +153,6 @@ void OnAssignment(CaricVehicle& v, const TaskAssignment& assignment, const sim::
     for (const Vec3& corner : box.Corners()) site.Extend(corner);
   }
   v.maps = std::make_unique<map::MapSet>(map::FitGlobalMap(v.config.map, site, kSiteMargin_m));
-  if (!v.team) {
-    StartReturnHome(v);
-    return;
-  }
   for (const TaskBox& b : v.team->boxes) {
     // The axis flown is the one the GCS sent: a split part's longest side may be another.
     const int axis = static_cast<int>(b.axis);
@@ -142,6 +167,13 @@ void OnAssignment(CaricVehicle& v, const TaskAssignment& assignment, const sim::
 }
 
 void StartTransfer(CaricVehicle& v, std::size_t box, const sim::Observation& obs) {
+  if (v.next_team && v.team) {
+    v.team->team = *v.next_team;  // the members heard late join from this box on
+    v.next_team.reset();
+  }
+  v.transfer_best_m = 1e18;
+  v.transfer_progress_s = obs.time_s;
+  v.transfer_stalls = 0;
   v.moving_on = false;
   v.box = box;
   v.phase = CaricPhase::kTransfer;
@@ -256,8 +288,18 @@ void StepReturnHome(CaricVehicle& v, const PhaseTick& tick, sim::PlannerOutput& 
   if (v.now_s - v.motion.last_plan_s < 1.0) return;
   const double raise = v.IsExplorer() ? v.config.explorer_home_raise_m : v.config.photographer_home_raise_m;
   const Vec3 target = v.home_m + Vec3(0, 0, raise * v.home_attempts);
-  if (PlanTo(v, target, map::kGlobalMapId, v.config.return_home_max_expansions, {})) {
+  // A vehicle that may fly only seen-free voxels in its box leaves the box through those (PlanTo's
+  // guard): towers 2E2P's changi left box 2 at 51 m through voxels no lidar had seen and hit a tower.
+  // With no such way out, it first goes back to the box's entry, where it came in.
+  const bool in_box = v.team && v.maps && v.box + 1 < v.maps->MapCount() &&
+                      v.maps->map(v.BoxMap()).Contains(v.maps->map(v.BoxMap()).IndexOf(v.position_m));
+  const bool at_entry = v.has_entry && (v.position_m - v.entry_m).norm() < v.config.map.voxel_size_m;
+  const std::uint16_t from_map = in_box && !at_entry ? v.BoxMap() : map::kGlobalMapId;
+  if (PlanTo(v, target, from_map, v.config.return_home_max_expansions, {})) {
     v.motion.path.back() = target;
+  } else if (from_map != map::kGlobalMapId && v.has_entry &&
+             PlanTo(v, v.entry_m, v.BoxMap(), v.config.transfer_max_expansions, {})) {
+    // To the entry first; from there home on the global map.
   } else if (v.home_attempts < 5) {
     ++v.home_attempts;
   } else {

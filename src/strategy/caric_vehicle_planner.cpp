@@ -8,6 +8,8 @@
 #include "strategy/caric_motion.h"
 #include "strategy/caric_phases.h"
 #include "strategy/caric_protocol.h"
+#include "strategy/caric_relay.h"
+#include "strategy/caric_takeoff.h"
 #include "strategy/caric_transitions.h"
 
 namespace si::strategy {
@@ -81,20 +83,38 @@ void CaricVehiclePlanner::KeepSeparation(sim::PlannerOutput& out) {
     s.yaw_rad = yaw_rad;
     out.setpoint = s;
   } else {
-    if (!separation_hold_m_) separation_hold_m_ = v.position_m;
+    if (!separation_hold_m_) {
+      separation_hold_m_ = v.position_m;
+      separation_hold_since_s_ = v.now_s;
+    }
     out.setpoint = sim::Setpoint::HoldAt(*separation_hold_m_, yaw_rad);
+    if (v.now_s - separation_hold_since_s_ > v.config.separation_hold_max_s) DropHeldGoal();
   }
+}
+
+void CaricVehiclePlanner::DropHeldGoal() {
+  // Held for separation too long (a vehicle that ranks higher waits where this one must go, random:750):
+  // a layer task gives up the voxel it was heading for and picks another; any other flight replans.
+  CaricMotionState& motion = vehicle_.motion;
+  const bool layer_work = vehicle_.phase == CaricPhase::kInspect || vehicle_.phase == CaricPhase::kExploreRegion;
+  if (layer_work && !motion.path_voxels.empty() && vehicle_.maps && motion.path_map != map::kGlobalMapId &&
+      motion.path_map < vehicle_.maps->MapCount())
+    vehicle_.maps->map(motion.path_map).MarkVisited(motion.path_voxels.back());
+  motion.hold_m = vehicle_.position_m;
+  motion.ClearPath();
+  motion.last_plan_s = vehicle_.now_s - vehicle_.config.replan_period_s;
+  separation_hold_since_s_ = vehicle_.now_s;  // a new bound for the next hold
 }
 
 void CaricVehiclePlanner::HandleMessage(const sim::Message& msg, const sim::Observation& obs, sim::PlannerOutput& out) {
   CaricVehicle& v = vehicle_;
   if (const auto* a = msg.payload.As<TaskAssignment>()) {
-    out.outbox.push_back(sim::Message{"", msg.from, msg::StatusFlag{kFlagAssignmentAck, 0}});
-    OnAssignment(v, *a, obs);
+    OnAssignmentHeard(v, msg.from, *a, out);
+    OnAssignment(v, *v.latest_assignment, obs);
     return;
   }
   if (const auto* rr = msg.payload.As<msg::RosterReport>()) {
-    v.starts[msg.from] = rr->start_m;
+    OnRosterReportHeard(v, msg.from, *rr, out);
     return;
   }
   if (const auto* p = msg.payload.As<msg::PositionReport>()) {
@@ -172,10 +192,13 @@ void CaricVehiclePlanner::Start(const sim::Observation& obs) {
   v.home_m = v.start_m + Vec3(0, 0, v.config.home_height_m);
   v.motion.hold_m = v.home_m;
   v.motion.hold_yaw_rad = v.yaw_rad;
+  v.takeoff.wait_began_s = v.now_s;
+  if (v.start_m.z() > kTakeoffStartedAirborne_m) v.takeoff.stage = TakeoffStage::kDone;  // in the air already
   if (obs.roster != nullptr) {
     for (const sim::RosterEntry& e : *obs.roster) {
       v.roles[e.name] = e.role;
       v.roster.push_back(e.name);
+      if (e.role == sim::NodeRole::kGcs && v.gcs_name.empty()) v.gcs_name = e.name;
     }
   }
 }
@@ -211,7 +234,7 @@ void CaricVehiclePlanner::MapAndShare(const sim::Observation& obs, sim::PlannerO
   };
   if (v.team && v.now_s - last_share_s_ >= v.config.replan_period_s) {
     last_share_s_ = v.now_s;
-    for (const std::string& member : v.team->team.photographers) {
+    for (const std::string& member : v.Followers()) {
       if (!heard_recently(member)) continue;
       std::optional<map::MapUpdate> update = share_.MakeUpdate(member);
       if (update) out.outbox.push_back(sim::Message{"", member, std::move(*update)});
@@ -237,6 +260,8 @@ void CaricVehiclePlanner::Broadcast(const sim::Observation& obs, sim::PlannerOut
     msg::MotionIntent intent;
     intent.current_m = gm.CenterOf(gm.IndexOf(v.position_m));
     intent.next_m = v.motion.path.empty() ? intent.current_m : gm.CenterOf(gm.IndexOf(v.motion.path.front()));
+    // Climbing its column: the top of the climb is where it goes next.
+    if (v.takeoff.stage == TakeoffStage::kClimb) intent.next_m = gm.CenterOf(gm.IndexOf(v.takeoff.target_m));
     out.outbox.push_back(sim::Message{"", sim::kBroadcast, intent});
   }
 }
@@ -258,11 +283,19 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
     report.start_m = v.start_m;
     out.outbox.push_back(sim::Message{"", sim::kBroadcast, report});
   }
+  RelayReports(v, out);
+  // Not named by the assignment for too long: an explorer flies home (a photographer waits on).
+  if (!v.team && v.IsExplorer() && v.phase == CaricPhase::kWaitAssignment && v.unnamed_since_s >= 0 &&
+      v.now_s - v.unnamed_since_s > v.config.assignment_wait_max_s)
+    StartReturnHome(v);
   MapAndShare(obs, out);
 
-  Decide(obs, out);
-  MoveAndAim(v, obs, out);
-  KeepSeparation(out);
+  // On the ground or climbing its column the take-off rules keep the distance (caric_takeoff.h).
+  if (!StepTakeoff(v, out)) {
+    Decide(obs, out);
+    MoveAndAim(v, obs, out);
+    KeepSeparation(out);
+  }
   Broadcast(obs, out);
   out.status = Status();
   return out;
@@ -271,6 +304,9 @@ sim::PlannerOutput CaricVehiclePlanner::Tick(const sim::Observation& obs) {
 std::string CaricVehiclePlanner::Status() const {
   const CaricVehicle& v = vehicle_;
   std::string status = CaricPhaseTable()[static_cast<std::size_t>(v.phase)].name;
+  if (v.takeoff.stage == TakeoffStage::kGround && v.takeoff.blocker != nullptr)
+    return status + ", on the ground: " + v.takeoff.blocker;
+  if (v.takeoff.stage == TakeoffStage::kClimb) return status + ", take-off climb";
   if (v.team && v.phase != CaricPhase::kWaitAssignment && v.phase != CaricPhase::kReturnHome &&
       v.phase != CaricPhase::kHome) {
     status += " box " + std::to_string(v.box + 1) + "/" + std::to_string(v.team->boxes.size());
