@@ -136,6 +136,7 @@ add_library(si_peers
   peers/peer_config.cpp
   peers/surface_aim.cpp
   peers/free_space_search.cpp
+  peers/takeoff.cpp
   peers/peer_strategies.cpp)
 add_library(si::peers ALIAS si_peers)
 target_link_libraries(si_peers PUBLIC si::search si::sim PRIVATE yaml-cpp si_options)

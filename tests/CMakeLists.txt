@@ -120,7 +120,8 @@ si_add_test(peers_tests
   peers/sharing_test.cpp
   peers/peer_mission_test.cpp
   peers/surface_aim_test.cpp
-  peers/free_space_search_test.cpp)
+  peers/free_space_search_test.cpp
+  peers/takeoff_test.cpp)
 target_link_libraries(peers_tests PRIVATE si::peers si::planners)
 
 si_add_test(coverage_tests

@@ -301,6 +301,31 @@ bool FrontierExplorer::PlanPath(const sim::Observation& obs) {
   return true;
 }
 
+std::optional<sim::Setpoint> FrontierExplorer::TakeOff(const sim::Observation& obs) {
+  if (!takeoff_) {
+    int index = 0;
+    if (obs.roster != nullptr) {
+      for (const auto& entry : *obs.roster) {
+        if (entry.name == name_) break;
+        if (entry.role != sim::NodeRole::kGcs) ++index;
+      }
+    }
+    TakeoffParams p;
+    p.altitude_m = config_.takeoff_altitude_m + config_.takeoff_stagger_m * index;
+    p.min_altitude_m = config_.viewpoints.min_altitude_m;
+    p.speed_mps = config_.cruise_speed_mps;
+    p.peer_gap_m = config_.takeoff_peer_gap_m;
+    p.replan_period_s = config_.replan_period_s;
+    p.max_expansions = config_.astar_max_expansions;
+    takeoff_.emplace(p);
+  }
+  std::vector<Vec3> peers;
+  for (const auto& [peer, p] : peer_positions_) {
+    if (obs.time_s - peer_heard_s_[peer] <= 1.0) peers.push_back(p);
+  }
+  return takeoff_->Step(*map_, obs, peers);
+}
+
 sim::PlannerOutput FrontierExplorer::Act(const sim::Observation& obs,
                                          const std::function<bool(const FrontierCluster&)>& prefer) {
   sim::PlannerOutput out = Fly(obs, prefer);
@@ -313,20 +338,12 @@ sim::PlannerOutput FrontierExplorer::Fly(const sim::Observation& obs,
   const Vec3 at = obs.state.position_m;
   if (!map_) return Hold(at, obs.state.yaw_rad);
   if (!airborne_) {
-    if (!hold_m_) {
-      int index = 0;
-      if (obs.roster != nullptr) {
-        for (const auto& entry : *obs.roster) {
-          if (entry.name == name_) break;
-          if (entry.role != sim::NodeRole::kGcs) ++index;
-        }
-      }
-      takeoff_altitude_m_ = config_.takeoff_altitude_m + config_.takeoff_stagger_m * index;
-      hold_m_ = Vec3(at.x(), at.y(), takeoff_altitude_m_ + 0.5);
+    if (const auto s = TakeOff(obs)) {
+      sim::PlannerOutput out;
+      out.setpoint = *s;
+      return out;
     }
-    if (at.z() < takeoff_altitude_m_) return Hold(*hold_m_, obs.state.yaw_rad);
     airborne_ = true;
-    hold_m_.reset();
   }
   if (config_.end_hold_s > 0 && obs.time_limit_s > 0 && obs.mission_time_s > 0 &&
       obs.time_limit_s - obs.mission_time_s < config_.end_hold_s) {
@@ -408,6 +425,7 @@ sim::PlannerOutput FrontierExplorer::Fly(const sim::Observation& obs,
 }
 
 std::string FrontierExplorer::Status() const {
+  if (takeoff_ && !takeoff_->done()) return takeoff_->Status();
   if (!target_) return "hold";
   const Vec3& p = target_->viewpoint.position_m;
   char text[48];

@@ -19,10 +19,11 @@
 
 #include "peers/frontier_clusters.h"
 #include "peers/frontier_map.h"
+#include "peers/peer_messages.h"
 #include "peers/surface_aim.h"
+#include "peers/takeoff.h"
 #include "peers/viewpoints.h"
 #include "search/astar.h"
-#include "peers/peer_messages.h"
 #include "sim/planner.h"
 
 namespace si::peers {
@@ -46,10 +47,12 @@ struct FrontierPlannerConfig {
   int tour_max_viewpoints = 30;    // the tour covers the nearest ones
   int astar_max_expansions = 30000;
   int escape_max_expansions = 2000;  // out of the clearance zone (breadth-first)
-  double share_period_s = 1.0;     // map updates
-  double position_period_s = 0.2;  // position reports (collision avoidance between vehicles)
-  double separation_m = 4.0;       // closer peers push this vehicle away
-  double takeoff_stagger_m = 1.5;  // the i-th vehicle of the roster climbs i x this higher first
+  double share_period_s = 1.0;       // map updates
+  double position_period_s = 0.2;    // position reports (collision avoidance between vehicles)
+  double separation_m = 4.0;         // closer peers push this vehicle away
+  double takeoff_stagger_m = 1.5;    // the i-th vehicle of the roster climbs i x this higher first
+  // The take-off (takeoff.h) never flies nearer to a peer than this, unless it is nearer already.
+  double takeoff_peer_gap_m = 2.0;
   // Ours (FUEL/RACER explore until the end): with this little of the mission left, stop and hold, so
   // that every drone ends still. 0: off.
   double end_hold_s = 8.0;
@@ -90,6 +93,8 @@ class FrontierExplorer {
     Vec3 centroid_m = Vec3::Zero();
   };
   sim::PlannerOutput Fly(const sim::Observation& obs, const std::function<bool(const FrontierCluster&)>& prefer);
+  // Up from the spawn through seen-free space (takeoff.h); none once it is over.
+  std::optional<sim::Setpoint> TakeOff(const sim::Observation& obs);
   [[nodiscard]] sim::GimbalCommand AimGimbal(const sim::Observation& obs);
   // A voxel between the vehicle and the next path_check_points path points is no longer safe.
   [[nodiscard]] bool PathAheadBlocked(const Vec3& at_m) const;
@@ -112,7 +117,7 @@ class FrontierExplorer {
   std::map<std::string, double> peer_heard_s_;
   double next_share_s_ = 0.0;
   double next_position_s_ = 0.0;
-  double takeoff_altitude_m_ = 0.0;
+  std::optional<Takeoff> takeoff_;
   double next_replan_s_ = 0.0;
   double next_path_s_ = 0.0;
   bool airborne_ = false;
