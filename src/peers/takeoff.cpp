@@ -95,6 +95,11 @@ void Takeoff::Plan(const FrontierMap& map, const sim::Observation& obs, const st
   turned_rad_ = 0.0;
   last_yaw_rad_ = obs.state.yaw_rad;
   hold_m_ = at;
+  // On the spawn's voxel, up to near its top: the space it stands in (a camera mounted under the body
+  // sees nothing from the ground).
+  if (start.z == lowest_layer_) {
+    hold_m_->z() = std::max(at.z(), map.Center(start).z() + 0.4 * map.voxel_size_m());
+  }
 }
 
 sim::Setpoint Takeoff::Follow(const sim::Observation& obs) {
@@ -126,7 +131,7 @@ sim::Setpoint Takeoff::Look(const sim::Observation& obs) {
     looked_ = true;
     mode_ = Mode::kPlan;
   }
-  return sim::Setpoint::HoldAt(*hold_m_, WrapAngle(obs.state.yaw_rad + 1.0));
+  return sim::Setpoint::HoldAt(*hold_m_, WrapAngle(obs.state.yaw_rad + 2.0));
 }
 
 std::optional<sim::Setpoint> Takeoff::Step(const FrontierMap& map, const sim::Observation& obs,

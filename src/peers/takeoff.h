@@ -4,10 +4,10 @@
 // camera is fixed to the body looking forward (±half its vertical field of view), so it never sees the
 // column right above the vehicle: unless that column is mapped free, the vehicle rises along what it has
 // seen, out and up, facing the way so that the camera carves the space ahead; with no seen-free way up
-// it turns once on the spot to look around, then rises as high as the seen-free space leads and looks
-// again from there. After one full turn with no way to the staggered altitude, any safe voxel above the
-// minimum altitude ends the take-off (a bounded goal); with none in reach it holds where it is (on the
-// ground: never blind into unseen space) and keeps looking, a full turn at a time.
+// it turns once on the spot to look around (lifted within the voxel it stands in: the space it occupies), then rises as
+// high as the seen-free space leads and looks again from there. After one full turn with no way to the staggered
+// altitude, any safe voxel above the minimum altitude ends the take-off (a bounded goal); with none in reach it holds
+// where it is (on the ground: never blind into unseen space) and keeps looking, a full turn at a time.
 //
 // Neighbours (spawns 1 m apart) are kept off: a voxel nearer to a peer's last reported position than
 // the peer is now, and nearer than peer_gap_m, is not flown through, on the ground and in the air (half a

@@ -37,7 +37,8 @@ struct Flight {
 };
 
 TEST(TakeoffTest, UnseenColumnAboveIsNotClimbed) {
-  // Only the ground is mapped: nothing above the spawn is known free, so it stays down (turning).
+  // Only the ground is mapped: nothing above the spawn is known free, so it stays in the voxel it stands
+  // in (lifted to 0.4 m at most, so that a camera under the body clears the ground), turning.
   FrontierMap map = Grid();
   MarkGround(map);
   Takeoff takeoff(TakeoffParams{});
@@ -48,11 +49,11 @@ TEST(TakeoffTest, UnseenColumnAboveIsNotClimbed) {
     ASSERT_TRUE(s.has_value());
     EXPECT_LE(s->velocity_mps.z(), 1e-9);
     if (s->position_m.norm() > 1e-9) {
-      EXPECT_LE(s->position_m.z(), 0.1 + 1e-9);
+      EXPECT_LE(s->position_m.z(), 0.4 + 1e-9);
     }
     f.Apply(*s, 0.1);
   }
-  EXPECT_NEAR(f.obs.state.position_m.z(), 0.1, 1e-9);
+  EXPECT_LE(f.obs.state.position_m.z(), 0.4 + 1e-9);
   EXPECT_FALSE(takeoff.done());
 }
 
