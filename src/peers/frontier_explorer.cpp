@@ -52,22 +52,25 @@ VoxelIndex Unpack(const std::array<std::int16_t, 3>& a) { return {a[0], a[1], a[
 void FrontierExplorer::Sense(const sim::Observation& obs, std::vector<sim::Message>& outbox) {
   if (!map_) {
     if (obs.boxes == nullptr || obs.boxes->empty()) return;
-    const VoxelIndex d = FrontierMap::GridDims(*obs.boxes, config_.map);
+    // The grid reaches this vehicle's own spawn too: it maps where it takes off (a spawn may lie far
+    // from the boxes, among structure outside them).
+    const Vec3 spawn = obs.state.position_m;
+    const VoxelIndex d = FrontierMap::GridDims(*obs.boxes, config_.map, spawn);
     const std::int64_t n = static_cast<std::int64_t>(d.x) * d.y * d.z;
     if (std::max({d.x, d.y, d.z}) > FrontierMap::kMaxVoxelsPerAxis || n > FrontierMap::kMaxVoxels) {
       // The simulator stops a planner that throws and records why.
       throw std::runtime_error("frontier map: the boxes need " + std::to_string(d.x) + " x " + std::to_string(d.y) +
                                " x " + std::to_string(d.z) + " voxels, more than this planner supports");
     }
-    map_ = std::make_unique<FrontierMap>(*obs.boxes, config_.map);
+    map_ = std::make_unique<FrontierMap>(*obs.boxes, config_.map, spawn);
   }
   for (const auto& message : obs.inbox) {
     peer_heard_s_[message.from] = obs.time_s;
     if (const auto* report = message.payload.As<msg::PositionReport>()) {
       peer_positions_[message.from] = report->position_m;
     } else if (const auto* delta = message.payload.As<msg::FrontierMapDelta>()) {
-      for (const auto& v : delta->occupied_voxels) map_->MarkOccupied(Unpack(v));
-      for (const auto& v : delta->free_voxels) map_->MarkFree(Unpack(v));
+      for (const auto& v : delta->occupied_voxels) map_->MarkOccupied(map_->FromShared(Unpack(v)));
+      for (const auto& v : delta->free_voxels) map_->MarkFree(map_->FromShared(Unpack(v)));
     }
   }
   const std::size_t before = map_->log().size();
@@ -90,7 +93,7 @@ void FrontierExplorer::Sense(const sim::Observation& obs, std::vector<sim::Messa
     msg::FrontierMapDelta delta;
     const std::size_t end = std::min(own_changes_.size(), sent + config_.max_voxels_per_message);
     for (std::size_t i = sent; i < end; ++i) {
-      const auto packed = Pack(map_->FromLinear(own_changes_[i].voxel));
+      const auto packed = Pack(map_->ToShared(map_->FromLinear(own_changes_[i].voxel)));
       (own_changes_[i].state == VoxelState::kOccupied ? delta.occupied_voxels : delta.free_voxels).push_back(packed);
     }
     sent = end;

@@ -11,7 +11,7 @@ namespace si::peers {
 
 FrontierMap::FrontierMap(const Vec3& origin_m, const VoxelIndex& dims, double voxel_size_m,
                          std::vector<std::uint8_t> in_scope)
-    : origin_m_(origin_m), dims_(dims), voxel_size_m_(voxel_size_m) {
+    : origin_m_(origin_m), dims_(dims), shared_dims_(dims), voxel_size_m_(voxel_size_m) {
   SI_CHECK(dims.x > 0 && dims.y > 0 && dims.z > 0 && voxel_size_m > 0, "empty frontier map grid");
   const auto n = static_cast<std::size_t>(dims.x) * static_cast<std::size_t>(dims.y) * static_cast<std::size_t>(dims.z);
   state_.assign(n, 0);
@@ -28,7 +28,8 @@ struct GridFrame {
   Vec3 origin;
   VoxelIndex dims;
 };
-GridFrame FrameAround(const std::vector<OrientedBox>& boxes, const FrontierMapConfig& config) {
+GridFrame FrameAround(const std::vector<OrientedBox>& boxes, const FrontierMapConfig& config,
+                      const std::optional<Vec3>& spawn_m) {
   SI_CHECK(!boxes.empty(), "a frontier map needs a box");
   Vec3 lo = Vec3::Constant(1e300);
   Vec3 hi = Vec3::Constant(-1e300);
@@ -37,6 +38,10 @@ GridFrame FrameAround(const std::vector<OrientedBox>& boxes, const FrontierMapCo
       lo = lo.cwiseMin(c);
       hi = hi.cwiseMax(c);
     }
+  }
+  if (spawn_m && spawn_m->allFinite()) {
+    lo = lo.cwiseMin(*spawn_m);
+    hi = hi.cwiseMax(*spawn_m);
   }
   lo -= Vec3::Constant(config.margin_m);
   hi += Vec3::Constant(config.margin_m);
@@ -51,12 +56,20 @@ GridFrame FrameAround(const std::vector<OrientedBox>& boxes, const FrontierMapCo
 }
 }  // namespace
 
-VoxelIndex FrontierMap::GridDims(const std::vector<OrientedBox>& boxes, const FrontierMapConfig& config) {
-  return FrameAround(boxes, config).dims;
+VoxelIndex FrontierMap::GridDims(const std::vector<OrientedBox>& boxes, const FrontierMapConfig& config,
+                                 const std::optional<Vec3>& spawn_m) {
+  return FrameAround(boxes, config, spawn_m).dims;
 }
 
-FrontierMap::FrontierMap(const std::vector<OrientedBox>& boxes, const FrontierMapConfig& config)
-    : FrontierMap(FrameAround(boxes, config).origin, FrameAround(boxes, config).dims, config.voxel_size_m) {
+FrontierMap::FrontierMap(const std::vector<OrientedBox>& boxes, const FrontierMapConfig& config,
+                         const std::optional<Vec3>& spawn_m)
+    : FrontierMap(FrameAround(boxes, config, spawn_m).origin, FrameAround(boxes, config, spawn_m).dims,
+                  config.voxel_size_m) {
+  const GridFrame shared = FrameAround(boxes, config, std::nullopt);
+  const Vec3 offset = (origin_m_ - shared.origin) / voxel_size_m_;
+  shared_offset_ = VoxelIndex{static_cast<int>(std::lround(offset.x())), static_cast<int>(std::lround(offset.y())),
+                              static_cast<int>(std::lround(offset.z()))};
+  shared_dims_ = shared.dims;
   clearance_voxels_ = std::clamp(config.clearance_voxels, 0, 8);
   in_scope_count_ = 0;
   for (int z = 0; z < dims_.z; ++z) {

@@ -9,6 +9,7 @@
 // Occupied is final (the world is static); free never overwrites occupied.
 
 #include <cstdint>
+#include <optional>
 #include <set>
 #include <vector>
 
@@ -42,9 +43,14 @@ struct MapChange {
 
 class FrontierMap {
  public:
-  // The grid around `boxes` (at least one); GridDims first tells how large it would be.
-  FrontierMap(const std::vector<OrientedBox>& boxes, const FrontierMapConfig& config);
-  static VoxelIndex GridDims(const std::vector<OrientedBox>& boxes, const FrontierMapConfig& config);
+  // The grid around `boxes` (at least one); GridDims first tells how large it would be. `spawn_m`: the
+  // grid also reaches margin_m around this point (the vehicle's own start), so that the vehicle maps
+  // where it takes off. The voxels stay on the boxes' lattice: indices in the shared frame (the boxes'
+  // grid, the same for every vehicle) are ToShared(v), whatever each vehicle's spawn.
+  FrontierMap(const std::vector<OrientedBox>& boxes, const FrontierMapConfig& config,
+              const std::optional<Vec3>& spawn_m = std::nullopt);
+  static VoxelIndex GridDims(const std::vector<OrientedBox>& boxes, const FrontierMapConfig& config,
+                             const std::optional<Vec3>& spawn_m = std::nullopt);
   // Voxel indices travel as int16 in messages, and the map stays below 1 GiB.
   static constexpr int kMaxVoxelsPerAxis = 32767;
   static constexpr std::int64_t kMaxVoxels = std::int64_t{1} << 28;
@@ -55,6 +61,9 @@ class FrontierMap {
   [[nodiscard]] const VoxelIndex& dims() const { return dims_; }
   [[nodiscard]] double voxel_size_m() const { return voxel_size_m_; }
   [[nodiscard]] const Vec3& origin_m() const { return origin_m_; }
+  [[nodiscard]] VoxelIndex ToShared(const VoxelIndex& v) const { return v + shared_offset_; }
+  [[nodiscard]] VoxelIndex FromShared(const VoxelIndex& v) const { return v - shared_offset_; }
+  [[nodiscard]] const VoxelIndex& shared_dims() const { return shared_dims_; }
   [[nodiscard]] bool InBounds(const VoxelIndex& v) const {
     return v.x >= 0 && v.y >= 0 && v.z >= 0 && v.x < dims_.x && v.y < dims_.y && v.z < dims_.z;
   }
@@ -103,6 +112,8 @@ class FrontierMap {
 
   Vec3 origin_m_ = Vec3::Zero();
   VoxelIndex dims_;
+  VoxelIndex shared_offset_{0, 0, 0};  // own index + this = the shared frame's
+  VoxelIndex shared_dims_;
   double voxel_size_m_ = 1.0;
   std::vector<std::uint8_t> state_;
   std::vector<std::uint8_t> in_scope_;

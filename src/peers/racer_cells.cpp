@@ -8,9 +8,12 @@ namespace si::peers {
 
 CellGrid::CellGrid(const FrontierMap& map, double cell_size_m) {
   cell_voxels_ = std::max(1, static_cast<int>(std::lround(cell_size_m / map.voxel_size_m())));
+  // Cells on the shared frame (the boxes' grid), so that every vehicle numbers them alike.
+  offset_ = map.ToShared(VoxelIndex{0, 0, 0});
+  const VoxelIndex& s = map.shared_dims();
+  cell_dims_ = {(s.x + cell_voxels_ - 1) / cell_voxels_, (s.y + cell_voxels_ - 1) / cell_voxels_,
+                (s.z + cell_voxels_ - 1) / cell_voxels_};
   const VoxelIndex& d = map.dims();
-  cell_dims_ = {(d.x + cell_voxels_ - 1) / cell_voxels_, (d.y + cell_voxels_ - 1) / cell_voxels_,
-                (d.z + cell_voxels_ - 1) / cell_voxels_};
   const auto blocks = static_cast<std::size_t>(cell_dims_.x) * static_cast<std::size_t>(cell_dims_.y) *
                       static_cast<std::size_t>(cell_dims_.z);
   std::vector<int> count(blocks, 0);
@@ -20,8 +23,9 @@ CellGrid::CellGrid(const FrontierMap& map, double cell_size_m) {
       for (int x = 0; x < d.x; ++x) {
         const VoxelIndex v{x, y, z};
         if (!map.InScope(v)) continue;
-        const auto b = static_cast<std::size_t>(((z / cell_voxels_) * cell_dims_.y + y / cell_voxels_) * cell_dims_.x +
-                                                x / cell_voxels_);
+        const int b_signed = Block(v);
+        if (b_signed < 0) continue;
+        const auto b = static_cast<std::size_t>(b_signed);
         ++count[b];
         sum[b] += map.Center(v);
       }
@@ -36,11 +40,17 @@ CellGrid::CellGrid(const FrontierMap& map, double cell_size_m) {
   }
 }
 
-int CellGrid::CellOf(const VoxelIndex& v) const {
+int CellGrid::Block(const VoxelIndex& own) const {
+  const VoxelIndex v = own + offset_;
   if (v.x < 0 || v.y < 0 || v.z < 0) return -1;
   const VoxelIndex c{v.x / cell_voxels_, v.y / cell_voxels_, v.z / cell_voxels_};
   if (c.x >= cell_dims_.x || c.y >= cell_dims_.y || c.z >= cell_dims_.z) return -1;
-  return cell_of_block_[static_cast<std::size_t>((c.z * cell_dims_.y + c.y) * cell_dims_.x + c.x)];
+  return (c.z * cell_dims_.y + c.y) * cell_dims_.x + c.x;
+}
+
+int CellGrid::CellOf(const VoxelIndex& v) const {
+  const int b = Block(v);
+  return b < 0 ? -1 : cell_of_block_[static_cast<std::size_t>(b)];
 }
 
 std::vector<double> CellGrid::Work(const FrontierMap& map) const {

@@ -32,7 +32,11 @@ class CellGrid {
   [[nodiscard]] std::vector<double> Work(const FrontierMap& map) const;
 
  private:
+  // The coarse block of an own-map voxel (on the shared frame), or -1 outside it.
+  [[nodiscard]] int Block(const VoxelIndex& own) const;
+
   int cell_voxels_ = 5;
+  VoxelIndex offset_{0, 0, 0};  // own map index + this = the shared frame's
   VoxelIndex cell_dims_;
   std::vector<int> cell_of_block_;  // block (coarse index) -> cell or -1
   std::vector<Vec3> centers_m_;
