@@ -63,12 +63,12 @@ std::optional<std::vector<VoxelIndex>> BreadthFirstPath(const FrontierMap& map, 
 }
 
 VoxelIndex NearestReachable(const FrontierMap& map, const VoxelIndex& start, const VoxelTest& passable,
-                            const Vec3& target_m, int max_expansions) {
+                            const Vec3& target_m, int max_expansions, const VoxelTest& eligible) {
   VoxelIndex best = start;
   double best_d2 = (map.Center(start) - target_m).squaredNorm();
   Search(map, start, passable, max_expansions, [&](const VoxelIndex& v) {
     const double d2 = (map.Center(v) - target_m).squaredNorm();
-    if (d2 < best_d2) {
+    if (d2 < best_d2 && (!eligible || eligible(v))) {
       best = v;
       best_d2 = d2;
     }

@@ -19,9 +19,10 @@ std::optional<std::vector<VoxelIndex>> BreadthFirstPath(const FrontierMap& map, 
                                                         const VoxelTest& passable, const VoxelTest& goal,
                                                         int max_expansions);
 
-// Of the voxels reachable from `start` through `passable` ones (within max_expansions), the one whose
-// centre is nearest to `target_m` (ties: the first reached). `start` when nothing else is reachable.
+// Of the voxels reachable from `start` through `passable` ones (within max_expansions) that `eligible`
+// accepts (all, when empty), the one whose centre is nearest to `target_m` (ties: the first reached).
+// `start` when no eligible voxel is nearer than it.
 VoxelIndex NearestReachable(const FrontierMap& map, const VoxelIndex& start, const VoxelTest& passable,
-                            const Vec3& target_m, int max_expansions);
+                            const Vec3& target_m, int max_expansions, const VoxelTest& eligible = {});
 
 }  // namespace si::peers

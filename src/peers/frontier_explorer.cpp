@@ -290,7 +290,17 @@ bool FrontierExplorer::PlanPath(const sim::Observation& obs) {
   // free space reaches (the camera, looking along the way, carves more at every step).
   VoxelIndex to = goal;
   const bool partial = target_->cluster.empty() && !safe(goal);
-  if (partial) to = NearestReachable(*map_, from, safe, target_->viewpoint.position_m, config_.astar_max_expansions);
+  if (partial) {
+    // Not where it got stuck before (in front of a wall between it and the boxes, say): the known free
+    // space nearest the boxes elsewhere, so that the camera carves a way round.
+    const auto fresh = [&](const VoxelIndex& v) {
+      return std::none_of(stuck_m_.begin(), stuck_m_.end(), [&](const Vec3& p) {
+        return (map_->Center(v) - p).norm() < config_.approach_stuck_radius_m;
+      });
+    };
+    to = NearestReachable(*map_, from, safe, target_->viewpoint.position_m, config_.astar_max_expansions, fresh);
+    if (to == from) stuck_m_.push_back(obs.state.position_m);  // nowhere nearer: try elsewhere next time
+  }
   const search::AStarResult r = search::FindPath(grid, from, to, others, astar_);
   if (r.status != search::SearchStatus::kFound) return false;
   path_.clear();

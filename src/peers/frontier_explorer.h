@@ -53,6 +53,9 @@ struct FrontierPlannerConfig {
   double takeoff_stagger_m = 1.5;    // the i-th vehicle of the roster climbs i x this higher first
   // The take-off (takeoff.h) never flies nearer to a peer than this, unless it is nearer already.
   double takeoff_peer_gap_m = 2.0;
+  // Nothing of the boxes seen yet and no known free voxel nearer them: the next approach goes to known
+  // free space at least this far from every such dead end.
+  double approach_stuck_radius_m = 5.0;
   // Ours (FUEL/RACER explore until the end): with this little of the mission left, stop and hold, so
   // that every drone ends still. 0: off.
   double end_hold_s = 8.0;
@@ -118,6 +121,7 @@ class FrontierExplorer {
   double next_share_s_ = 0.0;
   double next_position_s_ = 0.0;
   std::optional<Takeoff> takeoff_;
+  std::vector<Vec3> stuck_m_;  // dead ends of the approach to the boxes
   double next_replan_s_ = 0.0;
   double next_path_s_ = 0.0;
   bool airborne_ = false;

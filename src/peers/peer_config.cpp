@@ -25,6 +25,7 @@ FrontierPlannerConfig ParseNode(const YAML::Node& root, const std::string& file,
   number("cruise_speed_mps", c.cruise_speed_mps);
   number("takeoff_altitude_m", c.takeoff_altitude_m);
   number("takeoff_peer_gap_m", c.takeoff_peer_gap_m);
+  number("approach_stuck_radius_m", c.approach_stuck_radius_m);
   number("replan_period_s", c.replan_period_s);
   number("target_timeout_s", c.target_timeout_s);
   number("separation_m", c.separation_m);
@@ -58,8 +59,9 @@ Status ValidatePeerConfig(const FrontierPlannerConfig& c) {
   if (!positive(c.surface_period_s) || !positive(c.replan_period_s) || !positive(c.target_timeout_s))
     return fail("the periods must be > 0");
   if (!non_negative(c.takeoff_altitude_m) || !non_negative(c.separation_m) || !non_negative(c.end_hold_s) ||
-      !non_negative(c.takeoff_peer_gap_m))
-    return fail("takeoff_altitude_m, takeoff_peer_gap_m, separation_m and end_hold_s must be >= 0");
+      !non_negative(c.takeoff_peer_gap_m) || !non_negative(c.approach_stuck_radius_m))
+    return fail(
+        "takeoff_altitude_m, takeoff_peer_gap_m, approach_stuck_radius_m, separation_m and end_hold_s must be >= 0");
   if (c.map.clearance_voxels < 0 || c.map.clearance_voxels > 5) return fail("clearance_voxels must be in 0..5");
   return Ok{};
 }

@@ -7,7 +7,8 @@
 //   cruise_speed_mps: 2.0
 //
 // Keys: gimbal, surface_range_m, surface_period_s, cruise_speed_mps, takeoff_altitude_m, takeoff_peer_gap_m,
-// replan_period_s, target_timeout_s, separation_m, end_hold_s, clearance_voxels, unknown_outside_scope_safe.
+// approach_stuck_radius_m, replan_period_s, target_timeout_s, separation_m, end_hold_s, clearance_voxels,
+// unknown_outside_scope_safe.
 
 #include <filesystem>
 #include <string>

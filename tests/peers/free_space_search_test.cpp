@@ -26,9 +26,12 @@ TEST(FreeSpaceSearchTest, WayOutOfTheClearanceZoneIsTheFewestSteps) {
   ASSERT_TRUE(path.has_value());
   EXPECT_EQ(path->size(), 1u);
   // Nothing safe within the expansion budget: none.
-  EXPECT_FALSE(BreadthFirstPath(map, {5, 2, 2}, not_occupied, [](const VoxelIndex&) { return false; }, 50).has_value());
+  EXPECT_FALSE(BreadthFirstPath(
+                   map, {5, 2, 2}, not_occupied, [](const VoxelIndex&) { return false; }, 50)
+                   .has_value());
   // The wall is not crossed: the safe side beyond it (x >= 9) is unreachable from x = 5.
-  EXPECT_FALSE(BreadthFirstPath(map, {5, 2, 2}, not_occupied, [](const VoxelIndex& v) { return v.x >= 9; }, 100000)
+  EXPECT_FALSE(BreadthFirstPath(
+                   map, {5, 2, 2}, not_occupied, [](const VoxelIndex& v) { return v.x >= 9; }, 100000)
                    .has_value());
 }
 
@@ -39,8 +42,13 @@ TEST(FreeSpaceSearchTest, NearestReachableStopsWhereTheKnownFreeSpaceEnds) {
   const auto free = [&](const VoxelIndex& v) { return map.At(v) == VoxelState::kFree; };
   const VoxelIndex best = NearestReachable(map, {0, 1, 1}, free, Vec3(15.5, 1.5, 1.5), 1000);
   EXPECT_EQ(best, (VoxelIndex{7, 1, 1}));
+  // Voxels it is not eligible for (near a dead end tried before) are passed over: the nearest eligible.
+  EXPECT_EQ(
+      NearestReachable(map, {0, 1, 1}, free, Vec3(15.5, 1.5, 1.5), 1000, [](const VoxelIndex& v) { return v.x < 5; }),
+      (VoxelIndex{4, 1, 1}));
   // Nothing passable: the start.
-  EXPECT_EQ(NearestReachable(map, {0, 1, 1}, [](const VoxelIndex&) { return false; }, Vec3(15.5, 1.5, 1.5), 1000),
+  EXPECT_EQ(NearestReachable(
+                map, {0, 1, 1}, [](const VoxelIndex&) { return false; }, Vec3(15.5, 1.5, 1.5), 1000),
             (VoxelIndex{0, 1, 1}));
 }
 
