@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <deque>
+#include <limits>
 #include <unordered_map>
 
 namespace si::peers {
@@ -65,7 +66,8 @@ std::optional<std::vector<VoxelIndex>> BreadthFirstPath(const FrontierMap& map, 
 VoxelIndex NearestReachable(const FrontierMap& map, const VoxelIndex& start, const VoxelTest& passable,
                             const Vec3& target_m, int max_expansions, const VoxelTest& eligible) {
   VoxelIndex best = start;
-  double best_d2 = (map.Center(start) - target_m).squaredNorm();
+  double best_d2 = eligible && !eligible(start) ? std::numeric_limits<double>::infinity()
+                                                : (map.Center(start) - target_m).squaredNorm();
   Search(map, start, passable, max_expansions, [&](const VoxelIndex& v) {
     const double d2 = (map.Center(v) - target_m).squaredNorm();
     if (d2 < best_d2 && (!eligible || eligible(v))) {
@@ -74,6 +76,29 @@ VoxelIndex NearestReachable(const FrontierMap& map, const VoxelIndex& start, con
     }
     return false;
   });
+  return best;
+}
+
+std::optional<VoxelIndex> NearestUnknownInScope(const FrontierMap& map, const Vec3& at_m,
+                                                const std::vector<Vec3>& avoid_m, double radius_m) {
+  std::optional<VoxelIndex> best;
+  double best_d2 = 0.0;
+  const VoxelIndex& d = map.dims();
+  for (int z = 0; z < d.z; ++z) {
+    for (int y = 0; y < d.y; ++y) {
+      for (int x = 0; x < d.x; ++x) {
+        const VoxelIndex v{x, y, z};
+        if (!map.InScope(v) || map.At(v) != VoxelState::kUnknown) continue;
+        const Vec3 c = map.Center(v);
+        const double d2 = (c - at_m).squaredNorm();
+        if (best && d2 >= best_d2) continue;
+        if (std::any_of(avoid_m.begin(), avoid_m.end(), [&](const Vec3& p) { return (c - p).norm() < radius_m; }))
+          continue;
+        best = v;
+        best_d2 = d2;
+      }
+    }
+  }
   return best;
 }
 

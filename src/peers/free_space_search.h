@@ -21,8 +21,13 @@ std::optional<std::vector<VoxelIndex>> BreadthFirstPath(const FrontierMap& map, 
 
 // Of the voxels reachable from `start` through `passable` ones (within max_expansions) that `eligible`
 // accepts (all, when empty), the one whose centre is nearest to `target_m` (ties: the first reached).
-// `start` when no eligible voxel is nearer than it.
+// `start` when it is eligible and no eligible voxel is nearer, or when none is eligible.
 VoxelIndex NearestReachable(const FrontierMap& map, const VoxelIndex& start, const VoxelTest& passable,
                             const Vec3& target_m, int max_expansions, const VoxelTest& eligible = {});
+
+// The in-scope unknown voxel nearest to `at_m` (ties: the first in z, y, x order) whose centre is at least
+// `radius_m` from every point of `avoid_m`; none when there is no such voxel.
+std::optional<VoxelIndex> NearestUnknownInScope(const FrontierMap& map, const Vec3& at_m,
+                                                const std::vector<Vec3>& avoid_m, double radius_m);
 
 }  // namespace si::peers

@@ -135,7 +135,8 @@ sim::GimbalCommand FrontierExplorer::AimGimbal(const sim::Observation& obs) {
 
 bool FrontierExplorer::PathAheadBlocked(const Vec3& at_m) const {
   std::vector<Vec3> ahead{at_m};
-  if (path_.empty() || (target_->viewpoint.position_m - at_m).norm() <= config_.approach_radius_m) {
+  const bool direct = path_.empty() || (target_->viewpoint.position_m - at_m).norm() <= config_.approach_radius_m;
+  if (direct) {
     ahead.push_back(target_->viewpoint.position_m);
   } else {
     for (std::size_t i = path_index_;
@@ -153,6 +154,12 @@ bool FrontierExplorer::PathAheadBlocked(const Vec3& at_m) const {
       const bool next_to_start = std::abs(d.x) <= r && std::abs(d.y) <= r && std::abs(d.z) <= r;
       // Near the start only an obstacle itself counts (the way out of the clearance zone, as in A*).
       blocked = map_->At(v) == VoxelState::kOccupied || (!next_to_start && map_->NearOccupied(v));
+      // Ours: the straight way to the viewpoint (not an A* path's) does not cut through space never seen
+      // (beyond the voxels around the vehicle).
+      const bool beside = std::abs(d.x) <= 1 && std::abs(d.y) <= 1 && std::abs(d.z) <= 1;
+      blocked =
+          blocked || (direct && !beside && !SafeVoxel(*map_, v, -1e9, config_.viewpoints.unknown_outside_scope_safe) &&
+                      map_->At(v) == VoxelState::kUnknown);
       return !blocked;
     });
   }
@@ -164,6 +171,7 @@ void FrontierExplorer::DropTarget(bool make_dormant) {
     for (const auto& v : target_->cluster) {
       if (map_->IsFrontier(v)) map_->SetDormant(v);
     }
+    if (target_->cluster.empty()) stuck_m_.push_back(target_->viewpoint.position_m);  // an approach given up
   }
   target_.reset();
   path_.clear();
@@ -206,6 +214,21 @@ void FrontierExplorer::Replan(const sim::Observation& obs, const std::function<b
     DropTarget(false);
     if (map_->KnownInScope() == 0) {
       ApproachBoxes(obs);
+      return;
+    }
+    // Ours: no frontier in reach while most of the boxes is still unknown (frontiers with no safe
+    // viewpoint yet, a team out of sight): on toward the nearest unknown part rather than holding.
+    const auto unknown =
+        2 * map_->KnownInScope() < map_->InScopeCount()
+            ? NearestUnknownInScope(*map_, obs.state.position_m, stuck_m_, config_.approach_stuck_radius_m)
+            : std::nullopt;
+    if (unknown) {
+      const Vec3 goal = map_->Center(*unknown);
+      const Vec3 look = goal - obs.state.position_m;
+      target_ = Target{Viewpoint{goal, std::atan2(look.y(), look.x()), 0}, {}, goal};
+      target_since_s_ = obs.time_s;
+      next_path_s_ = obs.time_s;
+      done_ = false;
       return;
     }
     done_ = true;
@@ -299,7 +322,10 @@ bool FrontierExplorer::PlanPath(const sim::Observation& obs) {
       });
     };
     to = NearestReachable(*map_, from, safe, target_->viewpoint.position_m, config_.astar_max_expansions, fresh);
-    if (to == from) stuck_m_.push_back(obs.state.position_m);  // nowhere nearer: try elsewhere next time
+    // Nowhere nearer than a voxel or so: a dead end, tried elsewhere next time.
+    if ((map_->Center(to) - obs.state.position_m).norm() < 1.5 * map_->voxel_size_m()) {
+      stuck_m_.push_back(obs.state.position_m);
+    }
   }
   const search::AStarResult r = search::FindPath(grid, from, to, others, astar_);
   if (r.status != search::SearchStatus::kFound) return false;
@@ -404,7 +430,7 @@ sim::PlannerOutput FrontierExplorer::Fly(const sim::Observation& obs,
   const bool vp_safe = SafeVoxel(*map_, map_->IndexOf(vp.position_m), config_.viewpoints.min_altitude_m,
                                  config_.viewpoints.unknown_outside_scope_safe) ||
                        !map_->InBounds(map_->IndexOf(at));
-  if ((to_goal <= config_.approach_radius_m && vp_safe) || path_.empty()) {
+  if ((to_goal <= config_.approach_radius_m && vp_safe && !blocked) || path_.empty()) {
     s.position_m = vp.position_m;
     s.yaw_rad = vp.yaw_rad;
     if (to_goal <= config_.arrival_radius_m && dwell_since_s_ < 0) dwell_since_s_ = obs.time_s;

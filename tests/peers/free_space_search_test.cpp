@@ -46,6 +46,11 @@ TEST(FreeSpaceSearchTest, NearestReachableStopsWhereTheKnownFreeSpaceEnds) {
   EXPECT_EQ(
       NearestReachable(map, {0, 1, 1}, free, Vec3(15.5, 1.5, 1.5), 1000, [](const VoxelIndex& v) { return v.x < 5; }),
       (VoxelIndex{4, 1, 1}));
+  // The start itself not eligible (a dead end): the eligible voxel nearest the target, even if farther
+  // from it than the start.
+  EXPECT_EQ(
+      NearestReachable(map, {7, 1, 1}, free, Vec3(15.5, 1.5, 1.5), 1000, [](const VoxelIndex& v) { return v.x < 3; }),
+      (VoxelIndex{2, 1, 1}));
   // Nothing passable: the start.
   EXPECT_EQ(NearestReachable(
                 map, {0, 1, 1}, [](const VoxelIndex&) { return false; }, Vec3(15.5, 1.5, 1.5), 1000),
