@@ -131,6 +131,7 @@ add_library(si_peers
   peers/viewpoints.cpp
   peers/tour.cpp
   peers/frontier_explorer.cpp
+  peers/frontier_approach.cpp
   peers/racer_cells.cpp
   peers/racer_planner.cpp
   peers/peer_config.cpp

@@ -104,6 +104,9 @@ class FrontierExplorer {
   void Replan(const sim::Observation& obs, const std::function<bool(const FrontierCluster&)>& prefer);
   // Nothing of the boxes seen yet: the nearest point of the nearest box, to look into it from there.
   void ApproachBoxes(const sim::Observation& obs);
+  // No frontier in reach while most of the boxes is unknown: the nearest unknown in-scope voxel away
+  // from dead ends becomes the target (true), else false.
+  bool ApproachUnknown(const sim::Observation& obs);
   bool PlanPath(const sim::Observation& obs);
   void DropTarget(bool make_dormant);
   sim::PlannerOutput Hold(const Vec3& at_m, double yaw_rad) const;
