@@ -54,10 +54,15 @@ void FrontierExplorer::Sense(const sim::Observation& obs, std::vector<sim::Messa
     if (obs.boxes == nullptr || obs.boxes->empty()) return;
     // The grid reaches this vehicle's own spawn too: it maps where it takes off (a spawn may lie far
     // from the boxes, among structure outside them).
-    const Vec3 spawn = obs.state.position_m;
+    std::optional<Vec3> spawn = obs.state.position_m;
+    const auto too_big = [](const VoxelIndex& d) {
+      return std::max({d.x, d.y, d.z}) > FrontierMap::kMaxVoxelsPerAxis ||
+             static_cast<std::int64_t>(d.x) * d.y * d.z > FrontierMap::kMaxVoxels;
+    };
+    // A spawn too far to map together with the boxes: the boxes' grid alone.
+    if (too_big(FrontierMap::GridDims(*obs.boxes, config_.map, spawn))) spawn.reset();
     const VoxelIndex d = FrontierMap::GridDims(*obs.boxes, config_.map, spawn);
-    const std::int64_t n = static_cast<std::int64_t>(d.x) * d.y * d.z;
-    if (std::max({d.x, d.y, d.z}) > FrontierMap::kMaxVoxelsPerAxis || n > FrontierMap::kMaxVoxels) {
+    if (too_big(d)) {
       // The simulator stops a planner that throws and records why.
       throw std::runtime_error("frontier map: the boxes need " + std::to_string(d.x) + " x " + std::to_string(d.y) +
                                " x " + std::to_string(d.z) + " voxels, more than this planner supports");
