@@ -56,6 +56,7 @@ void FrontierExplorer::ApproachBoxes(const sim::Observation& obs) {
   const Vec3 out = (at - *best).norm() > 1e-6 ? (at - *best).normalized() : Vec3::UnitX();
   Vec3 goal = *best + out * std::min(5.0, config_.viewpoints.sensor_range_m / 2);
   goal.z() = std::max(goal.z(), config_.takeoff_altitude_m);
+  if (const auto band = DeafBand(obs)) goal.z() = std::clamp(goal.z(), band->first, band->second);
   const Vec3 look = best_center - goal;
   Viewpoint vp{goal, std::atan2(look.y(), look.x()), 0};
   target_ = Target{vp, {}, best_center};
@@ -79,6 +80,34 @@ bool FrontierExplorer::ApproachUnknown(const sim::Observation& obs) {
   return true;
 }
 
+std::optional<std::pair<double, double>> FrontierExplorer::DeafBand(const sim::Observation& obs) const {
+  if (config_.deaf_after_s <= 0 || obs.roster == nullptr || obs.boxes == nullptr) return std::nullopt;
+  if (!first_tick_s_ || obs.time_s - *first_tick_s_ < config_.deaf_after_s) return std::nullopt;
+  for (const auto& [peer, heard_s] : peer_heard_s_) {
+    if (obs.time_s - heard_s < config_.deaf_after_s) return std::nullopt;  // someone heard lately
+  }
+  int index = 0;
+  int n = 0;
+  for (const auto& entry : *obs.roster) {
+    if (entry.role == sim::NodeRole::kGcs) continue;
+    if (entry.name == name_) index = n;
+    ++n;
+  }
+  if (n < 2) return std::nullopt;  // alone: nobody to keep off
+  const double lo = config_.viewpoints.min_altitude_m;
+  double top = lo;
+  for (const auto& box : *obs.boxes) {
+    const Vec3 h = box.size_m / 2;
+    for (int c = 0; c < 8; ++c) {
+      top = std::max(top, box.ToWorld(Vec3(c & 1 ? h.x() : -h.x(), c & 2 ? h.y() : -h.y(), c & 4 ? h.z() : -h.z())).z());
+    }
+  }
+  const double slice = std::max(config_.deaf_band_min_m, (top - lo) / n);
+  const double gap = config_.deaf_band_gap_m / 2;
+  return std::make_pair(lo + slice * index + (index > 0 ? gap : 0.0),
+                        index + 1 < n ? lo + slice * (index + 1) - gap : 1e9);
+}
+
 std::optional<sim::Setpoint> FrontierExplorer::TakeOff(const sim::Observation& obs) {
   if (!takeoff_) {
     int index = 0;
@@ -96,7 +125,12 @@ std::optional<sim::Setpoint> FrontierExplorer::TakeOff(const sim::Observation& o
     p.replan_period_s = config_.replan_period_s;
     p.max_expansions = config_.astar_max_expansions;
     takeoff_.emplace(p);
+    staggered_altitude_m_ = p.altitude_m;
   }
+  // Hearing nobody: up to the own altitude band before anything else.
+  const auto band = DeafBand(obs);
+  takeoff_->set_altitude(band ? std::max(staggered_altitude_m_, std::min(band->first + 0.5, band->second))
+                              : staggered_altitude_m_);
   std::vector<Vec3> peers;
   for (const auto& [peer, p] : peer_positions_) {
     if (obs.time_s - peer_heard_s_[peer] <= 1.0) peers.push_back(p);

@@ -69,6 +69,7 @@ void FrontierExplorer::Sense(const sim::Observation& obs, std::vector<sim::Messa
     }
     map_ = std::make_unique<FrontierMap>(*obs.boxes, config_.map, spawn);
   }
+  if (!first_tick_s_) first_tick_s_ = obs.time_s;
   for (const auto& message : obs.inbox) {
     peer_heard_s_[message.from] = obs.time_s;
     if (const auto* report = message.payload.As<msg::PositionReport>()) {
@@ -181,6 +182,11 @@ void FrontierExplorer::Replan(const sim::Observation& obs, const std::function<b
     candidates.push_back({*vp, i, !prefer || prefer(clusters[i])});
   }
   viewpoint_cache_ = std::move(cache);
+  if (const auto band = DeafBand(obs)) {  // hearing nobody: only targets in the own altitude band
+    std::erase_if(candidates, [&](const Candidate& c) {
+      return c.viewpoint.position_m.z() < band->first || c.viewpoint.position_m.z() > band->second;
+    });
+  }
   const bool any_preferred =
       std::any_of(candidates.begin(), candidates.end(), [](const Candidate& c) { return c.preferred; });
   if (any_preferred) {
@@ -227,7 +233,14 @@ bool FrontierExplorer::PlanPath(const sim::Observation& obs) {
   }
   const double min_alt = config_.viewpoints.min_altitude_m;
   const bool unknown_ok = config_.viewpoints.unknown_outside_scope_safe;
-  const auto safe = [&](const VoxelIndex& v) { return SafeVoxel(*map_, v, min_alt, unknown_ok); };
+  // Hearing nobody: within the own altitude band, or in the own column (to get there).
+  const auto band = DeafBand(obs);
+  const auto safe = [&](const VoxelIndex& v) {
+    if (!SafeVoxel(*map_, v, min_alt, unknown_ok)) return false;
+    if (!band || (v.x == start.x && v.y == start.y)) return true;
+    const double z = map_->Center(v).z();
+    return z >= band->first && z <= band->second;
+  };
   // Inside the clearance zone (an overshoot, a push from a peer, a surface mapped late): out of it first,
   // by the fewest steps through voxels not occupied. Planning through the zone itself would let a drone
   // crawl along a surface, the zone moving with it at every replan.

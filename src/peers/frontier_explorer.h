@@ -15,6 +15,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "peers/frontier_clusters.h"
@@ -56,6 +57,14 @@ struct FrontierPlannerConfig {
   // Nothing of the boxes seen yet and no known free voxel nearer them: the next approach goes to known
   // free space at least this far from every such dead end.
   double approach_stuck_radius_m = 5.0;
+  // Ours: hearing no peer for this long, a vehicle cannot know where the others are. It then keeps to
+  // its own altitude band (the i-th of the roster's vehicles the i-th slice, from the minimum altitude up
+  // to the boxes' top, at least deaf_band_min_m thick, deaf_band_gap_m kept free between slices): targets
+  // and paths only there (or in its own column, to get there), so that deaf vehicles never sweep through
+  // the same space. 0: off.
+  double deaf_after_s = 3.0;
+  double deaf_band_min_m = 2.5;
+  double deaf_band_gap_m = 1.0;
   // Ours (FUEL/RACER explore until the end): with this little of the mission left, stop and hold, so
   // that every drone ends still. 0: off.
   double end_hold_s = 8.0;
@@ -110,6 +119,8 @@ class FrontierExplorer {
   bool PlanPath(const sim::Observation& obs);
   void DropTarget(bool make_dormant);
   sim::PlannerOutput Hold(const Vec3& at_m, double yaw_rad) const;
+  // Hearing nobody (deaf_after_s): the altitude band [lo, hi] of world z it keeps to; none otherwise.
+  [[nodiscard]] std::optional<std::pair<double, double>> DeafBand(const sim::Observation& obs) const;
   // Velocity away from peers nearer than separation_m (zero when none is).
   [[nodiscard]] Vec3 Separation(const sim::Observation& obs) const;
 
@@ -121,9 +132,11 @@ class FrontierExplorer {
   std::map<std::string, std::size_t> sent_;  // per peer: own_changes_ already sent
   std::map<std::string, Vec3> peer_positions_;
   std::map<std::string, double> peer_heard_s_;
+  std::optional<double> first_tick_s_;  // the first observation's time (hearing nobody counts from there)
   double next_share_s_ = 0.0;
   double next_position_s_ = 0.0;
   std::optional<Takeoff> takeoff_;
+  double staggered_altitude_m_ = 0.0;  // the take-off's goal while peers are heard
   std::vector<Vec3> stuck_m_;  // dead ends of the approach to the boxes
   double next_replan_s_ = 0.0;
   double next_path_s_ = 0.0;

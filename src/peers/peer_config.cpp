@@ -26,6 +26,9 @@ FrontierPlannerConfig ParseNode(const YAML::Node& root, const std::string& file,
   number("takeoff_altitude_m", c.takeoff_altitude_m);
   number("takeoff_peer_gap_m", c.takeoff_peer_gap_m);
   number("approach_stuck_radius_m", c.approach_stuck_radius_m);
+  number("deaf_after_s", c.deaf_after_s);
+  number("deaf_band_min_m", c.deaf_band_min_m);
+  number("deaf_band_gap_m", c.deaf_band_gap_m);
   number("replan_period_s", c.replan_period_s);
   number("target_timeout_s", c.target_timeout_s);
   number("separation_m", c.separation_m);
@@ -59,9 +62,11 @@ Status ValidatePeerConfig(const FrontierPlannerConfig& c) {
   if (!positive(c.surface_period_s) || !positive(c.replan_period_s) || !positive(c.target_timeout_s))
     return fail("the periods must be > 0");
   if (!non_negative(c.takeoff_altitude_m) || !non_negative(c.separation_m) || !non_negative(c.end_hold_s) ||
-      !non_negative(c.takeoff_peer_gap_m) || !non_negative(c.approach_stuck_radius_m))
+      !non_negative(c.takeoff_peer_gap_m) || !non_negative(c.approach_stuck_radius_m) ||
+      !non_negative(c.deaf_after_s) || !non_negative(c.deaf_band_min_m) || !non_negative(c.deaf_band_gap_m))
     return fail(
-        "takeoff_altitude_m, takeoff_peer_gap_m, approach_stuck_radius_m, separation_m and end_hold_s must be >= 0");
+        "takeoff_altitude_m, takeoff_peer_gap_m, approach_stuck_radius_m, separation_m, end_hold_s and the deaf_* "
+        "values must be >= 0");
   if (c.map.clearance_voxels < 0 || c.map.clearance_voxels > 5) return fail("clearance_voxels must be in 0..5");
   return Ok{};
 }

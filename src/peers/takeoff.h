@@ -41,6 +41,9 @@ class Takeoff {
   std::optional<sim::Setpoint> Step(const FrontierMap& map, const sim::Observation& obs,
                                     const std::vector<Vec3>& peers);
   [[nodiscard]] bool done() const { return done_; }
+  // A new goal altitude (a vehicle that hears nobody rises to its own altitude band).
+  void set_altitude(double altitude_m) { p_.altitude_m = altitude_m; }
+  [[nodiscard]] double altitude() const { return p_.altitude_m; }
   [[nodiscard]] std::string Status() const;
 
   // May a rising vehicle at `at_m` pass through `v`? (Known free, nothing occupied beside or above it

@@ -3,11 +3,17 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <map>
+#include <memory>
+#include <mutex>
+
 #include "planners/registry.h"
 #include "scenario/builtin/builtin.h"
 #include "scenario/single_box.h"
 #include "sim/mission.h"
 #include "sim/result_json.h"
+#include "sim/test_worlds.h"
 
 namespace si {
 namespace {
@@ -66,6 +72,80 @@ TEST(PeerMissionTest, RacerPlusSharesMapsAndCells) {
     EXPECT_GT(v.distance_m, 10.0) << v.name;
   }
   EXPECT_EQ(r.comm_mode, "unlimited");
+}
+
+// Records where its vehicle is at every tick.
+class Track {
+ public:
+  void Record(const std::string& node, double t_s, const Vec3& p) {
+    const std::lock_guard<std::mutex> lock(mutex_);
+    at_[node][static_cast<long>(std::lround(t_s * 1000))] = p;
+  }
+  std::map<std::string, std::map<long, Vec3>> at_;
+
+ private:
+  std::mutex mutex_;
+};
+
+class TrackedPlanner final : public sim::Planner {
+ public:
+  TrackedPlanner(std::unique_ptr<sim::Planner> inner, std::string name, Track& track)
+      : inner_(std::move(inner)), name_(std::move(name)), track_(track) {}
+  [[nodiscard]] double TickPeriod_s() const override { return inner_->TickPeriod_s(); }
+  sim::PlannerOutput Tick(const sim::Observation& obs) override {
+    track_.Record(name_, obs.time_s, obs.state.position_m);
+    return inner_->Tick(obs);
+  }
+
+ private:
+  std::unique_ptr<sim::Planner> inner_;
+  std::string name_;
+  Track& track_;
+};
+
+// Every link cut the whole mission (the wall world: explorer jurong and photographer changi 3 m apart,
+// both exploring the same wall): nobody hears anybody, so each keeps to its own altitude band (jurong,
+// the first of the roster, the lower one, from 2 m up to 6.75 m; changi from 7.75 m up, once up there): the two never meet.
+TEST(PeerMissionTest, DeafVehiclesKeepToTheirOwnAltitudeBands) {
+  for (const std::string strategy : {"racer-plus", "frontier-plus", "frontier"}) {
+    SCOPED_TRACE(strategy);
+    auto scenario = Scenario::Build(sim::testing::WallSpec());
+    ASSERT_TRUE(scenario.ok());
+    auto setup = planners::MakeStrategy(strategy, std::nullopt);
+    ASSERT_TRUE(setup.ok());
+    sim::MissionConfig config;
+    config.strategy = strategy;
+    config.time_limit_s = 90.0;
+    config.threads = 1;
+    for (const char* node : {"gcs", "jurong", "changi"}) config.faults.link_cuts.push_back({node, "", 0.0, 1e9});
+    if (setup->depth_camera) config.depth_camera = *setup->depth_camera;
+    if (setup->comm) config.comm_mode = *setup->comm;
+    Track track;
+    const auto factory = [inner = setup->factory, &track](
+                             const sim::RosterEntry& node) -> Expected<std::unique_ptr<sim::Planner>> {
+      auto planner = inner(node);
+      if (!planner) return planner.error();
+      return std::unique_ptr<sim::Planner>(std::make_unique<TrackedPlanner>(std::move(*planner), node.name, track));
+    };
+    auto r = sim::RunMission(**scenario, config, factory);
+    ASSERT_TRUE(r.ok()) << r.error().message;
+    ASSERT_EQ(r->vehicles.size(), 2u);
+    for (const auto& v : r->vehicles) {
+      EXPECT_TRUE(v.alive) << v.name;
+      EXPECT_GT(v.distance_m, 5.0) << v.name;
+    }
+    const auto& jurong = track.at_["jurong"];
+    const auto& changi = track.at_["changi"];
+    double closest = 1e9;
+    double jurong_top = 0.0;
+    for (const auto& [t, p] : jurong) {
+      jurong_top = std::max(jurong_top, p.z());
+      if (const auto it = changi.find(t); it != changi.end()) closest = std::min(closest, (p - it->second).norm());
+    }
+    EXPECT_GE(closest, 2.5);
+    EXPECT_LT(jurong_top, 7.25);
+    EXPECT_GT(changi.rbegin()->second.z(), jurong_top);  // changi ends above all jurong flew
+  }
 }
 
 TEST(PeerMissionTest, FrontierPlusIsDeterministic) {
