@@ -52,22 +52,31 @@ VoxelIndex Unpack(const std::array<std::int16_t, 3>& a) { return {a[0], a[1], a[
 void FrontierExplorer::Sense(const sim::Observation& obs, std::vector<sim::Message>& outbox) {
   if (!map_) {
     if (obs.boxes == nullptr || obs.boxes->empty()) return;
-    const VoxelIndex d = FrontierMap::GridDims(*obs.boxes, config_.map);
-    const std::int64_t n = static_cast<std::int64_t>(d.x) * d.y * d.z;
-    if (std::max({d.x, d.y, d.z}) > FrontierMap::kMaxVoxelsPerAxis || n > FrontierMap::kMaxVoxels) {
+    // The grid reaches this vehicle's own spawn too: it maps where it takes off (a spawn may lie far
+    // from the boxes, among structure outside them).
+    std::optional<Vec3> spawn = obs.state.position_m;
+    const auto too_big = [](const VoxelIndex& d) {
+      return std::max({d.x, d.y, d.z}) > FrontierMap::kMaxVoxelsPerAxis ||
+             static_cast<std::int64_t>(d.x) * d.y * d.z > FrontierMap::kMaxVoxels;
+    };
+    // A spawn too far to map together with the boxes: the boxes' grid alone.
+    if (too_big(FrontierMap::GridDims(*obs.boxes, config_.map, spawn))) spawn.reset();
+    const VoxelIndex d = FrontierMap::GridDims(*obs.boxes, config_.map, spawn);
+    if (too_big(d)) {
       // The simulator stops a planner that throws and records why.
       throw std::runtime_error("frontier map: the boxes need " + std::to_string(d.x) + " x " + std::to_string(d.y) +
                                " x " + std::to_string(d.z) + " voxels, more than this planner supports");
     }
-    map_ = std::make_unique<FrontierMap>(*obs.boxes, config_.map);
+    map_ = std::make_unique<FrontierMap>(*obs.boxes, config_.map, spawn);
   }
+  if (!first_tick_s_) first_tick_s_ = obs.time_s;
   for (const auto& message : obs.inbox) {
     peer_heard_s_[message.from] = obs.time_s;
     if (const auto* report = message.payload.As<msg::PositionReport>()) {
       peer_positions_[message.from] = report->position_m;
     } else if (const auto* delta = message.payload.As<msg::FrontierMapDelta>()) {
-      for (const auto& v : delta->occupied_voxels) map_->MarkOccupied(Unpack(v));
-      for (const auto& v : delta->free_voxels) map_->MarkFree(Unpack(v));
+      for (const auto& v : delta->occupied_voxels) map_->MarkOccupied(map_->FromShared(Unpack(v)));
+      for (const auto& v : delta->free_voxels) map_->MarkFree(map_->FromShared(Unpack(v)));
     }
   }
   const std::size_t before = map_->log().size();
@@ -90,7 +99,7 @@ void FrontierExplorer::Sense(const sim::Observation& obs, std::vector<sim::Messa
     msg::FrontierMapDelta delta;
     const std::size_t end = std::min(own_changes_.size(), sent + config_.max_voxels_per_message);
     for (std::size_t i = sent; i < end; ++i) {
-      const auto packed = Pack(map_->FromLinear(own_changes_[i].voxel));
+      const auto packed = Pack(map_->ToShared(map_->FromLinear(own_changes_[i].voxel)));
       (own_changes_[i].state == VoxelState::kOccupied ? delta.occupied_voxels : delta.free_voxels).push_back(packed);
     }
     sent = end;
@@ -101,38 +110,10 @@ void FrontierExplorer::Sense(const sim::Observation& obs, std::vector<sim::Messa
   }
 }
 
-Vec3 FrontierExplorer::Separation(const sim::Observation& obs) const {
-  Vec3 push = Vec3::Zero();
-  for (const auto& [peer, p] : peer_positions_) {
-    const auto heard = peer_heard_s_.find(peer);
-    if (heard == peer_heard_s_.end() || obs.time_s - heard->second > 1.0) continue;
-    const Vec3 away = obs.state.position_m - p;
-    const double d = away.norm();
-    if (d >= config_.separation_m || d < 1e-6) continue;
-    push += away / d * config_.cruise_speed_mps * 1.5 * (config_.separation_m - d) / config_.separation_m;
-  }
-  return push;
-}
-
-sim::PlannerOutput FrontierExplorer::Hold(const Vec3& at_m, double yaw_rad) const {
-  sim::PlannerOutput out;
-  out.setpoint = sim::Setpoint::HoldAt(at_m, yaw_rad);
-  return out;
-}
-
-sim::GimbalCommand FrontierExplorer::AimGimbal(const sim::Observation& obs) {
-  if (config_.gimbal != GimbalAim::kSurface || !map_) return {};  // zero: along the heading
-  if (obs.time_s + 1e-9 >= next_surface_s_) {
-    next_surface_s_ = obs.time_s + config_.surface_period_s;
-    surface_m_ = NearestSurface(*map_, obs.state.position_m, obs.state.yaw_rad, config_.surface_range_m, config_.reach);
-  }
-  if (!surface_m_) return {};
-  return GimbalToward(obs.state.position_m, obs.state.yaw_rad, *surface_m_, config_.reach);
-}
-
 bool FrontierExplorer::PathAheadBlocked(const Vec3& at_m) const {
   std::vector<Vec3> ahead{at_m};
-  if (path_.empty() || (target_->viewpoint.position_m - at_m).norm() <= config_.approach_radius_m) {
+  const bool direct = path_.empty() || (target_->viewpoint.position_m - at_m).norm() <= config_.approach_radius_m;
+  if (direct) {
     ahead.push_back(target_->viewpoint.position_m);
   } else {
     for (std::size_t i = path_index_;
@@ -150,6 +131,12 @@ bool FrontierExplorer::PathAheadBlocked(const Vec3& at_m) const {
       const bool next_to_start = std::abs(d.x) <= r && std::abs(d.y) <= r && std::abs(d.z) <= r;
       // Near the start only an obstacle itself counts (the way out of the clearance zone, as in A*).
       blocked = map_->At(v) == VoxelState::kOccupied || (!next_to_start && map_->NearOccupied(v));
+      // Ours: the straight way to the viewpoint (not an A* path's) does not cut through space never seen
+      // (beyond the voxels around the vehicle).
+      const bool beside = std::abs(d.x) <= 1 && std::abs(d.y) <= 1 && std::abs(d.z) <= 1;
+      blocked =
+          blocked || (direct && !beside && !SafeVoxel(*map_, v, -1e9, config_.viewpoints.unknown_outside_scope_safe) &&
+                      map_->At(v) == VoxelState::kUnknown);
       return !blocked;
     });
   }
@@ -161,6 +148,7 @@ void FrontierExplorer::DropTarget(bool make_dormant) {
     for (const auto& v : target_->cluster) {
       if (map_->IsFrontier(v)) map_->SetDormant(v);
     }
+    if (target_->cluster.empty()) stuck_m_.push_back(target_->viewpoint.position_m);  // an approach given up
   }
   target_.reset();
   path_.clear();
@@ -194,6 +182,11 @@ void FrontierExplorer::Replan(const sim::Observation& obs, const std::function<b
     candidates.push_back({*vp, i, !prefer || prefer(clusters[i])});
   }
   viewpoint_cache_ = std::move(cache);
+  if (const auto band = DeafBand(obs)) {  // hearing nobody: only targets in the own altitude band
+    std::erase_if(candidates, [&](const Candidate& c) {
+      return c.viewpoint.position_m.z() < band->first || c.viewpoint.position_m.z() > band->second;
+    });
+  }
   const bool any_preferred =
       std::any_of(candidates.begin(), candidates.end(), [](const Candidate& c) { return c.preferred; });
   if (any_preferred) {
@@ -205,6 +198,7 @@ void FrontierExplorer::Replan(const sim::Observation& obs, const std::function<b
       ApproachBoxes(obs);
       return;
     }
+    if (ApproachUnknown(obs)) return;
     done_ = true;
     return;
   }
@@ -228,31 +222,6 @@ void FrontierExplorer::Replan(const sim::Observation& obs, const std::function<b
   next_path_s_ = obs.time_s;  // plan now
 }
 
-void FrontierExplorer::ApproachBoxes(const sim::Observation& obs) {
-  const Vec3 at = obs.state.position_m;
-  std::optional<Vec3> best;
-  Vec3 best_center = Vec3::Zero();
-  for (const auto& box : *obs.boxes) {
-    const Vec3 half = box.size_m / 2;
-    const Vec3 local = box.ToBox(at).cwiseMax(-half).cwiseMin(half);
-    const Vec3 p = box.ToWorld(local);
-    if (!best || (p - at).norm() < (*best - at).norm()) {
-      best = p;
-      best_center = box.center_m;
-    }
-  }
-  // Stand off the box by half the sensor range (at most 5 m), at the takeoff altitude or above.
-  const Vec3 out = (at - *best).norm() > 1e-6 ? (at - *best).normalized() : Vec3::UnitX();
-  Vec3 goal = *best + out * std::min(5.0, config_.viewpoints.sensor_range_m / 2);
-  goal.z() = std::max(goal.z(), config_.takeoff_altitude_m);
-  const Vec3 look = best_center - goal;
-  Viewpoint vp{goal, std::atan2(look.y(), look.x()), 0};
-  target_ = Target{vp, {}, best_center};
-  target_since_s_ = obs.time_s;
-  next_path_s_ = obs.time_s;
-  done_ = false;
-}
-
 bool FrontierExplorer::PlanPath(const sim::Observation& obs) {
   next_path_s_ = obs.time_s + config_.replan_period_s;
   const VoxelIndex start = map_->IndexOf(obs.state.position_m);
@@ -264,7 +233,14 @@ bool FrontierExplorer::PlanPath(const sim::Observation& obs) {
   }
   const double min_alt = config_.viewpoints.min_altitude_m;
   const bool unknown_ok = config_.viewpoints.unknown_outside_scope_safe;
-  const auto safe = [&](const VoxelIndex& v) { return SafeVoxel(*map_, v, min_alt, unknown_ok); };
+  // Hearing nobody: within the own altitude band, or in the own column (to get there).
+  const auto band = DeafBand(obs);
+  const auto safe = [&](const VoxelIndex& v) {
+    if (!SafeVoxel(*map_, v, min_alt, unknown_ok)) return false;
+    if (!band || (v.x == start.x && v.y == start.y)) return true;
+    const double z = map_->Center(v).z();
+    return z >= band->first && z <= band->second;
+  };
   // Inside the clearance zone (an overshoot, a push from a peer, a surface mapped late): out of it first,
   // by the fewest steps through voxels not occupied. Planning through the zone itself would let a drone
   // crawl along a surface, the zone moving with it at every replan.
@@ -287,7 +263,20 @@ bool FrontierExplorer::PlanPath(const sim::Observation& obs) {
   // free space reaches (the camera, looking along the way, carves more at every step).
   VoxelIndex to = goal;
   const bool partial = target_->cluster.empty() && !safe(goal);
-  if (partial) to = NearestReachable(*map_, from, safe, target_->viewpoint.position_m, config_.astar_max_expansions);
+  if (partial) {
+    // Not where it got stuck before (in front of a wall between it and the boxes, say): the known free
+    // space nearest the boxes elsewhere, so that the camera carves a way round.
+    const auto fresh = [&](const VoxelIndex& v) {
+      return std::none_of(stuck_m_.begin(), stuck_m_.end(), [&](const Vec3& p) {
+        return (map_->Center(v) - p).norm() < config_.approach_stuck_radius_m;
+      });
+    };
+    to = NearestReachable(*map_, from, safe, target_->viewpoint.position_m, config_.astar_max_expansions, fresh);
+    // Nowhere nearer than a voxel or so: a dead end, tried elsewhere next time.
+    if ((map_->Center(to) - obs.state.position_m).norm() < 1.5 * map_->voxel_size_m()) {
+      stuck_m_.push_back(obs.state.position_m);
+    }
+  }
   const search::AStarResult r = search::FindPath(grid, from, to, others, astar_);
   if (r.status != search::SearchStatus::kFound) return false;
   path_.clear();
@@ -313,20 +302,12 @@ sim::PlannerOutput FrontierExplorer::Fly(const sim::Observation& obs,
   const Vec3 at = obs.state.position_m;
   if (!map_) return Hold(at, obs.state.yaw_rad);
   if (!airborne_) {
-    if (!hold_m_) {
-      int index = 0;
-      if (obs.roster != nullptr) {
-        for (const auto& entry : *obs.roster) {
-          if (entry.name == name_) break;
-          if (entry.role != sim::NodeRole::kGcs) ++index;
-        }
-      }
-      takeoff_altitude_m_ = config_.takeoff_altitude_m + config_.takeoff_stagger_m * index;
-      hold_m_ = Vec3(at.x(), at.y(), takeoff_altitude_m_ + 0.5);
+    if (const auto s = TakeOff(obs)) {
+      sim::PlannerOutput out;
+      out.setpoint = *s;
+      return out;
     }
-    if (at.z() < takeoff_altitude_m_) return Hold(*hold_m_, obs.state.yaw_rad);
     airborne_ = true;
-    hold_m_.reset();
   }
   if (config_.end_hold_s > 0 && obs.time_limit_s > 0 && obs.mission_time_s > 0 &&
       obs.time_limit_s - obs.mission_time_s < config_.end_hold_s) {
@@ -374,7 +355,7 @@ sim::PlannerOutput FrontierExplorer::Fly(const sim::Observation& obs,
   const bool vp_safe = SafeVoxel(*map_, map_->IndexOf(vp.position_m), config_.viewpoints.min_altitude_m,
                                  config_.viewpoints.unknown_outside_scope_safe) ||
                        !map_->InBounds(map_->IndexOf(at));
-  if ((to_goal <= config_.approach_radius_m && vp_safe) || path_.empty()) {
+  if ((to_goal <= config_.approach_radius_m && vp_safe && !blocked) || path_.empty()) {
     s.position_m = vp.position_m;
     s.yaw_rad = vp.yaw_rad;
     if (to_goal <= config_.arrival_radius_m && dwell_since_s_ < 0) dwell_since_s_ = obs.time_s;
@@ -408,6 +389,7 @@ sim::PlannerOutput FrontierExplorer::Fly(const sim::Observation& obs,
 }
 
 std::string FrontierExplorer::Status() const {
+  if (takeoff_ && !takeoff_->done()) return takeoff_->Status();
   if (!target_) return "hold";
   const Vec3& p = target_->viewpoint.position_m;
   char text[48];

@@ -15,14 +15,16 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "peers/frontier_clusters.h"
 #include "peers/frontier_map.h"
+#include "peers/peer_messages.h"
 #include "peers/surface_aim.h"
+#include "peers/takeoff.h"
 #include "peers/viewpoints.h"
 #include "search/astar.h"
-#include "peers/peer_messages.h"
 #include "sim/planner.h"
 
 namespace si::peers {
@@ -46,10 +48,23 @@ struct FrontierPlannerConfig {
   int tour_max_viewpoints = 30;    // the tour covers the nearest ones
   int astar_max_expansions = 30000;
   int escape_max_expansions = 2000;  // out of the clearance zone (breadth-first)
-  double share_period_s = 1.0;     // map updates
-  double position_period_s = 0.2;  // position reports (collision avoidance between vehicles)
-  double separation_m = 4.0;       // closer peers push this vehicle away
-  double takeoff_stagger_m = 1.5;  // the i-th vehicle of the roster climbs i x this higher first
+  double share_period_s = 1.0;       // map updates
+  double position_period_s = 0.2;    // position reports (collision avoidance between vehicles)
+  double separation_m = 4.0;         // closer peers push this vehicle away
+  double takeoff_stagger_m = 1.5;    // the i-th vehicle of the roster climbs i x this higher first
+  // The take-off (takeoff.h) never flies nearer to a peer than this, unless it is nearer already.
+  double takeoff_peer_gap_m = 2.0;
+  // Nothing of the boxes seen yet and no known free voxel nearer them: the next approach goes to known
+  // free space at least this far from every such dead end.
+  double approach_stuck_radius_m = 5.0;
+  // Ours: hearing no peer for this long, a vehicle cannot know where the others are. It then keeps to
+  // its own altitude band (the i-th of the roster's vehicles the i-th slice, from the minimum altitude up
+  // to the boxes' top, at least deaf_band_min_m thick, deaf_band_gap_m kept free between slices): targets
+  // and paths only there (or in its own column, to get there), so that deaf vehicles never sweep through
+  // the same space. 0: off.
+  double deaf_after_s = 3.0;
+  double deaf_band_min_m = 2.5;
+  double deaf_band_gap_m = 1.0;
   // Ours (FUEL/RACER explore until the end): with this little of the mission left, stop and hold, so
   // that every drone ends still. 0: off.
   double end_hold_s = 8.0;
@@ -90,15 +105,22 @@ class FrontierExplorer {
     Vec3 centroid_m = Vec3::Zero();
   };
   sim::PlannerOutput Fly(const sim::Observation& obs, const std::function<bool(const FrontierCluster&)>& prefer);
+  // Up from the spawn through seen-free space (takeoff.h); none once it is over.
+  std::optional<sim::Setpoint> TakeOff(const sim::Observation& obs);
   [[nodiscard]] sim::GimbalCommand AimGimbal(const sim::Observation& obs);
   // A voxel between the vehicle and the next path_check_points path points is no longer safe.
   [[nodiscard]] bool PathAheadBlocked(const Vec3& at_m) const;
   void Replan(const sim::Observation& obs, const std::function<bool(const FrontierCluster&)>& prefer);
   // Nothing of the boxes seen yet: the nearest point of the nearest box, to look into it from there.
   void ApproachBoxes(const sim::Observation& obs);
+  // No frontier in reach while most of the boxes is unknown: the nearest unknown in-scope voxel away
+  // from dead ends becomes the target (true), else false.
+  bool ApproachUnknown(const sim::Observation& obs);
   bool PlanPath(const sim::Observation& obs);
   void DropTarget(bool make_dormant);
   sim::PlannerOutput Hold(const Vec3& at_m, double yaw_rad) const;
+  // Hearing nobody (deaf_after_s): the altitude band [lo, hi] of world z it keeps to; none otherwise.
+  [[nodiscard]] std::optional<std::pair<double, double>> DeafBand(const sim::Observation& obs) const;
   // Velocity away from peers nearer than separation_m (zero when none is).
   [[nodiscard]] Vec3 Separation(const sim::Observation& obs) const;
 
@@ -110,9 +132,12 @@ class FrontierExplorer {
   std::map<std::string, std::size_t> sent_;  // per peer: own_changes_ already sent
   std::map<std::string, Vec3> peer_positions_;
   std::map<std::string, double> peer_heard_s_;
+  std::optional<double> first_tick_s_;  // the first observation's time (hearing nobody counts from there)
   double next_share_s_ = 0.0;
   double next_position_s_ = 0.0;
-  double takeoff_altitude_m_ = 0.0;
+  std::optional<Takeoff> takeoff_;
+  double staggered_altitude_m_ = 0.0;  // the take-off's goal while peers are heard
+  std::vector<Vec3> stuck_m_;  // dead ends of the approach to the boxes
   double next_replan_s_ = 0.0;
   double next_path_s_ = 0.0;
   bool airborne_ = false;
