@@ -28,13 +28,15 @@ expected=$( (grep -v '^#' "$known" | grep -v '^[[:space:]]*$' || true) | sed 's/
 unexpected=$(comm -23 <(echo "$actual") <(echo "$expected") | grep -v '^$' || true)
 gone=$(comm -13 <(echo "$actual") <(echo "$expected") | grep -v '^$' || true)
 if [ -n "$unexpected" ]; then
-  echo "safety_slice_test: FAIL: trials that miss the safety bar and are not known failures:" >&2
+  echo "safety_slice_test: trials that miss the safety bar and are not known failures:" >&2
   echo "$unexpected" >&2
-  exit 1
 fi
 if [ -n "$gone" ]; then
-  echo "safety_slice_test: FAIL: known failures that no longer happen (remove them from $known):" >&2
+  echo "safety_slice_test: known failures that no longer happen (remove them from $known):" >&2
   echo "$gone" >&2
+fi
+if [ -n "$unexpected$gone" ]; then
+  echo "safety_slice_test: FAIL" >&2
   exit 1
 fi
 [ -z "$expected" ] || echo "safety_slice_test: $(echo "$expected" | wc -l) known failures, as listed in $known"
