@@ -17,6 +17,8 @@ CyclopsConfig ParseNode(const YAML::Node& root, const std::string& file) {
   number("occupancy_voxel_m", c.occupancy_voxel_m);
   c.block_point_cells = m.Bool("block_point_cells", c.block_point_cells);
   c.unseen_blocks = m.Bool("unseen_blocks", c.unseen_blocks);
+  c.silent_rays_free = m.Bool("silent_rays_free", c.silent_rays_free);
+  c.silent_ray_azimuth_stride = m.Integer("silent_ray_azimuth_stride", c.silent_ray_azimuth_stride);
   number("min_point_z_m", c.min_point_z_m);
   number("overlay_min_z_m", c.overlay_min_z_m);
   number("gcs_period_s", c.gcs_period_s);
@@ -78,6 +80,8 @@ Status CyclopsConfig::Validate() const {
   if (4.0 * std::pow(escape_half_width_m / escape_voxel_m, 2) * (escape_height_m / escape_voxel_m) > 2e6)
     return fail("the escape map is too large (escape_half_width_m, escape_height_m, escape_voxel_m)");
   if (escape_lookahead_voxels < 1) return fail("escape_lookahead_voxels must be >= 1");
+  if (silent_ray_azimuth_stride < 1 || silent_ray_azimuth_stride > 64)
+    return fail("silent_ray_azimuth_stride must be in [1, 64]");
   if (!non_negative(escape_ground_margin_m) || !non_negative(separation_m) || !non_negative(takeoff_wait_max_s) ||
       !non_negative(map_wait_s) || !std::isfinite(escape_map_send_until_s))
     return fail("escape_ground_margin_m, separation_m and the waits must be >= 0");

@@ -20,6 +20,10 @@ struct CyclopsConfig {
   // Ours: a cell no explorer's lidar ray has crossed is not flown through (cyclops.md flies unknown
   // space as free: photographers touring on an early list flew into parts not seen yet).
   bool unseen_blocks = true;
+  // Ours: a lidar ray that returned nothing (sim::Lidar::SilentRays) makes the cells and escape voxels
+  // it crosses seen free, every silent_ray_azimuth_stride-th azimuth of a scan.
+  bool silent_rays_free = true;
+  int silent_ray_azimuth_stride = 2;
   double min_point_z_m = 2.0;    // lidar points below are ignored
   double overlay_min_z_m = 1.0;  // drones below this (on the ground) do not block cells
   // Phases (section 2).

@@ -122,6 +122,7 @@ void CyclopsVehiclePlanner::Integrate(const sim::Observation& obs) {
   if (!lattice_) return;
   for (const auto& scan : obs.scans) {
     escape_.AddScan(scan.origin_W_m, scan.points_W_m, start_m_->z() + config_.escape_ground_margin_m);
+    AddSilentRays(scan);
     if (config_.unseen_blocks) {
       // Every cell a ray crosses before the cell of its return, sampled at a third of a cell.
       const double step_m = lattice_->grid_m / 3.0;
@@ -151,6 +152,24 @@ void CyclopsVehiclePlanner::Integrate(const sim::Observation& obs) {
       if (!occupied_.insert(key).second) continue;
       ++changes_since_sent_;
       block(lattice_->CellOf(VoxelCentre(key, config_.occupancy_voxel_m)));
+    }
+  }
+}
+
+void CyclopsVehiclePlanner::AddSilentRays(const sim::LidarScan& scan) {
+  // Ours: open sky returns no point, so without this a column nobody's lidar hit was never known free
+  // and drones beside a wall or with nothing around (no ground) never left (random:22, cranes). The
+  // lidar is this drone's own sensor; a scan that does not fit its beam pattern gives nothing.
+  static const sim::Lidar kOwnLidar;
+  if (!config_.silent_rays_free || !kOwnLidar.SilentRays(scan, config_.silent_ray_azimuth_stride, silent_)) return;
+  const double from_m = kOwnLidar.config().min_range_m;
+  const double to_m = kOwnLidar.config().max_range_m;
+  const double step_m = lattice_->grid_m / 3.0;
+  for (const Vec3& u : silent_) {
+    escape_.AddSilentRay(scan.origin_W_m, u, from_m, to_m);
+    if (!config_.unseen_blocks) continue;
+    for (double t = step_m; t < to_m; t += step_m) {
+      if (const std::optional<int> cell = lattice_->CellOf(scan.origin_W_m + u * t)) MarkSeen(*cell);
     }
   }
 }

@@ -17,6 +17,7 @@
 #include "cyclops/cyclops_messages.h"
 #include "cyclops/escape_map.h"
 #include "cyclops/lattice.h"
+#include "sim/lidar.h"
 #include "sim/planner.h"
 
 namespace si::cyclops {
@@ -54,6 +55,7 @@ class CyclopsVehiclePlanner final : public sim::Planner {
   // `cell` of lattice `def` on this drone's lattice (set); none when outside it.
   [[nodiscard]] std::optional<int> OwnCell(const LatticeDef& def, std::uint32_t cell) const;
   void Integrate(const sim::Observation& obs);
+  void AddSilentRays(const sim::LidarScan& scan);
   void Share(const sim::Observation& obs, std::vector<sim::Message>& outbox);
   [[nodiscard]] std::vector<Vec3> MappingRoute(const sim::Observation& obs) const;
   void StartTour(const sim::Observation& obs);
@@ -101,6 +103,7 @@ class CyclopsVehiclePlanner final : public sim::Planner {
   std::optional<double> takeoff_since_s_;
   bool escaping_ = false;  // on the escape map's way out, until in an open cell at the lowest layer
   EscapeMap escape_;
+  std::vector<Vec3> silent_;  // scratch: a scan's silent rays
   double next_escape_send_s_ = 0.0;
   std::optional<double> wait_map_since_s_;
   std::vector<Vec3> route_;

@@ -41,35 +41,50 @@ void EscapeMap::Mark(int index, std::uint8_t state) {
   if (state == kOccupied || state_[index] == kUnknown) state_[index] = state;
 }
 
-void EscapeMap::AddScan(const Vec3& origin_m, const std::vector<Vec3>& points_m, double ground_z_m) {
-  if (state_.empty()) return;
+bool EscapeMap::Clip(const Vec3& origin_m, const Vec3& unit, double& t0, double& t1) const {
+  // The part of the ray inside the box (slabs).
   const Vec3 lo = origin_m_;
   const Vec3 hi = origin_m_ + voxel_m_ * Vec3(size_[0], size_[1], size_[2]);
+  for (int a = 0; a < 3 && t0 <= t1; ++a) {
+    if (std::abs(unit[a]) < 1e-12) {
+      if (origin_m[a] < lo[a] || origin_m[a] > hi[a]) return false;
+      continue;
+    }
+    const double ta = (lo[a] - origin_m[a]) / unit[a];
+    const double tb = (hi[a] - origin_m[a]) / unit[a];
+    t0 = std::max(t0, std::min(ta, tb));
+    t1 = std::min(t1, std::max(ta, tb));
+  }
+  return t0 <= t1;
+}
+
+void EscapeMap::AddScan(const Vec3& origin_m, const std::vector<Vec3>& points_m, double ground_z_m) {
+  if (state_.empty()) return;
   const double step_m = 0.5 * voxel_m_;
   for (const Vec3& p : points_m) {
     const Vec3 d = p - origin_m;
     const double length = d.norm();
     if (!(length > 0.0)) continue;
-    // The part of the ray inside the box (slabs).
     double t0 = 0.0;
     double t1 = length;
-    for (int a = 0; a < 3 && t0 <= t1; ++a) {
-      const double u = d[a] / length;
-      if (std::abs(u) < 1e-12) {
-        if (origin_m[a] < lo[a] || origin_m[a] > hi[a]) t1 = -1.0;
-        continue;
-      }
-      const double ta = (lo[a] - origin_m[a]) / u;
-      const double tb = (hi[a] - origin_m[a]) / u;
-      t0 = std::max(t0, std::min(ta, tb));
-      t1 = std::min(t1, std::max(ta, tb));
-    }
     const std::optional<int> end = VoxelOf(p);
-    for (double t = t0; t <= t1; t += step_m) {
-      const std::optional<int> v = VoxelOf(origin_m + d * (t / length));
-      if (v && v != end) Mark(*v, kFree);
+    if (Clip(origin_m, d / length, t0, t1)) {
+      for (double t = t0; t <= t1; t += step_m) {
+        const std::optional<int> v = VoxelOf(origin_m + d * (t / length));
+        if (v && v != end) Mark(*v, kFree);
+      }
     }
     if (end && p.z() > ground_z_m) Mark(*end, kOccupied);
+  }
+}
+
+void EscapeMap::AddSilentRay(const Vec3& origin_m, const Vec3& unit, double from_m, double to_m) {
+  if (state_.empty()) return;
+  double t0 = from_m;
+  double t1 = to_m;
+  if (!Clip(origin_m, unit, t0, t1)) return;
+  for (double t = t0; t <= t1; t += 0.5 * voxel_m_) {
+    if (const std::optional<int> v = VoxelOf(origin_m + unit * t)) Mark(*v, kFree);
   }
 }
 

@@ -46,6 +46,9 @@ class EscapeMap {
 
   // A lidar scan: the voxels its rays cross are free, those of its points above `ground_z_m` occupied.
   void AddScan(const Vec3& origin_m, const std::vector<Vec3>& points_m, double ground_z_m);
+  // A lidar ray that returned nothing (sim::Lidar::SilentRays): the voxels it crosses from `from_m` to
+  // `to_m` along the unit vector `unit` are free.
+  void AddSilentRay(const Vec3& origin_m, const Vec3& unit, double from_m, double to_m);
   // Another drone's map, voxel by voxel through its centres (occupied wins, free fills unknown).
   void Merge(const msg::EscapeMap& other);
   [[nodiscard]] msg::EscapeMap Encode() const;
@@ -58,6 +61,8 @@ class EscapeMap {
 
  private:
   void Mark(int index, std::uint8_t state);
+  // Narrows [t0, t1] along the ray to the part inside the map's box; false when none is.
+  bool Clip(const Vec3& origin_m, const Vec3& unit, double& t0, double& t1) const;
   [[nodiscard]] bool Clear(int index) const;
 
   Vec3 origin_m_ = Vec3::Zero();

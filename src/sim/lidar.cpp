@@ -58,9 +58,13 @@ namespace {
 
 // The rays of `directions_S` from a body pose: the servo turns the sensor about the body x axis; the
 // sensor sits at mount_B in the body frame.
+Mat3 SensorAttitude(const Mat3& R_world_body, double tilt_rad) {
+  return R_world_body * Eigen::AngleAxisd(tilt_rad, Vec3::UnitX()).toRotationMatrix();
+}
+
 void RaysFrom(const std::vector<Vec3>& directions_S, double tilt_rad, const LidarConfig& config,
               const Mat3& R_world_body, const Vec3& p_world_body, std::vector<Ray>& rays) {
-  const Mat3 R_world_sensor = R_world_body * Eigen::AngleAxisd(tilt_rad, Vec3::UnitX()).toRotationMatrix();
+  const Mat3 R_world_sensor = SensorAttitude(R_world_body, tilt_rad);
   const Vec3 origin_W = p_world_body + R_world_body * config.mount_B_m;
   rays.resize(directions_S.size());
   for (std::size_t i = 0; i < rays.size(); ++i) {
@@ -97,6 +101,7 @@ void Lidar::AssembleCast(std::span<const Ray> cast_rays, std::span<const double>
            "one ray and one distance per beam, in cast order");
   scan.time_s = time_s;
   scan.origin_W_m = p_world_body + R_world_body * config_.mount_B_m;
+  scan.R_world_sensor = SensorAttitude(R_world_body, TiltAt(time_s));
   scan.points_W_m.clear();
   const auto kept = [&](double d) { return d > config_.min_range_m && d < config_.max_range_m; };
   scan.points_W_m.reserve(static_cast<std::size_t>(std::count_if(cast_distances_m.begin(), cast_distances_m.end(), kept)));
@@ -104,6 +109,34 @@ void Lidar::AssembleCast(std::span<const Ray> cast_rays, std::span<const double>
     const double d = cast_distances_m[k];
     if (kept(d)) scan.points_W_m.push_back(cast_rays[k].origin_m + d * cast_rays[k].direction);
   }
+}
+
+bool Lidar::SilentRays(const LidarScan& scan, int azimuth_stride, std::vector<Vec3>& directions_W) const {
+  directions_W.clear();
+  if (!scan.R_world_sensor || azimuth_stride < 1) return false;
+  const Mat3& R = *scan.R_world_sensor;
+  // A point lies on its own beam to rounding (origin + distance x direction); neighbouring beams are
+  // degrees apart.
+  constexpr double kSameBeamCos = 1.0 - 1e-9;
+  std::size_t next = 0;  // the first point not yet matched to a beam
+  const auto beams = static_cast<std::size_t>(config_.beams);
+  for (std::size_t i = 0; i < beam_directions_S_.size(); ++i) {
+    const Vec3 direction = R * beam_directions_S_[i];
+    if (next < scan.points_W_m.size()) {
+      const Vec3 to = scan.points_W_m[next] - scan.origin_W_m;
+      const double length = to.norm();
+      if (length > 0.0 && direction.dot(to) > kSameBeamCos * length) {
+        ++next;
+        continue;
+      }
+    }
+    if ((i / beams) % static_cast<std::size_t>(azimuth_stride) == 0) directions_W.push_back(direction);
+  }
+  if (next != scan.points_W_m.size()) {
+    directions_W.clear();
+    return false;
+  }
+  return true;
 }
 
 }  // namespace si::sim

@@ -4,6 +4,7 @@
 // about the body x axis in a triangle wave between −90° and +90° at 45°/s (8 s period).
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <vector>
 
@@ -23,11 +24,14 @@ struct LidarConfig {
   double tilt_rate_dps = 45.0;
 };
 
-// A scan as delivered to the explorer's planner: world-frame points and the exact sensor origin.
+// A scan as delivered to the explorer's planner: world-frame points, the exact sensor origin and, for
+// a scan made by a Lidar, the sensor's attitude (servo tilt included) when it was taken, as a real
+// lidar's frame comes with its transform.
 struct LidarScan {
   double time_s = 0.0;
   Vec3 origin_W_m = Vec3::Zero();
   std::vector<Vec3> points_W_m;
+  std::optional<Mat3> R_world_sensor;
 };
 
 class Lidar {
@@ -57,6 +61,13 @@ class Lidar {
   // 16-ray packet is a tight bundle (azimuth-major order would fan a packet over the 30 deg of
   // elevation). order[k] is the index, in BuildRays' order, of the k-th ray to cast.
   [[nodiscard]] const std::vector<std::uint32_t>& CastOrder() const { return cast_order_; }
+
+  // The rays of `scan` that returned nothing between min and max range, as world-frame unit vectors:
+  // the sensor's own beam pattern at the scan's attitude, merged in order with its points (every
+  // `azimuth_stride`-th azimuth). Open sky returns no point, so these are what says it is free (to
+  // max range, beyond min range). False, and nothing, when the scan does not fit this lidar's pattern
+  // (no attitude, another sensor, a point that is not on the next beam).
+  bool SilentRays(const LidarScan& scan, int azimuth_stride, std::vector<Vec3>& directions_W) const;
 
   [[nodiscard]] const LidarConfig& config() const { return config_; }
   [[nodiscard]] int RaysPerScan() const { return config_.beams * config_.azimuth_samples; }

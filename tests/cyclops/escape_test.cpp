@@ -1,6 +1,8 @@
 // Leaving the spawn (ours, issue 25): the escape map finds the way out from under a canopy through
 // space seen free only; a photographer that hears nobody stops waiting but never climbs into space
-// nobody has seen; on a random site with a canopy over spawns 1.3 m apart every vehicle leaves.
+// nobody has seen; on a random site with a canopy over spawns 1.3 m apart every vehicle leaves, and so
+// it does beside a tall wall and on a site with no ground, where open sky is known free only from the
+// lidar's silent rays.
 
 #include <gtest/gtest.h>
 
@@ -90,6 +92,27 @@ TEST(EscapeTest, PhotographerHearingNobodyStopsWaitingButNeverClimbsUnseen) {
   EXPECT_EQ(status.find("wait"), std::string::npos) << status;  // 40 s: past map_wait_s
 }
 
+// A silent ray frees the voxels it crosses inside the map from its start on, but never one a point
+// made occupied.
+TEST(EscapeMapTest, SilentRaysFreeWhatTheyCrossButNoPoint) {
+  EscapeMap map(Vec3(0, 0, 0.5), 1.0, 5.0, 6.0);
+  map.AddScan(Vec3(0, 0, 0.5), {Vec3(0.0, 0.0, 4.5)}, 0.0);  // a point straight above at 4 m
+  const auto state = [&](const Vec3& p) { return map.State(*map.VoxelOf(p)); };
+  ASSERT_EQ(state(Vec3(0, 0, 4.5)), EscapeMap::kOccupied);
+  ASSERT_EQ(state(Vec3(3.0, 0, 0.5)), EscapeMap::kUnknown);
+  map.AddSilentRay(Vec3(0, 0, 0.5), Vec3(1, 0, 0), 0.9, 50.0);  // along +x
+  map.AddSilentRay(Vec3(0, 0, 0.5), Vec3(0, 0, 1), 0.9, 50.0);  // up through the point's voxel
+  map.AddSilentRay(Vec3(0, 0, 0.5), Vec3(0, -1, 0), 3.0, 50.0);  // along -y from 3 m on
+  EXPECT_EQ(state(Vec3(0, -1.5, 0.5)), EscapeMap::kUnknown);
+  EXPECT_EQ(state(Vec3(0, -4.0, 0.5)), EscapeMap::kFree);
+  for (double x = 1.0; x <= 5.0; x += 1.0) EXPECT_EQ(state(Vec3(x, 0, 0.5)), EscapeMap::kFree) << x;
+  EXPECT_EQ(state(Vec3(-3.0, 0, 0.5)), EscapeMap::kUnknown);
+  EXPECT_EQ(state(Vec3(0, 0, 2.5)), EscapeMap::kFree);
+  EXPECT_EQ(state(Vec3(0, 0, 4.5)), EscapeMap::kOccupied);
+  map.AddSilentRay(Vec3(-40, 0, 0.5), Vec3(0, 1, 0), 0.0, 50.0);  // beside the map: nothing
+  EXPECT_EQ(state(Vec3(-3.0, 0, 0.5)), EscapeMap::kUnknown);
+}
+
 sim::MissionResult FlyRandom(const std::string& site, double time_limit_s) {
   auto spec = MakeBuiltinScenario(site);
   EXPECT_TRUE(spec.ok()) << site;
@@ -117,6 +140,21 @@ TEST(EscapeMissionTest, EveryVehicleLeavesASpawnUnderACanopy) {
   }
   EXPECT_TRUE(r.collisions.empty()) << r.collisions.front().vehicle << " / " << r.collisions.front().other;
   EXPECT_EQ(sim::ResultToJson(r, "", false), sim::ResultToJson(FlyRandom("random:750", 120.0), "", false));
+}
+
+// random:22: five spawns in a row 4.8 m from a 52 m high wall; cranes: no ground, so open sky never
+// returns a point. Before silent rays every vehicle stayed at its spawn on both (the column's lattice
+// cell blocked by the wall, or every cell beside the climb unseen).
+TEST(EscapeMissionTest, EveryVehicleLeavesBesideATallWallAndWithoutGround) {
+  for (const std::string site : {"random:22", "cranes"}) {
+    SCOPED_TRACE(site);
+    const auto r = FlyRandom(site, 60.0);
+    for (const auto& v : r.vehicles) {
+      EXPECT_TRUE(v.planner_error.empty()) << v.name << ": " << v.planner_error;
+      EXPECT_FALSE(v.never_left_spawn()) << v.name;
+    }
+    EXPECT_TRUE(r.collisions.empty());
+  }
 }
 
 }  // namespace

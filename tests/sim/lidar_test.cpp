@@ -247,5 +247,42 @@ TEST(LidarScan, ReturnsCloserThanMinRangeAreDropped) {
   }
 }
 
+// The silent rays of a scan are the beams that returned nothing: with a 4 m cube 10 m off to one side,
+// every beam is either a point or silent, none of the silent ones hits the cube within range, the
+// azimuth stride keeps every stride-th azimuth's, and a scan that does not fit the pattern (no
+// attitude, a point taken out) says so and gives none.
+TEST(LidarScan, SilentRaysAreTheBeamsWithoutAReturn) {
+  const RayCaster caster(Cube(Vec3(10.0, 0.0, 0.0), 2.0));
+  const Lidar lidar;
+  const Mat3 R = RotationFromYawPitchRoll(0.3, 0.1, -0.2);
+  LidarScan scan;
+  lidar.Scan(caster, R, Vec3::Zero(), 0.7, scan);
+  ASSERT_GT(scan.points_W_m.size(), 100u);
+  ASSERT_LT(scan.points_W_m.size(), 7040u);
+
+  std::vector<Vec3> silent;
+  ASSERT_TRUE(lidar.SilentRays(scan, 1, silent));
+  EXPECT_EQ(silent.size() + scan.points_W_m.size(), 7040u);
+  std::vector<Ray> rays;
+  for (const Vec3& d : silent) rays.push_back({.origin_m = scan.origin_W_m, .direction = d, .max_distance_m = 50.0});
+  std::vector<double> distances(rays.size());
+  caster.HitDistances(rays, distances);
+  for (const double d : distances) EXPECT_FALSE(d > 0.9 && d < 50.0) << d;
+
+  std::vector<Vec3> strided;
+  ASSERT_TRUE(lidar.SilentRays(scan, 4, strided));
+  EXPECT_LT(strided.size(), silent.size() / 3);
+  EXPECT_GT(strided.size(), silent.size() / 5);
+
+  LidarScan no_attitude = scan;
+  no_attitude.R_world_sensor.reset();
+  EXPECT_FALSE(lidar.SilentRays(no_attitude, 1, silent));
+  EXPECT_TRUE(silent.empty());
+  LidarScan tampered = scan;
+  tampered.points_W_m.push_back(scan.origin_W_m + Vec3(0.0, 0.0, 30.0) + Vec3(0.01, 0.02, 0.0));
+  EXPECT_FALSE(lidar.SilentRays(tampered, 1, silent));
+  EXPECT_TRUE(silent.empty());
+}
+
 }  // namespace
 }  // namespace si::sim
