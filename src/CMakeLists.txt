@@ -151,6 +151,14 @@ add_library(si_coverage
   coverage/view_planning.cpp
   coverage/tour_split.cpp
   coverage/tour_update.cpp
+  coverage/coverage_vehicle_state.cpp
+  coverage/coverage_team_ledger.cpp
+  coverage/coverage_pilot.cpp
+  coverage/coverage_views.cpp
+  coverage/coverage_phases.cpp
+  coverage/coverage_explorer_phases.cpp
+  coverage/coverage_photographer_phases.cpp
+  coverage/coverage_shared_phases.cpp
   coverage/coverage_planner.cpp
   coverage/coverage_strategy.cpp)
 add_library(si::coverage ALIAS si_coverage)

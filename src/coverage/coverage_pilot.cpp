@@ -1,0 +1,229 @@
+#include "coverage/coverage_pilot.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "coverage/coverage_vehicle_state.h"
+#include "search/astar.h"
+
+namespace si::coverage {
+namespace {
+
+constexpr double kCameraBelowBody_m = 0.3;
+constexpr int kPocketExpansions = 1500;  // the search back from a goal, before the one from the start
+
+double Wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
+
+}  // namespace
+
+CoveragePilot::CoveragePilot(const CoverageVehicle& vehicle) : v_(vehicle) {
+  search::SeparationConfig separation;
+  separation.separation_m = vehicle.config.separation_m;
+  separation.heard_within_s = kHeardRecently_s;
+  separation_ = search::SeparationKeeper(separation);
+}
+
+bool CoveragePilot::FlyTo(const Vec3& goal, double speed_mps, sim::PlannerOutput& out, double tolerance_m) {
+  if ((goal - v_.position_m).norm() < tolerance_m) {
+    out.setpoint = sim::Setpoint::HoldAt(goal, v_.yaw_rad);
+    return true;
+  }
+  // A new plan for a new goal, when the way ahead is no longer flyable (the map grew), and now and then
+  // for a shorter way through what was mapped since; after a failed search, not before a period.
+  const bool new_goal = (goal - path_goal_m_).norm() > 0.3;
+  // After failed searches, each retry waits one period longer (a goal out of reach costs a whole
+  // search each time).
+  const bool due = v_.now_s - last_plan_s_ >= v_.config.replan_period_s * (1.0 + std::min(failed_plans_, 4));
+  const bool stale = v_.now_s - last_plan_s_ >= 10.0 * v_.config.replan_period_s;
+  if (new_goal || (path_.empty() && due) || (!path_.empty() && (stale || (due && !PathAheadFlyable())))) {
+    if (!PlanPath(goal)) {
+      ++failed_plans_;
+      path_.clear();
+      Hold(out);
+      return false;
+    }
+  }
+  if (path_.empty()) {
+    Hold(out);
+    return false;
+  }
+  Follow(speed_mps, out);
+  return false;
+}
+
+bool CoveragePilot::PlanPath(const Vec3& goal) {
+  last_plan_s_ = v_.now_s;
+  path_goal_m_ = goal;
+  const map::VoxelMap& m = v_.map->voxels();
+  const auto nearest_flyable = [&](const Vec3& p, int radius) -> std::optional<VoxelIndex> {
+    const VoxelIndex c = m.IndexOf(p);
+    if (v_.map->Flyable(c)) return c;
+    std::optional<VoxelIndex> best;
+    double best_d = 1e18;
+    for (int dz = -radius; dz <= radius; ++dz) {
+      for (int dy = -radius; dy <= radius; ++dy) {
+        for (int dx = -radius; dx <= radius; ++dx) {
+          const VoxelIndex v = c + VoxelIndex{dx, dy, dz};
+          if (!v_.map->Flyable(v)) continue;
+          const double d = (m.CenterOf(v) - p).squaredNorm();
+          if (d < best_d) {
+            best_d = d;
+            best = v;
+          }
+        }
+      }
+    }
+    return best;
+  };
+  const std::optional<VoxelIndex> start = nearest_flyable(v_.position_m, 2);
+  const std::optional<VoxelIndex> target = nearest_flyable(goal, 2);
+  if (!start || !target) return false;
+  std::vector<VoxelIndex> obstacles;
+  for (const auto& [name, o] : v_.team.others) {
+    if (v_.now_s - o.heard_s > kHeardRecently_s) continue;
+    const VoxelIndex v = m.IndexOf(o.position_m);
+    obstacles.push_back(v);
+    for (const VoxelIndex& d : map::FaceNeighbours()) obstacles.push_back(v + d);
+  }
+  const VoxelIndex d = m.dims();
+  search::GridView view{{{0, 0, 0}, {d.x - 1, d.y - 1, d.z - 1}},
+                        [this](const VoxelIndex& v) { return !v_.map->Flyable(v); }};
+  // First a small search back from the goal: a goal in a pocket cut off from the start (behind unseen
+  // space, say) is known unreachable once that search runs out of voxels, where the search from the
+  // start would spend its whole budget; a goal near the start is found at once.
+  search::AStarConfig small = v_.config.astar;
+  small.max_expansions = std::min(v_.config.astar.max_expansions, kPocketExpansions);
+  search::AStarResult r = search::FindPath(view, *target, *start, obstacles, small);
+  if (r.status == search::SearchStatus::kFound) {
+    std::reverse(r.path.begin(), r.path.end());
+  } else if (r.status != search::SearchStatus::kNoPath) {  // its budget spent, or an end blocked as a goal
+    r = search::FindPath(view, *start, *target, obstacles, v_.config.astar);
+  }
+  if (r.status != search::SearchStatus::kFound) return false;
+  // Shortcut the voxel path where a straight segment stays in flyable space.
+  std::vector<Vec3> points;
+  for (const VoxelIndex& v : r.path) points.push_back(m.CenterOf(v));
+  if (v_.map->Flyable(*target) && m.IndexOf(goal) == *target) points.back() = goal;
+  path_.clear();
+  Vec3 anchor = v_.position_m;
+  std::size_t i = 0;
+  while (i < points.size()) {
+    std::size_t j = points.size() - 1;
+    while (j > i && !v_.map->SegmentFlyable(anchor, points[j])) --j;
+    path_.push_back(points[j]);
+    anchor = points[j];
+    i = j + 1;
+  }
+  path_i_ = 0;
+  return !path_.empty();
+}
+
+bool CoveragePilot::PathAheadFlyable() const {
+  Vec3 from = v_.position_m;
+  for (std::size_t k = path_i_; k < path_.size() && k < path_i_ + 3; ++k) {
+    // The vehicle's own voxel may be near an obstacle it is leaving: the leg it is on is checked from
+    // a voxel and a half ahead of it (a path of one straight leg must be checked too: a wall mapped
+    // since may stand across it).
+    Vec3 a = from;
+    if (k == path_i_) {
+      const Vec3 leg = path_[k] - from;
+      const double skip = 1.5 * v_.config.voxel_size_m;
+      if (leg.norm() <= skip) {
+        from = path_[k];
+        continue;
+      }
+      a = from + leg.normalized() * skip;
+    }
+    if (!v_.map->SegmentFlyable(a, path_[k])) return false;
+    from = path_[k];
+  }
+  return true;
+}
+
+void CoveragePilot::Follow(double speed_mps, sim::PlannerOutput& out) {
+  while (path_i_ + 1 < path_.size() && (path_[path_i_] - v_.position_m).norm() < 1.0) ++path_i_;
+  const Vec3 target = path_[path_i_];
+  const Vec3 to = target - v_.position_m;
+  const double distance = to.norm();
+  double remaining = distance;
+  for (std::size_t k = path_i_ + 1; k < path_.size(); ++k) remaining += (path_[k] - path_[k - 1]).norm();
+  sim::Setpoint s;
+  s.yaw_rad = v_.yaw_rad;
+  if (remaining < 1.5 || distance < 1e-6) {
+    s.position_m = path_.back();  // the last metre on a position setpoint
+    out.setpoint = s;
+    return;
+  }
+  double v = std::min(speed_mps, std::sqrt(2.0 * v_.config.braking_mps2 * remaining));
+  if (path_i_ + 1 < path_.size() && distance < 3.0) {
+    const Vec3 next = path_[path_i_ + 1] - target;
+    const double cosine = next.norm() > 1e-6 ? to.normalized().dot(next.normalized()) : 1.0;
+    v = std::min(v, std::max(1.0, speed_mps * 0.5 * (1.0 + cosine)));
+  }
+  s.position_m = Vec3::Zero();  // velocity mode: the direction is recomputed toward the target each tick
+  s.velocity_mps = to / distance * v;
+  if (std::hypot(to.x(), to.y()) > 0.5) s.yaw_rad = std::atan2(to.y(), to.x());
+  out.setpoint = s;
+}
+
+void CoveragePilot::KeepSeparation(sim::PlannerOutput& out) {
+  if (!out.setpoint || v_.phase == CoveragePhase::kWait || v_.phase == CoveragePhase::kTakeoff) {
+    separation_.Reset();
+    return;
+  }
+  const bool velocity_mode = out.setpoint->position_m.norm() < 0.01;
+  const Vec3 heading = velocity_mode ? out.setpoint->velocity_mps : Vec3(out.setpoint->position_m - v_.position_m);
+  const double yaw = out.setpoint->yaw_rad;
+  std::vector<search::Neighbour> neighbours;
+  for (const auto& [name, o] : v_.team.others) {
+    const auto it = v_.team.roster_index_of.find(name);
+    if (it != v_.team.roster_index_of.end()) neighbours.push_back({it->second, o.position_m, o.velocity_mps, o.heard_s});
+  }
+  const search::SeparationAction action =
+      separation_.Decide(v_.now_s, v_.position_m, heading, v_.roster_index, neighbours,
+                         [&](const Vec3& a, const Vec3& b) { return v_.map->SegmentFlyable(a, b); });
+  if (action.kind == search::SeparationAction::Kind::kBackAway) {
+    sim::Setpoint s;
+    s.position_m = Vec3::Zero();
+    s.velocity_mps = action.velocity_mps;
+    s.yaw_rad = yaw;
+    out.setpoint = s;
+  } else if (action.kind == search::SeparationAction::Kind::kHold) {
+    Hold(out);
+    out.setpoint->yaw_rad = yaw;
+  }
+}
+
+void CoveragePilot::Hold(sim::PlannerOutput& out) {
+  if (!hold_m_ || (*hold_m_ - v_.position_m).norm() > 1.0) hold_m_ = v_.position_m;
+  held_ = true;
+  out.setpoint = sim::Setpoint::HoldAt(*hold_m_, v_.yaw_rad);
+}
+
+CoveragePilot::AimAngles CoveragePilot::AimAt(const Vec3& target_m) const {
+  const Vec3 d = target_m - (v_.position_m - Vec3(0, 0, kCameraBelowBody_m));
+  const double horizontal = std::hypot(d.x(), d.y());
+  AimAngles a;
+  a.pitch_rad = std::clamp(std::atan2(-d.z(), horizontal), -kGimbalPitchLimit_rad, kGimbalPitchLimit_rad);
+  if (horizontal > 0.3) a.body_yaw_rad = std::atan2(d.y(), d.x());
+  return a;
+}
+
+void CoveragePilot::Aim(const Vec3& target_m, sim::PlannerOutput& out) const {
+  const AimAngles a = AimAt(target_m);
+  sim::GimbalCommand g;
+  g.pitch = a.pitch_rad;
+  g.yaw = 0.0;
+  out.gimbal = g;
+  if (out.setpoint && a.body_yaw_rad) out.setpoint->yaw_rad = *a.body_yaw_rad;
+}
+
+bool CoveragePilot::Aimed(const Vec3& target_m, const sim::Observation& obs) const {
+  const AimAngles a = AimAt(target_m);
+  const double yaw_error = a.body_yaw_rad ? Wrap(*a.body_yaw_rad - v_.yaw_rad) : 0.0;
+  return std::abs(yaw_error) < v_.config.aim_tolerance_rad &&
+         std::abs(obs.gimbal.pitch_rad - a.pitch_rad) < v_.config.aim_tolerance_rad &&
+         std::abs(obs.gimbal.yaw_rad) < v_.config.aim_tolerance_rad;
+}
+
+}  // namespace si::coverage

@@ -1,0 +1,33 @@
+#include "coverage/coverage_vehicle_state.h"
+
+namespace si::coverage {
+
+bool Mapping(CoveragePhase p) {
+  using P = CoveragePhase;
+  return p == P::kTakeoff || p == P::kMap || p == P::kPlan || p == P::kDeliver;
+}
+
+bool CoverageVehicle::Airborne() const {
+  using P = CoveragePhase;
+  return phase == P::kTakeoff || phase == P::kMap || phase == P::kPlan || phase == P::kDeliver ||
+         phase == P::kTour || phase == P::kUpload || phase == P::kFollow;
+}
+
+bool CoverageVehicle::TimeToGoHome(const sim::Observation& obs) const {
+  if (!(obs.time_limit_s > 0.0) || obs.mission_time_s <= 0.0) return false;
+  // The way home at two thirds of the transit speed (turns, slowing down, waiting for others), and a
+  // margin that grows with the mission (longer missions spread further out).
+  const double eta_s = 1.5 * (position_m - home_m).norm() / config.transit_speed_mps + config.home_margin_s +
+                       config.home_margin_share * obs.time_limit_s;
+  return obs.mission_time_s + eta_s >= obs.time_limit_s;
+}
+
+void EnterPhase(CoverageVehicle& v, CoveragePhase p) {
+  v.phase = p;
+  v.phase_started_s = v.now_s;
+  v.pilot.ClearPath();
+  v.pilot.ForgetFailedPlans();
+  if (p == CoveragePhase::kTour) v.stop_started_s = v.now_s;  // the current view's clock starts again
+}
+
+}  // namespace si::coverage
