@@ -27,10 +27,17 @@ const BoxCluster* LookAtNearestCluster(CoverageVehicle& v) {
   }
   if (nearest != nullptr) {
     const Vec3 centre = 0.5 * (nearest->min_m + nearest->max_m);
-    v.look_at_m =
-        Vec3(centre.x(), centre.y(), std::clamp(v.position_m.z(), nearest->min_m.z(), nearest->max_m.z()));
+    v.look_at_m = Vec3(centre.x(), centre.y(), std::clamp(v.position_m.z(), nearest->min_m.z(), nearest->max_m.z()));
   }
   return nearest;
+}
+
+// On to kPlan: the final plan (`final_plan`) or an early one.
+void StartPlan(CoverageVehicle& v, bool final_plan, sim::PlannerOutput& out) {
+  v.final_plan = final_plan;
+  v.last_view_plan_s = v.now_s;
+  EnterPhase(v, CoveragePhase::kPlan);
+  v.pilot.Hold(out);
 }
 
 // Whether a teammate in sight is out of views (or, with the explorer out of views itself, has some
@@ -40,9 +47,9 @@ bool TeammateWaitsForViews(const CoverageVehicle& v) {
   bool idle_member = false;
   for (const std::string& m : t.members) {
     const auto it = t.others.find(m);
-    idle_member = idle_member || (it != t.others.end() && v.now_s - it->second.heard_s <= kHeardRecently_s &&
-                                  it->second.phase == static_cast<std::uint8_t>(CoveragePhase::kFollow) &&
-                                  t.tours.count(m) == 0);
+    idle_member =
+        idle_member || (it != t.others.end() && v.now_s - it->second.heard_s <= kHeardRecently_s &&
+                        it->second.phase == static_cast<std::uint8_t>(CoveragePhase::kFollow) && t.tours.count(m) == 0);
   }
   // Out of views itself while a teammate in sight has some: share again now.
   bool member_busy = false;
@@ -74,8 +81,8 @@ void AddToRoute(CoverageVehicle& v, const std::vector<BoxCluster>& all) {
     }
     const BoxCluster& c = all[static_cast<std::size_t>(mine[best])];
     v.clusters.push_back(c);
-    const std::vector<Vec3> loop = OrbitRoute(c, v.config.orbit_distance_m, v.config.orbit_layer_spacing_m,
-                                              v.config.min_altitude_m + 2.0, from);
+    const std::vector<Vec3> loop =
+        OrbitRoute(c, v.config.orbit_distance_m, v.config.orbit_layer_spacing_m, v.config.min_altitude_m + 2.0, from);
     // OrbitRoute's layers are closed loops of nine points each.
     for (std::size_t k = 9; k <= loop.size(); k += 9) v.loop_ends.push_back(v.route.size() + k);
     v.route.insert(v.route.end(), loop.begin(), loop.end());
@@ -94,22 +101,16 @@ void ExplorerMap(CoverageVehicle& v, const sim::Observation& obs, sim::PlannerOu
                                               : std::max(v.config.mapping_time_share, kAdoptedMappingShare);
   const bool out_of_time = obs.mission_time_s >= share * obs.time_limit_s;
   if (v.route_i >= v.route.size() || out_of_time) {
-    v.final_plan = true;
-    v.last_view_plan_s = v.now_s;
-    EnterPhase(v, CoveragePhase::kPlan);
-    v.pilot.Hold(out);
+    StartPlan(v, true, out);
     return;
   }
   const std::size_t early = static_cast<std::size_t>(v.config.early_plan_after_loops);
   const bool loops_done = early > 0 && early <= v.loop_ends.size() && v.route_i >= v.loop_ends[early - 1];
-  const bool early_time = v.config.early_plan_time_share > 0.0 &&
-                          obs.mission_time_s >= v.config.early_plan_time_share * obs.time_limit_s;
+  const bool early_time =
+      v.config.early_plan_time_share > 0.0 && obs.mission_time_s >= v.config.early_plan_time_share * obs.time_limit_s;
   if (!v.early_planned && !v.team.members.empty() && early > 0 && (loops_done || early_time)) {
     v.early_planned = true;
-    v.final_plan = false;
-    v.last_view_plan_s = v.now_s;
-    EnterPhase(v, CoveragePhase::kPlan);
-    v.pilot.Hold(out);
+    StartPlan(v, false, out);
     return;
   }
   if (v.early_planned && v.config.plan_period_s > 0.0 && v.now_s - v.last_view_plan_s >= v.config.plan_period_s) {
@@ -157,8 +158,7 @@ void ExplorerDeliver(CoverageVehicle& v, const sim::Observation& /*obs*/, sim::P
     return;
   }
   const Vec3 toward = it != t.others.end() ? it->second.position_m : v.start_m;
-  if (!v.pilot.FlyTo(toward + Vec3(0, 0, 10.0), v.config.transit_speed_mps, out, 2.0) &&
-      v.pilot.failed_plans() > 5) {
+  if (!v.pilot.FlyTo(toward + Vec3(0, 0, 10.0), v.config.transit_speed_mps, out, 2.0) && v.pilot.failed_plans() > 5) {
     if (v.final_plan) {
       GiveUpDelivery(v, member);  // unreachable: that teammate flies what it holds
     } else {

@@ -177,7 +177,8 @@ void CoveragePilot::KeepSeparation(sim::PlannerOutput& out) {
   std::vector<search::Neighbour> neighbours;
   for (const auto& [name, o] : v_.team.others) {
     const auto it = v_.team.roster_index_of.find(name);
-    if (it != v_.team.roster_index_of.end()) neighbours.push_back({it->second, o.position_m, o.velocity_mps, o.heard_s});
+    if (it != v_.team.roster_index_of.end())
+      neighbours.push_back({it->second, o.position_m, o.velocity_mps, o.heard_s});
   }
   const search::SeparationAction action =
       separation_.Decide(v_.now_s, v_.position_m, heading, v_.roster_index, neighbours,

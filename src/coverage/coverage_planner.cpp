@@ -42,8 +42,7 @@ void CoveragePlanner::Start(const sim::Observation& obs) {
       if (e.role == sim::NodeRole::kPhotographer) photographers.push_back(e.name);
     }
   }
-  v.home_m =
-      v.start_m + Vec3(0, 0, 4.0 + 2.5 * static_cast<double>(v.roster_index > 0 ? v.roster_index - 1 : 0));
+  v.home_m = v.start_m + Vec3(0, 0, 4.0 + 2.5 * static_cast<double>(v.roster_index > 0 ? v.roster_index - 1 : 0));
   if (explorers.empty()) {
     v.phase = CoveragePhase::kIdle;  // nobody maps: nothing can be flown safely
     return;
@@ -63,8 +62,8 @@ void CoveragePlanner::Start(const sim::Observation& obs) {
     AddToRoute(v, t.shares[e]);
     v.phase = CoveragePhase::kTakeoff;
   } else {
-    const std::size_t j = static_cast<std::size_t>(std::find(photographers.begin(), photographers.end(), v.name) -
-                                                   photographers.begin());
+    const std::size_t j =
+        static_cast<std::size_t>(std::find(photographers.begin(), photographers.end(), v.name) - photographers.begin());
     t.leader = explorers[j % e_count];
     v.phase = CoveragePhase::kWait;
   }
@@ -107,9 +106,8 @@ void CoveragePlanner::HandleMessage(const sim::Message& m, sim::PlannerOutput& o
   if (const auto* b = m.payload.As<msg::Beacon>()) {
     if (m.from == v.gcs_name) {
       v.gcs_heard_s = v.now_s;
-      const bool known = std::any_of(v.gcs_heard_points.begin(), v.gcs_heard_points.end(), [&](const Vec3& p) {
-        return (p - v.position_m).norm() < kHeardPointSpacing_m;
-      });
+      const bool known = std::any_of(v.gcs_heard_points.begin(), v.gcs_heard_points.end(),
+                                     [&](const Vec3& p) { return (p - v.position_m).norm() < kHeardPointSpacing_m; });
       if (!known) v.gcs_heard_points.push_back(v.position_m);
       return;
     }
@@ -139,13 +137,12 @@ void CoveragePlanner::Share(sim::PlannerOutput& out) {
   CoverageTeamLedger& t = v.team;
   if (v.now_s - last_beacon_s_ >= kBeaconPeriod_s) {
     last_beacon_s_ = v.now_s;
-    out.outbox.push_back(sim::Message{
-        "", sim::kBroadcast,
-        msg::Beacon{v.position_m, v.velocity_mps, static_cast<std::uint8_t>(v.phase),
-                    static_cast<std::uint16_t>(std::min<std::size_t>(v.stop_i, 65535)),
-                    static_cast<std::uint16_t>(
-                        std::min<std::size_t>(v.stops.size() - std::min(v.stop_i, v.stops.size()), 65535)),
-                    t.LeaderIndex(), t.lost_leader}});
+    out.outbox.push_back(sim::Message{"", sim::kBroadcast,
+                                      msg::Beacon{v.position_m, v.velocity_mps, static_cast<std::uint8_t>(v.phase),
+                                                  static_cast<std::uint16_t>(std::min<std::size_t>(v.stop_i, 65535)),
+                                                  static_cast<std::uint16_t>(std::min<std::size_t>(
+                                                      v.stops.size() - std::min(v.stop_i, v.stops.size()), 65535)),
+                                                  t.LeaderIndex(), t.lost_leader}});
   }
   if (v.now_s - last_share_s_ < v.config.tour_repeat_period_s) return;
   last_share_s_ = v.now_s;

@@ -91,7 +91,7 @@ void StepTour(CoverageVehicle& v, const sim::Observation& obs, sim::PlannerOutpu
   if (v.stop_i >= v.stops.size()) {
     // Out of views while its explorer still maps or has views left: back with it for the next plan.
     EnterPhase(v, !v.team.leader.empty() && v.team.LeaderHasWork(v.now_s, 30.0) ? CoveragePhase::kFollow
-                                                                                 : CoveragePhase::kHome);
+                                                                                : CoveragePhase::kHome);
     v.pilot.Hold(out);
     return;
   }

@@ -66,8 +66,8 @@ bool CoverageTeamLedger::LeaderHasWork(double now_s, double heard_within_s) cons
   if (it == others.end() || now_s - it->second.heard_s > heard_within_s) return false;
   const auto phase = static_cast<CoveragePhase>(it->second.phase);
   const bool mapping = Mapping(phase);
-  return mapping || ((phase == CoveragePhase::kTour || phase == CoveragePhase::kUpload) &&
-                     it->second.views_left >= kWorthSharing);
+  return mapping ||
+         ((phase == CoveragePhase::kTour || phase == CoveragePhase::kUpload) && it->second.views_left >= kWorthSharing);
 }
 
 std::vector<Vec3> CoverageTeamLedger::OthersNear(double now_s, double within_s) const {
@@ -147,9 +147,8 @@ void ChooseLeader(CoverageVehicle& v) {
   // Lost: not heard for long while this vehicle kept near it (following it) and is near where it was
   // last heard (a live explorer there would be heard).
   const bool near_it = v.phase == P::kFollow;
-  const bool near_last_heard =
-      leader != t.others.end() &&
-      (leader->second.position_m - v.position_m).norm() < 2.0 * v.config.follow_distance_m + 5.0;
+  const bool near_last_heard = leader != t.others.end() && (leader->second.position_m - v.position_m).norm() <
+                                                               2.0 * v.config.follow_distance_m + 5.0;
   const bool lost = near_it && near_last_heard && silent_s > v.config.teammate_lost_after_s;
   const bool idle = helping_none || (leader != t.others.end() && silent_s <= kHeardRecently_s &&
                                      !t.LeaderHasWork(v.now_s, kHeardRecently_s) &&

@@ -34,12 +34,13 @@ struct HeardVehicle {
 struct CoverageTeamLedger {
   // From the roster.
   std::map<std::string, std::size_t> roster_index_of;
-  std::vector<std::string> explorers;              // in roster order
-  std::vector<std::vector<BoxCluster>> shares;     // every explorer's clusters
-  std::map<std::string, HeardVehicle> others;      // as last heard
-  std::string leader;  // photographer: its explorer; explorer: the one it helps once its own work is done
-  std::vector<std::string> members;  // explorer: its photographers
-  std::set<std::size_t> adopted;     // lost explorers whose clusters this one took on
+  std::vector<std::string> explorers;           // in roster order
+  std::vector<std::vector<BoxCluster>> shares;  // every explorer's clusters
+  std::map<std::string, HeardVehicle> others;   // as last heard
+  // Photographer: its explorer; explorer: the one it helps once its own work is done.
+  std::string leader;
+  std::vector<std::string> members;               // explorer: its photographers
+  std::set<std::size_t> adopted;                  // lost explorers whose clusters this one took on
   std::uint8_t lost_leader = msg::Beacon::kNone;  // photographer: an explorer it left as lost
   // Explorer: what each member has of its map, its tours until acknowledged, and each member's views as
   // it holds them (its tours as acknowledged, applied as it applied them).

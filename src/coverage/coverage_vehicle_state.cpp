@@ -9,8 +9,8 @@ bool Mapping(CoveragePhase p) {
 
 bool CoverageVehicle::Airborne() const {
   using P = CoveragePhase;
-  return phase == P::kTakeoff || phase == P::kMap || phase == P::kPlan || phase == P::kDeliver ||
-         phase == P::kTour || phase == P::kUpload || phase == P::kFollow;
+  return phase == P::kTakeoff || phase == P::kMap || phase == P::kPlan || phase == P::kDeliver || phase == P::kTour ||
+         phase == P::kUpload || phase == P::kFollow;
 }
 
 bool CoverageVehicle::TimeToGoHome(const sim::Observation& obs) const {

@@ -27,7 +27,17 @@ namespace si::coverage {
 // The phases (coverage_planner.h: who goes through which; coverage_phases.h: their handlers). Beacons
 // carry them as their number.
 enum class CoveragePhase : std::uint8_t {
-  kStart, kWait, kTakeoff, kMap, kPlan, kDeliver, kTour, kHome, kIdle, kUpload, kFollow
+  kStart,
+  kWait,
+  kTakeoff,
+  kMap,
+  kPlan,
+  kDeliver,
+  kTour,
+  kHome,
+  kIdle,
+  kUpload,
+  kFollow
 };
 
 inline constexpr double kHeardRecently_s = 1.5;
@@ -100,9 +110,9 @@ struct CoverageVehicle {
 
   // The GCS.
   std::string gcs_name;
-  double gcs_heard_s = -1e9;            // the last time a GCS beacon came in: the last upload
+  double gcs_heard_s = -1e9;           // the last time a GCS beacon came in: the last upload
   std::vector<Vec3> gcs_heard_points;  // where this vehicle has heard it from (kHeardPointSpacing_m apart)
-  Vec3 upload_goal_m = Vec3::Zero();    // the nearest of them, for an upload visit
+  Vec3 upload_goal_m = Vec3::Zero();   // the nearest of them, for an upload visit
 
   CoverageTeamLedger team;
   CoveragePilot pilot{*this};  // last: it reads the config when constructed

@@ -20,7 +20,7 @@ struct CoverageVehicle;
 // The views an explorer has planned so far.
 struct PlannedViews {
   std::uint32_t plans = 0;
-  std::vector<VoxelIndex> covered;  // surface voxels earlier plans' views cover (sorted)
+  std::vector<VoxelIndex> covered;             // surface voxels earlier plans' views cover (sorted)
   std::vector<std::pair<Vec3, Vec3>> planned;  // every view planned so far: position, aim point
   struct Reserved {
     msg::Stop stop;

@@ -1,5 +1,7 @@
 #include "strategy/caric_phases.h"
 
+#include "sim/phase_table.h"
+
 namespace si::strategy {
 namespace {
 
@@ -18,13 +20,7 @@ constexpr std::array<PhaseRow, kCaricPhaseCount> kTable = {{
 }};
 
 // Row i is phase i: the planner indexes the table by phase.
-constexpr bool RowsInPhaseOrder() {
-  for (std::size_t i = 0; i < kTable.size(); ++i) {
-    if (static_cast<std::size_t>(kTable[i].phase) != i) return false;
-  }
-  return true;
-}
-static_assert(RowsInPhaseOrder(), "kTable's row i must be phase i");
+static_assert(sim::RowsInPhaseOrder(kTable), "kTable's row i must be phase i");
 
 }  // namespace
 
