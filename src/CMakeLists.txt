@@ -168,6 +168,7 @@ add_library(si_cyclops
   cyclops/lattice.cpp
   cyclops/cyclops_config.cpp
   cyclops/cyclops_planner.cpp
+  cyclops/cyclops_knowledge.cpp
   cyclops/cyclops_escape.cpp
   cyclops/escape_map.cpp
   cyclops/cyclops_strategy.cpp)
