@@ -4,4 +4,3 @@
 {"mbs", "coverage", Check::kNoCollision, "issue 26 (jurong and changi collide at take-off, 2.03 s)"},
 {"mbs", "coverage", Check::kEveryVehicleWentOut, "issue 26"},
 {"crane", "coverage", Check::kEveryVehicleWentOut, "issue 26 (changi)"},
-{"crane", "cyclops", Check::kEveryVehicleWentOut, "issue 25 (sentosa and nanyang: no explorer maps their spawns)"},
