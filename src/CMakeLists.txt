@@ -153,6 +153,7 @@ add_library(si_coverage
   coverage/tour_update.cpp
   coverage/coverage_vehicle_state.cpp
   coverage/coverage_team_ledger.cpp
+  coverage/coverage_takeoff.cpp
   coverage/coverage_pilot.cpp
   coverage/coverage_views.cpp
   coverage/coverage_phases.cpp

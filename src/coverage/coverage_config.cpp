@@ -50,6 +50,15 @@ CoverageConfig ParseNode(const YAML::Node& root, const std::string& file) {
   c.give_up_stop_s = m.Number("give_up_stop_s", false, c.give_up_stop_s);
   c.tour_repeat_period_s = m.Number("tour_repeat_period_s", false, c.tour_repeat_period_s);
   c.rendezvous_timeout_s = m.Number("rendezvous_timeout_s", false, c.rendezvous_timeout_s);
+  c.takeoff_listen_s = m.Number("takeoff_listen_s", false, c.takeoff_listen_s);
+  c.takeoff_clearance_m = m.Number("takeoff_clearance_m", false, c.takeoff_clearance_m);
+  c.takeoff_vertical_gap_m = m.Number("takeoff_vertical_gap_m", false, c.takeoff_vertical_gap_m);
+  c.takeoff_wait_max_s = m.Number("takeoff_wait_max_s", false, c.takeoff_wait_max_s);
+  c.takeoff_slow_climb_mps = m.Number("takeoff_slow_climb_mps", false, c.takeoff_slow_climb_mps);
+  c.takeoff_climb_max_s = m.Number("takeoff_climb_max_s", false, c.takeoff_climb_max_s);
+  c.wait_max_s = m.Number("wait_max_s", false, c.wait_max_s);
+  c.follow_silent_max_s = m.Number("follow_silent_max_s", false, c.follow_silent_max_s);
+  c.home_max_s = m.Number("home_max_s", false, c.home_max_s);
   c.astar.max_expansions = m.Integer("astar_max_expansions", c.astar.max_expansions);
   m.Finish();
   return c;
@@ -101,6 +110,14 @@ Status CoverageConfig::Validate() const {
   if (!positive(replan_period_s) || !positive(give_up_stop_s) || !positive(tour_repeat_period_s) ||
       !positive(rendezvous_timeout_s))
     return fail("periods must be > 0");
+  if (!(takeoff_listen_s >= 0.0 && takeoff_listen_s <= 10.0)) return fail("takeoff_listen_s must be in [0, 10]");
+  if (!(takeoff_clearance_m >= 1.3 && takeoff_clearance_m <= 20.0))
+    return fail("takeoff_clearance_m must be in [1.3, 20] (two bodies touch at 1.26 m)");
+  if (!(takeoff_vertical_gap_m >= 1.3 && takeoff_vertical_gap_m <= 20.0))
+    return fail("takeoff_vertical_gap_m must be in [1.3, 20]");
+  if (!positive(takeoff_wait_max_s) || !positive(takeoff_slow_climb_mps) || !positive(takeoff_climb_max_s) ||
+      !positive(wait_max_s) || !positive(follow_silent_max_s) || !positive(home_max_s))
+    return fail("take-off, wait, follow and home bounds must be > 0");
   if (const Status a = astar.Validate(); !a) return fail(a.error().message);
   return Ok{};
 }

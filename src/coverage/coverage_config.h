@@ -79,6 +79,23 @@ struct CoverageConfig {
   double give_up_stop_s = 25.0;  // a view not reached in this long is dropped
   double tour_repeat_period_s = 1.0;
   double rendezvous_timeout_s = 60.0;  // an explorer looks this long for teammates without their tour
+
+  // --- Take-off (coverage_takeoff.h) and the bounds on every wait ---
+  double takeoff_listen_s = 0.6;        // on the ground this long first: the neighbours' beacons come in
+  double takeoff_clearance_m = 2.5;     // a climb column's radius kept clear (bodies touch at 1.26 m)
+  double takeoff_vertical_gap_m = 2.0;  // kept between a climbing body and one above it
+  // After this long on the ground only the vehicles it would touch on the way up count, and it climbs
+  // slowly (takeoff_slow_climb_mps) through space nobody has seen, if none is known occupied.
+  double takeoff_wait_max_s = 20.0;
+  double takeoff_slow_climb_mps = 0.5;
+  double takeoff_climb_max_s = 40.0;  // the climb ends here (wherever it got to)
+  // A photographer that has not had its explorer's map this long after the start takes off on its own
+  // and flies toward its team's boxes (where its explorer maps, so in its sight).
+  double wait_max_s = 60.0;
+  // Following an explorer silent this long (at the place it was last heard): toward its boxes instead,
+  // and as long again there: home.
+  double follow_silent_max_s = 30.0;
+  double home_max_s = 120.0;  // a way home not flown in this long ends where the vehicle is (idle)
   search::AStarConfig astar = [] {
     search::AStarConfig a;
     a.max_expansions = 30000;

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "coverage/coverage_phases.h"
+#include "coverage/coverage_takeoff.h"
 #include "coverage/coverage_views.h"
 
 namespace si::coverage {
@@ -92,7 +93,7 @@ void AddToRoute(CoverageVehicle& v, const std::vector<BoxCluster>& all) {
 }
 
 void ExplorerTakeoff(CoverageVehicle& v, const sim::Observation& /*obs*/, sim::PlannerOutput& out) {
-  if (Climb(v, out)) EnterPhase(v, CoveragePhase::kMap);
+  if (StepTakeoff(v, out)) EnterPhase(v, CoveragePhase::kMap);
 }
 
 void ExplorerMap(CoverageVehicle& v, const sim::Observation& obs, sim::PlannerOutput& out) {

@@ -49,8 +49,6 @@ void PhotographerTakeoff(CoverageVehicle& v, const sim::Observation& obs, sim::P
 void TakeTour(CoverageVehicle& v, const std::string& from, const msg::Tour& t, sim::PlannerOutput& out);
 
 // Both roles (coverage_shared_phases.cpp).
-// The take-off's climb above the spawn to its home height; true once there.
-bool Climb(CoverageVehicle& v, sim::PlannerOutput& out);
 void StepIdle(CoverageVehicle& v, const sim::Observation& obs, sim::PlannerOutput& out);
 void StepFollow(CoverageVehicle& v, const sim::Observation& obs, sim::PlannerOutput& out);
 void StepTour(CoverageVehicle& v, const sim::Observation& obs, sim::PlannerOutput& out);

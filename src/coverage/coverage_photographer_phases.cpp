@@ -6,6 +6,7 @@
 #include <string>
 
 #include "coverage/coverage_phases.h"
+#include "coverage/coverage_takeoff.h"
 #include "coverage/tour_update.h"
 
 namespace si::coverage {
@@ -19,7 +20,7 @@ void PhotographerWait(CoverageVehicle& v, const sim::Observation& obs, sim::Plan
 }
 
 void PhotographerTakeoff(CoverageVehicle& v, const sim::Observation& /*obs*/, sim::PlannerOutput& out) {
-  if (!Climb(v, out)) return;
+  if (!StepTakeoff(v, out)) return;
   const bool ready = v.have_tour && v.map_acknowledged >= v.first_map_entries;
   EnterPhase(v, ready ? CoveragePhase::kTour : CoveragePhase::kFollow);
 }

@@ -10,7 +10,8 @@ namespace si::coverage {
 namespace {
 
 constexpr double kCameraBelowBody_m = 0.3;
-constexpr int kPocketExpansions = 1500;  // the search back from a goal, before the one from the start
+constexpr int kPocketExpansions = 1500;
+constexpr double kMinReplan_s = 0.2;  // a blocked path is searched again at most this often  // the search back from a goal, before the one from the start
 
 double Wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
@@ -35,7 +36,14 @@ bool CoveragePilot::FlyTo(const Vec3& goal, double speed_mps, sim::PlannerOutput
   // search each time).
   const bool due = v_.now_s - last_plan_s_ >= v_.config.replan_period_s * (1.0 + std::min(failed_plans_, 4));
   const bool stale = v_.now_s - last_plan_s_ >= 10.0 * v_.config.replan_period_s;
-  if (new_goal || (path_.empty() && due) || (!path_.empty() && (stale || (due && !PathAheadFlyable())))) {
+  // The way ahead is checked every tick (the map grows faster than a period at mapping speed): a
+  // blocked one is planned again at once, or held on until the search may run again.
+  const bool blocked = !path_.empty() && !PathAheadFlyable();
+  if (blocked && !due && v_.now_s - last_plan_s_ < kMinReplan_s) {
+    Hold(out);
+    return false;
+  }
+  if (new_goal || (path_.empty() && due) || blocked || (!path_.empty() && stale)) {
     if (!PlanPath(goal)) {
       ++failed_plans_;
       path_.clear();

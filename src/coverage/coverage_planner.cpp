@@ -179,6 +179,7 @@ std::string CoveragePlanner::Status() const {
   status << CoveragePhaseTable()[static_cast<std::size_t>(v.phase)].name;
   if (v.phase == CoveragePhase::kMap) status << " " << v.route_i << "/" << v.route.size();
   if (v.phase == CoveragePhase::kTour) status << " view " << v.stop_i + 1 << "/" << v.stops.size();
+  if (v.phase == CoveragePhase::kTakeoff && v.takeoff_blocker != nullptr) status << ": " << v.takeoff_blocker;
   return status.str();
 }
 

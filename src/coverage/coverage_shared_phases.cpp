@@ -39,11 +39,6 @@ bool BackToTour(CoverageVehicle& v, const sim::Observation& obs, sim::PlannerOut
 
 }  // namespace
 
-bool Climb(CoverageVehicle& v, sim::PlannerOutput& out) {
-  out.setpoint = sim::Setpoint::HoldAt(Vec3(v.start_m.x(), v.start_m.y(), v.home_m.z()), v.yaw_rad);
-  return std::abs(v.position_m.z() - v.home_m.z()) < 0.5;
-}
-
 void StepIdle(CoverageVehicle& v, const sim::Observation& obs, sim::PlannerOutput& out) {
   if (BackToTour(v, obs, out)) return;  // views handed out since
   if (v.position_m.z() > 0.5) {

@@ -108,6 +108,12 @@ struct CoverageVehicle {
   std::uint32_t first_map_entries = 0;  // the map the first tour was planned on
   Vec3 follow_goal_m = Vec3::Constant(1e18);
 
+  // The take-off (coverage_takeoff.h).
+  bool climbing = false;  // off the ground, in its climb column
+  double climb_began_s = 0.0;
+  const char* takeoff_blocker = nullptr;  // why it is still on the ground (for the status line)
+  bool unguided = false;                  // a photographer that took off without its explorer's map
+
   // The GCS.
   std::string gcs_name;
   double gcs_heard_s = -1e9;           // the last time a GCS beacon came in: the last upload
