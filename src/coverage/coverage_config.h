@@ -92,8 +92,7 @@ struct CoverageConfig {
   // A photographer that has not had its explorer's map this long after the start takes off on its own
   // and flies toward its team's boxes (where its explorer maps, so in its sight).
   double wait_max_s = 60.0;
-  // Following an explorer silent this long (at the place it was last heard): toward its boxes instead,
-  // and as long again there: home.
+  // Following an explorer silent three times this long (not joined to another one as lost): home.
   double follow_silent_max_s = 30.0;
   double home_max_s = 120.0;  // a way home not flown in this long ends where the vehicle is (idle)
   search::AStarConfig astar = [] {

@@ -15,8 +15,13 @@ void PhotographerWait(CoverageVehicle& v, const sim::Observation& obs, sim::Plan
   const auto leader = v.team.others.find(v.team.leader);
   const bool leader_heard = leader != v.team.others.end() && v.now_s - leader->second.heard_s <= kHeardRecently_s;
   const bool ready = v.have_tour && v.map_acknowledged >= v.first_map_entries;
-  if ((ready || (v.config.follow_distance_m > 0.0 && leader_heard && v.map_acknowledged > 0)) && !v.TimeToGoHome(obs))
+  if (v.TimeToGoHome(obs)) return;
+  if (ready || (v.config.follow_distance_m > 0.0 && leader_heard && v.map_acknowledged > 0)) {
     EnterPhase(v, CoveragePhase::kTakeoff);
+  } else if (v.now_s - v.phase_started_s > v.config.wait_max_s) {
+    // Its explorer not heard with a map: up, and toward its team's boxes (StepFollow).
+    EnterPhase(v, CoveragePhase::kTakeoff);
+  }
 }
 
 void PhotographerTakeoff(CoverageVehicle& v, const sim::Observation& /*obs*/, sim::PlannerOutput& out) {

@@ -49,16 +49,16 @@ void CoveragePlanner::Start(const sim::Observation& obs) {
   }
   const std::size_t e_count = explorers.size();
   t.explorers = explorers;
+  // Each team's share of the boxes is its size (every vehicle knows every team's: where its work is).
+  std::vector<double> team_sizes(e_count, 1.0);
+  for (std::size_t j = 0; j < photographers.size(); ++j) team_sizes[j % e_count] += 1.0;
+  t.shares = ShareBoxes(v.boxes, team_sizes, 2.0 * v.config.orbit_distance_m);
   if (v.IsExplorer()) {
     const std::size_t e =
         static_cast<std::size_t>(std::find(explorers.begin(), explorers.end(), v.name) - explorers.begin());
     for (std::size_t j = 0; j < photographers.size(); ++j) {
       if (j % e_count == e) t.members.push_back(photographers[j]);
     }
-    // Each team's share of the boxes is its size.
-    std::vector<double> team_sizes(e_count, 1.0);
-    for (std::size_t j = 0; j < photographers.size(); ++j) team_sizes[j % e_count] += 1.0;
-    t.shares = ShareBoxes(v.boxes, team_sizes, 2.0 * v.config.orbit_distance_m);
     AddToRoute(v, t.shares[e]);
     v.phase = CoveragePhase::kTakeoff;
   } else {

@@ -3,6 +3,8 @@
 // way home and idling there.
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <vector>
 
 #include "coverage/coverage_phases.h"
 
@@ -37,13 +39,50 @@ bool BackToTour(CoverageVehicle& v, const sim::Observation& obs, sim::PlannerOut
   return true;
 }
 
+// Where its team's work is: where its explorer's mapping loop around the nearest of its clusters
+// starts (out of the boxes' margin, so flyable on any map; its explorer passes there).
+std::optional<Vec3> TeamWorkPoint(const CoverageVehicle& v) {
+  const CoverageTeamLedger& t = v.team;
+  const auto e = std::find(t.explorers.begin(), t.explorers.end(), t.leader);
+  if (e == t.explorers.end() || static_cast<std::size_t>(e - t.explorers.begin()) >= t.shares.size()) return {};
+  const std::vector<BoxCluster>& share = t.shares[static_cast<std::size_t>(e - t.explorers.begin())];
+  const auto nearest = std::min_element(share.begin(), share.end(), [&](const BoxCluster& a, const BoxCluster& b) {
+    return (0.5 * (a.min_m + a.max_m) - v.position_m).squaredNorm() <
+           (0.5 * (b.min_m + b.max_m) - v.position_m).squaredNorm();
+  });
+  if (nearest == share.end()) return {};
+  const std::vector<Vec3> loop = OrbitRoute(*nearest, v.config.orbit_distance_m, v.config.orbit_layer_spacing_m,
+                                            v.config.min_altitude_m + 2.0, v.position_m);
+  if (loop.empty()) return {};
+  return loop.front();
+}
+
+// Its explorer never heard: toward its team's boxes, where it would be heard (its explorer maps there).
+// Silent for three times follow_silent_max_s (and no other explorer to join as lost): home, the way it
+// came, rather than across space nobody mapped (true: it flew this tick).
+bool FollowSilentLeader(CoverageVehicle& v, sim::PlannerOutput& out) {
+  const auto leader = v.team.others.find(v.team.leader);
+  const bool never_heard = leader == v.team.others.end();
+  const double silent_s = v.now_s - (never_heard ? v.phase_started_s : std::max(leader->second.heard_s, v.phase_started_s));
+  if (silent_s > 3.0 * v.config.follow_silent_max_s) {
+    EnterPhase(v, CoveragePhase::kHome);
+    v.pilot.Hold(out);
+    return true;
+  }
+  if (!never_heard) return false;  // to where it was last heard
+  const std::optional<Vec3> work = TeamWorkPoint(v);
+  if (!work) return false;
+  if (v.pilot.FlyTo(*work, v.config.transit_speed_mps, out, 2.0) || v.pilot.failed_plans() > 5) v.pilot.Hold(out);
+  return true;
+}
+
 }  // namespace
 
 void StepIdle(CoverageVehicle& v, const sim::Observation& obs, sim::PlannerOutput& out) {
   if (BackToTour(v, obs, out)) return;  // views handed out since
   if (v.position_m.z() > 0.5) {
     // A fixed point: holding wherever it is each tick would let it drift.
-    out.setpoint = sim::Setpoint::HoldAt(v.home_m, v.yaw_rad);
+    out.setpoint = sim::Setpoint::HoldAt(v.idle_at_m.value_or(v.home_m), v.yaw_rad);
   }
 }
 
@@ -62,6 +101,7 @@ void StepFollow(CoverageVehicle& v, const sim::Observation& /*obs*/, sim::Planne
     return;
   }
   if (leader == t.others.end() || v.now_s - leader->second.heard_s > 10.0) {
+    if (FollowSilentLeader(v, out)) return;
     // Where it was last seen near (or, for an explorer just joined, where it was last heard).
     if (v.follow_goal_m.x() > 1e17 && leader != t.others.end()) v.follow_goal_m = leader->second.position_m;
     if (v.follow_goal_m.x() < 1e17) {
@@ -130,7 +170,13 @@ void StepUpload(CoverageVehicle& v, const sim::Observation& /*obs*/, sim::Planne
 
 void StepHome(CoverageVehicle& v, const sim::Observation& obs, sim::PlannerOutput& out) {
   if (BackToTour(v, obs, out)) return;
-  if (v.pilot.FlyTo(v.home_m, v.config.transit_speed_mps, out)) EnterPhase(v, CoveragePhase::kIdle);
+  if (v.pilot.FlyTo(v.home_m, v.config.transit_speed_mps, out)) {
+    EnterPhase(v, CoveragePhase::kIdle);
+  } else if (v.now_s - v.phase_started_s > v.config.home_max_s) {
+    v.idle_at_m = v.position_m;  // home out of reach: it idles where it is, clear of everything it knows
+    EnterPhase(v, CoveragePhase::kIdle);
+    v.pilot.Hold(out);
+  }
 }
 
 }  // namespace si::coverage

@@ -79,6 +79,7 @@ struct CoverageVehicle {
   CoveragePhase phase = CoveragePhase::kStart;
   double phase_started_s = 0.0;
   bool out_of_time = false;  // on the way home because the time is up
+  std::optional<Vec3> idle_at_m;  // its home was out of reach (home_max_s): it idles here instead
 
   // Explorer: mapping and planning.
   std::vector<BoxCluster> clusters;  // its own clusters
@@ -112,7 +113,6 @@ struct CoverageVehicle {
   bool climbing = false;  // off the ground, in its climb column
   double climb_began_s = 0.0;
   const char* takeoff_blocker = nullptr;  // why it is still on the ground (for the status line)
-  bool unguided = false;                  // a photographer that took off without its explorer's map
 
   // The GCS.
   std::string gcs_name;
