@@ -163,7 +163,8 @@ if(SI_BUILD_MISSION_TESTS)
 
   # The coverage strategy's missions with their quality bars: towers 2E3P 900 s, cranes and hangar 180 s.
   si_add_test(coverage_mission_tests
-    coverage/coverage_mission_test.cpp)
+    coverage/coverage_mission_test.cpp
+    coverage/coverage_takeoff_test.cpp)
   target_link_libraries(coverage_mission_tests PRIVATE si::planners)
 
   # Runs `bench --suite quick` with the real binary (about a minute on 2 cores).
