@@ -11,7 +11,8 @@ namespace {
 
 constexpr double kCameraBelowBody_m = 0.3;
 constexpr int kPocketExpansions = 1500;
-constexpr double kMinReplan_s = 0.2;  // a blocked path is searched again at most this often  // the search back from a goal, before the one from the start
+constexpr double kMinReplan_s = 0.2;  // a blocked path is searched again at most this often  // the search back from a
+                                      // goal, before the one from the start
 
 double Wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 

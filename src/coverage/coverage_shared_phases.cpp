@@ -63,7 +63,8 @@ std::optional<Vec3> TeamWorkPoint(const CoverageVehicle& v) {
 bool FollowSilentLeader(CoverageVehicle& v, sim::PlannerOutput& out) {
   const auto leader = v.team.others.find(v.team.leader);
   const bool never_heard = leader == v.team.others.end();
-  const double silent_s = v.now_s - (never_heard ? v.phase_started_s : std::max(leader->second.heard_s, v.phase_started_s));
+  const double silent_s =
+      v.now_s - (never_heard ? v.phase_started_s : std::max(leader->second.heard_s, v.phase_started_s));
   if (silent_s > 3.0 * v.config.follow_silent_max_s) {
     EnterPhase(v, CoveragePhase::kHome);
     v.pilot.Hold(out);

@@ -81,8 +81,7 @@ const char* NeighbourBlocker(const CoverageVehicle& v, bool bounded_out, double&
     if (InTheAir(v, o)) {
       if (o.position_m.z() >= v.home_m.z() + v.config.takeoff_vertical_gap_m) continue;
       if (!bounded_out && h < v.config.takeoff_clearance_m) return "vehicle in the air near";
-      if (h < kBodiesTouch_m)
-        climb_to_z_m = std::min(climb_to_z_m, o.position_m.z() - v.config.takeoff_vertical_gap_m);
+      if (h < kBodiesTouch_m) climb_to_z_m = std::min(climb_to_z_m, o.position_m.z() - v.config.takeoff_vertical_gap_m);
       continue;
     }
     const auto index = v.team.roster_index_of.find(name);
@@ -125,8 +124,8 @@ bool StepTakeoff(CoverageVehicle& v, sim::PlannerOutput& out) {
   v.takeoff_blocker = nullptr;
   const bool bounded_out = BoundedOut(v);
   const ColumnLimits c = ScanColumn(v, v.home_m.z());
-  const double target_z = std::max(
-      v.start_m.z(), UnderOthers(v, std::min(v.home_m.z(), c.occupied_z_m), v.config.takeoff_clearance_m));
+  const double target_z =
+      std::max(v.start_m.z(), UnderOthers(v, std::min(v.home_m.z(), c.occupied_z_m), v.config.takeoff_clearance_m));
   // Up to what was seen free; after the bound, on through unseen space, slowly.
   double goal_z = std::min(target_z, std::max(c.seen_free_z_m, v.position_m.z()));
   if (bounded_out && goal_z < target_z)

@@ -144,8 +144,12 @@ void ChooseLeader(CoverageVehicle& v) {
   const auto leader = t.others.find(t.leader);
   const double silent_s = leader != t.others.end() ? v.now_s - leader->second.heard_s : v.now_s;
   const bool helping_none = v.IsExplorer() && t.leader.empty();
-  // Lost: silent for longer than the bound, whatever either was doing (silence alone decides).
-  const bool lost = !t.leader.empty() && silent_s > v.config.teammate_lost_after_s;
+  // Lost: not heard for long while this vehicle kept near it (following it) and is near where it was
+  // last heard (a live explorer there would be heard).
+  const bool near_it = v.phase == P::kFollow;
+  const bool near_last_heard = leader != t.others.end() && (leader->second.position_m - v.position_m).norm() <
+                                                               2.0 * v.config.follow_distance_m + 5.0;
+  const bool lost = near_it && near_last_heard && silent_s > v.config.teammate_lost_after_s;
   const bool idle = helping_none || (leader != t.others.end() && silent_s <= kHeardRecently_s &&
                                      !t.LeaderHasWork(v.now_s, kHeardRecently_s) &&
                                      (v.phase == P::kFollow || v.phase == P::kHome || v.phase == P::kIdle));
@@ -162,7 +166,9 @@ void TakeOverLostTeammates(CoverageVehicle& v) {
     const auto it = t.others.find(m);
     const auto given = t.given.find(m);
     if (it == t.others.end() || given == t.given.end()) continue;
-    if (v.now_s - it->second.heard_s < v.config.teammate_lost_after_s) continue;  // silence alone decides
+    const bool was_touring = it->second.phase == static_cast<std::uint8_t>(CoveragePhase::kTour) ||
+                             it->second.phase == static_cast<std::uint8_t>(CoveragePhase::kUpload);
+    if (!was_touring || v.now_s - it->second.heard_s < v.config.teammate_lost_after_s) continue;
     t.taken_over[m] = true;
     const std::size_t done = std::min<std::size_t>(it->second.views_done, given->second.size());
     v.stops.insert(v.stops.end(), given->second.begin() + static_cast<std::ptrdiff_t>(done), given->second.end());
