@@ -79,6 +79,7 @@ struct CoverageVehicle {
   CoveragePhase phase = CoveragePhase::kStart;
   double phase_started_s = 0.0;
   bool out_of_time = false;  // on the way home because the time is up
+  std::optional<Vec3> idle_at_m;  // its home was out of reach (home_max_s): it idles here instead
 
   // Explorer: mapping and planning.
   std::vector<BoxCluster> clusters;  // its own clusters
@@ -107,6 +108,11 @@ struct CoverageVehicle {
   std::uint32_t applied_done = 0;       // views done when it was applied
   std::uint32_t first_map_entries = 0;  // the map the first tour was planned on
   Vec3 follow_goal_m = Vec3::Constant(1e18);
+
+  // The take-off (coverage_takeoff.h).
+  bool climbing = false;  // off the ground, in its climb column
+  double climb_began_s = 0.0;
+  const char* takeoff_blocker = nullptr;  // why it is still on the ground (for the status line)
 
   // The GCS.
   std::string gcs_name;
