@@ -1,6 +1,4 @@
 // The known failures of tests/bench/caric_sites_test.cpp: {site, strategy, check, the issue that fixes it}.
 // One line each; remove a line as soon as its check passes (the test then says so).
 {"mbs", "caric-reference", Check::kNoCollision, "issue 27 (changi and nanyang meet at 323 s)"},
-{"mbs", "coverage", Check::kNoCollision, "issue 26 (jurong and changi collide at take-off, 2.03 s)"},
-{"mbs", "coverage", Check::kEveryVehicleWentOut, "issue 26"},
 {"crane", "coverage", Check::kEveryVehicleWentOut, "issue 26 (changi)"},
