@@ -39,6 +39,7 @@ CyclopsConfig ParseNode(const YAML::Node& root, const std::string& file) {
   number("home_before_end_s", c.home_before_end_s);
   number("home_way_factor", c.home_way_factor);
   number("retry_period_s", c.retry_period_s);
+  number("stuck_yield_s", c.stuck_yield_s);
   number("takeoff_stagger_s", c.takeoff_stagger_s);
   number("takeoff_clearance_m", c.takeoff_clearance_m);
   number("takeoff_wait_max_s", c.takeoff_wait_max_s);
@@ -68,7 +69,7 @@ Status CyclopsConfig::Validate() const {
   if (!std::isfinite(floor_z_m) || !std::isfinite(min_point_z_m) || !std::isfinite(overlay_min_z_m))
     return fail("heights must be finite");
   if (!positive(gcs_period_s) || !positive(broadcast_period_s) || !positive(position_period_s) ||
-      !positive(in_sight_timeout_s) || !positive(retry_period_s))
+      !positive(in_sight_timeout_s) || !positive(retry_period_s) || !positive(stuck_yield_s))
     return fail("periods must be > 0");
   if (!non_negative(lattice_wait_s) || !non_negative(home_before_end_s) || !non_negative(home_way_factor) ||
       !non_negative(takeoff_stagger_s) || !non_negative(takeoff_clearance_m))

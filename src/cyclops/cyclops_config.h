@@ -45,6 +45,9 @@ struct CyclopsConfig {
   double in_sight_timeout_s = 1.0;  // a drone not heard for longer is out of sight
   double home_before_end_s = 10.0;  // then: toward the nearer of the start and the GCS
   double retry_period_s = 5.0;      // an empty tour is computed again after this
+  // Ours: stuck (no lattice step toward anything) this long, a drone counts only the own cells of the
+  // later drones in sight, not their neighbours, until two cells from each (the earliest goes first).
+  double stuck_yield_s = 3.0;
   // Ours: the way home (the cells' L1 distance at tour speed, times this for detours) is added to
   // home_before_end_s, so that every drone is there, holding, at the end. 0: cyclops.md's fixed time.
   double home_way_factor = 1.5;

@@ -1,7 +1,9 @@
 // What a cyclops drone knows of the lattice: the cells its lidar blocks and sees (points, rays and,
 // ours, silent rays), and what it hears of the lattice, the blocked lists and the seen cells.
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "cyclops/cyclops_planner.h"
 
@@ -136,6 +138,45 @@ void CyclopsVehiclePlanner::AddSilentRays(const sim::LidarScan& scan) {
     if (!config_.unseen_blocks) continue;
     for (double t = step_m; t < to_m; t += step_m) {
       if (const std::optional<int> cell = lattice_->CellOf(scan.origin_W_m + u * t)) MarkSeen(*cell);
+    }
+  }
+}
+
+void CyclopsVehiclePlanner::BuildOverlay(const sim::Observation& obs) {
+  // The drones in sight, and (ours) which of them come later in the roster.
+  std::vector<Vec3> others;
+  std::vector<Vec3> later;
+  bool after_me = false;
+  std::size_t k = 0;
+  static const std::vector<sim::RosterEntry> kNoRoster;
+  for (const auto& node : obs.roster != nullptr ? *obs.roster : kNoRoster) {
+    if (node.name == name_) after_me = true;
+    if (k >= in_sight_.size() || in_sight_[k].first != node.name) continue;
+    const Vec3& p = in_sight_[k++].second;
+    if (p.z() > config_.overlay_min_z_m) (after_me ? later : others).push_back(p);
+  }
+  // Ours: stuck for stuck_yield_s (no lattice step toward anything), a drone relaxes the overlay until
+  // it is two cells from where it got stuck: the later drones in sight block only their own cells, not
+  // their neighbours (drones closer than a cell block each other's every neighbour cell for good: two
+  // photographers hovered side by side all mission), and dead ends are not closed (a pocket under a
+  // deck whose only way out is a cell with two open edges).
+  const int here = lattice_->NearestCell(obs.state.position_m);
+  if (!relaxed_from_ && stuck_since_s_ && obs.time_s - *stuck_since_s_ >= config_.stuck_yield_s) relaxed_from_ = here;
+  if (relaxed_from_) {
+    const CellCoord a = lattice_->Coord(here);
+    const CellCoord b = lattice_->Coord(*relaxed_from_);
+    int d = 0;
+    for (int i = 0; i < 3; ++i) d = std::max(d, std::abs(a[i] - b[i]));
+    if (d >= 2) relaxed_from_.reset();
+  }
+  if (!relaxed_from_) others.insert(others.end(), later.begin(), later.end());
+  overlay_ = Overlay(*lattice_, blocked_, others, !relaxed_from_.has_value());
+  if (relaxed_from_) {
+    for (const Vec3& p : later) overlay_[lattice_->NearestCell(p)] = 1;
+  }
+  if (config_.unseen_blocks) {  // after the overlay's own rules, which count only blocked cells
+    for (std::size_t c = 0; c < overlay_.size(); ++c) {
+      if (seen_[c] == 0) overlay_[c] = 1;
     }
   }
 }

@@ -131,6 +131,7 @@ void CyclopsVehiclePlanner::StartTour(const sim::Observation& obs) {
   if (starts.empty()) starts.push_back(obs.state.position_m);
   tour_ = RoundRobinSplit(viewpoints_, starts)[slot];
   tour_index_ = 0;
+  tour_moved_ = false;
   next_retry_s_ = obs.time_s + config_.retry_period_s;
 }
 
@@ -177,6 +178,91 @@ sim::PlannerOutput CyclopsVehiclePlanner::Hold(const sim::Observation& obs) {
   return out;
 }
 
+bool CyclopsVehiclePlanner::MapStep(const sim::Observation& obs, sim::PlannerOutput& out) {
+  while (route_index_ < route_.size()) {
+    const int goal = lattice_->NearestCell(route_[route_index_]);
+    if ((lattice_->Centre(goal) - obs.state.position_m).norm() < config_.arrival_radius_m) {
+      ++route_index_;
+      continue;
+    }
+    if (auto sp = Step(obs, goal, config_.mapping_speed_mps)) {
+      out.setpoint = sp;
+      hold_m_.reset();
+      break;
+    }
+    ++route_index_;  // cut off: the next route point
+  }
+  status_ = fmt::format("map: route point {}/{}", std::min(route_index_ + 1, route_.size()), route_.size());
+  if (route_index_ >= route_.size()) {
+    phase_ = Phase::kTouring;
+    StartTour(obs);
+  }
+  const bool stuck = !out.setpoint;
+  if (!out.setpoint) out = Hold(obs);
+  return stuck;
+}
+
+bool CyclopsVehiclePlanner::TourStep(const sim::Observation& obs, sim::PlannerOutput& out) {
+  const bool explorer = role_ == sim::NodeRole::kExplorer;
+  const double first = explorer ? config_.explorer_tour_speed_mps : config_.photographer_tour_speed_mps;
+  const double floor = explorer ? config_.explorer_speed_floor_mps : config_.photographer_speed_floor_mps;
+  const double speed = std::max(floor, first - config_.speed_step_mps * std::min(tours_done_, 2));
+  int tries = 0;
+  while (tour_index_ < tour_.size() && tries++ < 16) {
+    const Viewpoint& v = viewpoints_[tour_[tour_index_]];
+    if ((v.position_m - obs.state.position_m).norm() < config_.arrival_radius_m) {
+      ++tour_index_;
+      continue;
+    }
+    if (auto sp = Step(obs, v.cell, speed)) {
+      out.setpoint = sp;
+      hold_m_.reset();
+      break;
+    }
+    ++tour_index_;  // blocked or cut off: skipped
+  }
+  if (out.setpoint) tour_moved_ = true;
+  if (tour_index_ >= tour_.size()) {
+    // A tour whose every viewpoint was cut off is not a tour done (ours: it was started again every
+    // tick, slower each time); it is tried again after retry_period_s, like an empty one.
+    if (!tour_.empty() && tour_moved_) {
+      ++tours_done_;
+      StartTour(obs);
+    } else if (obs.time_s >= next_retry_s_) {
+      StartTour(obs);
+    }
+  }
+  const bool stuck = !out.setpoint;
+  status_ = fmt::format("tour {}: viewpoint {}/{}", tours_done_ + 1, std::min(tour_index_ + 1, tour_.size()),
+                        tour_.size());
+  if (!out.setpoint) out = Hold(obs);
+  return stuck;
+}
+
+bool CyclopsVehiclePlanner::HomeStep(const sim::Observation& obs, sim::PlannerOutput& out) {
+  const bool explorer = role_ == sim::NodeRole::kExplorer;
+  bool stuck = false;
+  const int home = lattice_->NearestCell(HomePoint(obs));
+  if (at_home_ || (lattice_->Centre(home) - obs.state.position_m).norm() < config_.arrival_radius_m) {
+    // There: hold where it entered the arrival radius, to the end. Going back to the stepping when
+    // an overshoot carried it out of the radius set a new hold point each time it came back in,
+    // again and again (random:20, still moving at the end). Not the cell's centre: drones whose
+    // homes share a cell would hold the same point (cranes: two collided).
+    if (!at_home_) hold_m_.reset();
+    at_home_ = true;
+    out = Hold(obs);
+  } else if (auto sp = Step(obs, home,
+                            explorer ? config_.explorer_tour_speed_mps : config_.photographer_tour_speed_mps)) {
+    out.setpoint = sp;
+    hold_m_.reset();
+  } else {
+    stuck = true;
+    out = Hold(obs);
+  }
+  status_ = "home";
+  return stuck;
+}
+
 sim::PlannerOutput CyclopsVehiclePlanner::Tick(const sim::Observation& obs) {
   if (!start_m_) {
     start_m_ = obs.state.position_m;
@@ -218,100 +304,30 @@ sim::PlannerOutput CyclopsVehiclePlanner::Tick(const sim::Observation& obs) {
 
   // Who is in sight and the overlay they make: the same for every goal tried this tick.
   in_sight_ = InSight(obs);
-  if (lattice_) {
-    std::vector<Vec3> others;
-    for (const auto& [name, p] : in_sight_) {
-      if (p.z() > config_.overlay_min_z_m) others.push_back(p);
-    }
-    overlay_ = Overlay(*lattice_, blocked_, others);
-    if (config_.unseen_blocks) {  // after the overlay's own rules, which count only blocked cells
-      for (std::size_t c = 0; c < overlay_.size(); ++c) {
-        if (seen_[c] == 0) overlay_[c] = 1;
-      }
-    }
-  }
+  if (lattice_) BuildOverlay(obs);
 
   sim::PlannerOutput out;
-  const bool explorer = role_ == sim::NodeRole::kExplorer;
+  bool stuck = false;  // no lattice step toward anything this tick
   switch (phase_) {
     case Phase::kWaitLattice:
     case Phase::kWaitMap:
       out = Hold(obs);
       status_ = phase_ == Phase::kWaitLattice ? "wait for the lattice" : "wait for a blocked list";
       break;
-    case Phase::kMapping: {
-      while (route_index_ < route_.size()) {
-        const int goal = lattice_->NearestCell(route_[route_index_]);
-        if ((lattice_->Centre(goal) - obs.state.position_m).norm() < config_.arrival_radius_m) {
-          ++route_index_;
-          continue;
-        }
-        if (auto sp = Step(obs, goal, config_.mapping_speed_mps)) {
-          out.setpoint = sp;
-          hold_m_.reset();
-          break;
-        }
-        ++route_index_;  // cut off: the next route point
-      }
-      status_ = fmt::format("map: route point {}/{}", std::min(route_index_ + 1, route_.size()), route_.size());
-      if (route_index_ >= route_.size()) {
-        phase_ = Phase::kTouring;
-        StartTour(obs);
-      }
-      if (!out.setpoint) out = Hold(obs);
+    case Phase::kMapping:
+      stuck = MapStep(obs, out);
       break;
-    }
-    case Phase::kTouring: {
-      const double first = explorer ? config_.explorer_tour_speed_mps : config_.photographer_tour_speed_mps;
-      const double floor = explorer ? config_.explorer_speed_floor_mps : config_.photographer_speed_floor_mps;
-      const double speed = std::max(floor, first - config_.speed_step_mps * std::min(tours_done_, 2));
-      int tries = 0;
-      while (tour_index_ < tour_.size() && tries++ < 16) {
-        const Viewpoint& v = viewpoints_[tour_[tour_index_]];
-        if ((v.position_m - obs.state.position_m).norm() < config_.arrival_radius_m) {
-          ++tour_index_;
-          continue;
-        }
-        if (auto sp = Step(obs, v.cell, speed)) {
-          out.setpoint = sp;
-          hold_m_.reset();
-          break;
-        }
-        ++tour_index_;  // blocked or cut off: skipped
-      }
-      if (tour_index_ >= tour_.size()) {
-        if (!tour_.empty()) {
-          ++tours_done_;
-          StartTour(obs);
-        } else if (obs.time_s >= next_retry_s_) {
-          StartTour(obs);
-        }
-      }
-      status_ = fmt::format("tour {}: viewpoint {}/{}", tours_done_ + 1, std::min(tour_index_ + 1, tour_.size()),
-                            tour_.size());
-      if (!out.setpoint) out = Hold(obs);
+    case Phase::kTouring:
+      stuck = TourStep(obs, out);
       break;
-    }
-    case Phase::kHome: {
-      const int home = lattice_->NearestCell(HomePoint(obs));
-      if (at_home_ || (lattice_->Centre(home) - obs.state.position_m).norm() < config_.arrival_radius_m) {
-        // There: hold where it entered the arrival radius, to the end. Going back to the stepping when
-        // an overshoot carried it out of the radius set a new hold point each time it came back in,
-        // again and again (random:20, still moving at the end). Not the cell's centre: drones whose
-        // homes share a cell would hold the same point (cranes: two collided).
-        if (!at_home_) hold_m_.reset();
-        at_home_ = true;
-        out = Hold(obs);
-      } else if (auto sp = Step(obs, home,
-                                explorer ? config_.explorer_tour_speed_mps : config_.photographer_tour_speed_mps)) {
-        out.setpoint = sp;
-        hold_m_.reset();
-      } else {
-        out = Hold(obs);
-      }
-      status_ = "home";
+    case Phase::kHome:
+      stuck = HomeStep(obs, out);
       break;
-    }
+  }
+  if (!stuck) {
+    stuck_since_s_.reset();
+  } else if (!stuck_since_s_) {
+    stuck_since_s_ = obs.time_s;
   }
   Aim(obs, out);
   out.outbox = std::move(outbox);

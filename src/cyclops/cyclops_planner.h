@@ -56,6 +56,12 @@ class CyclopsVehiclePlanner final : public sim::Planner {
   [[nodiscard]] std::optional<int> OwnCell(const LatticeDef& def, std::uint32_t cell) const;
   void Integrate(const sim::Observation& obs);
   void AddSilentRays(const sim::LidarScan& scan);
+  // This tick's overlay_ of blocked_, unseen cells and the drones in sight (relaxed_from_: see there).
+  void BuildOverlay(const sim::Observation& obs);
+  // One tick of a phase: the setpoint into `out`; true when no lattice step toward anything was found.
+  bool MapStep(const sim::Observation& obs, sim::PlannerOutput& out);
+  bool TourStep(const sim::Observation& obs, sim::PlannerOutput& out);
+  bool HomeStep(const sim::Observation& obs, sim::PlannerOutput& out);
   void Share(const sim::Observation& obs, std::vector<sim::Message>& outbox);
   [[nodiscard]] std::vector<Vec3> MappingRoute(const sim::Observation& obs) const;
   void StartTour(const sim::Observation& obs);
@@ -104,6 +110,9 @@ class CyclopsVehiclePlanner final : public sim::Planner {
   bool escaping_ = false;  // on the escape map's way out, until in an open cell at the lowest layer
   EscapeMap escape_;
   std::vector<Vec3> silent_;  // scratch: a scan's silent rays
+  std::optional<double> stuck_since_s_;  // since when no lattice step toward anything was found
+  std::optional<int> relaxed_from_;  // stuck there: the overlay is relaxed (BuildOverlay)
+  bool tour_moved_ = false;  // a step of this tour was found
   double next_escape_send_s_ = 0.0;
   std::optional<double> wait_map_since_s_;
   std::vector<Vec3> route_;

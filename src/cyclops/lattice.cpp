@@ -111,7 +111,7 @@ std::vector<Viewpoint> SurfaceViewpoints(const LatticeDef& lattice, const std::v
 }
 
 std::vector<std::uint8_t> Overlay(const LatticeDef& lattice, const std::vector<std::uint8_t>& blocked,
-                                  const std::vector<Vec3>& others_m) {
+                                  const std::vector<Vec3>& others_m, bool dead_ends) {
   std::vector<std::uint8_t> out = blocked;
   const auto& dirs = FaceDirections();
   for (const Vec3& p : others_m) {
@@ -122,6 +122,7 @@ std::vector<std::uint8_t> Overlay(const LatticeDef& lattice, const std::vector<s
       if (lattice.Contains(n)) out[lattice.Index(n)] = 1;
     }
   }
+  if (!dead_ends) return out;
   const std::vector<std::uint8_t> before = out;
   for (int i = 0; i < lattice.Count(); ++i) {
     if (before[i] != 0) continue;

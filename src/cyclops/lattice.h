@@ -56,9 +56,10 @@ std::vector<Viewpoint> SurfaceViewpoints(const LatticeDef& lattice, const std::v
                                          const std::vector<OrientedBox>& boxes);
 
 // The planning overlay: `blocked`, plus each other drone's nearest cell and its face neighbours, then
-// every cell left with <= 2 open edges (counted on the lattice after the drones' cells, in one pass).
+// every cell left with <= 2 open edges (counted on the lattice after the drones' cells, in one pass;
+// ours: not when `dead_ends` is false).
 std::vector<std::uint8_t> Overlay(const LatticeDef& lattice, const std::vector<std::uint8_t>& blocked,
-                                  const std::vector<Vec3>& others_m);
+                                  const std::vector<Vec3>& others_m, bool dead_ends = true);
 
 // Round-robin greedy nearest neighbour: in order, each drone takes the untaken viewpoint nearest (in a
 // straight line) to its last one (first: its position), until every viewpoint is taken. Per drone, the

@@ -144,9 +144,11 @@ TEST(EscapeMissionTest, EveryVehicleLeavesASpawnUnderACanopy) {
 
 // random:22: five spawns in a row 4.8 m from a 52 m high wall; cranes: no ground, so open sky never
 // returns a point. Before silent rays every vehicle stayed at its spawn on both (the column's lattice
-// cell blocked by the wall, or every cell beside the climb unseen).
-TEST(EscapeMissionTest, EveryVehicleLeavesBesideATallWallAndWithoutGround) {
-  for (const std::string site : {"random:22", "cranes"}) {
+// cell blocked by the wall, or every cell beside the climb unseen). random:7: spawns under a deck; two
+// photographers climbed into cells whose only way on was a dead end, each blocking the other's
+// neighbours, and hovered there all mission until a stuck drone relaxed its overlay.
+TEST(EscapeMissionTest, EveryVehicleLeavesBesideATallWallWithoutGroundAndUnderADeck) {
+  for (const std::string site : {"random:22", "cranes", "random:7"}) {
     SCOPED_TRACE(site);
     const auto r = FlyRandom(site, 60.0);
     for (const auto& v : r.vehicles) {

@@ -89,6 +89,15 @@ TEST(LatticeTest, OverlayBlocksDronesCellsThenCellsWithTwoOpenEdgesOrFewer) {
   EXPECT_EQ(over[cube.Index({2, 2, 3})], 1);
   EXPECT_EQ(over[cube.Index({2, 2, 0})], 0);
   EXPECT_EQ(over[cube.Index({1, 1, 2})], 0);
+
+  // Without dead ends (ours, a stuck drone's relaxed overlay): the corners of the flat lattice stay
+  // open, the drone's cell and neighbours are still blocked.
+  const auto relaxed = Overlay(flat, Blocked(flat, {}), {}, false);
+  for (const auto b : relaxed) EXPECT_EQ(b, 0);
+  const auto relaxed_cube = Overlay(cube, Blocked(cube, {}), {Vec3(2.5, 2.5, 2.5)}, false);
+  count = 0;
+  for (const auto b : relaxed_cube) count += b;
+  EXPECT_EQ(count, 7);
 }
 
 TEST(LatticeTest, RoundRobinTakesTheNearestUntakenViewpointInTurn) {
