@@ -1,7 +1,7 @@
 # libFuzzer targets, one per parser (built by the `asan` preset; `make fuzz` runs them). Each
 # target is fuzz_<name>, built from <name>.cpp; make_seeds writes the generated seed corpora.
 set(SI_FUZZ_TARGETS stl obj pcd box_yaml launch_xml world_xml scenario_yaml caric_config coverage_config faults_yaml
-                    replay number_list)
+                    replay number_list cyclops_config peer_config waypoint_plan suite_yaml)
 
 add_custom_target(si_fuzz)
 
@@ -14,7 +14,8 @@ add_dependencies(si_fuzz make_seeds)
 
 foreach(name IN LISTS SI_FUZZ_TARGETS)
   add_executable(fuzz_${name} ${name}.cpp)
-  target_link_libraries(fuzz_${name} PRIVATE si::strategy si::coverage si::sim si_options)
+  target_link_libraries(fuzz_${name} PRIVATE si::bench si::strategy si::coverage si::cyclops si::peers si::planners si::sim
+                                               si_options)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   si_no_pch(fuzz_${name})
   target_include_directories(fuzz_${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)

@@ -4,6 +4,7 @@
 #include <fmt/ranges.h>
 
 #include <algorithm>
+#include <functional>
 #include <optional>
 #include <set>
 
@@ -191,10 +192,12 @@ Status ValidateSuite(const Suite& suite, const std::string& source) {
   return Ok{};
 }
 
-Expected<Suite> LoadSuiteFile(const std::filesystem::path& file) {
+namespace {
+
+Expected<Suite> ReadSuite(const std::function<YAML::Node()>& load, const std::string& file) {
   auto suite = Capture([&]() -> Suite {
-    const YAML::Node root = LoadYamlFile(file.string());
-    StrictYamlMap top(root, file.string(), "");
+    const YAML::Node root = load();
+    StrictYamlMap top(root, file, "");
     Suite s;
     s.name = top.String("name", true, "");
     const double seeds = top.Number("seeds", false, 1.0);
@@ -233,8 +236,18 @@ Expected<Suite> LoadSuiteFile(const std::filesystem::path& file) {
     return s;
   });
   if (!suite) return suite.error();
-  if (auto valid = ValidateSuite(*suite, file.string()); !valid) return valid.error();
+  if (auto valid = ValidateSuite(*suite, file); !valid) return valid.error();
   return suite;
+}
+
+}  // namespace
+
+Expected<Suite> LoadSuiteFile(const std::filesystem::path& file) {
+  return ReadSuite([&] { return LoadYamlFile(file.string()); }, file.string());
+}
+
+Expected<Suite> ParseSuite(const std::string& yaml_text, const std::string& file_name) {
+  return ReadSuite([&] { return ParseYamlText(yaml_text, file_name); }, file_name);
 }
 
 Expected<Suite> LoadSuite(const std::string& name_or_file) {

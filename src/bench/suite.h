@@ -57,6 +57,8 @@ const std::vector<std::string>& BuiltinSuiteNames();
 // A built-in name, else a YAML file; errors name the file and line.
 Expected<Suite> LoadSuite(const std::string& name_or_file);
 Expected<Suite> LoadSuiteFile(const std::filesystem::path& file);
+// The same from YAML text (`file_name` names it in errors).
+Expected<Suite> ParseSuite(const std::string& yaml_text, const std::string& file_name);
 // Checks names, fleets and strategies.
 Status ValidateSuite(const Suite& suite, const std::string& source);
 

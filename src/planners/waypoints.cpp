@@ -96,24 +96,36 @@ Eigen::Vector2d ClosestOnRectangle(const Footprint& f, const Eigen::Vector2d& p)
 
 }  // namespace
 
+namespace {
+
+WaypointPlan ReadWaypointPlan(const YAML::Node& root, const std::string& file) {
+  StrictYamlMap top(root, file, "");
+  WaypointPlan plan;
+  plan.cruise_speed_mps = top.Number("cruise_speed_mps", false, plan.cruise_speed_mps);
+  if (!(plan.cruise_speed_mps > 0)) {
+    throw top.Fail(top.Required("cruise_speed_mps"), "key 'cruise_speed_mps': must be > 0");
+  }
+  StrictYamlMap vehicles(top.Required("vehicles"), file, "vehicles");
+  for (const auto& entry : vehicles.node()) {
+    const std::string name = entry.first.Scalar();
+    plan.vehicles[name] = ReadWaypointList(vehicles, vehicles.Required(name), name);
+  }
+  vehicles.Finish();
+  top.Finish();
+  return plan;
+}
+
+}  // namespace
+
 Expected<WaypointPlan> LoadWaypointPlan(const std::filesystem::path& path) {
   return Capture([&] {
     const std::string file = path.string();
-    StrictYamlMap top(LoadYamlFile(file), file, "");
-    WaypointPlan plan;
-    plan.cruise_speed_mps = top.Number("cruise_speed_mps", false, plan.cruise_speed_mps);
-    if (!(plan.cruise_speed_mps > 0)) {
-      throw top.Fail(top.Required("cruise_speed_mps"), "key 'cruise_speed_mps': must be > 0");
-    }
-    StrictYamlMap vehicles(top.Required("vehicles"), file, "vehicles");
-    for (const auto& entry : vehicles.node()) {
-      const std::string name = entry.first.Scalar();
-      plan.vehicles[name] = ReadWaypointList(vehicles, vehicles.Required(name), name);
-    }
-    vehicles.Finish();
-    top.Finish();
-    return plan;
+    return ReadWaypointPlan(LoadYamlFile(file), file);
   });
+}
+
+Expected<WaypointPlan> ParseWaypointPlan(const std::string& yaml_text, const std::string& file_name) {
+  return Capture([&] { return ReadWaypointPlan(ParseYamlText(yaml_text, file_name), file_name); });
 }
 
 WaypointsPlanner::WaypointsPlanner(const WaypointsConfig& config, const std::vector<Waypoint>* script)

@@ -48,6 +48,8 @@ struct WaypointsConfig {
 };
 
 Expected<WaypointPlan> LoadWaypointPlan(const std::filesystem::path& path);
+// The same from YAML text (`file_name` names it in errors).
+Expected<WaypointPlan> ParseWaypointPlan(const std::string& yaml_text, const std::string& file_name);
 
 // The `waypoints` strategy: every vehicle flies its list from `plan_file` (none, or a vehicle the
 // file does not name: it holds at its spawn); the GCS idles.
