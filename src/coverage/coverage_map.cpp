@@ -139,6 +139,11 @@ bool CoverageMap::Flyable(const VoxelIndex& v) const {
   return roi_[i] == 0 || (m.IsSeen(v) && unseen_near_[i] == 0);
 }
 
+bool CoverageMap::ClearOfOccupied(const VoxelIndex& v) const {
+  const map::VoxelMap& m = voxels();
+  return m.Contains(v) && v.z >= min_z_index_ && near_[Linear(v)] == 0 && !m.IsOccupied(v);
+}
+
 bool CoverageMap::SegmentFlyable(const Vec3& a_W, const Vec3& b_W) const {
   const double length = (b_W - a_W).norm();
   const int steps = std::max(1, static_cast<int>(std::ceil(length / (0.25 * config_.voxel_size_m))));

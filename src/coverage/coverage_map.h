@@ -40,6 +40,9 @@ class CoverageMap {
   void MarkSeen(const Vec3& p_W);
 
   [[nodiscard]] bool Flyable(const VoxelIndex& v) const;
+  // Clear of everything known occupied (the clearance kept), above the minimum altitude, whether seen
+  // or not: where a vehicle outside flyable space may go back into it.
+  [[nodiscard]] bool ClearOfOccupied(const VoxelIndex& v) const;
   [[nodiscard]] bool NearBox(const VoxelIndex& v) const { return roi_[Linear(v)] != 0; }
   [[nodiscard]] bool NearObstacle(const VoxelIndex& v) const { return near_[Linear(v)] != 0; }
   // True if every point of the segment (sampled every quarter voxel) lies in a flyable voxel.

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <deque>
+#include <map>
 
 #include "coverage/coverage_vehicle_state.h"
 #include "search/astar.h"
@@ -11,8 +13,18 @@ namespace {
 
 constexpr double kCameraBelowBody_m = 0.3;
 constexpr int kPocketExpansions = 1500;
+constexpr int kEscapeVoxels = 4000;  // the escape search gives up after this many voxels
 constexpr double kMinReplan_s = 0.2;  // a blocked path is searched again at most this often  // the search back from a
                                       // goal, before the one from the start
+
+// Every point of the segment (each quarter voxel) in a voxel clear of anything occupied.
+bool SegmentClear(const CoverageMap& map, const Vec3& a, const Vec3& b) {
+  const int steps = std::max(1, static_cast<int>(std::ceil((b - a).norm() / 0.25)));
+  for (int k = 0; k <= steps; ++k) {
+    if (!map.ClearOfOccupied(map.voxels().IndexOf(a + (b - a) * (static_cast<double>(k) / steps)))) return false;
+  }
+  return true;
+}
 
 double Wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
@@ -44,7 +56,9 @@ bool CoveragePilot::FlyTo(const Vec3& goal, double speed_mps, sim::PlannerOutput
     Hold(out);
     return false;
   }
-  if (new_goal || (path_.empty() && due) || blocked || (!path_.empty() && stale)) {
+  // An escape ends where flyable space begins: from there the way to the goal.
+  const bool escaped = escaping_ && v_.map->Flyable(v_.map->voxels().IndexOf(v_.position_m));
+  if (new_goal || (path_.empty() && due) || blocked || escaped || (!path_.empty() && stale)) {
     if (!PlanPath(goal)) {
       ++failed_plans_;
       path_.clear();
@@ -86,7 +100,9 @@ bool CoveragePilot::PlanPath(const Vec3& goal) {
   };
   const std::optional<VoxelIndex> start = nearest_flyable(v_.position_m, 2);
   const std::optional<VoxelIndex> target = nearest_flyable(goal, 2);
-  if (!start || !target) return false;
+  escaping_ = false;
+  if (!target) return false;
+  if (!start) return PlanEscape();
   std::vector<VoxelIndex> obstacles;
   for (const auto& [name, o] : v_.team.others) {
     if (v_.now_s - o.heard_s > kHeardRecently_s) continue;
@@ -127,6 +143,33 @@ bool CoveragePilot::PlanPath(const Vec3& goal) {
   return !path_.empty();
 }
 
+bool CoveragePilot::PlanEscape() {
+  const map::VoxelMap& m = v_.map->voxels();
+  const VoxelIndex from = m.IndexOf(v_.position_m);
+  std::map<VoxelIndex, VoxelIndex> parent{{from, from}};
+  std::deque<VoxelIndex> open{from};
+  while (!open.empty() && parent.size() < static_cast<std::size_t>(kEscapeVoxels)) {
+    const VoxelIndex c = open.front();
+    open.pop_front();
+    if (v_.map->Flyable(c)) {
+      path_.clear();
+      for (VoxelIndex k = c; !(k == from); k = parent.at(k)) path_.push_back(m.CenterOf(k));
+      std::reverse(path_.begin(), path_.end());
+      path_i_ = 0;
+      escaping_ = !path_.empty();
+      return escaping_;
+    }
+    for (const VoxelIndex& d : map::FaceNeighbours()) {
+      const VoxelIndex n = c + d;
+      if (parent.count(n) == 0 && v_.map->ClearOfOccupied(n)) {
+        parent.emplace(n, c);
+        open.push_back(n);
+      }
+    }
+  }
+  return false;
+}
+
 bool CoveragePilot::PathAheadFlyable() const {
   Vec3 from = v_.position_m;
   for (std::size_t k = path_i_; k < path_.size() && k < path_i_ + 3; ++k) {
@@ -143,7 +186,7 @@ bool CoveragePilot::PathAheadFlyable() const {
       }
       a = from + leg.normalized() * skip;
     }
-    if (!v_.map->SegmentFlyable(a, path_[k])) return false;
+    if (escaping_ ? !SegmentClear(*v_.map, a, path_[k]) : !v_.map->SegmentFlyable(a, path_[k])) return false;
     from = path_[k];
   }
   return true;
@@ -163,6 +206,8 @@ void CoveragePilot::Follow(double speed_mps, sim::PlannerOutput& out) {
     out.setpoint = s;
     return;
   }
+  // An escape goes through space nobody has seen: slowly, as a take-off through it.
+  if (escaping_) speed_mps = std::min(speed_mps, v_.config.takeoff_slow_climb_mps);
   double v = std::min(speed_mps, std::sqrt(2.0 * v_.config.braking_mps2 * remaining));
   if (path_i_ + 1 < path_.size() && distance < 3.0) {
     const Vec3 next = path_[path_i_ + 1] - target;

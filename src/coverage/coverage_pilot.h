@@ -51,6 +51,9 @@ class CoveragePilot {
   };
   [[nodiscard]] AimAngles AimAt(const Vec3& target_m) const;
   bool PlanPath(const Vec3& goal);
+  // Outside flyable space with none within the start's reach (it climbed through space nobody has seen,
+  // or the map grew around it): the shortest way back into it through voxels clear of anything occupied.
+  bool PlanEscape();
   [[nodiscard]] bool PathAheadFlyable() const;
   void Follow(double speed_mps, sim::PlannerOutput& out);
 
@@ -60,6 +63,7 @@ class CoveragePilot {
   Vec3 path_goal_m_ = Vec3::Constant(1e18);
   double last_plan_s_ = -1e9;
   int failed_plans_ = 0;
+  bool escaping_ = false;  // the path is an escape (PlanEscape): flown slowly, checked clear of occupied
   std::optional<Vec3> hold_m_;  // where the current run of holding ticks holds
   bool held_ = false;           // this tick held
   search::SeparationKeeper separation_;
