@@ -13,7 +13,7 @@ namespace {
 
 constexpr double kCameraBelowBody_m = 0.3;
 constexpr int kPocketExpansions = 1500;
-constexpr int kEscapeVoxels = 4000;  // the escape search gives up after this many voxels
+constexpr int kEscapeVoxels = 4000;   // the escape search gives up after this many voxels
 constexpr double kMinReplan_s = 0.2;  // a blocked path is searched again at most this often  // the search back from a
                                       // goal, before the one from the start
 

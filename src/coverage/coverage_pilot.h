@@ -63,7 +63,7 @@ class CoveragePilot {
   Vec3 path_goal_m_ = Vec3::Constant(1e18);
   double last_plan_s_ = -1e9;
   int failed_plans_ = 0;
-  bool escaping_ = false;  // the path is an escape (PlanEscape): flown slowly, checked clear of occupied
+  bool escaping_ = false;       // the path is an escape (PlanEscape): flown slowly, checked clear of occupied
   std::optional<Vec3> hold_m_;  // where the current run of holding ticks holds
   bool held_ = false;           // this tick held
   search::SeparationKeeper separation_;
