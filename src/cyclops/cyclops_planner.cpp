@@ -163,12 +163,23 @@ Vec3 CyclopsVehiclePlanner::HomePoint(const sim::Observation& obs) const {
   return home;
 }
 
-double CyclopsVehiclePlanner::HomeWay_s(const sim::Observation& obs) const {
+double CyclopsVehiclePlanner::HomeWay_s(const sim::Observation& obs) {
   if (phase_ == Phase::kHome || config_.home_way_factor <= 0.0) return 0.0;
-  const Vec3 to = lattice_->Centre(lattice_->NearestCell(HomePoint(obs))) - obs.state.position_m;
+  const int home = lattice_->NearestCell(HomePoint(obs));
+  const Vec3 to = lattice_->Centre(home) - obs.state.position_m;
+  const double way_m = to.lpNorm<1>();
+  // Ours: the way the stepping would take now (this tick's overlay: blocked, unseen, dead ends, the
+  // drones in sight), once a second; the straight-line guess alone left drones on a long detour home
+  // when the time was up (random:1).
+  if (obs.time_s >= next_home_path_s_ && !overlay_.empty()) {
+    next_home_path_s_ = obs.time_s + 1.0;
+    const std::optional<int> steps = PathSteps(*lattice_, overlay_, lattice_->NearestCell(obs.state.position_m), home);
+    home_path_m_ = steps ? *steps * lattice_->grid_m : 0.0;
+  }
+  const double longest_m = std::max(config_.home_way_factor * way_m, home_path_m_);
   const double speed =
       role_ == sim::NodeRole::kExplorer ? config_.explorer_speed_floor_mps : config_.photographer_speed_floor_mps;
-  return config_.home_way_factor * to.lpNorm<1>() / speed;
+  return longest_m / speed;
 }
 
 sim::PlannerOutput CyclopsVehiclePlanner::Hold(const sim::Observation& obs) {

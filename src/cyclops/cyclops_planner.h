@@ -87,7 +87,7 @@ class CyclopsVehiclePlanner final : public sim::Planner {
   // The nearer of the start and the GCS (cyclops.md, section 4).
   [[nodiscard]] Vec3 HomePoint(const sim::Observation& obs) const;
   // The time the way home may take (ours, home_way_factor): 0 once going home.
-  [[nodiscard]] double HomeWay_s(const sim::Observation& obs) const;
+  double HomeWay_s(const sim::Observation& obs);
 
   CyclopsConfig config_;
   std::string name_;
@@ -113,6 +113,8 @@ class CyclopsVehiclePlanner final : public sim::Planner {
   std::optional<double> stuck_since_s_;  // since when no lattice step toward anything was found
   std::optional<int> relaxed_from_;  // stuck there: the overlay is relaxed (BuildOverlay)
   bool tour_moved_ = false;  // a step of this tour was found
+  double next_home_path_s_ = 0.0;  // HomeWay_s: when the way home is searched again
+  double home_path_m_ = 0.0;       // its length then (0: none found)
   double next_escape_send_s_ = 0.0;
   std::optional<double> wait_map_since_s_;
   std::vector<Vec3> route_;

@@ -200,6 +200,27 @@ std::optional<int> NextCell(const LatticeDef& lattice, const std::vector<std::ui
   return std::nullopt;
 }
 
+std::optional<int> PathSteps(const LatticeDef& lattice, const std::vector<std::uint8_t>& blocked, int start, int goal) {
+  if (start == goal) return 0;
+  std::vector<int> dist(static_cast<std::size_t>(lattice.Count()), -1);
+  std::deque<int> queue = {start};
+  dist[start] = 0;
+  while (!queue.empty()) {
+    const int c = queue.front();
+    queue.pop_front();
+    for (const auto& d : FaceDirections()) {
+      const CellCoord n = Add(lattice.Coord(c), d);
+      if (!lattice.Contains(n)) continue;
+      const int ni = lattice.Index(n);
+      if (dist[ni] >= 0 || (blocked[ni] != 0 && ni != goal)) continue;
+      dist[ni] = dist[c] + 1;
+      if (ni == goal) return dist[ni];
+      queue.push_back(ni);
+    }
+  }
+  return std::nullopt;
+}
+
 int NearestReachableCell(const LatticeDef& lattice, const std::vector<std::uint8_t>& blocked, int start, int goal) {
   const Vec3 target = lattice.Centre(goal);
   int best = start;

@@ -74,6 +74,9 @@ std::optional<int> NextCell(const LatticeDef& lattice, const std::vector<std::ui
 
 // The free cell reachable from `start` (as NextCell) whose centre is nearest the goal's (ties: the lowest
 // index); `start` itself when nothing reachable is nearer.
+// The number of face steps of a shortest path from `start` to `goal` through cells not `blocked` (the
+// two ends may be); none when there is no path.
+std::optional<int> PathSteps(const LatticeDef& lattice, const std::vector<std::uint8_t>& blocked, int start, int goal);
 int NearestReachableCell(const LatticeDef& lattice, const std::vector<std::uint8_t>& blocked, int start, int goal);
 
 }  // namespace si::cyclops

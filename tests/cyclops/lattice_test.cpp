@@ -133,6 +133,19 @@ TEST(LatticeTest, NextCellOfAShortestPathAroundBlockedCells) {
 }
 
 // Toward a goal not reachable (unseen cells count as blocked): the reachable cell nearest to it.
+// PathSteps: 4 steps straight along an open 5 x 1 x 1 row; around a blocked cell of a 3 x 3 x 1 layer
+// (corner to opposite corner, 4 either way); none through a wall; the two ends may be blocked.
+TEST(LatticeTest, PathStepsCountsAShortestPath) {
+  const LatticeDef row = Cube(5, 1, 1);
+  EXPECT_EQ(PathSteps(row, Blocked(row, {}), row.Index({0, 0, 0}), row.Index({4, 0, 0})), 4);
+  EXPECT_EQ(PathSteps(row, Blocked(row, {}), row.Index({2, 0, 0}), row.Index({2, 0, 0})), 0);
+  EXPECT_FALSE(PathSteps(row, Blocked(row, {{2, 0, 0}}), row.Index({0, 0, 0}), row.Index({4, 0, 0})).has_value());
+  const LatticeDef layer = Cube(3, 3, 1);
+  EXPECT_EQ(PathSteps(layer, Blocked(layer, {{1, 1, 0}}), layer.Index({0, 0, 0}), layer.Index({2, 2, 0})), 4);
+  const auto ends = Blocked(row, {{0, 0, 0}, {4, 0, 0}});
+  EXPECT_EQ(PathSteps(row, ends, row.Index({0, 0, 0}), row.Index({4, 0, 0})), 4);
+}
+
 TEST(LatticeTest, NearestReachableCellToAnUnreachableGoal) {
   const LatticeDef def = Cube(4, 3, 1);
   // Column x = 2 closed: from (0,0) the goal (3,1) is cut off; of the reachable cells (x <= 1) the
