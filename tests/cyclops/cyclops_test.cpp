@@ -11,6 +11,7 @@
 #include "cyclops/cyclops_config.h"
 #include "planners/registry.h"
 #include "scenario/builtin/builtin.h"
+#include "mission_util.h"
 #include "sim/mission.h"
 #include "sim/result_json.h"
 #include "test_util.h"
@@ -37,25 +38,8 @@ TEST(CyclopsConfigTest, ReadsKeysStrictlyAndChecksValues) {
   EXPECT_TRUE(CyclopsConfig{}.Validate().ok());
 }
 
-// `config_yaml`: a --strategy-config file's text (empty: the defaults).
 sim::MissionResult Fly(double time_limit_s, const std::string& config_yaml = "") {
-  auto spec = MakeBuiltinScenario("towers");
-  EXPECT_TRUE(spec.ok());
-  auto scenario = Scenario::Build(*spec);
-  EXPECT_TRUE(scenario.ok());
-  testing::TempDir dir;
-  std::optional<std::filesystem::path> file;
-  if (!config_yaml.empty()) file = dir.Write("cyclops.yaml", config_yaml);
-  auto setup = planners::MakeStrategy("cyclops", file);
-  EXPECT_TRUE(setup.ok()) << setup.error().message;
-  sim::MissionConfig config;
-  config.strategy = "cyclops";
-  config.fleet = sim::FleetSize{2, 3};
-  config.time_limit_s = time_limit_s;
-  config.threads = 1;
-  auto result = sim::RunMission(**scenario, config, setup->factory);
-  EXPECT_TRUE(result.ok()) << result.error().message;
-  return *result;
+  return testing::FlyBuiltin("cyclops", "towers", sim::FleetSize{2, 3}, time_limit_s, config_yaml);
 }
 
 TEST(CyclopsMissionTest, MapsThenEveryVehicleToursAndScores) {

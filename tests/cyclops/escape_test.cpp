@@ -14,6 +14,7 @@
 #include "cyclops/escape_map.h"
 #include "planners/registry.h"
 #include "scenario/builtin/builtin.h"
+#include "mission_util.h"
 #include "sim/mission.h"
 #include "sim/result_json.h"
 
@@ -114,20 +115,7 @@ TEST(EscapeMapTest, SilentRaysFreeWhatTheyCrossButNoPoint) {
 }
 
 sim::MissionResult FlyRandom(const std::string& site, double time_limit_s) {
-  auto spec = MakeBuiltinScenario(site);
-  EXPECT_TRUE(spec.ok()) << site;
-  auto scenario = Scenario::Build(*spec);
-  EXPECT_TRUE(scenario.ok());
-  auto setup = planners::MakeStrategy("cyclops", std::nullopt);
-  EXPECT_TRUE(setup.ok());
-  sim::MissionConfig config;
-  config.strategy = "cyclops";
-  config.fleet = sim::FleetSize{2, 3};
-  config.time_limit_s = time_limit_s;
-  config.threads = 1;
-  auto result = sim::RunMission(**scenario, config, setup->factory);
-  EXPECT_TRUE(result.ok()) << result.error().message;
-  return *result;
+  return testing::FlyBuiltin("cyclops", site, sim::FleetSize{2, 3}, time_limit_s);
 }
 
 // random:750: a canopy at 7.7 m over five spawns 1.3 to 3 m apart. Every vehicle left it alone before.
