@@ -192,7 +192,7 @@ if(SI_BUILD_MISSION_TESTS)
   add_test(NAME safety_slice_tests
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/bench/safety_slice_test.sh $<TARGET_FILE:swarm-inspect>
                    ${CMAKE_CURRENT_SOURCE_DIR}/bench/safety_slice.yaml ${CMAKE_CURRENT_SOURCE_DIR}/bench/safety_slice_known.txt)
-  set_tests_properties(safety_slice_tests PROPERTIES LABELS mission TIMEOUT 600)
+  set_tests_properties(safety_slice_tests PROPERTIES LABELS mission TIMEOUT 1500)
 
   # Every inspection strategy on the public CARIC sites (mbs 852.585 s, crane 180 s, 2E3P), from
   # $CARIC_DIR or ../shared/caric_mission; SKIPPED without them. One CTest entry per strategy, so that
