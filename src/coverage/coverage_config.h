@@ -22,6 +22,12 @@ struct CoverageConfig {
   double box_margin_m = 4.0;
   int clearance_voxels = 2;  // paths keep this many voxels (Chebyshev) from occupied ones
   int unknown_clearance_voxels = 1;  // ... and, near a box, this many from voxels nobody has seen
+  // Far from the boxes, a vehicle flies down only into voxels seen free (across and up through unseen
+  // ones too): roofs and clutter out there lie under it, unmapped (false: unseen counts as free).
+  bool far_descent_seen_only = true;
+  // ... unless this many searches for the same goal found no such way (0: never): then it may descend
+  // through unseen space as before (a way home that must come down from high above unseen ground).
+  int far_descent_failed_plans = 3;
   int carve_ray_stride = 2;  // every n-th lidar return carves its free space
   double min_altitude_m = 2.0;
 

@@ -98,9 +98,9 @@ void CoverageMap::InsertScan(std::span<const Vec3> points_W, const Vec3& origin_
   }
   if (events == nullptr) return;
   events->insert(events->end(), fresh.begin(), fresh.begin() + static_cast<std::ptrdiff_t>(occupied_count));
-  // Seen-free space matters to the others only near the boxes (elsewhere unseen space is free).
+  // Seen-free space matters to the others near the boxes, and elsewhere where they may descend.
   for (std::size_t i = occupied_count; i < fresh.size(); ++i) {
-    if (NearBox(fresh[i].voxel)) events->push_back(fresh[i]);
+    if (NearBox(fresh[i].voxel) || config_.far_descent_seen_only) events->push_back(fresh[i]);
   }
 }
 
@@ -139,16 +139,29 @@ bool CoverageMap::Flyable(const VoxelIndex& v) const {
   return roi_[i] == 0 || (m.IsSeen(v) && unseen_near_[i] == 0);
 }
 
+bool CoverageMap::StepFlyable(const VoxelIndex& from, const VoxelIndex& to) const {
+  if (to.z >= from.z || !config_.far_descent_seen_only || roi_[Linear(to)] != 0) return true;
+  const map::VoxelMap& m = voxels();
+  if (m.IsSeen(to)) return true;
+  for (const VoxelIndex& d : {VoxelIndex{1, 0, 0}, VoxelIndex{-1, 0, 0}, VoxelIndex{0, 1, 0}, VoxelIndex{0, -1, 0}}) {
+    if (m.Contains(to + d) && m.IsSeen(to + d) && !m.IsOccupied(to + d)) return true;
+  }
+  return false;
+}
+
 bool CoverageMap::ClearOfOccupied(const VoxelIndex& v) const {
   const map::VoxelMap& m = voxels();
   return m.Contains(v) && v.z >= min_z_index_ && near_[Linear(v)] == 0 && !m.IsOccupied(v);
 }
 
-bool CoverageMap::SegmentFlyable(const Vec3& a_W, const Vec3& b_W) const {
+bool CoverageMap::SegmentFlyable(const Vec3& a_W, const Vec3& b_W, bool any_descent) const {
   const double length = (b_W - a_W).norm();
   const int steps = std::max(1, static_cast<int>(std::ceil(length / (0.25 * config_.voxel_size_m))));
+  VoxelIndex previous = voxels().IndexOf(a_W);
   for (int k = 0; k <= steps; ++k) {
-    if (!Flyable(voxels().IndexOf(a_W + (b_W - a_W) * (static_cast<double>(k) / steps)))) return false;
+    const VoxelIndex v = voxels().IndexOf(a_W + (b_W - a_W) * (static_cast<double>(k) / steps));
+    if (!Flyable(v) || (!any_descent && !StepFlyable(previous, v))) return false;
+    previous = v;
   }
   return true;
 }

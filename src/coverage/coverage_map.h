@@ -6,8 +6,11 @@
 // Where a vehicle may fly (Flyable): not occupied, no occupied voxel within `clearance_voxels`
 // (Chebyshev), above the minimum altitude, and, near a box (within box_margin_m of one), seen free by
 // a lidar ray with no unseen voxel within `unknown_clearance_voxels` (a slab seen only at grazing
-// angles has free-looking voxels under it and unseen ones in it). Far from the boxes unseen space counts as free: the structure lies in the boxes, and
-// what the lidar did map out there (occupied) is kept clear of all the same.
+// angles has free-looking voxels under it and unseen ones in it). Far from the boxes unseen space counts
+// as free: the structure lies in the boxes, and what the lidar did map out there (occupied) is kept
+// clear of all the same. But only to fly across or up through (StepFlyable, with
+// `far_descent_seen_only`): a step down goes only into space seen free, since roofs and clutter nobody
+// mapped lie under the vehicle, where a lidar sweeping about the horizon sees least.
 
 #include <algorithm>
 #include <cstdint>
@@ -45,8 +48,13 @@ class CoverageMap {
   [[nodiscard]] bool ClearOfOccupied(const VoxelIndex& v) const;
   [[nodiscard]] bool NearBox(const VoxelIndex& v) const { return roi_[Linear(v)] != 0; }
   [[nodiscard]] bool NearObstacle(const VoxelIndex& v) const { return near_[Linear(v)] != 0; }
-  // True if every point of the segment (sampled every quarter voxel) lies in a flyable voxel.
-  [[nodiscard]] bool SegmentFlyable(const Vec3& a_W, const Vec3& b_W) const;
+  // A step from `from` to `to` (both flyable) may be flown: not down into unseen space (see above); a
+  // voxel beside one seen free in its layer counts as seen (rays fan out: a staircase of seen voxels
+  // down is rarely connected), which brings it no closer to an unmapped surface than clearance_voxels.
+  [[nodiscard]] bool StepFlyable(const VoxelIndex& from, const VoxelIndex& to) const;
+  // True if every point of the segment (sampled every quarter voxel) lies in a flyable voxel, reached
+  // from the previous one by a flyable step (any step with `any_descent`).
+  [[nodiscard]] bool SegmentFlyable(const Vec3& a_W, const Vec3& b_W, bool any_descent = false) const;
   // True if the segment from a to b crosses no occupied voxel (ends excluded): line of sight on the map.
   [[nodiscard]] bool SegmentClearOfOccupied(const Vec3& a_W, const Vec3& b_W) const;
 

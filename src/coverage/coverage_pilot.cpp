@@ -113,12 +113,20 @@ bool CoveragePilot::PlanPath(const Vec3& goal) {
   const VoxelIndex d = m.dims();
   search::GridView view{{{0, 0, 0}, {d.x - 1, d.y - 1, d.z - 1}},
                         [this](const VoxelIndex& v) { return !v_.map->Flyable(v); }};
+  // The search back from the goal takes each step the other way round.
+  search::GridView back = view;
+  const int relax_after = v_.config.far_descent_failed_plans;
+  any_descent_ = relax_after > 0 && failed_plans_ >= relax_after;
+  if (!any_descent_) {
+    view.step_blocked = [this](const VoxelIndex& a, const VoxelIndex& b) { return !v_.map->StepFlyable(a, b); };
+    back.step_blocked = [this](const VoxelIndex& a, const VoxelIndex& b) { return !v_.map->StepFlyable(b, a); };
+  }
   // First a small search back from the goal: a goal in a pocket cut off from the start (behind unseen
   // space, say) is known unreachable once that search runs out of voxels, where the search from the
   // start would spend its whole budget; a goal near the start is found at once.
   search::AStarConfig small = v_.config.astar;
   small.max_expansions = std::min(v_.config.astar.max_expansions, kPocketExpansions);
-  search::AStarResult r = search::FindPath(view, *target, *start, obstacles, small);
+  search::AStarResult r = search::FindPath(back, *target, *start, obstacles, small);
   if (r.status == search::SearchStatus::kFound) {
     std::reverse(r.path.begin(), r.path.end());
   } else if (r.status != search::SearchStatus::kNoPath) {  // its budget spent, or an end blocked as a goal
@@ -134,7 +142,7 @@ bool CoveragePilot::PlanPath(const Vec3& goal) {
   std::size_t i = 0;
   while (i < points.size()) {
     std::size_t j = points.size() - 1;
-    while (j > i && !v_.map->SegmentFlyable(anchor, points[j])) --j;
+    while (j > i && !v_.map->SegmentFlyable(anchor, points[j], any_descent_)) --j;
     path_.push_back(points[j]);
     anchor = points[j];
     i = j + 1;
@@ -186,7 +194,8 @@ bool CoveragePilot::PathAheadFlyable() const {
       }
       a = from + leg.normalized() * skip;
     }
-    if (escaping_ ? !SegmentClear(*v_.map, a, path_[k]) : !v_.map->SegmentFlyable(a, path_[k])) return false;
+    if (escaping_ ? !SegmentClear(*v_.map, a, path_[k]) : !v_.map->SegmentFlyable(a, path_[k], any_descent_))
+      return false;
     from = path_[k];
   }
   return true;
@@ -220,10 +229,10 @@ void CoveragePilot::Follow(double speed_mps, sim::PlannerOutput& out) {
   out.setpoint = s;
 }
 
-void CoveragePilot::KeepSeparation(sim::PlannerOutput& out) {
+bool CoveragePilot::KeepSeparation(sim::PlannerOutput& out) {
   if (!out.setpoint || v_.phase == CoveragePhase::kWait || v_.phase == CoveragePhase::kTakeoff) {
     separation_.Reset();
-    return;
+    return false;
   }
   const bool velocity_mode = out.setpoint->position_m.norm() < 0.01;
   const Vec3 heading = velocity_mode ? out.setpoint->velocity_mps : Vec3(out.setpoint->position_m - v_.position_m);
@@ -243,10 +252,13 @@ void CoveragePilot::KeepSeparation(sim::PlannerOutput& out) {
     s.velocity_mps = action.velocity_mps;
     s.yaw_rad = yaw;
     out.setpoint = s;
-  } else if (action.kind == search::SeparationAction::Kind::kHold) {
+    return true;
+  }
+  if (action.kind == search::SeparationAction::Kind::kHold) {
     Hold(out);
     out.setpoint->yaw_rad = yaw;
   }
+  return false;
 }
 
 void CoveragePilot::Hold(sim::PlannerOutput& out) {

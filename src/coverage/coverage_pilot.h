@@ -26,8 +26,9 @@ class CoveragePilot {
   // would let the vehicle creep on at its residual speed).
   void Hold(sim::PlannerOutput& out);
   // Within separation_m of another vehicle (its beacon extrapolated), search::SeparationKeeper's rules:
-  // the later in the roster backs away (or holds), the earlier holds when heading for it.
-  void KeepSeparation(sim::PlannerOutput& out);
+  // the later in the roster backs away (or holds), the earlier holds when heading for it. True when it
+  // backed away.
+  bool KeepSeparation(sim::PlannerOutput& out);
   // The camera aimed at a target: the body turned toward it (none when it is straight above or
   // below), the gimbal pitched to it within its limit, the gimbal yaw at 0.
   void Aim(const Vec3& target_m, sim::PlannerOutput& out) const;
@@ -63,6 +64,7 @@ class CoveragePilot {
   Vec3 path_goal_m_ = Vec3::Constant(1e18);
   double last_plan_s_ = -1e9;
   int failed_plans_ = 0;
+  bool any_descent_ = false;    // the path may descend through unseen space (far_descent_failed_plans)
   bool escaping_ = false;       // the path is an escape (PlanEscape): flown slowly, checked clear of occupied
   std::optional<Vec3> hold_m_;  // where the current run of holding ticks holds
   bool held_ = false;           // this tick held

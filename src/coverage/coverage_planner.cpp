@@ -95,7 +95,11 @@ sim::PlannerOutput CoveragePlanner::Tick(const sim::Observation& obs) {
   Share(out);
   v.pilot.BeginTick();
   Decide(obs, out);
-  v.pilot.KeepSeparation(out);
+  // An idle vehicle that backed away idles where that took it, once out of reach (held at its old
+  // point, it would come back and back away again for good: random:750's changi beside sentosa).
+  const bool backed_away = v.pilot.KeepSeparation(out);
+  if (v.phase == CoveragePhase::kIdle && (backed_away || v.backed_away)) v.idle_at_m = v.position_m;
+  v.backed_away = backed_away;
   v.pilot.EndTick();
   out.status = Status();
   return out;

@@ -80,6 +80,7 @@ struct CoverageVehicle {
   double phase_started_s = 0.0;
   bool out_of_time = false;  // on the way home because the time is up
   std::optional<Vec3> idle_at_m;  // its home was out of reach (home_max_s): it idles here instead
+  bool backed_away = false;       // the last tick backed away from a vehicle too close
 
   // Explorer: mapping and planning.
   std::vector<BoxCluster> clusters;  // its own clusters

@@ -201,6 +201,7 @@ AStarResult FindPath(const GridView& grid, const VoxelIndex& start, const VoxelI
       const VoxelIndex next = entry.voxel + step;
       if (!grid.bounds.Contains(next) || temporary.Contains(next)) continue;
       if (!config.allow_corner_cutting && CutsACorner(grid, entry.voxel, step)) continue;
+      if (grid.step_blocked && grid.step_blocked(entry.voxel, next)) continue;
       const FixedCost g = entry.g + costs.Step(step);
       const auto [it, inserted] = nodes.try_emplace(next, NodeRecord{g, entry.voxel, false});
       NodeRecord& record = it->second;

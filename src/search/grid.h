@@ -28,9 +28,13 @@ struct IndexBox {
 
 // A non-owning view of a map. `blocked` is only called for voxels inside `bounds`; outside them
 // everything counts as blocked (the searches never leave the map).
+// `step_blocked` (optional): a step between two voxels that are not blocked may still not be taken
+// (a direction-dependent rule); unlike `blocked`, its answer is not cached per voxel, so the voxel may
+// be entered by another step.
 struct GridView {
   IndexBox bounds;
   std::function<bool(const VoxelIndex&)> blocked;
+  std::function<bool(const VoxelIndex& from, const VoxelIndex& to)> step_blocked = nullptr;
 };
 
 // A small set of voxels with ordered lookups: the per-query temporary obstacles (other vehicles'

@@ -34,6 +34,31 @@ TEST(CoverageMap, UnseenSpaceIsBlockedOnlyNearTheBoxes) {
   EXPECT_TRUE(map.SegmentClearOfOccupied(Vec3(20, 0.5, 10.5), Vec3(27.5, 0.5, 10.5)));  // up to it
 }
 
+// random:3 (a roof under an explorer, mapped only at its edges) and random:661 (clutter by the ground
+// nobody mapped): far from the boxes unseen space is flown across and up through, not down into.
+TEST(CoverageMap, FarFromTheBoxesUnseenSpaceIsNotDescendedInto) {
+  World w;
+  CoverageMap map(w.config, w.boxes);
+  const map::VoxelMap& m = map.voxels();
+  const VoxelIndex high = m.IndexOf(Vec3(0.5, 0.5, 15.5));
+  const VoxelIndex below = high + VoxelIndex{0, 0, -1};
+  EXPECT_TRUE(map.Flyable(below));
+  EXPECT_FALSE(map.StepFlyable(high, below));                                    // down into unseen space
+  EXPECT_TRUE(map.StepFlyable(below, high));                                     // up through it
+  EXPECT_TRUE(map.StepFlyable(high, high + VoxelIndex{1, 0, 0}));                // across it
+  EXPECT_FALSE(map.SegmentFlyable(Vec3(0.5, 0.5, 20.5), Vec3(6.5, 0.5, 10.5)));  // a dive
+  EXPECT_TRUE(map.SegmentFlyable(Vec3(0.5, 0.5, 10.5), Vec3(6.5, 0.5, 20.5)));   // a climb
+  // A ray down to the ground from (0.5, 0.5, 20.5): its column is seen free, so it may be descended.
+  const std::vector<Vec3> ground = {Vec3(0.5, 0.5, 0.2)};
+  map.InsertScan(ground, Vec3(0.5, 0.5, 20.5), Vec3(0.5, 0.5, 20.3), {}, nullptr);
+  EXPECT_TRUE(map.StepFlyable(high, below));
+  EXPECT_TRUE(map.SegmentFlyable(Vec3(0.5, 0.5, 19.5), Vec3(0.5, 0.5, 4.5)));
+  // Switched off: unseen space far out is free, whichever way.
+  w.config.far_descent_seen_only = false;
+  CoverageMap open(w.config, w.boxes);
+  EXPECT_TRUE(open.SegmentFlyable(Vec3(0.5, 0.5, 20.5), Vec3(6.5, 0.5, 5.5)));
+}
+
 TEST(CoverageMap, NearTheBoxesSeenSpaceNextToUnseenSpaceIsNotFlyable) {
   World w;
   ASSERT_EQ(w.config.unknown_clearance_voxels, 1);

@@ -187,6 +187,18 @@ TEST(AStarTest, CornerCuttingByHand) {
   EXPECT_EQ(r.path, (std::vector<VoxelIndex>{{0, 0, 0}, {0, 0, 1}, {1, 1, 1}, {1, 1, 0}}));
 }
 
+// A direction-dependent rule (coverage: no step down into unseen space): the voxel stays open to
+// other steps, so the search goes round, through the voxels it may go down into.
+TEST(AStarTest, StepBlockedSteersWithoutClosingVoxels) {
+  TestGrid grid(3, 1, 3);
+  GridView view = grid.View();
+  view.step_blocked = [](const VoxelIndex& from, const VoxelIndex& to) { return to.z < from.z && to.x != 2; };
+  const AStarResult r = FindPath(view, {0, 0, 2}, {0, 0, 0}, {}, AStarConfig{});
+  ASSERT_EQ(r.status, SearchStatus::kFound);
+  for (std::size_t i = 1; i < r.path.size(); ++i) EXPECT_FALSE(view.step_blocked(r.path[i - 1], r.path[i]));
+  EXPECT_EQ(r.path.back(), (VoxelIndex{0, 0, 0}));  // entered at last from the side
+}
+
 TEST(AStarTest, ReferencePresetFindsValidPathsWhereverOneExists) {
   const AStarConfig config = AStarConfig::Reference();
   int longer = 0;
