@@ -187,8 +187,7 @@ TEST(AStarTest, CornerCuttingByHand) {
   EXPECT_EQ(r.path, (std::vector<VoxelIndex>{{0, 0, 0}, {0, 0, 1}, {1, 1, 1}, {1, 1, 0}}));
 }
 
-// A direction-dependent rule (coverage: no step down into unseen space): the voxel stays open to
-// other steps, so the search goes round, through the voxels it may go down into.
+// A direction-dependent rule (coverage: no step down into unseen space) leaves the voxel open to others.
 TEST(AStarTest, StepBlockedSteersWithoutClosingVoxels) {
   TestGrid grid(3, 1, 3);
   GridView view = grid.View();
