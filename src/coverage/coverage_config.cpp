@@ -18,6 +18,7 @@ CoverageConfig ParseNode(const YAML::Node& root, const std::string& file) {
   c.unknown_clearance_voxels = m.Integer("unknown_clearance_voxels", c.unknown_clearance_voxels);
   c.far_descent_seen_only = m.Bool("far_descent_seen_only", c.far_descent_seen_only);
   c.far_descent_failed_plans = m.Integer("far_descent_failed_plans", c.far_descent_failed_plans);
+  c.far_unseen_floor_m = m.Number("far_unseen_floor_m", false, c.far_unseen_floor_m);
   c.carve_ray_stride = m.Integer("carve_ray_stride", c.carve_ray_stride);
   c.min_altitude_m = m.Number("min_altitude_m", false, c.min_altitude_m);
   c.orbit_distance_m = m.Number("orbit_distance_m", false, c.orbit_distance_m);
@@ -76,6 +77,7 @@ Status CoverageConfig::Validate() const {
   if (!(box_margin_m >= 0.0 && std::isfinite(box_margin_m))) return fail("box_margin_m must be >= 0");
   if (clearance_voxels < 0 || clearance_voxels > 4) return fail("clearance_voxels must be in [0, 4]");
   if (far_descent_failed_plans < 0) return fail("far_descent_failed_plans must be >= 0");
+  if (!(far_unseen_floor_m >= 0.0 && std::isfinite(far_unseen_floor_m))) return fail("far_unseen_floor_m must be >= 0");
   if (unknown_clearance_voxels < 0 || unknown_clearance_voxels > 2)
     return fail("unknown_clearance_voxels must be in [0, 2]");
   if (carve_ray_stride < 1 || carve_ray_stride > 64) return fail("carve_ray_stride must be in [1, 64]");

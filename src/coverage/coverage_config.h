@@ -28,6 +28,8 @@ struct CoverageConfig {
   // ... unless this many searches for the same goal found no such way (0: never): then it may descend
   // through unseen space as before (a way home that must come down from high above unseen ground).
   int far_descent_failed_plans = 3;
+  // ... and below this height it flies into unseen space only upward (clutter stands low; 0: no floor).
+  double far_unseen_floor_m = 7.0;
   int carve_ray_stride = 2;  // every n-th lidar return carves its free space
   double min_altitude_m = 2.0;
 

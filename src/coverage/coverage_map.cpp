@@ -37,6 +37,7 @@ CoverageMap::CoverageMap(const CoverageConfig& config, std::span<const OrientedB
   roi_.assign(m.VoxelCount(), 0);
   near_.assign(m.VoxelCount(), 0);
   min_z_index_ = static_cast<int>(std::ceil(config.min_altitude_m / config.voxel_size_m - 0.5));
+  floor_z_index_ = static_cast<int>(std::ceil(config.far_unseen_floor_m / config.voxel_size_m - 0.5));
   const VoxelIndex d = m.dims();
   for (const OrientedBox& box : boxes) {
     const Aabb bounds = WorldBounds(box);
@@ -140,7 +141,8 @@ bool CoverageMap::Flyable(const VoxelIndex& v) const {
 }
 
 bool CoverageMap::StepFlyable(const VoxelIndex& from, const VoxelIndex& to) const {
-  if (to.z >= from.z || !config_.far_descent_seen_only || roi_[Linear(to)] != 0) return true;
+  if (to.z > from.z || !config_.far_descent_seen_only || roi_[Linear(to)] != 0) return true;
+  if (to.z == from.z && to.z >= floor_z_index_) return true;
   const map::VoxelMap& m = voxels();
   if (m.IsSeen(to)) return true;
   for (const VoxelIndex& d : {VoxelIndex{1, 0, 0}, VoxelIndex{-1, 0, 0}, VoxelIndex{0, 1, 0}, VoxelIndex{0, -1, 0}}) {

@@ -10,7 +10,8 @@
 // as free: the structure lies in the boxes, and what the lidar did map out there (occupied) is kept
 // clear of all the same. But only to fly across or up through (StepFlyable, with
 // `far_descent_seen_only`): a step down goes only into space seen free, since roofs and clutter nobody
-// mapped lie under the vehicle, where a lidar sweeping about the horizon sees least.
+// mapped lie under the vehicle, where a lidar sweeping about the horizon sees least; below
+// `far_unseen_floor_m` (clutter) a step into it goes only up.
 
 #include <algorithm>
 #include <cstdint>
@@ -85,6 +86,7 @@ class CoverageMap {
   // Near a box: how many voxels within unknown_clearance_voxels nobody has seen (they may hold structure).
   std::vector<std::uint8_t> unseen_near_;
   int min_z_index_ = 0;             // voxels below this layer are under the minimum altitude
+  int floor_z_index_ = 0;           // far out, unseen voxels below this layer are entered only upward
 };
 
 // The map config of `config` over `boxes` (exposed for tests).

@@ -35,7 +35,8 @@ TEST(CoverageMap, UnseenSpaceIsBlockedOnlyNearTheBoxes) {
 }
 
 // random:3 (a roof under an explorer, mapped only at its edges) and random:661 (clutter by the ground
-// nobody mapped): far from the boxes unseen space is flown across and up through, not down into.
+// nobody mapped): far from the boxes unseen space is flown across and up through, not down into, and
+// below far_unseen_floor_m only up through.
 TEST(CoverageMap, FarFromTheBoxesUnseenSpaceIsNotDescendedInto) {
   World w;
   CoverageMap map(w.config, w.boxes);
@@ -48,6 +49,9 @@ TEST(CoverageMap, FarFromTheBoxesUnseenSpaceIsNotDescendedInto) {
   EXPECT_TRUE(map.StepFlyable(high, high + VoxelIndex{1, 0, 0}));                // across it
   EXPECT_FALSE(map.SegmentFlyable(Vec3(0.5, 0.5, 20.5), Vec3(6.5, 0.5, 10.5)));  // a dive
   EXPECT_TRUE(map.SegmentFlyable(Vec3(0.5, 0.5, 10.5), Vec3(6.5, 0.5, 20.5)));   // a climb
+  const VoxelIndex low = m.IndexOf(Vec3(4.5, 0.5, 5.5));
+  EXPECT_FALSE(map.StepFlyable(low, low + VoxelIndex{1, 0, 0}));  // across, under the floor
+  EXPECT_TRUE(map.StepFlyable(low, low + VoxelIndex{0, 0, 1}));
   // A ray down to the ground from (0.5, 0.5, 20.5): its column is seen free, so it may be descended.
   const std::vector<Vec3> ground = {Vec3(0.5, 0.5, 0.2)};
   map.InsertScan(ground, Vec3(0.5, 0.5, 20.5), Vec3(0.5, 0.5, 20.3), {}, nullptr);
