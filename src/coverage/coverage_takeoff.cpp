@@ -8,6 +8,9 @@ namespace {
 
 constexpr double kClimbReached_m = 0.5;  // the climb is done within this of its target
 constexpr double kMinClimb_m = 1.0;      // a column that allows less than this above the spawn is not climbed
+// The slow climb through unseen space holds a point this far ahead at takeoff_slow_climb_mps (the
+// position controller closes a 0.5 m gap at about that speed).
+constexpr double kSlowClimbLookahead_s = 1.0;
 
 double Horizontal(const Vec3& a, const Vec3& b) { return (a - b).head<2>().norm(); }
 
@@ -129,7 +132,7 @@ bool StepTakeoff(CoverageVehicle& v, sim::PlannerOutput& out) {
   // Up to what was seen free; after the bound, on through unseen space, slowly.
   double goal_z = std::min(target_z, std::max(c.seen_free_z_m, v.position_m.z()));
   if (bounded_out && goal_z < target_z)
-    goal_z = std::min(target_z, v.position_m.z() + v.config.takeoff_slow_climb_mps * 1.0);
+    goal_z = std::min(target_z, v.position_m.z() + v.config.takeoff_slow_climb_mps * kSlowClimbLookahead_s);
   const bool there = std::abs(v.position_m.z() - target_z) < kClimbReached_m && !ColumnShared(v);
   if (there || v.now_s - v.climb_began_s > v.config.takeoff_climb_max_s) {
     v.climbing = false;
