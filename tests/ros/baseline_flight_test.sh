@@ -17,20 +17,29 @@ max_gap_share=${ROS_TEST_MAX_GAP_SHARE:-25}
 # shellcheck source-path=SCRIPTDIR source=baseline_lib.sh
 source "$(dirname "$0")/baseline_lib.sh"
 
-bl_init ros-test
-bl_build_baseline
-bl_start_roscore "$work"
-bl_fly "$work" --scenario towers --fleet 2E3P --time-limit "$mission_s" --rate "$rate" --startup-wait 10
+# One flight in its own folder DIR (a roscore of its own), then the checks. Exit status: 0 all checks
+# pass; 3 the only failure is that nodes of the GCS's teams segfaulted (exit 139); 1 anything else.
+fly_and_check() {
+  local dir=$1
+  mkdir -p "$dir"
+  bl_start_roscore "$dir"
+  bl_fly "$dir" --scenario towers --fleet 2E3P --time-limit "$mission_s" --rate "$rate" \
+    --startup-wait 10
+  check_flight "$dir"
+}
 
-/usr/bin/python3 - "$work" "$max_gap_share" "$died" "${vehicles[@]}" <<'PY'
+check_flight() {
+/usr/bin/python3 - "$1" "$max_gap_share" "$died_status" "${vehicles[@]}" <<'PY'
 import csv, json, re, sys
-work, max_gap, died, vehicles = sys.argv[1], float(sys.argv[2]), sys.argv[3].split(), sys.argv[4:]
+work, max_gap, vehicles = sys.argv[1], float(sys.argv[2]), sys.argv[4:]
+died_status = dict(d.rsplit(":", 1) for d in sys.argv[3].split())
+died = sorted(died_status)
 log = open(f"{work}/bridge.log").read()
 result = json.load(open(f"{work}/out/result.json"))
-failures = []
-def check(ok, what):
+failures = []  # (what, the vehicle it is about, or None)
+def check(ok, what, about=None):
     print(("ok    " if ok else "FAIL  ") + what)
-    if not ok: failures.append(what)
+    if not ok: failures.append((what, about))
 registered = set(re.findall(r"registered: (\S+) ->", log))
 check(registered == set(vehicles) | {"gcs"}, f"every node registered with ppcom ({sorted(registered)})")
 for v in vehicles:
@@ -41,9 +50,10 @@ for e in ("jurong", "raffles"):
     check(m is not None and int(m.group(1)) > 0, f"explorer {e} sent its map and state on /broadcast")
 teamed = [v for v in vehicles if re.search(rf"^/{v}$", open(f"{work}/gcs_task.log").read(), re.M)]
 flown = {r["name"]: r["distance_m"] for r in result["vehicles"]}
-check(not (set(teamed) | {"gcs"}) & set(died), f"no node of the GCS's teams died (died: {died or 'none'})")
+teamed_died = (set(teamed) | {"gcs"}) & set(died)
+check(not teamed_died, f"no node of the GCS's teams died (died: {died or 'none'})", "died")
 for v in teamed:
-    check(flown.get(v, 0.0) > 1.0, f"{v}, in a team of the GCS, took off ({flown.get(v, 0.0):.0f} m flown)")
+    check(flown.get(v, 0.0) > 1.0, f"{v}, in a team of the GCS, took off ({flown.get(v, 0.0):.0f} m flown)", v)
 check(len(teamed) >= 4, f"the GCS put {len(teamed)} of 5 vehicles in teams ({teamed})")
 rows = list(csv.reader(open(f"{work}/out/timeline.csv")))[1:]
 scores = [float(r[1]) for r in rows]
@@ -66,6 +76,25 @@ print(f"note  {len(result['collisions'])} collision(s) in all")
 for m in re.finditer(r"^  (\w+)\s+(\d+)\s+(\d+)\s+(\d+)\s+(\d+)\s+(\d+)\s+(\d+) \(([\d.]+)%\)$", log, re.M):
     name, trajectories, share = m.group(1), int(m.group(2)), float(m.group(8))
     if trajectories > 0:
-        check(share < max_gap, f"{name} went without a fresh setpoint for {share}% of its ticks (< {max_gap}%)")
-sys.exit(1 if failures else 0)
+        check(share < max_gap, f"{name} went without a fresh setpoint for {share}% of its ticks (< {max_gap}%)", name)
+# The baseline's planner sometimes segfaults on its own (seen once in CI at 41d8c32: raffles, in a team,
+# right after its fly-in search printed "Not find point in layer"; docs/ros.md). Only that case may be
+# flown again, when every failure is that death or about a dead node (its take-off, its setpoints); a
+# bridge that makes nodes crash does so in both flights.
+segv_only = (teamed_died and all(died_status[n] == "139" for n in teamed_died)
+             and all(about == "died" or about in teamed_died for _, about in failures))
+sys.exit(0 if not failures else 3 if segv_only else 1)
 PY
+}
+
+bl_init ros-test
+bl_build_baseline
+status=0
+fly_and_check "$work/flight1" || status=$?
+if [ "$status" -eq 3 ]; then
+  echo "note  a node of the GCS's teams segfaulted in the baseline's own code: the flight once more"
+  bl_stop
+  status=0
+  fly_and_check "$work/flight2" || status=$?
+fi
+[ "$status" -eq 0 ] || { echo "ros-test: FAILED (logs in $work)" >&2; exit 1; }

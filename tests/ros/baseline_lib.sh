@@ -10,6 +10,7 @@
 #   bl_start_roscore DIR       a master on the first free port of 11400..11599; its log in DIR
 #   bl_fly DIR ROS_ARGS...     `swarm-inspect ros ROS_ARGS... --out DIR/out --quiet` (log DIR/bridge.log)
 #                              with the nodes (logs DIR/<node>.log); prints the bridge's log; sets $died
+#                              (the nodes that died, by name) and $died_status ("name:status" each)
 #   bl_stop                    stops everything started so far (the EXIT trap calls it too)
 # The caller sets -euo pipefail.
 
@@ -19,6 +20,7 @@ vehicles=(jurong raffles sentosa changi nanyang)
 system_path=/usr/sbin:/usr/bin:/sbin:/bin
 pids=()
 died=
+died_status=
 declare -A node_pid
 
 bl_init() {
@@ -85,6 +87,7 @@ bl_fly() {
   cat "$dir/bridge.log"
   # A node that died before the end: its vehicle held from then on (the mission went on without it).
   died=
+  died_status=
   for n in gcs "${vehicles[@]}"; do
     if ! kill -0 "${node_pid[$n]}" 2>/dev/null; then
       status=0
@@ -93,6 +96,7 @@ bl_fly() {
       [ "$n" = gcs ] && log=$dir/gcs_task.log
       echo "note  the node of $n exited with status $status before the end of the mission (log: $log)"
       died+="$n "
+      died_status+="$n:$status "
     fi
   done
 }
