@@ -1,4 +1,4 @@
-// Lidar-like ray batches on the `towers` built-in mesh (caric-benchmark.md section 3): one VLP-16
+// Lidar-like ray batches on the `towers` built-in mesh (docs/caric-rules.md §5): one VLP-16
 // scan is 16 beams over +-15 deg elevation x 440 azimuths = 7,040 rays of at most 50 m, cast from a
 // sensor about 15 m from the facade at mid-height. The scan plane is tilted about the sensor's x axis
 // as by the explorer's servo, so successive iterations sweep different parts of the building.

@@ -9,7 +9,7 @@
 # $CARIC_BASELINE_DIR, else from ../shared/third_party/caric_baseline beside the repository, else beside
 # the repository it was cloned from (a clean clone elsewhere, as CI makes, finds it there); its files
 # are never changed (GPL-2, a test client only: none of it goes into this project).
-# Needs the packages of scripts/install-ros-deps.sh. Recipe: ../shared/docs/ros-interface.md.
+# Needs the packages of scripts/install-ros-deps.sh. Recipe: docs/caric-rules.md §15.4.
 set -euo pipefail
 
 repo_root=$(cd "$(dirname "$0")/.." && pwd)

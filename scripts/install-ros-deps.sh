@@ -4,7 +4,7 @@
 # Debian 12 ships ROS 1 itself (roscpp 1.15, catkin 0.8), so everything comes from apt-get; nothing is
 # fetched from elsewhere. Idempotent like install-deps.sh: installs only what is missing, and does
 # nothing (no apt-get update, no root needed) when everything is already there.
-# See docs in ../shared/docs/ros-interface.md ("Building the unmodified baseline on Debian 12").
+# See docs/caric-rules.md §15.4 (building the unmodified baseline on Debian 12).
 set -euo pipefail
 
 # ros-core: roscore (rosmaster, rosout) and the rostopic/rosnode/... command-line tools.

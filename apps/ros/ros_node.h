@@ -1,5 +1,5 @@
 #pragma once
-// The ROS 1 node of `swarm-inspect ros` (ros-interface.md): it steps the simulator through a
+// The ROS 1 node of `swarm-inspect ros` (docs/caric-rules.md §15): it steps the simulator through a
 // bridge::CaricBridge (seen through BridgePort) in sim time and serves CARIC's topics per vehicle, the
 // GCS's box vertices, /clock and the ppcom service /create_ppcom_topic. Only ros_node.cpp includes ROS
 // headers (as C++17: see bridge_port.h); it is built with -DSI_ROS=ON (scripts/install-ros-deps.sh).

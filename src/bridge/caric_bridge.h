@@ -1,10 +1,11 @@
 #pragma once
-// The simulator as CARIC's nodes see it (ros-interface.md), without ROS: a bridge steps the simulator
-// itself (sim::Step), takes each vehicle's commands as a CARIC node sends them, and offers at each tick
-// what CARIC's stack would publish: odometry, lidar scans in the world frame, the neighbours in line of
-// sight, the gimbal, the time left, the boxes. The ROS node (apps/ros) only converts these to and from
-// messages; ppcom relays follow PpcomRouter over the simulator's own topology. Collisions, scoring,
-// the mission clock and the time limit are the simulator's; the result is the Recorder's, as for `run`.
+// The simulator as CARIC's nodes see it (docs/caric-rules.md §15), without ROS: a bridge steps the
+// simulator itself (sim::Step), takes each vehicle's commands as a CARIC node sends them, and
+// offers at each tick what CARIC's stack would publish: odometry, lidar scans in the world frame,
+// the neighbours in line of sight, the gimbal, the time left, the boxes. The ROS node (apps/ros)
+// only converts these to and from messages; ppcom relays follow PpcomRouter over the simulator's
+// own topology. Collisions, scoring, the mission clock and the time limit are the simulator's; the
+// result is the Recorder's, as for `run`.
 
 #include <array>
 #include <cstddef>

@@ -1,6 +1,7 @@
 #pragma once
 // What a CARIC node commands, as plain values, and how it becomes our simulator's commands
-// (ros-interface.md). The ROS adapter copies the message fields in; nothing here needs ROS.
+// (docs/caric-rules.md §15.1). The ROS adapter copies the message fields in; nothing here
+// needs ROS.
 //  - /<n>/command/trajectory (trajectory_msgs/MultiDOFJointTrajectory): the first point's
 //    transforms[0] (position and the yaw of its rotation), velocities[0].linear and
 //    accelerations[0].linear make the setpoint (p, v, a, yaw).

@@ -1,9 +1,10 @@
 #pragma once
-// CARIC's ppcom router (ros-interface.md): a node registers a topic with its targets ("all" for every
-// other node); each message it then publishes on that topic is relayed to `<topic>/<target>` for every
-// target that is alive and in line of sight of it at that moment, never back to itself. Nodes are
-// named and indexed as in the simulator's roster (node 0 the GCS, `gcs`), which is also the
-// topology's order. Nothing here needs ROS: the ROS adapter relays what Route says.
+// CARIC's ppcom router (docs/caric-rules.md §15.3): a node registers a topic with its targets
+// ("all" for every other node); each message it then publishes on that topic is relayed to
+// `<topic>/<target>` for every target that is alive and in line of sight of it at that moment,
+// never back to itself. Nodes are named and indexed as in the simulator's roster (node 0 the GCS,
+// `gcs`), which is also the topology's order. Nothing here needs ROS: the ROS adapter relays what
+// Route says.
 
 #include <cstddef>
 #include <map>

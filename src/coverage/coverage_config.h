@@ -2,7 +2,7 @@
 // Every parameter of the `coverage` strategy, with units in the names, and its strict YAML file
 // (`--strategy-config`). Distances that depend on the inspection's desired resolution are shares of the
 // depth at which a frontal view gets exactly r_des: d_1 = r_des / 0.2719 m per mm/px
-// (coverage-strategy.md: 7.36 m at 2 mm/px).
+// (docs/caric-rules.md §8.7: 7.36 m at 2 mm/px).
 
 #include <filesystem>
 #include <string>

@@ -8,7 +8,7 @@
 namespace si::coverage {
 namespace {
 
-constexpr double kFrontalMmPerPxPerM = 0.2719;  // caric-benchmark.md section 5
+constexpr double kFrontalMmPerPxPerM = 0.2719;  // docs/caric-rules.md §8.7
 constexpr double kBeaconPeriod_s = 0.2;
 constexpr double kHeardPointSpacing_m = 3.0;  // places the GCS was heard from, kept this far apart
 

@@ -11,7 +11,7 @@
 namespace si::coverage {
 namespace {
 
-constexpr double kBlurFreeSpeedPerDepth = 0.272;  // 1/s: coverage-strategy.md, "Blur"
+constexpr double kBlurFreeSpeedPerDepth = 0.272;  // 1/s: docs/caric-rules.md §8.7
 
 // On a tour that has not heard the GCS for upload_period_s: the nearest place it has heard it from, if
 // near enough (then it enters kUpload and holds; true).

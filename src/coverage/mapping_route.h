@@ -1,9 +1,9 @@
 #pragma once
-// The explorers' outside-first mapping (coverage-strategy.md: the lidar reaches 50 m and its servo
-// sweeps the whole sphere): the boxes are grouped into clusters of boxes that lie close together, the
-// clusters are shared among the explorers, and each explorer flies a loop around each of its clusters'
-// footprints, a few layers high. Everything here follows from the boxes alone, so every vehicle
-// computes the same split without a message.
+// The explorers' outside-first mapping (docs/caric-rules.md §5, §17.1: the lidar reaches 50 m and
+// its servo sweeps the whole sphere): the boxes are grouped into clusters of boxes that lie close
+// together, the clusters are shared among the explorers, and each explorer flies a loop around each
+// of its clusters' footprints, a few layers high. Everything here follows from the boxes alone, so
+// every vehicle computes the same split without a message.
 
 #include <span>
 #include <vector>

@@ -1,5 +1,5 @@
 #pragma once
-// The axis rule of the seed strategy (seed-strategy.md sections 2-3), shared by the GCS task-area
+// The axis rule of the seed strategy (docs/caric-rules.md §16.2-§16.3), shared by the GCS task-area
 // assignment and the submaps: a box's principal axis is its longest side (ties: z, then x, then y, in
 // the box's own axes), and its enter/exit pair is the centres of the two faces perpendicular to it.
 

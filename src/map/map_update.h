@@ -1,9 +1,9 @@
 #pragma once
 // The maps one vehicle keeps (MapSet: the global travel map and one submap per box of its team's task
 // area) and the incremental sharing of their occupancy from an explorer to its followers
-// (seed-strategy.md section 3: only explorers sense; they send occupied voxels, incrementally, to their
-// followers whenever they are in line of sight). Seen-free voxels (VoxelMap::CarveRay) are shared the
-// same way, as a second kind of event.
+// (docs/caric-rules.md §16.3: only explorers sense; they send occupied voxels, incrementally, to
+// their followers whenever they are in line of sight). Seen-free voxels (VoxelMap::CarveRay) are
+// shared the same way, as a second kind of event.
 //
 // Sharing protocol, go-back-N on a cumulative log:
 // - The explorer records, in order, every voxel event (became occupied, was seen free) in any of its

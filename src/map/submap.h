@@ -1,6 +1,6 @@
 #pragma once
-// A per-box submap (seed-strategy.md sections 3 and 5): a voxel map in the box's frame rotated so that
-// the principal axis is the local +z from the entry face to the exit face, padded by
+// A per-box submap (docs/caric-rules.md §16.3, §16.5): a voxel map in the box's frame rotated so
+// that the principal axis is the local +z from the entry face to the exit face, padded by
 // `submap_padding_voxels` on every side. Layers are the local z slices (layer 0 at the entry side);
 // a team splits them into regions R_1..R_M, one per member.
 

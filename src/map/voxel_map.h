@@ -1,10 +1,10 @@
 #pragma once
-// The planner-side voxel map of the seed strategy (seed-strategy.md section 3). It is built only from
-// lidar points and map messages, never from the mesh. A map is a bounded, dense grid in its own frame M
-// (axis-aligned for the global travel map, rotated for a box's submap); each voxel has three flags,
-// occupied / interesting / visited, all false at start except the ground voxels (occupied), and a
-// fourth, seen: a lidar ray has crossed the voxel, so it was observed free at least once (an addition to
-// the paper's map, which knows only occupied voxels; see CarveRay).
+// The planner-side voxel map of the seed strategy (docs/caric-rules.md §16.3). It is built only
+// from lidar points and map messages, never from the mesh. A map is a bounded, dense grid in its
+// own frame M (axis-aligned for the global travel map, rotated for a box's submap); each voxel has
+// three flags, occupied / interesting / visited, all false at start except the ground voxels
+// (occupied), and a fourth, seen: a lidar ray has crossed the voxel, so it was observed free at
+// least once (an addition to the paper's map, which knows only occupied voxels; see CarveRay).
 //
 // Invariant kept by every mutation: interesting implies free (not occupied) and not visited, so a search
 // looking for targets only needs IsInteresting().

@@ -9,7 +9,7 @@
 namespace si::peers {
 
 struct GimbalReach {
-  double max_pitch_deg = 80.0;  // CARIC's gimbal (caric-benchmark.md section 4)
+  double max_pitch_deg = 80.0;  // CARIC's gimbal (docs/caric-rules.md §6)
   double max_yaw_deg = 90.0;    // relative to the heading
 };
 

@@ -1,5 +1,5 @@
 #pragma once
-// Interest points in PCD v0.7, the layout CARIC ships (caric-benchmark.md section 7): DATA binary,
+// Interest points in PCD v0.7, the layout CARIC ships (docs/caric-rules.md §12): DATA binary,
 // fields `normal_x normal_y normal_z x y z _` (float32 each, `_` 4 padding bytes: 28 bytes a record),
 // record count from POINTS/WIDTH, the file possibly zero-padded after the records. Point ids are the
 // record indices.

@@ -27,7 +27,7 @@ struct VehicleSpawn {
   bool operator==(const VehicleSpawn& other) const = default;
 };
 
-// Camera of every UAV (caric-benchmark.md section 4).
+// Camera of every UAV (docs/caric-rules.md §6).
 struct CameraConfig {
   double hfov_deg = 80.0;
   double vfov_deg = 60.0;
@@ -48,7 +48,7 @@ struct GimbalConfig {
   bool operator==(const GimbalConfig& other) const = default;
 };
 
-// Body, controller and antenna of one vehicle class (caric-benchmark.md sections 1, 2, 6).
+// Body, controller and antenna of one vehicle class (docs/caric-rules.md §3, §4, §7).
 struct VehicleModel {
   double mass_kg = 2.5;
   double body_radius_m = 0.63;

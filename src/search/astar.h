@@ -1,6 +1,6 @@
 #pragma once
-// 26-connected A* over voxels (seed-strategy.md sections 4, 6, 7): transfer between boxes on the global
-// map, flights to targets inside a submap, the long return home.
+// 26-connected A* over voxels (docs/caric-rules.md §16.4, §16.6, §16.7): transfer between boxes on
+// the global map, flights to targets inside a submap, the long return home.
 //
 // Costs and ties. Step costs and the heuristic are turned into integers (units of 2^-20 of a config
 // cost unit) before the search, so that f = g + h is exact: in free space the octile heuristic then

@@ -1,5 +1,5 @@
 #pragma once
-// The layer-restricted searches of exploration-inspection mode (seed-strategy.md section 5), on a
+// The layer-restricted searches of exploration-inspection mode (docs/caric-rules.md §16.5), on a
 // submap in its own index space, where a layer is a local z slice:
 //  - NearestInLayer: the nearest voxel of a layer satisfying a predicate (interesting and unvisited),
 //    reached through free voxels of that layer only;

@@ -1,7 +1,7 @@
 #pragma once
-// Who yields when two vehicles get in each other's way (seed-strategy.md section 7). The paper assigns
-// "obstacle avoidance priorities ... based on their roles and the alphabetical order of their names"
-// without saying which role comes first. Here explorers outrank photographers:
+// Who yields when two vehicles get in each other's way (docs/caric-rules.md §16.7). The paper
+// assigns "obstacle avoidance priorities ... based on their roles and the alphabetical order of
+// their names" without saying which role comes first. Here explorers outrank photographers:
 //  - only explorers sense, so every photographer's work waits on its explorer's mapping; holding the
 //    explorer up holds up the whole team;
 //  - in transfer mode the photographers follow their explorer, and a follower that yields never

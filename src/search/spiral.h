@@ -1,8 +1,9 @@
 #pragma once
 // The order in which transfer mode tries voxels of a submap layer as the entry voxel
-// (seed-strategy.md section 4): rings of growing Chebyshev distance around an origin voxel, each ring
-// in a fixed order. A candidate that is occupied or that A* cannot reach is replaced by the next one;
-// when a layer's candidates are used up, the caller moves on to the next layer (paper and reference).
+// (docs/caric-rules.md §16.4): rings of growing Chebyshev distance around an origin voxel, each
+// ring in a fixed order. A candidate that is occupied or that A* cannot reach is replaced by the
+// next one; when a layer's candidates are used up, the caller moves on to the next layer (paper and
+// reference).
 //
 // Ring r >= 1 around (cx, cy) starts at its (cx - r, cy - r) corner and runs counter-clockwise (seen
 // from +z): along y = cy - r with x increasing, up x = cx + r, back along y = cy + r with x decreasing,

@@ -1,5 +1,5 @@
 #pragma once
-// Line-of-sight communication (caric-benchmark.md section 6): six antenna points per node at ±a along
+// Line-of-sight communication (docs/caric-rules.md §7): six antenna points per node at ±a along
 // the world axes (a = 0.2 m explorers, 0.1 m others; the −z point kept at z ≥ 0.1); two alive nodes are
 // linked if any of the 36 segments between their antenna points is clear of the mesh and of the other
 // vehicles' bodies. Recomputed at 50 Hz by the simulator.

@@ -1,5 +1,5 @@
 #pragma once
-// The camera gimbal (caric-benchmark.md section 4): pitch ±80° (positive looks down), yaw ±90° relative
+// The camera gimbal (docs/caric-rules.md §6): pitch ±80° (positive looks down), yaw ±90° relative
 // to the body heading, rate ≤ 60°/s, updated at 20 Hz, in angle or rate mode.
 
 #include "scenario/scenario.h"

@@ -1,5 +1,5 @@
 #pragma once
-// The explorers' rotating VLP-16 (caric-benchmark.md section 3): 16 beams over ±15° elevation, 440
+// The explorers' rotating VLP-16 (docs/caric-rules.md §5): 16 beams over ±15° elevation, 440
 // azimuths, 10 Hz, returns kept for 0.9 m < r < 50 m, on a servo 0.2 m above the body centre tilting
 // about the body x axis in a triangle wave between −90° and +90° at 45°/s (8 s period).
 

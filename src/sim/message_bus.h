@@ -1,5 +1,5 @@
 #pragma once
-// The comm graph and the messages that cross it (caric-benchmark.md section 6): the line-of-sight
+// The comm graph and the messages that cross it (docs/caric-rules.md §7, §9): the line-of-sight
 // topology with its fault cuts and the uploads to the GCS it allows, and the routing of each node's
 // outgoing messages to the mailboxes of the nodes it is linked to.
 

@@ -1,7 +1,7 @@
 #pragma once
-// The vehicles' motion and what it runs into (caric-benchmark.md sections 1-3): the 20 Hz controller
-// and gimbal updates, one physics step of every body, the collision rules, and the bookkeeping that
-// follows the true positions (boxes entered, near misses, take-off).
+// The vehicles' motion and what it runs into (docs/caric-rules.md §3, §4, §6, §10): the 20 Hz
+// controller and gimbal updates, one physics step of every body, the collision rules, and the
+// bookkeeping that follows the true positions (boxes entered, near misses, take-off).
 
 #include <cstddef>
 

@@ -42,7 +42,7 @@ struct Observation {
   const std::vector<OrientedBox>* boxes = nullptr;  // the inspection boxes, known to all from the start
   const std::vector<RosterEntry>* roster = nullptr;  // every node of the mission, GCS first
   // The inspection's desired resolution (mm per pixel), part of the mission's specification as the
-  // boxes are: a frontal view at depth d gets 0.2719·d mm/px (caric-benchmark.md section 5).
+  // boxes are: a frontal view at depth d gets 0.2719·d mm/px (docs/caric-rules.md §8.7).
   double r_des_mm_per_px = 0.0;
   // This node's random seed: NodeSeed(mission seed, roster index), the same at every tick. A planner
   // that randomises seeds its own generator with it, so that `--seed` varies every node's stream and

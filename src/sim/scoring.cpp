@@ -130,8 +130,8 @@ struct CaptureScorer::Impl {
     }
   }
 
-  // Steps 1, 2, 4, 5 and 6 of caric-benchmark.md section 5 (everything but line of sight). All terms are
-  // 0 for a point outside R_vis or the field of view.
+  // Steps 1, 2, 4, 5 and 6 of docs/caric-rules.md §8 (§8.1-§8.6: everything but line of sight). All
+  // terms are 0 for a point outside R_vis or the field of view.
   [[nodiscard]] PointScore Terms(const CameraPose& pose, std::uint32_t index) const {
     const InterestPoint& point = points[index];
     PointScore result;

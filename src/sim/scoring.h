@@ -1,5 +1,5 @@
 #pragma once
-// CARIC's score (caric-benchmark.md section 5): which interest points one capture sees, how sharp
+// CARIC's score (docs/caric-rules.md §8, §9): which interest points one capture sees, how sharp
 // (motion blur) and how finely resolved they are, per-vehicle best records and the GCS record.
 
 #include <cstdint>
@@ -66,7 +66,7 @@ class CaptureScorer {
 constexpr double kMinCaptureScore = 0.2;
 constexpr double kLineOfSightMargin_m = 0.025;
 
-// Per-vehicle best records and the GCS record (steps 6–8 of section 5).
+// Per-vehicle best records and the GCS record (docs/caric-rules.md §8.6, §9).
 class ScoreBoard {
  public:
   ScoreBoard(std::size_t vehicles, std::size_t points);

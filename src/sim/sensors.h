@@ -1,7 +1,7 @@
 #pragma once
 // The sensors of a tick: every explorer's lidar scan and, when the mission enables it, every UAV's
 // depth image, delivered to the vehicle's mailbox; every UAV's capture, scored and kept in its own
-// record (caric-benchmark.md sections 3-5). Vehicles are sensed in parallel (TBB, in the caller's
+// record (docs/caric-rules.md §5, §6, §8). Vehicles are sensed in parallel (TBB, in the caller's
 // arena); the results do not depend on the number of threads.
 
 namespace si::sim {

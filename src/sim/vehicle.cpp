@@ -6,7 +6,7 @@
 namespace si::sim {
 namespace {
 
-// caric-benchmark.md section 2. A setpoint component below this norm counts as "not given".
+// docs/caric-rules.md §4. A setpoint component below this norm counts as "not given".
 constexpr double kZeroSetpoint = 0.01;
 constexpr double kHorizontalAccelerationLimit_mps2 = 10.0;
 constexpr double kMinThrust_g = 0.3;  // the vertical thrust acceleration, gravity included, in g
@@ -23,8 +23,8 @@ constexpr double kMaxYawRate_rps = DegToRad(90.0);
 // First-order response of the actual roll and pitch to the commanded ones.
 constexpr double kAttitudeTimeConstant_s = 0.05;
 
-// The body origin of a vehicle resting on the ground: CARIC spawns at z = 0.1 (section 1), and a
-// vehicle is airborne only above that height.
+// The body origin of a vehicle resting on the ground: CARIC spawns at z = 0.1 (docs/caric-rules.md
+// §3), and a vehicle is airborne only above that height.
 constexpr double kRestingHeight_m = 0.1;
 
 }  // namespace

@@ -1,5 +1,5 @@
 #pragma once
-// A multirotor as CARIC models it (caric-benchmark.md section 2): a 20 Hz position/velocity/
+// A multirotor as CARIC models it (docs/caric-rules.md §4): a 20 Hz position/velocity/
 // acceleration controller on top of a point mass with tilt, stepped at 2.5 ms.
 
 #include "core/math.h"

@@ -1,5 +1,5 @@
 #pragma once
-// The parameters of the seed strategy `caric` (seed-strategy.md sections 1-7). Defaults are the
+// The parameters of the seed strategy `caric` (docs/caric-rules.md §16.1-§16.7). Defaults are the
 // paper's values; Reference() is what the authors' reference implementation does. Every place where
 // the two disagree is a named field, so that both can be measured.
 
@@ -15,7 +15,7 @@
 
 namespace si::strategy {
 
-// Who yields between vehicles (section 7).
+// Who yields between vehicles (§16.7).
 enum class YieldRule {
   kPriority,  // paper: role then name order (search/priority.h); the one without priority waits
   kBlockAll,  // reference: every vehicle treats every other one as an obstacle and waits when blocked
@@ -27,26 +27,26 @@ SearchConfig NoCornerCutting(SearchConfig config) {
   return config;
 }
 
-// How a box's layers are divided among the team (section 5).
+// How a box's layers are divided among the team (§16.5).
 enum class RegionSplit {
   kEqual,       // the reference: interval = floor(layers / M) (with explorer_region_weight)
   kStartDelay,  // map::SplitLayersByStartDelay: fewer stride layers for members that start later
 };
 
 struct CaricConfig {
-  // --- Maps (section 3) ---
+  // --- Maps (§16.3) ---
   // 2.5 m voxels, the ±200/±200/±100 m global map, ±2.5 m drone filter, the paper's insertion rule
   // (`map.hit_margin_m` 0: a point marks its own voxel only). A margin was tried against the cranes
   // collisions: 0.25 m cost 40% of the towers 1E1P score, and forbidding corner cutting fixed them.
   map::VoxelMapConfig map;
 
-  // --- Roster and assignment (sections 1-2) ---
+  // --- Roster and assignment (§16.1-§16.2) ---
   double roster_timeout_s = 10.0;                 // no new vehicle for this long: the roster is complete
   bool roster_complete_when_all_reported = true;  // paper: a known roster; reference: timeout only
   TaskAreaConfig task_area;                       // path start (paper: GCS, reference: first explorer)
   double assignment_repeat_period_s = 0.5;        // the GCS repeats the assignment until everyone acknowledged
 
-  // --- Searches (sections 4-6) ---
+  // --- Searches (§16.4-§16.6) ---
   // Paper: Euclidean step costs; reference 10/14/17, 10 x Manhattan. Neither says whether a diagonal
   // step may pass between occupied voxels; here it may not (both presets), as that is how vehicles
   // clipped structure edges in the first cranes runs.
@@ -61,7 +61,7 @@ struct CaricConfig {
   search::EntryOrderConfig entry_order;  // paper: from the nearest voxel, all rings; reference: corner, 3
   int entry_max_layers = 4;              // layers of the submap tried for an entry voxel
 
-  // --- Inspection (section 5) ---
+  // --- Inspection (§16.5) ---
   // With region_split kEqual: the explorer's (last) region is this many times as deep as a
   // photographer's (paper and reference: 1, equal regions); kStartDelay ignores it. The explorer also
   // flies the bottom layer of every other region first, so with equal regions it finishes last.
@@ -85,14 +85,14 @@ struct CaricConfig {
   double gimbal_pitch_limit_rad = 80.0 * kPi / 180.0;
   double gimbal_yaw_limit_rad = kPi / 2.0;
 
-  // --- Motion (section 5) ---
+  // --- Motion (§16.5) ---
   double cruise_speed_mps = 2.0;
   double velocity_mode_beyond_m = 2.0;  // position setpoint when nearer than this to the waypoint
   double replan_period_s = 0.5;         // 2 Hz
   double intent_period_s = 0.1;         // MotionIntent broadcast, 10 Hz
   int follow_distance_voxels = 3;       // photographers trail their explorer by this much in transfer
 
-  // --- Commands (section 5, communication handling) ---
+  // --- Commands (§16.5, communication handling) ---
   double command_retry_period_s = 3.0;  // an undelivered command: move (column, then neighbours) this often
   double command_give_up_s = 120.0;     // then go on with the next region; the command stays pending
 
@@ -104,9 +104,9 @@ struct CaricConfig {
   // can be out of sight of the waiting column for several minutes.
   double leader_lost_after_s = 300.0;
 
-  // --- Collision avoidance (section 7) ---
+  // --- Collision avoidance (§16.7) ---
   YieldRule yield_rule = YieldRule::kPriority;
-  // Ours, on top of section 7's voxel rules (which let two vehicles crossing diagonally meet: random
+  // Ours, on top of §16.7's voxel rules (which let two vehicles crossing diagonally meet: random
   // structures lost 14 vehicles to each other with the priority rule): within this distance of a
   // higher-ranked vehicle (role, then name) back away, search/separation.h. 0: off (the reference).
   // 2.5 m (one voxel) lost two explorers to each other on random:19.
@@ -128,7 +128,7 @@ struct CaricConfig {
   // An explorer the assignment does not name waits this long for a revision that does, then flies home.
   double assignment_wait_max_s = 60.0;
 
-  // --- Return home (section 6) ---
+  // --- Return home (§16.6) ---
   double home_height_m = 3.0;          // start + this
   double explorer_home_raise_m = 2.0;  // raise the home target by this when A* fails
   double photographer_home_raise_m = 1.0;

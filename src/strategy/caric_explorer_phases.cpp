@@ -1,7 +1,7 @@
-// The explorer's phase handlers (seed-strategy.md sections 4, 5 and 7): it picks and reaches each box's
-// entry voxel, maps the bottom layer of every photographer region and delivers the command to inspect
-// it, inspects its own region (and those of lost photographers), waits for the team's "done", and
-// leads the team on to the next box or home.
+// The explorer's phase handlers (docs/caric-rules.md §16.4, §16.5, §16.7): it picks and reaches
+// each box's entry voxel, maps the bottom layer of every photographer region and delivers the
+// command to inspect it, inspects its own region (and those of lost photographers), waits for the
+// team's "done", and leads the team on to the next box or home.
 #include <algorithm>
 #include <cstdint>
 #include <string>
@@ -28,9 +28,9 @@ msg::TeamCommand CommandFor(msg::TeamCommand::Kind kind, std::size_t box) {
   return c;
 }
 
-// seed-strategy.md section 5: first fly into line of sight of the waiting photographer (the free voxel
-// of the waiting column nearest to us); if that fails or does not help, step to the adjacent free
-// voxels in turn, retrying the command from each; every few steps try the column again.
+// docs/caric-rules.md §16.5: first fly into line of sight of the waiting photographer (the free
+// voxel of the waiting column nearest to us); if that fails or does not help, step to the adjacent
+// free voxels in turn, retrying the command from each; every few steps try the column again.
 void RetryDelivery(CaricVehicle& v, const std::string& member) {
   const std::uint16_t box_map = v.BoxMap();
   const VoxelMap& m = v.maps->map(box_map);

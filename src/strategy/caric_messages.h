@@ -1,6 +1,6 @@
 #pragma once
-// The `caric` strategy's messages (seed-strategy.md). The simulator moves them as opaque payloads
-// (sim/messages.h); each type gives its name and its encoded size on the wire here.
+// The `caric` strategy's messages (docs/caric-rules.md §16). The simulator moves them as opaque
+// payloads (sim/messages.h); each type gives its name and its encoded size on the wire here.
 
 #include <array>
 #include <cstddef>

@@ -1,5 +1,5 @@
 #pragma once
-// Path following and aiming for a `caric` UAV (seed-strategy.md sections 4 and 6): A* plans on the
+// Path following and aiming for a `caric` UAV (docs/caric-rules.md §16.4-§16.6): A* plans on the
 // submap or the global map, the setpoint that follows the path (yielding to vehicles that rank higher,
 // stopping when the map changes under the path), and the gimbal aimed at occupied voxels in turn.
 

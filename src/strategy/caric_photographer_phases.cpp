@@ -1,6 +1,6 @@
-// The photographer's phase handlers and its part of the protocol (seed-strategy.md sections 5 and 7):
-// it trails its explorer, waits in the entry column, inspects the region it is commanded to, reports
-// it done, and obeys the explorer's next-box and home commands.
+// The photographer's phase handlers and its part of the protocol (docs/caric-rules.md §16.5,
+// §16.7): it trails its explorer, waits in the entry column, inspects the region it is commanded
+// to, reports it done, and obeys the explorer's next-box and home commands.
 #include <algorithm>
 #include <cstdint>
 #include <string>

@@ -1,7 +1,7 @@
 #pragma once
-// An explorer's ledger of its team (seed-strategy.md sections 5 and 7): the commands its photographers
-// have not acknowledged yet, which box each reported done, who is lost, and the regions of lost
-// photographers it inspects itself.
+// An explorer's ledger of its team (docs/caric-rules.md §16.5, §16.7): the commands its
+// photographers have not acknowledged yet, which box each reported done, who is lost, and the
+// regions of lost photographers it inspects itself.
 
 #include <cstddef>
 #include <cstdint>

@@ -1,7 +1,7 @@
 #pragma once
-// How a `caric` UAV enters the phases more than one handler leads to, and the work both roles share (seed-strategy.md
-// sections 3-7): the assignment, transfer to a box, the team's layer regions, inspecting a region layer by layer,
-// waiting for the team in the entry column, and the way home.
+// How a `caric` UAV enters the phases more than one handler leads to, and the work both roles share
+// (docs/caric-rules.md §16.3-§16.7): the assignment, transfer to a box, the team's layer regions,
+// inspecting a region layer by layer, waiting for the team in the entry column, and the way home.
 
 #include <cstddef>
 #include <cstdint>

@@ -1,5 +1,5 @@
 #pragma once
-// The `caric` UAV planners (seed-strategy.md sections 3-7): one class for both roles, since the
+// The `caric` UAV planners (docs/caric-rules.md §16.3-§16.7): one class for both roles, since the
 // photographer does what the explorer does inside a region, only with a map it receives instead of
 // one it senses.
 //  - Explorer: maps with its lidar (global map + one submap per box of its team), shares the occupied

@@ -1,8 +1,8 @@
 #pragma once
-// The `caric` GCS (seed-strategy.md sections 1-2): collects the vehicles' RosterReports, and when the
-// roster is complete (no new vehicle for the timeout, or every roster entry reported) assigns teams and
-// task areas and broadcasts the TaskAssignment until every vehicle acknowledged it. Then it only
-// collects captures (the simulator does that).
+// The `caric` GCS (docs/caric-rules.md §16.1-§16.2): collects the vehicles' RosterReports, and when
+// the roster is complete (no new vehicle for the timeout, or every roster entry reported) assigns
+// teams and task areas and broadcasts the TaskAssignment until every vehicle acknowledged it. Then
+// it only collects captures (the simulator does that).
 //
 // A vehicle heard only after the assignment was made (its report came late, directly or relayed by
 // another vehicle as a msg::RosterRelay) joins a team (AddLateVehicle), and the assignment goes out

@@ -1,5 +1,5 @@
 #pragma once
-// Task-area assignment, done once by the GCS after the team assignment (seed-strategy.md section 2):
+// Task-area assignment, done once by the GCS after the team assignment (docs/caric-rules.md §16.2):
 //  1. each box's principal axis is its longest side, and its enter/exit pair the centres of the two
 //     faces perpendicular to it;
 //  2. a greedy best-first path visits every box: from the start point, take the unvisited box and face

@@ -1,8 +1,9 @@
 #pragma once
 // Team assignment, done once by the GCS from the vehicles' reported start positions
-// (seed-strategy.md section 1): one team per explorer, the explorer its leader; each photographer joins
-// the team whose explorer is nearest to it (Euclidean, at start), ties to the team that comes first.
-// Pure function on plain values: the GCS planner calls it on the roster it has heard by message.
+// (docs/caric-rules.md §16.1): one team per explorer, the explorer its leader; each photographer
+// joins the team whose explorer is nearest to it (Euclidean, at start), ties to the team that comes
+// first. Pure function on plain values: the GCS planner calls it on the roster it has heard by
+// message.
 
 #include <cstddef>
 #include <optional>

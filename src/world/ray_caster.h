@@ -31,7 +31,7 @@ struct Segment {
   Vec3 to_m = Vec3::Zero();
 };
 
-// A vehicle body: a vertical cylinder around its centre (caric-benchmark.md section 1).
+// A vehicle body: a vertical cylinder around its centre (docs/caric-rules.md §3).
 struct VerticalCylinder {
   Vec3 center_m = Vec3::Zero();
   double radius_m = 0.0;

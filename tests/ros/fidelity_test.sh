@@ -3,7 +3,7 @@
 # public site mbs (a caric_mission checkout: $CARIC_DIR, else ../shared/caric_mission beside this
 # repository or the one it was cloned from), 2E3P, for FIDELITY_MISSION_S (852.585, the mission time
 # CARIC's published baseline score is for) s, and passes when the score is within +-15% of that score,
-# 812.354 (../shared/docs/caric-benchmark.md section 8): [690.5, 934.2].
+# 812.354 (docs/caric-rules.md §14): [690.5, 934.2].
 # Rate: FIDELITY_RATE when set (that rate only); else 2x real time first and, when more than
 # FIDELITY_MAX_LATE_SHARE (1) % of the ticks were stepped late (> 0.1 s of sim time behind the target,
 # the bridge's own count), again at 1x, which then decides. Prints the score, the band, the rate, the

@@ -36,7 +36,7 @@ struct Expectation {
   double max_blocked_fraction;  // of points whose normal ray meets the mesh within 0.5 m
 };
 
-// CARIC's published sizes (caric-benchmark.md section 7) are mbs 3,973 points / 4 boxes, crane
+// CARIC's published sizes (docs/caric-rules.md §13) are mbs 3,973 points / 4 boxes, crane
 // 4,935 / 15, hangar 1,615 / 4. towers-dense keeps the towers' boxes and limits.
 const Expectation kExpectations[] = {
     {"towers", 3700, 4300, 4, 2, 3, 1800.0, 2.0, 0.01},

@@ -1,4 +1,4 @@
-// The CARIC scenario files (caric-benchmark.md section 7): box_description.yaml, run_<s>.launch,
+// The CARIC scenario files (docs/caric-rules.md §12): box_description.yaml, run_<s>.launch,
 // <s>.world and a whole caric_mission checkout. There are no CARIC files on the test machines, so each
 // test writes small files of those formats, mimicking the shipped ones.
 

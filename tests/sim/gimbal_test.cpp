@@ -1,4 +1,4 @@
-// The camera gimbal (caric-benchmark.md section 4): angle mode rate = clamp(20·(target − current),
+// The camera gimbal (docs/caric-rules.md §6): angle mode rate = clamp(20·(target − current),
 // ±60°/s) with targets inside pitch ±80° / yaw ±90°, rate mode clamped to ±60°/s, hold on no command.
 
 #include "sim/gimbal.h"

@@ -1,4 +1,4 @@
-// The explorers' rotating VLP-16 (caric-benchmark.md section 3), checked against closed boxes whose
+// The explorers' rotating VLP-16 (docs/caric-rules.md §5), checked against closed boxes whose
 // ranges are known in closed form.
 
 #include "sim/lidar.h"

@@ -10,7 +10,7 @@
 namespace si::sim {
 namespace {
 
-// Camera numbers of caric-benchmark.md section 4: f = 0.016 m, c = 4.35e-6 m, τ = 0.001 s.
+// Camera numbers of docs/caric-rules.md §6: f = 0.016 m, c = 4.35e-6 m, τ = 0.001 s.
 // A frontal surface at depth d is seen at c·d/(f·0.001) = 0.271875·d mm per pixel.
 constexpr double kMmPerPxPerMetre = 4.35e-6 / (0.016 * 0.001);  // 0.271875
 // One pixel of shift over the exposure: c/(f·τ) = 0.271875 (m/s per metre of depth, or rad/s).

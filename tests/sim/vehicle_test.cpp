@@ -1,4 +1,4 @@
-// The vehicle controller and dynamics (caric-benchmark.md section 2): step responses against the
+// The vehicle controller and dynamics (docs/caric-rules.md §4): step responses against the
 // ideal second-order curves, the acceleration and tilt clamps, holds, yaw, the ground and dead vehicles.
 
 #include "sim/vehicle.h"

@@ -1,4 +1,4 @@
-// The vehicle-body overlap query (caric-benchmark.md sections 1-2): RayCaster::Overlaps and the exact
+// The vehicle-body overlap query (docs/caric-rules.md §3, §10): RayCaster::Overlaps and the exact
 // triangle test under it.
 
 #include <gtest/gtest.h>

@@ -277,7 +277,7 @@ ScenarioSpec MakeCranesScenario(double point_spacing_m) {
   spec.interest_points = std::move(structure.interest_points);
   spec.boxes = std::move(boxes);
 
-  // The crane spawn layout (caric-benchmark.md section 7).
+  // The crane spawn layout (docs/caric-rules.md §13).
   spec.gcs_position_m = GroundStation(-2.0, 8.0);
   spec.vehicles = {GroundSpawn("jurong", Role::kExplorer, 0.0, 8.0),
                    GroundSpawn("raffles", Role::kExplorer, 31.0, 0.0),

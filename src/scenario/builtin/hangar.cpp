@@ -192,7 +192,7 @@ ScenarioSpec MakeHangarScenario(double point_spacing_m) {
   spec.interest_points = std::move(structure.interest_points);
   spec.boxes = std::move(boxes);
 
-  // The hangar spawn layout (caric-benchmark.md section 7): one explorer, two photographers.
+  // The hangar spawn layout (docs/caric-rules.md §13): one explorer, two photographers.
   spec.gcs_position_m = GroundStation(16.0, -28.0);
   spec.vehicles = {GroundSpawn("jurong", Role::kExplorer, -11.0, 11.0),
                    GroundSpawn("sentosa", Role::kPhotographer, -17.0, -33.0),

@@ -45,7 +45,7 @@ Layout PlainLayout() {
 }
 
 void PlaceOnSite(ScenarioSpec& spec, const Aabb& structure_bounds) {
-  // The mbs spawn layout (caric-benchmark.md section 7).
+  // The mbs spawn layout (docs/caric-rules.md §13).
   spec.gcs_position_m = GroundStation(-2.0, 8.0);
   spec.vehicles = {GroundSpawn("jurong", Role::kExplorer, 0.0, 5.0), GroundSpawn("raffles", Role::kExplorer, 31.0, 0.0),
                    GroundSpawn("sentosa", Role::kPhotographer, 58.0, -13.0),

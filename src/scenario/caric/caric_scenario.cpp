@@ -15,7 +15,7 @@ namespace {
 // finds it.
 constexpr double kGcsDropStart_m = 1.0;
 
-// The GCS sits on the surface below its spawn point (caric-benchmark.md section 1). The ground plane
+// The GCS sits on the surface below its spawn point (docs/caric-rules.md §3). The ground plane
 // z = 0 is a surface too: a hit below it, or no hit at all, puts the GCS on the ground.
 Vec3 DropToSurface(const TriangleMesh& mesh, const Vec3& spawn_m) {
   const RayCaster caster(mesh);
@@ -35,7 +35,7 @@ const std::vector<std::string>& CaricScenarioNames() {
 }
 
 std::optional<double> CaricDesiredResolution(const std::string& name) {
-  // caric-benchmark.md section 4, mm per pixel.
+  // docs/caric-rules.md §13, mm per pixel.
   if (name == "mbs") return 2.0;
   if (name == "hangar") return 1.0;
   if (name == "crane") return 1.5;

@@ -14,7 +14,7 @@ namespace {
 
 using tinyxml2::XMLElement;
 
-// Spawn height of every UAV body origin (caric-benchmark.md section 7).
+// Spawn height of every UAV body origin (docs/caric-rules.md §12).
 constexpr double kUavSpawnZ_m = 0.1;
 
 // The file name at the end of an include's `file` attribute, e.g. "spawn_uav.launch" for
