@@ -5,6 +5,7 @@
 #   unit     seconds each: modules, tiny-world missions, the golden hashes (make asan runs these);
 #   mission  the long strategy missions and their quality bars (900 s towers missions, bench quick),
 #            which are benchmarks more than tests: Release only (make test);
+#   caric    every inspection strategy on the public CARIC sites (SKIPPED without a caric_mission);
 #   browser  the web viewer in headless Chromium and the replay reader in Node;
 #   slurm    the quick bench suite through a one-node Slurm cluster (root, Debian's slurm packages).
 
