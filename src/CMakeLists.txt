@@ -149,6 +149,7 @@ add_library(si_coverage
   coverage/coverage_map.cpp
   coverage/mapping_route.cpp
   coverage/view_planning.cpp
+  coverage/frontier_probe.cpp
   coverage/tour_split.cpp
   coverage/tour_update.cpp
   coverage/coverage_vehicle_state.cpp

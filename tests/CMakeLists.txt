@@ -128,6 +128,7 @@ target_link_libraries(peers_tests PRIVATE si::peers si::planners)
 
 si_add_test(coverage_tests
   coverage/coverage_map_test.cpp
+  coverage/frontier_probe_test.cpp
   coverage/mapping_route_test.cpp
   coverage/tour_split_test.cpp
   coverage/tour_update_test.cpp

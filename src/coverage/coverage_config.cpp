@@ -29,12 +29,17 @@ CoverageConfig ParseNode(const YAML::Node& root, const std::string& file) {
   c.early_plan_time_share = m.Number("early_plan_time_share", false, c.early_plan_time_share);
   c.plan_period_s = m.Number("plan_period_s", false, c.plan_period_s);
   c.replan_tours = m.Bool("replan_tours", c.replan_tours);
+  c.probe_frontiers = m.Bool("probe_frontiers", c.probe_frontiers);
+  c.probe_search_voxels = m.Integer("probe_search_voxels", c.probe_search_voxels);
+  c.probe_min_gain_voxels = m.Integer("probe_min_gain_voxels", c.probe_min_gain_voxels);
+  c.probe_visited_radius_m = m.Number("probe_visited_radius_m", false, c.probe_visited_radius_m);
   c.standoff_share = m.Number("standoff_share", false, c.standoff_share);
   c.max_view_depth_share = m.Number("max_view_depth_share", false, c.max_view_depth_share);
   c.min_view_depth_m = m.Number("min_view_depth_m", false, c.min_view_depth_m);
   c.max_incidence_deg = m.Number("max_incidence_deg", false, c.max_incidence_deg);
   c.fov_margin_deg = m.Number("fov_margin_deg", false, c.fov_margin_deg);
   c.candidate_stride_voxels = m.Integer("candidate_stride_voxels", c.candidate_stride_voxels);
+  c.view_tilt_max_deg = m.Number("view_tilt_max_deg", false, c.view_tilt_max_deg);
   c.min_new_coverage = m.Integer("min_new_coverage", c.min_new_coverage);
   c.main_view_share = m.Number("main_view_share", false, c.main_view_share);
   c.transit_speed_mps = m.Number("transit_speed_mps", false, c.transit_speed_mps);
@@ -88,6 +93,13 @@ Status CoverageConfig::Validate() const {
   if (!(mapping_time_share > 0.0 && mapping_time_share < 1.0)) return fail("mapping_time_share must be in (0, 1)");
   if (early_plan_after_loops < 0 || early_plan_after_loops > 100)
     return fail("early_plan_after_loops must be in [0, 100]");
+  if (probe_search_voxels < 1 || probe_search_voxels > 10000000)
+    return fail("probe_search_voxels must be in [1, 10000000]");
+  if (probe_min_gain_voxels < 1 || probe_min_gain_voxels > 343)
+    return fail("probe_min_gain_voxels must be in [1, 343] (the 7 x 7 x 7 voxels counted)");
+  if (!positive(probe_visited_radius_m)) return fail("probe_visited_radius_m must be > 0");
+  if (!(view_tilt_max_deg >= 0.0 && view_tilt_max_deg < max_incidence_deg))
+    return fail("view_tilt_max_deg must be in [0, max_incidence_deg)");
   if (!(early_plan_time_share >= 0.0 && early_plan_time_share < 1.0))
     return fail("early_plan_time_share must be in [0, 1)");
   if (!(main_view_share >= 0.0 && main_view_share <= 1.0)) return fail("main_view_share must be in [0, 1]");

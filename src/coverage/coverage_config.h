@@ -47,6 +47,13 @@ struct CoverageConfig {
   // Each plan shares the views not yet done again, with the new ones (false: it appends the new views
   // to what each one holds).
   bool replan_tours = true;
+  // Out of views with time left, an explorer takes its lidar to the map's frontiers near the boxes
+  // (frontier_probe.h), planning views of what it finds, until none within reach is worth it or it is
+  // time to go home (false: it goes home).
+  bool probe_frontiers = true;
+  int probe_search_voxels = 60000;      // the frontier search visits at most this many flyable voxels
+  int probe_min_gain_voxels = 8;        // a frontier must show this many unseen voxels near a box
+  double probe_visited_radius_m = 4.0;  // frontiers this close to an earlier probe are skipped
 
   // --- Views ---
   double standoff_share = 0.85;       // the view distance, a share of d_1
@@ -55,6 +62,9 @@ struct CoverageConfig {
   double max_incidence_deg = 65.0;  // between the view ray and the surface normal
   double fov_margin_deg = 6.0;      // inside the 80 x 60 deg field of view by this much
   int candidate_stride_voxels = 2;  // one candidate view per this many surface voxels along each axis
+  // Where no stand-off along the normal is flyable, views from directions tilted off it by half this
+  // and this (0: along the normal only); below max_incidence_deg.
+  double view_tilt_max_deg = 55.0;
   int min_new_coverage = 3;         // a view must see this many not yet covered surface voxels
   // ... and this share of its footprint at the stand-off to be planned at once; views below it wait in
   // a reserve that plans draw on while the team has time to spare.

@@ -3,12 +3,14 @@
 // (flying to those out of sight), and tours, sharing what is left again among those in sight.
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "coverage/coverage_phases.h"
 #include "coverage/coverage_takeoff.h"
 #include "coverage/coverage_views.h"
+#include "coverage/frontier_probe.h"
 
 namespace si::coverage {
 namespace {
@@ -60,6 +62,39 @@ bool TeammateWaitsForViews(const CoverageVehicle& v) {
                                   it->second.views_left >= kWorthSharing && t.tours.count(m) == 0);
   }
   return idle_member || (v.stop_i >= v.stops.size() && member_busy);
+}
+
+// Lost teammates' views taken over; now and then, and whenever a teammate in sight has run out of
+// views, everything not yet done is shared again among those in sight (the lidar maps on meanwhile:
+// new surface joins in).
+void ShareAgainWhenDue(CoverageVehicle& v) {
+  TakeOverLostTeammates(v);
+  const bool idle_member = TeammateWaitsForViews(v);
+  const bool due = v.config.plan_period_s > 0.0 && v.now_s - v.last_view_plan_s >= v.config.plan_period_s;
+  if (v.config.replan_tours && (due || (idle_member && v.now_s - v.last_view_plan_s >= 5.0))) {
+    v.last_view_plan_s = v.now_s;
+    PlanViews(v, true, false);
+  }
+}
+
+// Out of views: whether it probes the map's frontiers rather than go home or help another.
+bool WillProbe(const CoverageVehicle& v) {
+  return v.config.probe_frontiers && !v.probes_exhausted && v.final_planned && v.team.leader.empty() &&
+         v.stop_i >= v.stops.size();
+}
+
+// The next frontier to probe, with the time its leg may take (twice the search's path at the mapping
+// speed, and a view's bound); false when none within reach is worth it.
+bool ChooseProbe(CoverageVehicle& v) {
+  ProbeSearch search;
+  search.max_voxels = static_cast<std::size_t>(v.config.probe_search_voxels);
+  search.min_gain_voxels = v.config.probe_min_gain_voxels;
+  search.visited_radius_m = v.config.probe_visited_radius_m;
+  const std::optional<ProbeGoal> goal = NextProbeGoal(*v.map, v.position_m, v.probed_m, search);
+  if (!goal) return false;
+  v.probe_goal_m = goal->position_m;
+  v.probe_leg_max_s = v.now_s + 2.0 * goal->path_m / v.config.mapping_speed_mps + v.config.give_up_stop_s;
+  return true;
 }
 
 }  // namespace
@@ -170,18 +205,33 @@ void ExplorerDeliver(CoverageVehicle& v, const sim::Observation& /*obs*/, sim::P
 }
 
 void ExplorerTour(CoverageVehicle& v, const sim::Observation& obs, sim::PlannerOutput& out) {
-  if (v.final_plan && v.team.leader.empty()) {
-    TakeOverLostTeammates(v);
-    // Now and then, and whenever a teammate in sight has run out of views: everything not yet done
-    // is shared again among those in sight (the lidar maps on meanwhile: new surface joins in).
-    const bool idle_member = TeammateWaitsForViews(v);
-    const bool due = v.config.plan_period_s > 0.0 && v.now_s - v.last_view_plan_s >= v.config.plan_period_s;
-    if (v.config.replan_tours && (due || (idle_member && v.now_s - v.last_view_plan_s >= 5.0))) {
-      v.last_view_plan_s = v.now_s;
-      PlanViews(v, true, false);
-    }
+  if (v.final_plan && v.team.leader.empty()) ShareAgainWhenDue(v);
+  if (WillProbe(v)) {
+    EnterPhase(v, CoveragePhase::kProbe);
+    v.pilot.Hold(out);
+    return;
   }
   StepTour(v, obs, out);
+}
+
+void ExplorerProbe(CoverageVehicle& v, const sim::Observation& /*obs*/, sim::PlannerOutput& out) {
+  ShareAgainWhenDue(v);
+  if (v.stop_i < v.stops.size() || (!v.probe_goal_m && !ChooseProbe(v))) {
+    // Views again (its own share of a new plan), or no frontier left worth it: the tour goes on, or
+    // ends as any tour does.
+    if (v.stop_i >= v.stops.size()) v.probes_exhausted = true;
+    EnterPhase(v, CoveragePhase::kTour);
+    v.pilot.Hold(out);
+    return;
+  }
+  const bool there = v.pilot.FlyTo(*v.probe_goal_m, v.config.mapping_speed_mps, out, 1.0);
+  if (there || v.pilot.failed_plans() > 5 || v.now_s > v.probe_leg_max_s) {
+    v.probed_m.push_back(*v.probe_goal_m);  // reached, or out of reach: not sought again
+    v.probe_goal_m.reset();
+    v.pilot.ClearPath();
+    v.pilot.ForgetFailedPlans();
+  }
+  if (LookAtNearestCluster(v) != nullptr && out.setpoint) v.pilot.Aim(v.look_at_m, out);
 }
 
 }  // namespace si::coverage

@@ -19,6 +19,7 @@ constexpr std::array<PhaseRow, kCoveragePhaseCount> kTable = {{
     {P::kIdle, "idle", StepIdle, StepIdle},
     {P::kUpload, "upload", StepUpload, StepUpload},
     {P::kFollow, "follow", StepFollow, StepFollow},
+    {P::kProbe, "probe", ExplorerProbe, nullptr},
 }};
 
 // Row i is phase i: the planner indexes the table by phase.

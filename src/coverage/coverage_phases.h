@@ -26,7 +26,7 @@ struct PhaseRow {
   PhaseHandler photographer;  // null: likewise
 };
 
-inline constexpr std::size_t kCoveragePhaseCount = static_cast<std::size_t>(CoveragePhase::kFollow) + 1;
+inline constexpr std::size_t kCoveragePhaseCount = static_cast<std::size_t>(CoveragePhase::kProbe) + 1;
 // Indexed by phase: row i is phase i.
 const std::array<PhaseRow, kCoveragePhaseCount>& CoveragePhaseTable();
 
@@ -40,6 +40,9 @@ void ExplorerDeliver(CoverageVehicle& v, const sim::Observation& obs, sim::Plann
 // Once its final plan is out (and it helps nobody): lost teammates' views taken over, and the views
 // not yet done shared again now and then; then the tour (StepTour).
 void ExplorerTour(CoverageVehicle& v, const sim::Observation& obs, sim::PlannerOutput& out);
+// Out of views with time left: to the next frontier of its map (frontier_probe.h), sharing views of
+// what it finds as on the tour; back on the tour when it has views again, home when it is time.
+void ExplorerProbe(CoverageVehicle& v, const sim::Observation& obs, sim::PlannerOutput& out);
 
 // Photographer (coverage_photographer_phases.cpp).
 void PhotographerWait(CoverageVehicle& v, const sim::Observation& obs, sim::PlannerOutput& out);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <deque>
 #include <map>
 
@@ -74,35 +75,31 @@ bool CoveragePilot::FlyTo(const Vec3& goal, double speed_mps, sim::PlannerOutput
   return false;
 }
 
-bool CoveragePilot::PlanPath(const Vec3& goal) {
-  last_plan_s_ = v_.now_s;
-  path_goal_m_ = goal;
+std::optional<VoxelIndex> CoveragePilot::NearestFlyable(const Vec3& p, int radius) const {
   const map::VoxelMap& m = v_.map->voxels();
-  const auto nearest_flyable = [&](const Vec3& p, int radius) -> std::optional<VoxelIndex> {
-    const VoxelIndex c = m.IndexOf(p);
-    if (v_.map->Flyable(c)) return c;
-    std::optional<VoxelIndex> best;
-    double best_d = 1e18;
-    for (int dz = -radius; dz <= radius; ++dz) {
-      for (int dy = -radius; dy <= radius; ++dy) {
-        for (int dx = -radius; dx <= radius; ++dx) {
-          const VoxelIndex v = c + VoxelIndex{dx, dy, dz};
-          if (!v_.map->Flyable(v)) continue;
-          const double d = (m.CenterOf(v) - p).squaredNorm();
-          if (d < best_d) {
-            best_d = d;
-            best = v;
-          }
+  const VoxelIndex c = m.IndexOf(p);
+  if (v_.map->Flyable(c)) return c;
+  std::optional<VoxelIndex> best;
+  double best_d = 1e18;
+  for (int dz = -radius; dz <= radius; ++dz) {
+    for (int dy = -radius; dy <= radius; ++dy) {
+      for (int dx = -radius; dx <= radius; ++dx) {
+        const VoxelIndex v = c + VoxelIndex{dx, dy, dz};
+        if (!v_.map->Flyable(v)) continue;
+        const double d = (m.CenterOf(v) - p).squaredNorm();
+        if (d < best_d) {
+          best_d = d;
+          best = v;
         }
       }
     }
-    return best;
-  };
-  const std::optional<VoxelIndex> start = nearest_flyable(v_.position_m, 2);
-  const std::optional<VoxelIndex> target = nearest_flyable(goal, 2);
-  escaping_ = false;
-  if (!target) return false;
-  if (!start) return PlanEscape();
+  }
+  return best;
+}
+
+bool CoveragePilot::SearchWay(const VoxelIndex& start, const VoxelIndex& target, const Vec3& goal, bool any_descent,
+                              std::vector<Vec3>* way) const {
+  const map::VoxelMap& m = v_.map->voxels();
   std::vector<VoxelIndex> obstacles;
   for (const auto& [name, o] : v_.team.others) {
     if (v_.now_s - o.heard_s > kHeardRecently_s) continue;
@@ -115,9 +112,7 @@ bool CoveragePilot::PlanPath(const Vec3& goal) {
                         [this](const VoxelIndex& v) { return !v_.map->Flyable(v); }};
   // The search back from the goal takes each step the other way round.
   search::GridView back = view;
-  const int relax_after = v_.config.far_descent_failed_plans;
-  any_descent_ = relax_after > 0 && failed_plans_ >= relax_after;
-  if (!any_descent_) {
+  if (!any_descent) {
     view.step_blocked = [this](const VoxelIndex& a, const VoxelIndex& b) { return !v_.map->StepFlyable(a, b); };
     back.step_blocked = [this](const VoxelIndex& a, const VoxelIndex& b) { return !v_.map->StepFlyable(b, a); };
   }
@@ -126,29 +121,60 @@ bool CoveragePilot::PlanPath(const Vec3& goal) {
   // start would spend its whole budget; a goal near the start is found at once.
   search::AStarConfig small = v_.config.astar;
   small.max_expansions = std::min(v_.config.astar.max_expansions, kPocketExpansions);
-  search::AStarResult r = search::FindPath(back, *target, *start, obstacles, small);
+  search::AStarResult r = search::FindPath(back, target, start, obstacles, small);
   if (r.status == search::SearchStatus::kFound) {
     std::reverse(r.path.begin(), r.path.end());
   } else if (r.status != search::SearchStatus::kNoPath) {  // its budget spent, or an end blocked as a goal
-    r = search::FindPath(view, *start, *target, obstacles, v_.config.astar);
+    r = search::FindPath(view, start, target, obstacles, v_.config.astar);
   }
   if (r.status != search::SearchStatus::kFound) return false;
   // Shortcut the voxel path where a straight segment stays in flyable space.
   std::vector<Vec3> points;
   for (const VoxelIndex& v : r.path) points.push_back(m.CenterOf(v));
-  if (v_.map->Flyable(*target) && m.IndexOf(goal) == *target) points.back() = goal;
-  path_.clear();
+  if (v_.map->Flyable(target) && m.IndexOf(goal) == target) points.back() = goal;
+  way->clear();
   Vec3 anchor = v_.position_m;
   std::size_t i = 0;
   while (i < points.size()) {
     std::size_t j = points.size() - 1;
-    while (j > i && !v_.map->SegmentFlyable(anchor, points[j], any_descent_)) --j;
-    path_.push_back(points[j]);
+    while (j > i && !v_.map->SegmentFlyable(anchor, points[j], any_descent)) --j;
+    way->push_back(points[j]);
     anchor = points[j];
     i = j + 1;
   }
+  return !way->empty();
+}
+
+bool CoveragePilot::PlanPath(const Vec3& goal) {
+  last_plan_s_ = v_.now_s;
+  path_goal_m_ = goal;
+  const std::optional<VoxelIndex> start = NearestFlyable(v_.position_m, 2);
+  const std::optional<VoxelIndex> target = NearestFlyable(goal, 2);
+  escaping_ = false;
+  if (!target) return false;
+  if (!start) return PlanEscape();
+  const int relax_after = v_.config.far_descent_failed_plans;
+  any_descent_ = relax_after > 0 && failed_plans_ >= relax_after;
   path_i_ = 0;
-  return !path_.empty();
+  if (!SearchWay(*start, *target, goal, any_descent_, &path_)) {
+    path_.clear();
+    return false;
+  }
+  return true;
+}
+
+std::optional<double> CoveragePilot::WayLength_m(const Vec3& goal) const {
+  const std::optional<VoxelIndex> start = NearestFlyable(v_.position_m, 2);
+  const std::optional<VoxelIndex> target = NearestFlyable(goal, 2);
+  std::vector<Vec3> way;
+  if (!start || !target || !SearchWay(*start, *target, goal, false, &way)) return {};
+  double length_m = 0.0;
+  Vec3 from = v_.position_m;
+  for (const Vec3& p : way) {
+    length_m += (p - from).norm();
+    from = p;
+  }
+  return length_m;
 }
 
 bool CoveragePilot::PlanEscape() {
@@ -238,7 +264,15 @@ bool CoveragePilot::KeepSeparation(sim::PlannerOutput& out) {
   const Vec3 heading = velocity_mode ? out.setpoint->velocity_mps : Vec3(out.setpoint->position_m - v_.position_m);
   const double yaw = out.setpoint->yaw_rad;
   std::vector<search::Neighbour> neighbours;
+  const bool homing = v_.phase == CoveragePhase::kHome || v_.phase == CoveragePhase::kIdle;
   for (const auto& [name, o] : v_.team.others) {
+    // Homes are stacked (spawns may stand 1 m apart): on its way home a vehicle keeps from one idling at
+    // home only the take-off column's clearance, sideways or in height, not the separation in flight.
+    if (homing && o.phase == static_cast<std::uint8_t>(CoveragePhase::kIdle)) {
+      const Vec3 d = o.position_m - v_.position_m;
+      if (d.head<2>().norm() >= v_.config.takeoff_clearance_m || std::abs(d.z()) >= v_.config.takeoff_vertical_gap_m)
+        continue;
+    }
     const auto it = v_.team.roster_index_of.find(name);
     if (it != v_.team.roster_index_of.end())
       neighbours.push_back({it->second, o.position_m, o.velocity_mps, o.heard_s});

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "core/math.h"
+#include "map/voxel_index.h"
 #include "search/separation.h"
 #include "sim/planner.h"
 
@@ -41,6 +42,9 @@ class CoveragePilot {
   }
   // The path is dropped: the next FlyTo plans one.
   void ClearPath() { path_.clear(); }
+  // The length of the way to `goal` the pilot would fly now (its search without the relaxed descent,
+  // the path shortcut), or none when it finds none; the pilot's own path is left as it is.
+  [[nodiscard]] std::optional<double> WayLength_m(const Vec3& goal) const;
   // Searches that failed in a row for the current goal.
   [[nodiscard]] int failed_plans() const { return failed_plans_; }
   void ForgetFailedPlans() { failed_plans_ = 0; }
@@ -52,6 +56,12 @@ class CoveragePilot {
   };
   [[nodiscard]] AimAngles AimAt(const Vec3& target_m) const;
   bool PlanPath(const Vec3& goal);
+  // The flyable voxel nearest to p within `radius` (Chebyshev), p's own first.
+  [[nodiscard]] std::optional<map::VoxelIndex> NearestFlyable(const Vec3& p, int radius) const;
+  // The way from `start` to `target` (the voxels nearest the vehicle and `goal`), shortcut; false when the
+  // search finds none.
+  bool SearchWay(const map::VoxelIndex& start, const map::VoxelIndex& target, const Vec3& goal, bool any_descent,
+                 std::vector<Vec3>* way) const;
   // Outside flyable space with none within the start's reach (it climbed through space nobody has seen,
   // or the map grew around it): the shortest way back into it through voxels clear of anything occupied.
   bool PlanEscape();

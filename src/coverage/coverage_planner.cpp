@@ -1,6 +1,7 @@
 #include "coverage/coverage_planner.h"
 
 #include <algorithm>
+#include <optional>
 #include <sstream>
 
 #include "coverage/coverage_phases.h"
@@ -167,9 +168,12 @@ void CoveragePlanner::Share(sim::PlannerOutput& out) {
 
 void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& out) {
   CoverageVehicle& v = vehicle_;
+  if (v.Airborne() && v.now_s - v.home_way_searched_s >= kHomeWayPeriod_s) {
+    v.home_way_searched_s = v.now_s;
+    if (const std::optional<double> way_m = v.pilot.WayLength_m(v.home_m)) v.home_way_m = way_m;
+  }
   if (v.Airborne() && v.TimeToGoHome(obs)) {
-    v.phase = CoveragePhase::kHome;
-    v.phase_started_s = v.now_s;
+    EnterPhase(v, CoveragePhase::kHome);  // the path to wherever it was going goes too
     v.out_of_time = true;  // for good: the estimate falls on the way home, and must not send it back out
   }
   const PhaseRow& row = CoveragePhaseTable()[static_cast<std::size_t>(v.phase)];
@@ -183,6 +187,7 @@ std::string CoveragePlanner::Status() const {
   status << CoveragePhaseTable()[static_cast<std::size_t>(v.phase)].name;
   if (v.phase == CoveragePhase::kMap) status << " " << v.route_i << "/" << v.route.size();
   if (v.phase == CoveragePhase::kTour) status << " view " << v.stop_i + 1 << "/" << v.stops.size();
+  if (v.phase == CoveragePhase::kProbe) status << " " << v.probed_m.size() + 1;
   if (v.phase == CoveragePhase::kTakeoff && v.takeoff_blocker != nullptr) status << ": " << v.takeoff_blocker;
   return status.str();
 }

@@ -12,6 +12,9 @@ namespace si::coverage {
 namespace {
 
 constexpr double kBlurFreeSpeedPerDepth = 0.272;  // 1/s: docs/caric-rules.md §8.7
+// A view the pilot found no way to this many times in a row is dropped at once (its voxel not flyable
+// on this vehicle's map, or cut off), not held for until give_up_stop_s.
+constexpr int kViewFailedPlans = 3;
 
 // On a tour that has not heard the GCS for upload_period_s: the nearest place it has heard it from, if
 // near enough (then it enters kUpload and holds; true).
@@ -142,7 +145,7 @@ void StepTour(CoverageVehicle& v, const sim::Observation& obs, sim::PlannerOutpu
     v.pilot.ClearPath();
     v.pilot.ForgetFailedPlans();
   };
-  if (v.now_s - v.stop_started_s > v.config.give_up_stop_s) {
+  if (v.now_s - v.stop_started_s > v.config.give_up_stop_s || v.pilot.failed_plans() >= kViewFailedPlans) {
     next();
     v.pilot.Hold(out);
     return;

@@ -66,7 +66,7 @@ bool CoverageTeamLedger::LeaderHasWork(double now_s, double heard_within_s) cons
   if (it == others.end() || now_s - it->second.heard_s > heard_within_s) return false;
   const auto phase = static_cast<CoveragePhase>(it->second.phase);
   const bool mapping = Mapping(phase);
-  return mapping ||
+  return mapping || phase == CoveragePhase::kProbe ||
          ((phase == CoveragePhase::kTour || phase == CoveragePhase::kUpload) && it->second.views_left >= kWorthSharing);
 }
 

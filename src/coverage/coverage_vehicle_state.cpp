@@ -1,5 +1,7 @@
 #include "coverage/coverage_vehicle_state.h"
 
+#include <algorithm>
+
 namespace si::coverage {
 
 bool Mapping(CoveragePhase p) {
@@ -10,15 +12,16 @@ bool Mapping(CoveragePhase p) {
 bool CoverageVehicle::Airborne() const {
   using P = CoveragePhase;
   return phase == P::kTakeoff || phase == P::kMap || phase == P::kPlan || phase == P::kDeliver || phase == P::kTour ||
-         phase == P::kUpload || phase == P::kFollow;
+         phase == P::kUpload || phase == P::kFollow || phase == P::kProbe;
 }
 
 bool CoverageVehicle::TimeToGoHome(const sim::Observation& obs) const {
   if (!(obs.time_limit_s > 0.0) || obs.mission_time_s <= 0.0) return false;
   // The way home at two thirds of the transit speed (turns, slowing down, waiting for others), and a
   // margin that grows with the mission (longer missions spread further out).
-  const double eta_s = 1.5 * (position_m - home_m).norm() / config.transit_speed_mps + config.home_margin_s +
-                       config.home_margin_share * obs.time_limit_s;
+  const double way_m = std::max((position_m - home_m).norm(), home_way_m.value_or(0.0));
+  const double eta_s =
+      1.5 * way_m / config.transit_speed_mps + config.home_margin_s + config.home_margin_share * obs.time_limit_s;
   return obs.mission_time_s + eta_s >= obs.time_limit_s;
 }
 

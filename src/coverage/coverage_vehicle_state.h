@@ -37,10 +37,12 @@ enum class CoveragePhase : std::uint8_t {
   kHome,
   kIdle,
   kUpload,
-  kFollow
+  kFollow,
+  kProbe  // an explorer out of views takes its lidar to the map's frontiers (frontier_probe.h)
 };
 
 inline constexpr double kHeardRecently_s = 1.5;
+inline constexpr double kHomeWayPeriod_s = 5.0;
 inline constexpr double kGimbalPitchLimit_rad = 80.0 * kPi / 180.0;
 inline constexpr std::uint16_t kWorthSharing = 6;  // an explorer with this many views left has some to share
 inline constexpr std::uint8_t kNoLeader = msg::Beacon::kNone;
@@ -81,6 +83,10 @@ struct CoverageVehicle {
   bool out_of_time = false;  // on the way home because the time is up
   std::optional<Vec3> idle_at_m;  // its home was out of reach (home_max_s): it idles here instead
   bool backed_away = false;       // the last tick backed away from a vehicle too close
+  // The way home through the map as the pilot would fly it, searched every kHomeWayPeriod_s while
+  // airborne (the last length found is kept while a search finds none).
+  std::optional<double> home_way_m;
+  double home_way_searched_s = -1e9;
 
   // Explorer: mapping and planning.
   std::vector<BoxCluster> clusters;  // its own clusters
@@ -93,6 +99,12 @@ struct CoverageVehicle {
   bool final_planned = false;  // a final plan has been made
   double last_view_plan_s = -1e9;
   PlannedViews views;
+  // Probing (kProbe): where it is headed, since when, the places probed so far, and whether no frontier
+  // worth it was left within reach.
+  std::optional<Vec3> probe_goal_m;
+  double probe_leg_max_s = 0.0;
+  std::vector<Vec3> probed_m;
+  bool probes_exhausted = false;
 
   // The tour.
   std::vector<msg::Stop> stops;
@@ -127,7 +139,7 @@ struct CoverageVehicle {
   [[nodiscard]] bool IsExplorer() const { return role == sim::NodeRole::kExplorer; }
   // In one of the phases that fly.
   [[nodiscard]] bool Airborne() const;
-  // The way home would leave less than the home margin.
+  // The way home (the longer of the straight line and home_way_m) would leave less than the home margin.
   [[nodiscard]] bool TimeToGoHome(const sim::Observation& obs) const;
 };
 

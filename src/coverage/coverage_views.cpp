@@ -130,6 +130,9 @@ std::vector<msg::Stop> NewViews(CoverageVehicle& v) {
   p.max_pitch_rad = kGimbalPitchLimit_rad;
   p.candidate_stride_voxels = v.config.candidate_stride_voxels;
   p.min_new_coverage = v.config.min_new_coverage;
+  if (v.config.view_tilt_max_deg > 0.0) {
+    p.tilt_rad = {DegToRad(0.5 * v.config.view_tilt_max_deg), DegToRad(v.config.view_tilt_max_deg)};
+  }
   // Surface mapped since the last plan that the views planned before see already (it lies next to what
   // they were planned for) needs no view of its own.
   const std::vector<char> seen = SeenByAny(*v.map, fresh, planned.planned, p);

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <optional>
 #include <queue>
 #include <tuple>
 
@@ -103,6 +104,32 @@ class SurfaceIndex {
   std::map<Key, std::vector<int>> buckets_;
 };
 
+// The directions a view of a surface with `normal` may come from: the normal first, then tilted off it
+// about the vertical (or, for a floor or a roof, about x) and about the horizontal axis across it.
+std::vector<Vec3> ViewDirections(const Vec3& normal, const ViewParams& p) {
+  std::vector<Vec3> dirs{normal};
+  const Vec3 across = std::abs(normal.z()) > 0.9 ? Vec3::UnitX() : Vec3::UnitZ();
+  const Vec3 side = normal.cross(across).normalized();
+  for (const double tilt : p.tilt_rad) {
+    for (const Vec3& axis : {across, side}) {
+      for (const double sign : {1.0, -1.0}) {
+        dirs.push_back(Eigen::AngleAxisd(sign * tilt, axis) * normal);
+      }
+    }
+  }
+  return dirs;
+}
+
+// The first of the stand-offs (the full one, then nearer) along `dir` from `target` that is flyable and
+// in line of sight of it.
+std::optional<Vec3> FlyableStandoff(const CoverageMap& map, const Vec3& target, const Vec3& dir, double standoff_m) {
+  for (const double share : {1.0, 0.8, 0.6}) {
+    const Vec3 position = target + dir * (standoff_m * share);
+    if (map.Flyable(map.voxels().IndexOf(position)) && map.SegmentClearOfOccupied(position, target)) return position;
+  }
+  return {};
+}
+
 }  // namespace
 
 std::vector<View> CandidateViews(const CoverageMap& map, std::span<const SurfaceVoxel> surface, const ViewParams& p) {
@@ -118,15 +145,17 @@ std::vector<View> CandidateViews(const CoverageMap& map, std::span<const Surface
     used_cells[cell] = true;
     // Aim at the voxel's outer face, so that its own neighbours do not block the line of sight.
     const Vec3 target = sv.center_m + sv.normal * (0.5 * m.voxel_size_m());
-    for (const double share : {1.0, 0.8, 0.6}) {
-      const Vec3 position = target + sv.normal * (p.standoff_m * share);
-      if (!map.Flyable(m.IndexOf(position)) || !map.SegmentClearOfOccupied(position, target)) continue;
+    for (const Vec3& dir : ViewDirections(sv.normal, p)) {
+      const std::optional<Vec3> position = FlyableStandoff(map, target, dir, p.standoff_m);
+      if (!position) continue;
       View view;
-      view.position_m = position;
+      view.position_m = *position;
       view.target_m = target;
-      view.covers = index.Seen(map, position, target, p);
-      if (!view.covers.empty()) out.push_back(std::move(view));
-      break;
+      view.covers = index.Seen(map, *position, target, p);
+      if (!view.covers.empty()) {
+        out.push_back(std::move(view));
+        break;
+      }
     }
   }
   return out;

@@ -34,6 +34,10 @@ struct ViewParams {
   double max_pitch_rad = 1.396;  // the gimbal's pitch limit (80 deg): steeper views are tilted up to it
   int candidate_stride_voxels = 2;
   int min_new_coverage = 3;
+  // Where the stand-offs along the surface normal are not flyable (structure close in front of it),
+  // directions tilted off the normal by these angles (about the vertical and a horizontal axis) are
+  // tried, each below the incidence limit; empty: along the normal only.
+  std::vector<double> tilt_rad;
 };
 
 // The camera's view frame for a look direction (the optical axis, tilted to the pitch limit).

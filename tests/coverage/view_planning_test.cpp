@@ -164,5 +164,38 @@ TEST(CoverageViews, SurfaceSeenByPlannedViewsIsWhatTheirCandidatesCover) {
   EXPECT_EQ(std::count(behind.begin(), behind.end(), 1), 0);
 }
 
+// A post 5.5 m in front of the wall's middle (x = 14.5, |y| < 0.5), mapped with it: the stand-offs
+// along the normal of the wall voxel behind it lie beside the post, so it has a view only from a
+// direction tilted off the normal (here about the vertical), within the incidence limit.
+TEST(CoverageViews, ASurfaceBehindAPostIsViewedFromATiltedDirection) {
+  CoverageConfig config;
+  const std::vector<OrientedBox> boxes = {OrientedBox{Vec3(20.5, 0, 8), Vec3(3, 12, 12), Mat3::Identity()}};
+  CoverageMap map{config, boxes};
+  std::vector<Vec3> scan;
+  for (double y = -4.9; y <= 4.9; y += 0.25) {
+    for (double z = 3.1; z <= 12.9; z += 0.25) scan.emplace_back(20.2, y, z);
+  }
+  for (double z = 3.1; z <= 12.9; z += 0.25) scan.emplace_back(14.5, 0.2, z);
+  const Vec3 sensor(5, 6, 8);  // off to the side: the wall behind the post is seen past it
+  map.InsertScan(scan, sensor, sensor, {}, nullptr);
+  std::vector<SurfaceVoxel> behind;
+  for (const SurfaceVoxel& s : ExtractSurface(map, boxes)) {
+    if (s.voxel == map.voxels().IndexOf(Vec3(20.5, 0.5, 8.5))) behind.push_back(s);
+  }
+  ASSERT_EQ(behind.size(), 1u);
+  ASSERT_NEAR((behind[0].normal - Vec3(-1, 0, 0)).norm(), 0.0, 1e-9);
+  ViewParams p;
+  EXPECT_TRUE(CandidateViews(map, behind, p).empty());  // along the normal only: beside the post
+  p.tilt_rad = {DegToRad(27.5), DegToRad(55.0)};
+  const std::vector<View> tilted = CandidateViews(map, behind, p);
+  ASSERT_EQ(tilted.size(), 1u);
+  const Vec3 dir = (tilted[0].position_m - tilted[0].target_m).normalized();
+  EXPECT_LE(std::acos(std::clamp(dir.dot(behind[0].normal), -1.0, 1.0)), DegToRad(55.0) + 1e-9);
+  EXPECT_GT(std::acos(std::clamp(dir.dot(behind[0].normal), -1.0, 1.0)), DegToRad(27.5) - 1e-9);
+  EXPECT_TRUE(map.Flyable(map.voxels().IndexOf(tilted[0].position_m)));
+  EXPECT_TRUE(map.SegmentClearOfOccupied(tilted[0].position_m, tilted[0].target_m));
+  EXPECT_EQ(tilted[0].covers.size(), 1u);
+}
+
 }  // namespace
 }  // namespace si::coverage
