@@ -7,21 +7,37 @@ add_library(si_static_server OBJECT cli/static_server.cpp)
 target_link_libraries(si_static_server PRIVATE si::core si_options PkgConfig::CPP_HTTPLIB Threads::Threads)
 si_no_pch(si_static_server)
 
+# The pages and the comparison of run folders (report.html, compare.html and its text): no argv, no
+# files but the run folders they read, so that cli_tests can call them on runs made in the test.
+add_library(si_cli_reports STATIC
+  cli/report_parts.cpp
+  cli/report_html.cpp
+  cli/result_reader.cpp
+  cli/run_folder.cpp
+  cli/run_facts.cpp
+  cli/run_comparison.cpp
+  cli/compare_tables.cpp
+  cli/compare_notes.cpp
+  cli/compare_text.cpp
+  cli/compare_html.cpp)
+target_include_directories(si_cli_reports PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(si_cli_reports PUBLIC si::bench PRIVATE nlohmann_json::nlohmann_json fmt::fmt si_options)
+
 add_executable(swarm-inspect
   cli/main.cpp
   cli/progress_line.cpp
   cli/mission_outputs.cpp
-  cli/report_html.cpp
   cli/run_command.cpp
   cli/scenario_commands.cpp
   cli/strategy_commands.cpp
   cli/score_view_command.cpp
   cli/view_command.cpp
   cli/replay_command.cpp
+  cli/compare_command.cpp
   cli/bench_command.cpp
   cli/ros_command.cpp
   cli/trial_runner.cpp)
-target_link_libraries(swarm-inspect PRIVATE si::planners si::bench si::bridge CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(swarm-inspect PRIVATE si_cli_reports si::planners si::bench si::bridge CLI11::CLI11 nlohmann_json::nlohmann_json
                                             fmt::fmt si_options Threads::Threads si_static_server)
 # `swarm-inspect view` serves the viewer built in the source tree (make build runs npm ci + vite build).
 target_compile_definitions(swarm-inspect PRIVATE SI_VIEWER_DIST_DIR="${PROJECT_SOURCE_DIR}/viewer/dist")

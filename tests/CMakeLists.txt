@@ -55,10 +55,12 @@ si_add_test(builtin_tests
 
 si_add_test(cli_tests
   cli/cli_test.cpp
-  cli/view_report_test.cpp)
+  cli/view_report_test.cpp
+  cli/compare_test.cpp
+  cli/compare_cli_test.cpp)
 target_compile_definitions(cli_tests PRIVATE SI_CLI_PATH="$<TARGET_FILE:swarm-inspect>")
 add_dependencies(cli_tests swarm-inspect)
-target_link_libraries(cli_tests PRIVATE nlohmann_json::nlohmann_json fmt::fmt)
+target_link_libraries(cli_tests PRIVATE si_cli_reports nlohmann_json::nlohmann_json fmt::fmt)
 
 si_add_test(sim_tests
   sim/depth_camera_test.cpp

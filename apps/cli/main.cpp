@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "bench_command.h"
+#include "compare_command.h"
 #include "exit_codes.h"
 #include "replay_command.h"
 #include "ros_command.h"
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   AddScoreViewCommand(app, action);
   AddViewCommand(app, action);
   AddReplayCommand(app, action);
+  AddCompareCommand(app, action);
   AddBenchCommand(app, action);
   AddRosCommand(app, action);
 

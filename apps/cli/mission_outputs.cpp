@@ -80,13 +80,13 @@ Expected<std::unique_ptr<sim::ReplayWriter>> OpenMissionFolder(const std::string
 }
 
 Status WriteMissionFiles(const std::filesystem::path& out, const sim::MissionResult& result,
-                         const std::string& result_json, sim::ReplayWriter& replay) {
+                         const std::string& result_json, sim::ReplayWriter& replay, const std::string& command) {
   if (auto s = replay.Close(); !s) return s;
   if (auto s = WriteFileAtomic(out / "timeline.csv", sim::TimelineCsv(result)); !s) return s;
   // report.html reads the trajectories back from the replay just written.
   auto written = sim::LoadReplay(out / "mission.replay");
   if (!written) return written.error();
-  if (auto s = WriteFileAtomic(out / "report.html", ReportHtml(result, *written)); !s) return s;
+  if (auto s = WriteFileAtomic(out / "report.html", ReportHtml(result, *written, command)); !s) return s;
   // result.json last: its presence means the run finished and every other file is complete.
   return WriteFileAtomic(out / "result.json", result_json + "\n");
 }

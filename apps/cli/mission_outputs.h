@@ -39,8 +39,8 @@ Expected<std::unique_ptr<sim::ReplayWriter>> OpenMissionFolder(const std::string
                                                                const Scenario& scenario);
 
 // Closes the replay and writes timeline.csv, report.html (from the replay just written) and, last,
-// result.json (`result_json`) under `out`.
+// result.json (`result_json`) under `out`. `command` ("run" or "ros") is what the report says wrote it.
 Status WriteMissionFiles(const std::filesystem::path& out, const sim::MissionResult& result,
-                         const std::string& result_json, sim::ReplayWriter& replay);
+                         const std::string& result_json, sim::ReplayWriter& replay, const std::string& command);
 
 }  // namespace si::cli

@@ -8,41 +8,10 @@
 #include <limits>
 
 #include "bench/svg_plot.h"
+#include "report_parts.h"
 
 namespace si::cli {
 namespace {
-
-// The viewer uses the same colours (viewer/src/colors.ts): blues for explorers, warm tones for
-// photographers.
-constexpr std::array<const char*, 4> kExplorerColors = {"#1c7ed6", "#15aabf", "#4c6ef5", "#0b7285"};
-constexpr std::array<const char*, 5> kPhotographerColors = {"#f76707", "#e64980", "#f59f00", "#ae3ec9", "#c92a2a"};
-
-std::vector<std::string> VehicleColors(const sim::MissionResult& r) {
-  std::vector<std::string> colors;
-  std::size_t e = 0;
-  std::size_t p = 0;
-  for (const auto& v : r.vehicles) {
-    if (v.role == "explorer") {
-      colors.emplace_back(kExplorerColors[e++ % kExplorerColors.size()]);
-    } else {
-      colors.emplace_back(kPhotographerColors[p++ % kPhotographerColors.size()]);
-    }
-  }
-  return colors;
-}
-
-// The GCS score over mission time, from 0 at the start to the time limit (or the last sample).
-std::string ScorePlot(const sim::MissionResult& r) {
-  bench::Series score{"GCS score", {{0.0, 0.0}}};
-  score.points.insert(score.points.end(), r.timeline.begin(), r.timeline.end());
-  bench::PlotStyle style;
-  style.id = "score-plot";
-  style.standalone = false;
-  style.legend = false;
-  style.x_max = r.time_limit_s;
-  style.height_px = 320;
-  return bench::LinePlotSvg("", "mission time (s)", "GCS score", {score}, style);
-}
 
 std::string TopDown(const sim::MissionResult& r, const sim::Replay& replay) {
   constexpr double kSize = 720, kMargin = 24;
@@ -144,25 +113,11 @@ std::string TopDown(const sim::MissionResult& r, const sim::Replay& replay) {
   return svg;
 }
 
-constexpr const char* kStyle = R"(body{font:14px/1.4 system-ui,sans-serif;margin:24px;color:#212529;max-width:1500px}
-h1{font-size:20px;margin:0 0 4px}h2{font-size:16px;margin:24px 0 8px}
-table{border-collapse:collapse}td,th{padding:3px 10px;border-bottom:1px solid #dee2e6;text-align:right}
-th:first-child,td:first-child,.text{text-align:left}.muted{color:#868e96}
-.plots{display:flex;flex-wrap:wrap;gap:24px}svg{background:#fff;border:1px solid #dee2e6}
-svg text{font-size:11px;fill:#495057}
-.mesh path{fill:#adb5bd;fill-opacity:.35;stroke:#868e96;stroke-width:.3}
-.boxes polygon{fill:none;stroke:#495057;stroke-dasharray:4 3}.trail{fill:none;stroke-width:1.5;stroke-opacity:.85}
-.gcs{fill:#212529}.scale{stroke:#212529;stroke-width:2}.swatch{display:inline-block;width:10px;height:10px;margin-right:6px}
-.dead{color:#c92a2a;font-weight:600})";
-
 }  // namespace
 
-std::string ReportHtml(const sim::MissionResult& r, const sim::Replay& replay) {
+std::string ReportHtml(const sim::MissionResult& r, const sim::Replay& replay, const std::string& command) {
   const double percent = r.max_score > 0 ? 100.0 * r.score / r.max_score : 0.0;
-  std::string html = "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n";
-  html += fmt::format("<title>swarm-inspect: {} / {} / {}</title>\n", bench::XmlEscape(r.scenario),
-                      bench::XmlEscape(r.fleet), bench::XmlEscape(r.strategy));
-  html += std::string("<style>\n") + kStyle + "\n</style>\n</head>\n<body>\n";
+  std::string html = HtmlPageHead(fmt::format("swarm-inspect: {} / {} / {}", r.scenario, r.fleet, r.strategy));
   html += fmt::format("<h1>{} / {} / {}</h1>\n", bench::XmlEscape(r.scenario), bench::XmlEscape(r.fleet),
                       bench::XmlEscape(r.strategy));
   html += fmt::format("<p class=\"muted\">time limit {:g} s, comm {}, seed {}, {} replay frames</p>\n", r.time_limit_s,
@@ -207,11 +162,11 @@ std::string ReportHtml(const sim::MissionResult& r, const sim::Replay& replay) {
     for (const auto& w : r.warnings) html += "<li>warning: " + bench::XmlEscape(w) + "</li>\n";
     html += "</ul>\n";
   }
-  html += "<div class=\"plots\">\n<div><h2>Score vs time</h2>\n" + ScorePlot(r) + "</div>\n";
+  html += "<div class=\"plots\">\n<div><h2>Score vs time</h2>\n" +
+          ScorePlotSvg({ScoreSeries(r.timeline, "GCS score")}, r.time_limit_s) + "</div>\n";
   html += "<div><h2>Trajectories (top-down, north up)</h2>\n" + TopDown(r, replay) + "</div>\n</div>\n";
-  html +=
-      "<p class=\"muted\">Written by swarm-inspect run --out; the interactive replay: swarm-inspect view "
-      "RUN_DIR.</p>\n</body>\n</html>\n";
+  html += "<p class=\"muted\">Written by swarm-inspect " + bench::XmlEscape(command) +
+          " --out; the interactive replay: swarm-inspect view RUN_DIR.</p>\n</body>\n</html>\n";
   return html;
 }
 

@@ -9,7 +9,8 @@
 
 namespace si::cli {
 
-// `replay` gives the mesh, the boxes, the GCS and the trajectories (its frames, about 10 Hz).
-std::string ReportHtml(const sim::MissionResult& result, const sim::Replay& replay);
+// `replay` gives the mesh, the boxes, the GCS and the trajectories (its frames, about 10 Hz); `command`
+// names what wrote the run ("run" or "ros").
+std::string ReportHtml(const sim::MissionResult& result, const sim::Replay& replay, const std::string& command);
 
 }  // namespace si::cli

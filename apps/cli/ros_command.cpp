@@ -137,7 +137,7 @@ int RunRos(const RosArgs& args) {
     result.warnings.push_back(fmt::format("stopped by a signal at {:.1f} s", (*bridge)->time_s()));
   const std::string json = sim::ResultToJson(result, config_json);
   if (replay) {
-    if (auto s = WriteMissionFiles(out, result, json, *replay); !s) return Fail(s.error().message);
+    if (auto s = WriteMissionFiles(out, result, json, *replay, "ros"); !s) return Fail(s.error().message);
   }
   PrintSummary(result, (*scenario)->boxes().size());
   PrintBridgeReport(**bridge, stats, args.rate);

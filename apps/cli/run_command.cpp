@@ -143,7 +143,7 @@ int Run(const RunArgs& args) {
     if (auto s = WriteFileAtomic(args.result_file, json + "\n"); !s) return Fail(s.error().message);
   }
   if (replay) {
-    if (auto s = WriteMissionFiles(out, *result, json, *replay); !s) return Fail(s.error().message);
+    if (auto s = WriteMissionFiles(out, *result, json, *replay, "run"); !s) return Fail(s.error().message);
   }
   if (args.json) {
     std::cout << json << "\n";
