@@ -88,6 +88,7 @@ class Port final : public BridgePort {
     }
     return out;
   }
+  void Sent(const std::string& source, std::size_t bytes) override { b_.CountPpcomSent(source, bytes); }
 
  private:
   bridge::CaricBridge& b_;

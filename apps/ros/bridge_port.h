@@ -86,6 +86,8 @@ class BridgePort {
   [[nodiscard]] virtual bool Registered(const std::string& source, const std::string& topic) const = 0;
   // The relay topics ("<topic>/<target>") a message published now by `source` on `topic` goes to.
   [[nodiscard]] virtual std::vector<std::string> Route(const std::string& source, const std::string& topic) const = 0;
+  // `source` published a message of `bytes` on a topic it registered: what the result counts as sent.
+  virtual void Sent(const std::string& source, std::size_t bytes) = 0;
 };
 
 std::unique_ptr<BridgePort> MakeBridgePort(bridge::CaricBridge& bridge);

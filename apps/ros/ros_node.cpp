@@ -182,6 +182,7 @@ class Ppcom {
       return;
     }
     const boost::shared_ptr<const topic_tools::ShapeShifter> message = event.getConstMessage();
+    bridge_.Sent(caller->second, message->size());
     for (const std::string& relay : bridge_.Route(caller->second, topic)) {
       Outgoing& out = outgoing_[relay];
       if (!out.publisher) out.publisher = message->advertise(nh_, relay, kRelayWriteQueue);

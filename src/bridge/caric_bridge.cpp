@@ -218,6 +218,19 @@ std::vector<sim::LidarScan> CaricBridge::TakeScans(std::size_t vehicle) { return
 
 bool CaricBridge::TopologyTick() const { return state_.tick > 0 && (state_.tick - 1) % sim::kTopologyPeriodTicks == 0; }
 
+void CaricBridge::CountPpcomSent(const std::string& source, std::size_t bytes) {
+  const std::vector<std::string>& names = router_.nodes();
+  const auto node = static_cast<std::size_t>(std::find(names.begin(), names.end(), source) - names.begin());
+  if (node >= names.size()) return;
+  if (node > 0) {
+    sim::VehicleSimState& v = state_.vehicles[node - 1];
+    if (!v.alive) return;
+    v.result.comm_bytes_sent += bytes;
+    ++v.result.messages_sent;
+  }
+  state_.comm_bytes += bytes;
+}
+
 std::vector<bool> CaricBridge::AliveNodes() const {
   std::vector<bool> alive{true};
   for (const sim::VehicleSimState& v : state_.vehicles) alive.push_back(v.alive);

@@ -87,6 +87,11 @@ class CaricBridge {
   void Trajectory(std::size_t vehicle, const TrajectoryCommand& command);
   void Gimbal(std::size_t vehicle, const GimbalTwist& twist);
 
+  // A message `source` (a roster name) published on a ppcom topic it registered: counted as the
+  // simulator counts a planner's message, once however many it reaches (the result's comm_bytes, and
+  // comm_bytes_sent and messages_sent of a vehicle). Ignored for an unknown or dead source.
+  void CountPpcomSent(const std::string& source, std::size_t bytes);
+
   // One 2.5 ms tick.
   void Step();
   // The time limit has passed (the mission clock started at the first take-off).

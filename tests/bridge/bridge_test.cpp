@@ -153,6 +153,23 @@ TEST(CaricBridge, AVehicleFliesToItsTrajectoryAndIsSeenAsCaricPublishesIt) {
   EXPECT_EQ(bridge->counters(1).ticks_commanded, 0u);
 }
 
+TEST(CaricBridge, PpcomMessagesCountAsSentByTheirSource) {
+  auto bridge = TowersBridge(30.0);
+  const std::string explorer = bridge->node_names()[1];
+  bridge->CountPpcomSent(explorer, 100);
+  bridge->CountPpcomSent(explorer, 20);
+  bridge->CountPpcomSent("gcs", 50);       // the total only: the GCS is no vehicle of the result
+  bridge->CountPpcomSent("nobody", 1000);  // not in the roster: ignored
+  bridge->Step();
+  const sim::MissionResult r = bridge->Result(0.0);
+  ASSERT_EQ(r.vehicles.size(), 2u);
+  EXPECT_EQ(r.vehicles[0].comm_bytes_sent, 120u);
+  EXPECT_EQ(r.vehicles[0].messages_sent, 2u);
+  EXPECT_EQ(r.vehicles[1].comm_bytes_sent, 0u);
+  EXPECT_EQ(r.vehicles[1].messages_sent, 0u);
+  EXPECT_EQ(r.comm_bytes, 170u);
+}
+
 TEST(CaricBridge, MalformedCommandsAreCountedAndTheVehicleHolds) {
   auto bridge = TowersBridge(30.0);
   const Vec3 start = bridge->OdometryOf(1).position_m;
