@@ -71,7 +71,7 @@ std::string ModesText(const VehicleFacts& v) {
 
 Table RunsTable(const Comparison& c) {
   Table t{"runs",
-          {"run", "folder", "strategy", "fleet", "seed", "limit s", "score", "share", "points", "only this run"},
+          {"run", "folder", "strategy", "fleet", "seed", "limit s", "score", "share", "detected", "only this run"},
           {true, true, true, true, false, false, false, false, false, false},
           {}};
   auto row = [&](const char* name, const RunSummary& r, std::size_t only) {
