@@ -25,7 +25,7 @@ class ObjectReader {
     if (!Check(key, "an array", &Json::is_array)) return kEmpty;
     return object_.at(key);
   }
-  // The problem as "<where>: key '<key>': expected <type>", for the caller to merge.
+  // Keeps `inner` (a nested object's or an element's problem) unless a problem is kept already.
   void Absorb(const std::optional<Error>& inner) {
     if (!error_ && inner) error_ = inner;
   }
@@ -61,7 +61,6 @@ sim::VehicleResult ReadVehicle(ObjectReader& in) {
   v.messages_sent = static_cast<std::size_t>(in.Count("messages_sent"));
   v.best_record_sum = in.Number("best_record_sum");
   v.killed_by_fault = in.Flag("killed_by_fault");
-  v.max_departure_m = in.Number("max_departure_m");
   for (const Json& box : in.Array("boxes_entered")) {
     if (!box.is_number_integer()) {
       in.Absorb(Error{in.where() + ": key 'boxes_entered': expected integers"});
@@ -82,16 +81,6 @@ void ReadTimeline(ObjectReader& in, sim::MissionResult& r) {
   }
 }
 
-void ReadEvents(ObjectReader& in, sim::MissionResult& r) {
-  std::size_t i = 0;
-  for (const Json& fault : in.Array("faults")) {
-    ObjectReader f(fault, in.where() + ": faults[" + std::to_string(i++) + "]");
-    r.faults.push_back({f.Number("time_s"), f.Text("what")});
-    in.Absorb(f.error());
-  }
-  for (const Json& w : in.Array("warnings")) r.warnings.push_back(w.is_string() ? w.get<std::string>() : w.dump());
-}
-
 }  // namespace
 
 Expected<sim::MissionResult> ParseResultJson(const std::string& text, const std::string& source) {
@@ -108,8 +97,6 @@ Expected<sim::MissionResult> ParseResultJson(const std::string& text, const std:
   r.score = in.Number("score");
   r.max_score = in.Number("max_score");
   r.points_detected = static_cast<std::size_t>(in.Count("points_detected"));
-  r.vehicles_alive = static_cast<std::size_t>(in.Count("vehicles_alive"));
-  r.comm_bytes = static_cast<std::size_t>(in.Count("comm_bytes"));
   std::size_t i = 0;
   for (const Json& vehicle : in.Array("vehicles")) {
     ObjectReader v(vehicle, source + ": vehicles[" + std::to_string(i++) + "]");
@@ -117,7 +104,6 @@ Expected<sim::MissionResult> ParseResultJson(const std::string& text, const std:
     in.Absorb(v.error());
   }
   ReadTimeline(in, r);
-  ReadEvents(in, r);
   if (in.error()) return *in.error();
   return r;
 }

@@ -1,7 +1,8 @@
 #pragma once
 // Reads back the result JSON that `run` and `ros` write (sim/result_json.h) into a MissionResult: what
-// compare needs of it. Every key it reads must be there with its type; the wall-time fields, the
-// profile and the config are not read. nlohmann/json stays inside result_reader.cpp.
+// compare needs of it (the run's identity, score, timeline and per vehicle what compare shows). Every
+// key it reads must be there with its type; the others are not read. nlohmann/json stays inside
+// result_reader.cpp.
 
 #include <string>
 
