@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -41,13 +42,20 @@ std::size_t Occurrences(const std::string& text, const std::string& needle) {
 
 class CompareCli : public ::testing::Test {
  protected:
-  // A: towers 1E2P, waypoints, 30 s. B: the same with its last photographer killed at 15 s. H: hangar.
+  // A: towers 1E2P, waypoints, 30 s. B: the same with a photographer killed at 15 s. H: hangar.
   static void SetUpTestSuite() {
     dir_ = std::make_unique<si::testing::TempDir>();
     const std::string run = "run --scenario towers --fleet 1E2P --strategy waypoints --time-limit 30 --quiet --out ";
     const auto a = RunCli(run + Path("a"));
     ASSERT_EQ(a.exit_code, 0) << a.out;
-    killed_ = nlohmann::json::parse(ReadAll(*dir_ / "a/result.json"))["vehicles"].back()["name"];
+    // The photographer that scored the most in A: its captures after 15 s are gone in B.
+    double best = -1;
+    const auto result_a = nlohmann::json::parse(ReadAll(*dir_ / "a/result.json"));
+    for (const auto& v : result_a["vehicles"]) {
+      if (v["role"] != "photographer" || v["best_record_sum"].get<double>() <= best) continue;
+      best = v["best_record_sum"].get<double>();
+      killed_ = v["name"].get<std::string>();
+    }
     const auto faults = dir_->Write(
         "kill.yaml", "format_version: 1\nfaults:\n  - {kind: kill, vehicle: " + killed_ + ", time_s: 15}\n");
     const auto b = RunCli(run + Path("b") + " --faults " + faults.string());
@@ -83,7 +91,7 @@ TEST_F(CompareCli, AKilledPhotographerChangesOnlyItselfAndTakesPointsAway) {
   EXPECT_EQ(c->only_b, 0u);
   EXPECT_EQ(c->detected_by_both, c->b.points_detected);
   EXPECT_EQ(c->only_a, c->a.points_detected - c->b.points_detected);
-  EXPECT_GT(c->a.points_detected, 0u);
+  EXPECT_GT(c->only_a, 0u);  // it scored after 15 s in A (the first points come at about 22 s)
   ASSERT_EQ(c->vehicles.size(), 3u);
   for (std::size_t i = 0; i < 3; ++i) {
     const VehiclePair& p = c->vehicles[i];
@@ -102,12 +110,15 @@ TEST_F(CompareCli, AKilledPhotographerChangesOnlyItselfAndTakesPointsAway) {
     for (const ModeTime& m : p.a->modes) seconds += m.seconds;
     EXPECT_NEAR(seconds, a->replay.frames.back().time_s - a->replay.frames.front().time_s, 1e-9) << p.name;
   }
-  const VehiclePair& killed = c->vehicles[2];
-  ASSERT_EQ(killed.name, killed_);
+  const auto killed_pair =
+      std::find_if(c->vehicles.begin(), c->vehicles.end(), [&](const VehiclePair& p) { return p.name == killed_; });
+  ASSERT_NE(killed_pair, c->vehicles.end());
+  const VehiclePair& killed = *killed_pair;
   EXPECT_TRUE(killed.a->alive);
   EXPECT_FALSE(killed.b->alive);
   EXPECT_TRUE(killed.b->killed_by_fault);
   EXPECT_LT(killed.b->distance_m, killed.a->distance_m);
+  EXPECT_LT(killed.b->own_score, killed.a->own_score);
   double alive_s = 0;
   for (const ModeTime& m : killed.b->modes) alive_s += m.seconds;
   EXPECT_NEAR(alive_s, 15.0, 0.11);  // frames about 10 Hz
