@@ -17,6 +17,7 @@ CoverageConfig ParseNode(const YAML::Node& root, const std::string& file) {
   c.clearance_voxels = m.Integer("clearance_voxels", c.clearance_voxels);
   c.unknown_clearance_voxels = m.Integer("unknown_clearance_voxels", c.unknown_clearance_voxels);
   c.far_descent_seen_only = m.Bool("far_descent_seen_only", c.far_descent_seen_only);
+  c.photographers_seen_only = m.Bool("photographers_seen_only", c.photographers_seen_only);
   c.far_descent_failed_plans = m.Integer("far_descent_failed_plans", c.far_descent_failed_plans);
   c.far_unseen_floor_m = m.Number("far_unseen_floor_m", false, c.far_unseen_floor_m);
   c.carve_ray_stride = m.Integer("carve_ray_stride", c.carve_ray_stride);
@@ -67,6 +68,7 @@ CoverageConfig ParseNode(const YAML::Node& root, const std::string& file) {
   c.wait_max_s = m.Number("wait_max_s", false, c.wait_max_s);
   c.follow_silent_max_s = m.Number("follow_silent_max_s", false, c.follow_silent_max_s);
   c.home_max_s = m.Number("home_max_s", false, c.home_max_s);
+  c.home_stall_s = m.Number("home_stall_s", false, c.home_stall_s);
   c.astar.max_expansions = m.Integer("astar_max_expansions", c.astar.max_expansions);
   m.Finish();
   return c;
@@ -133,7 +135,7 @@ Status CoverageConfig::Validate() const {
   if (!(takeoff_vertical_gap_m >= 1.3 && takeoff_vertical_gap_m <= 20.0))
     return fail("takeoff_vertical_gap_m must be in [1.3, 20]");
   if (!positive(takeoff_wait_max_s) || !positive(takeoff_slow_climb_mps) || !positive(takeoff_climb_max_s) ||
-      !positive(wait_max_s) || !positive(follow_silent_max_s) || !positive(home_max_s))
+      !positive(wait_max_s) || !positive(follow_silent_max_s) || !positive(home_max_s) || !positive(home_stall_s))
     return fail("take-off, wait, follow and home bounds must be > 0");
   if (const Status a = astar.Validate(); !a) return fail(a.error().message);
   return Ok{};

@@ -30,6 +30,9 @@ struct CoverageConfig {
   int far_descent_failed_plans = 3;
   // ... and below this height it flies into unseen space only upward (clutter stands low; 0: no floor).
   double far_unseen_floor_m = 7.0;
+  // A photographer (no lidar) flies only through space seen free, far from the boxes too: structure
+  // outside the boxes (sheds, machines, fences) is mapped only where an explorer's lidar saw it.
+  bool photographers_seen_only = true;
   int carve_ray_stride = 2;  // every n-th lidar return carves its free space
   double min_altitude_m = 2.0;
 
@@ -113,6 +116,7 @@ struct CoverageConfig {
   // Following an explorer silent three times this long (not joined to another one as lost): home.
   double follow_silent_max_s = 30.0;
   double home_max_s = 120.0;  // a way home not flown in this long ends where the vehicle is (idle)
+  double home_stall_s = 10.0;  // ... and so does one that came no nearer (by 1 m) in this long
   search::AStarConfig astar = [] {
     search::AStarConfig a;
     a.max_expansions = 30000;

@@ -80,6 +80,10 @@ void CoverageMap::NewlySeen(const VoxelIndex& v) {
 }
 
 void CoverageMap::Occupied(const VoxelIndex& v) {
+  // The ground layer keeps no clearance of its own: the minimum altitude keeps vehicles off it (with it,
+  // the lowest flyable layer would be clearance_voxels above the ground, and a deck 5 m up would leave
+  // no flyable layer under it, where spawns may stand).
+  if (v.z == 0 && min_z_index_ > 0) return;
   ForEachAround(v, config_.clearance_voxels, [&](std::size_t w) { near_[w] = 1; });
 }
 
@@ -137,7 +141,8 @@ bool CoverageMap::Flyable(const VoxelIndex& v) const {
   if (!m.Contains(v) || v.z < min_z_index_) return false;
   const std::size_t i = Linear(v);
   if (near_[i] != 0 || m.IsOccupied(v)) return false;
-  return roi_[i] == 0 || (m.IsSeen(v) && unseen_near_[i] == 0);
+  if (roi_[i] == 0) return !seen_only_ || m.IsSeen(v);
+  return m.IsSeen(v) && unseen_near_[i] == 0;
 }
 
 bool CoverageMap::StepFlyable(const VoxelIndex& from, const VoxelIndex& to) const {

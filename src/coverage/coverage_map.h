@@ -44,6 +44,9 @@ class CoverageMap {
   void MarkSeen(const Vec3& p_W);
 
   [[nodiscard]] bool Flyable(const VoxelIndex& v) const;
+  // Far from the boxes too, only space seen free is flyable (a vehicle without a lidar, which cannot
+  // see the clutter it would fly into there: `photographers_seen_only`).
+  void RequireSeenEverywhere(bool on) { seen_only_ = on; }
   // Clear of everything known occupied (the clearance kept), above the minimum altitude, whether seen
   // or not: where a vehicle outside flyable space may go back into it.
   [[nodiscard]] bool ClearOfOccupied(const VoxelIndex& v) const;
@@ -86,7 +89,9 @@ class CoverageMap {
   // Near a box: how many voxels within unknown_clearance_voxels nobody has seen (they may hold structure).
   std::vector<std::uint8_t> unseen_near_;
   int min_z_index_ = 0;             // voxels below this layer are under the minimum altitude
-  int floor_z_index_ = 0;           // far out, unseen voxels below this layer are entered only upward
+  int floor_z_index_ = 0;
+  bool seen_only_ =
+      false;  // RequireSeenEverywhere           // far out, unseen voxels below this layer are entered only upward
 };
 
 // The map config of `config` over `boxes` (exposed for tests).

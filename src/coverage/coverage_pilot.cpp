@@ -15,6 +15,9 @@ namespace {
 constexpr double kCameraBelowBody_m = 0.3;
 constexpr int kPocketExpansions = 1500;
 constexpr int kEscapeVoxels = 4000;   // the escape search gives up after this many voxels
+// The way home may be long and wind round the structure: its search may expand this many times the
+// configured voxels, led by the (greedier) Manhattan distance.
+constexpr int kHomeExpansionFactor = 4;
 constexpr double kMinReplan_s = 0.2;  // a blocked path is searched again at most this often  // the search back from a
                                       // goal, before the one from the start
 
@@ -98,7 +101,7 @@ std::optional<VoxelIndex> CoveragePilot::NearestFlyable(const Vec3& p, int radiu
 }
 
 bool CoveragePilot::SearchWay(const VoxelIndex& start, const VoxelIndex& target, const Vec3& goal, bool any_descent,
-                              std::vector<Vec3>* way) const {
+                              bool way_home, std::vector<Vec3>* way) const {
   const map::VoxelMap& m = v_.map->voxels();
   std::vector<VoxelIndex> obstacles;
   for (const auto& [name, o] : v_.team.others) {
@@ -125,7 +128,12 @@ bool CoveragePilot::SearchWay(const VoxelIndex& start, const VoxelIndex& target,
   if (r.status == search::SearchStatus::kFound) {
     std::reverse(r.path.begin(), r.path.end());
   } else if (r.status != search::SearchStatus::kNoPath) {  // its budget spent, or an end blocked as a goal
-    r = search::FindPath(view, start, target, obstacles, v_.config.astar);
+    search::AStarConfig config = v_.config.astar;
+    if (way_home) {
+      config.max_expansions *= kHomeExpansionFactor;
+      config.heuristic = search::AStarHeuristic::kManhattan;
+    }
+    r = search::FindPath(view, start, target, obstacles, config);
   }
   if (r.status != search::SearchStatus::kFound) return false;
   // Shortcut the voxel path where a straight segment stays in flyable space.
@@ -156,7 +164,7 @@ bool CoveragePilot::PlanPath(const Vec3& goal) {
   const int relax_after = v_.config.far_descent_failed_plans;
   any_descent_ = relax_after > 0 && failed_plans_ >= relax_after;
   path_i_ = 0;
-  if (!SearchWay(*start, *target, goal, any_descent_, &path_)) {
+  if (!SearchWay(*start, *target, goal, any_descent_, v_.phase == CoveragePhase::kHome, &path_)) {
     path_.clear();
     return false;
   }
@@ -167,7 +175,7 @@ std::optional<double> CoveragePilot::WayLength_m(const Vec3& goal) const {
   const std::optional<VoxelIndex> start = NearestFlyable(v_.position_m, 2);
   const std::optional<VoxelIndex> target = NearestFlyable(goal, 2);
   std::vector<Vec3> way;
-  if (!start || !target || !SearchWay(*start, *target, goal, false, &way)) return {};
+  if (!start || !target || !SearchWay(*start, *target, goal, false, true, &way)) return {};
   double length_m = 0.0;
   Vec3 from = v_.position_m;
   for (const Vec3& p : way) {
@@ -264,11 +272,15 @@ bool CoveragePilot::KeepSeparation(sim::PlannerOutput& out) {
   const Vec3 heading = velocity_mode ? out.setpoint->velocity_mps : Vec3(out.setpoint->position_m - v_.position_m);
   const double yaw = out.setpoint->yaw_rad;
   std::vector<search::Neighbour> neighbours;
+  // Homes are stacked (spawns may stand 1 m apart): on its way home a vehicle keeps from one idling at
+  // home only the take-off column's clearance, sideways or in height, not the separation in flight; so
+  // too, within the separation of its own home, from one on its own way home.
   const bool homing = v_.phase == CoveragePhase::kHome || v_.phase == CoveragePhase::kIdle;
+  const bool landing = homing && (v_.position_m - v_.home_m).norm() < v_.config.separation_m;
   for (const auto& [name, o] : v_.team.others) {
-    // Homes are stacked (spawns may stand 1 m apart): on its way home a vehicle keeps from one idling at
-    // home only the take-off column's clearance, sideways or in height, not the separation in flight.
-    if (homing && o.phase == static_cast<std::uint8_t>(CoveragePhase::kIdle)) {
+    const bool idle = o.phase == static_cast<std::uint8_t>(CoveragePhase::kIdle);
+    const bool other_homing = o.phase == static_cast<std::uint8_t>(CoveragePhase::kHome);
+    if ((homing && idle) || (landing && other_homing)) {
       const Vec3 d = o.position_m - v_.position_m;
       if (d.head<2>().norm() >= v_.config.takeoff_clearance_m || std::abs(d.z()) >= v_.config.takeoff_vertical_gap_m)
         continue;

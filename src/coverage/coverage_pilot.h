@@ -42,8 +42,9 @@ class CoveragePilot {
   }
   // The path is dropped: the next FlyTo plans one.
   void ClearPath() { path_.clear(); }
-  // The length of the way to `goal` the pilot would fly now (its search without the relaxed descent,
-  // the path shortcut), or none when it finds none; the pilot's own path is left as it is.
+  // The length of the way home to `goal` the pilot would fly now (its search with the way home's budget,
+  // without the relaxed descent, the path shortcut), or none when it finds none; the pilot's own path
+  // is left as it is.
   [[nodiscard]] std::optional<double> WayLength_m(const Vec3& goal) const;
   // Searches that failed in a row for the current goal.
   [[nodiscard]] int failed_plans() const { return failed_plans_; }
@@ -60,8 +61,9 @@ class CoveragePilot {
   [[nodiscard]] std::optional<map::VoxelIndex> NearestFlyable(const Vec3& p, int radius) const;
   // The way from `start` to `target` (the voxels nearest the vehicle and `goal`), shortcut; false when the
   // search finds none.
+  // `way_home`: with the larger budget of the way home.
   bool SearchWay(const map::VoxelIndex& start, const map::VoxelIndex& target, const Vec3& goal, bool any_descent,
-                 std::vector<Vec3>* way) const;
+                 bool way_home, std::vector<Vec3>* way) const;
   // Outside flyable space with none within the start's reach (it climbed through space nobody has seen,
   // or the map grew around it): the shortest way back into it through voxels clear of anything occupied.
   bool PlanEscape();

@@ -29,6 +29,7 @@ void CoveragePlanner::Start(const sim::Observation& obs) {
   CoverageTeamLedger& t = v.team;
   v.boxes = obs.boxes != nullptr ? *obs.boxes : std::vector<OrientedBox>{};
   v.map = std::make_unique<CoverageMap>(v.config, v.boxes);
+  v.map->RequireSeenEverywhere(!v.IsExplorer() && v.config.photographers_seen_only);
   if (obs.r_des_mm_per_px > 0.0) v.d1_m = obs.r_des_mm_per_px / kFrontalMmPerPxPerM;
   v.start_m = obs.state.position_m;
   std::vector<std::string> explorers;
@@ -168,7 +169,7 @@ void CoveragePlanner::Share(sim::PlannerOutput& out) {
 
 void CoveragePlanner::Decide(const sim::Observation& obs, sim::PlannerOutput& out) {
   CoverageVehicle& v = vehicle_;
-  if (v.Airborne() && v.now_s - v.home_way_searched_s >= kHomeWayPeriod_s) {
+  if (v.Airborne() && v.now_s - v.home_way_searched_s >= kHomeWayPeriod_s && v.HomeWayMatters(obs)) {
     v.home_way_searched_s = v.now_s;
     if (const std::optional<double> way_m = v.pilot.WayLength_m(v.home_m)) v.home_way_m = way_m;
   }

@@ -15,6 +15,7 @@ constexpr double kBlurFreeSpeedPerDepth = 0.272;  // 1/s: docs/caric-rules.md §
 // A view the pilot found no way to this many times in a row is dropped at once (its voxel not flyable
 // on this vehicle's map, or cut off), not held for until give_up_stop_s.
 constexpr int kViewFailedPlans = 3;
+constexpr double kHomeProgress_m = 1.0;  // what counts as progress on the way home
 
 // On a tour that has not heard the GCS for upload_period_s: the nearest place it has heard it from, if
 // near enough (then it enters kUpload and holds; true).
@@ -174,9 +175,16 @@ void StepUpload(CoverageVehicle& v, const sim::Observation& /*obs*/, sim::Planne
 
 void StepHome(CoverageVehicle& v, const sim::Observation& obs, sim::PlannerOutput& out) {
   if (BackToTour(v, obs, out)) return;
+  // Progress watched: the way home must bring the vehicle kHomeProgress_m nearer every
+  // home_stall_s (a home it cannot reach, a path found and lost each tick).
+  const double to_home_m = (v.home_m - v.position_m).norm();
+  if (v.now_s == v.phase_started_s || to_home_m < v.home_nearest_m - kHomeProgress_m) {
+    v.home_nearest_m = to_home_m;
+    v.home_progress_s = v.now_s;
+  }
   if (v.pilot.FlyTo(v.home_m, v.config.transit_speed_mps, out)) {
     EnterPhase(v, CoveragePhase::kIdle);
-  } else if (v.now_s - v.phase_started_s > v.config.home_max_s) {
+  } else if (v.now_s - v.phase_started_s > v.config.home_max_s || v.now_s - v.home_progress_s > v.config.home_stall_s) {
     v.idle_at_m = v.position_m;  // home out of reach: it idles where it is, clear of everything it knows
     EnterPhase(v, CoveragePhase::kIdle);
     v.pilot.Hold(out);

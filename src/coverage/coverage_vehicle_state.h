@@ -87,6 +87,8 @@ struct CoverageVehicle {
   // airborne (the last length found is kept while a search finds none).
   std::optional<double> home_way_m;
   double home_way_searched_s = -1e9;
+  double home_nearest_m = 1e18;  // on the way home: the nearest it has come, and when it last came nearer
+  double home_progress_s = 0.0;
 
   // Explorer: mapping and planning.
   std::vector<BoxCluster> clusters;  // its own clusters
@@ -141,6 +143,9 @@ struct CoverageVehicle {
   [[nodiscard]] bool Airborne() const;
   // The way home (the longer of the straight line and home_way_m) would leave less than the home margin.
   [[nodiscard]] bool TimeToGoHome(const sim::Observation& obs) const;
+  // Whether the way home could decide TimeToGoHome soon: the straight line, twice as long, would (the
+  // way home's search, costly, runs only then).
+  [[nodiscard]] bool HomeWayMatters(const sim::Observation& obs) const;
 };
 
 // Enters phase `p`: its clock starts, the path and the failed searches are dropped, and on a tour the

@@ -34,6 +34,38 @@ TEST(CoverageMap, UnseenSpaceIsBlockedOnlyNearTheBoxes) {
   EXPECT_TRUE(map.SegmentClearOfOccupied(Vec3(20, 0.5, 10.5), Vec3(27.5, 0.5, 10.5)));  // up to it
 }
 
+// random:14 (the fleet's spawns under a deck 5 m up): the ground keeps no clearance of its own (the
+// minimum altitude keeps vehicles off it), so the layer 2-3 m up stays flyable under a deck at 5-6 m; a
+// deck's own clearance still holds.
+TEST(CoverageMap, TheGroundKeepsNoClearanceButADeckDoes) {
+  World w;
+  CoverageMap map(w.config, w.boxes);
+  const map::VoxelMap& m = map.voxels();
+  const std::vector<Vec3> ground = {Vec3(0.5, 0.5, 0.2)};
+  map.InsertScan(ground, Vec3(0.5, 0.5, 2.5), Vec3(0.5, 0.5, 2.3), {}, nullptr);
+  ASSERT_TRUE(m.IsOccupied(m.IndexOf(ground[0])));
+  EXPECT_TRUE(map.Flyable(m.IndexOf(Vec3(0.5, 0.5, 2.5))));   // two voxels above the ground
+  EXPECT_FALSE(map.Flyable(m.IndexOf(Vec3(0.5, 0.5, 1.5))));  // under the minimum altitude
+  const std::vector<Vec3> deck = {Vec3(0.5, 0.5, 5.2)};
+  map.InsertScan(deck, Vec3(0.5, 0.5, 2.5), Vec3(0.5, 0.5, 2.3), {}, nullptr);
+  EXPECT_TRUE(map.Flyable(m.IndexOf(Vec3(0.5, 0.5, 2.5))));   // three voxels under the deck
+  EXPECT_FALSE(map.Flyable(m.IndexOf(Vec3(0.5, 0.5, 3.5))));  // two voxels under it
+}
+
+// random:7 and random:16 (photographers into sheds and machines outside the boxes that no lidar saw):
+// for a vehicle without a lidar only space seen free is flyable, far from the boxes too.
+TEST(CoverageMap, WithoutALidarOnlySeenSpaceIsFlyableFarOut) {
+  World w;
+  CoverageMap map(w.config, w.boxes);
+  const map::VoxelMap& m = map.voxels();
+  const VoxelIndex far = m.IndexOf(Vec3(0.5, 0.5, 10.5));
+  EXPECT_TRUE(map.Flyable(far));  // unseen, 25 m from the box
+  map.RequireSeenEverywhere(true);
+  EXPECT_FALSE(map.Flyable(far));
+  map.MarkSeen(Vec3(0.5, 0.5, 10.5));
+  EXPECT_TRUE(map.Flyable(far));
+}
+
 // random:3 (a roof under an explorer, mapped only at its edges) and random:661 (clutter by the ground
 // nobody mapped): far from the boxes unseen space is flown across and up through, not down into, and
 // below far_unseen_floor_m only up through.
