@@ -139,8 +139,7 @@ const std::vector<std::string>& BuiltinSuiteNames() {
 std::vector<std::string> InspectionStrategies() {
   std::vector<std::string> out;
   for (const auto& row : planners::Strategies()) {
-    const std::string name = row.name;
-    if (name != "waypoints" && name != "hover" && row.same_flight_as == nullptr) out.push_back(name);
+    if (row.inspects && row.same_flight_as == nullptr) out.emplace_back(row.name);
   }
   return out;
 }

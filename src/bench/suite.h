@@ -71,8 +71,9 @@ Suite WithCaricScenarios(Suite suite);
 // a built-in), in order of first appearance: the ones that need --caric DIR.
 std::vector<std::string> CaricScenariosOf(const Suite& suite);
 
-// The strategies a whole-mission suite runs: the strategy table without the demos (waypoints, hover)
-// and without the rows that fly as another one does (StrategyRow::same_flight_as): one per flight.
+// The strategies a whole-mission suite runs: the rows of the strategy table that inspect
+// (StrategyRow::inspects: not the demos, waypoints and hover) without the rows that fly as another one
+// does (StrategyRow::same_flight_as): one per flight, in table order.
 std::vector<std::string> InspectionStrategies();
 // random:A..B as the list random:A, ..., random:B; any other name as itself. Errors: a malformed range.
 Expected<std::vector<std::string>> ExpandScenarioRange(const std::string& name);

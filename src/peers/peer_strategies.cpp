@@ -1,10 +1,11 @@
 #include "peers/peer_strategies.h"
 
-#include <memory>
+#include <utility>
 
 #include "peers/frontier_explorer.h"
 #include "peers/peer_config.h"
 #include "peers/racer_planner.h"
+#include "sim/role_factory.h"
 
 namespace si::peers {
 
@@ -23,28 +24,20 @@ sim::DepthCameraConfig PeerDepthCamera(bool plus) {
 
 namespace {
 
-Expected<FrontierPlannerConfig> Configure(FrontierPlannerConfig config, GimbalAim aim,
+// `base` with the gimbal aim `aim`, then the keys of `config_file` over it; validated.
+Expected<FrontierPlannerConfig> Configure(FrontierPlannerConfig base, GimbalAim aim,
                                           const std::optional<std::filesystem::path>& config_file) {
-  config.gimbal = aim;
-  if (config_file) {
-    auto loaded = LoadPeerConfig(*config_file, config);
-    if (!loaded) return loaded.error();
-    config = *loaded;
-  }
-  if (const Status valid = ValidatePeerConfig(config); !valid) return valid.error();
-  return config;
+  base.gimbal = aim;
+  const auto load = [&base](const std::filesystem::path& file) { return LoadPeerConfig(file, base); };
+  return sim::ResolveConfig(base, config_file, load, ValidatePeerConfig);
 }
 
 }  // namespace
 
 Expected<sim::PlannerFactory> MakeFrontierFactory(FrontierPlannerConfig base, GimbalAim aim,
                                                   const std::optional<std::filesystem::path>& config_file) {
-  auto configured = Configure(std::move(base), aim, config_file);
-  if (!configured) return configured.error();
-  return sim::PlannerFactory([config = *configured](const sim::RosterEntry& node) -> Expected<std::unique_ptr<sim::Planner>> {
-    if (node.role == sim::NodeRole::kGcs) return std::unique_ptr<sim::Planner>(std::make_unique<sim::IdlePlanner>());
-    return std::unique_ptr<sim::Planner>(std::make_unique<FrontierPlanner>(config, node.name));
-  });
+  return sim::MakeRoleFactory<FrontierPlannerConfig, sim::IdlePlanner, FrontierPlanner>(
+      Configure(std::move(base), aim, config_file));
 }
 
 Expected<sim::PlannerFactory> MakeRacerFactory(GimbalAim aim, const std::optional<std::filesystem::path>& config_file) {
@@ -52,10 +45,7 @@ Expected<sim::PlannerFactory> MakeRacerFactory(GimbalAim aim, const std::optiona
   auto configured = Configure(config.explorer, aim, config_file);
   if (!configured) return configured.error();
   config.explorer = *configured;
-  return sim::PlannerFactory([config](const sim::RosterEntry& node) -> Expected<std::unique_ptr<sim::Planner>> {
-    if (node.role == sim::NodeRole::kGcs) return std::unique_ptr<sim::Planner>(std::make_unique<sim::IdlePlanner>());
-    return std::unique_ptr<sim::Planner>(std::make_unique<RacerPlanner>(config, node.name));
-  });
+  return sim::MakeRoleFactory<RacerPlannerConfig, sim::IdlePlanner, RacerPlanner>(config);
 }
 
 }  // namespace si::peers

@@ -10,7 +10,7 @@
 #include "core/error.h"
 #include "peers/frontier_explorer.h"
 #include "sim/depth_camera.h"
-#include "sim/mission.h"
+#include "sim/planner.h"
 
 namespace si::peers {
 

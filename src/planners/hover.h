@@ -6,7 +6,6 @@
 #include <optional>
 
 #include "core/error.h"
-#include "sim/mission.h"
 #include "sim/planner.h"
 
 namespace si::planners {

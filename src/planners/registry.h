@@ -3,6 +3,7 @@
 // what it needs of the mission besides its planners (a depth camera, a comm rule), what its
 // `--strategy-config` file is, and how it makes its planners. `run`, `strategy list` and the bench read
 // it. A new strategy is a folder of its own (its planners, messages and config) plus one row here.
+// The table is only read: rows are initialised by name (designated initialisers), in this order.
 
 #include <filesystem>
 #include <optional>
@@ -12,7 +13,9 @@
 #include <vector>
 
 #include "core/error.h"
-#include "sim/mission.h"
+#include "sim/depth_camera.h"
+#include "sim/mission_config.h"  // CommMode
+#include "sim/planner.h"
 
 namespace si::planners {
 
@@ -24,16 +27,19 @@ struct StrategyNeeds {
 };
 
 struct StrategyRow {
-  const char* name;
-  const char* summary;
-  const char* config_file;  // what --strategy-config is for this strategy; null: it takes none
-  StrategyNeeds (*needs)();
+  const char* name = nullptr;
+  const char* summary = nullptr;
+  const char* config_file = nullptr;  // what --strategy-config is for this strategy; null: it takes none
+  StrategyNeeds (*needs)() = nullptr;
   // The planner factory; `config_file` is given only when the strategy takes one.
-  Expected<sim::PlannerFactory> (*make)(const std::optional<std::filesystem::path>& config_file);
+  Expected<sim::PlannerFactory> (*make)(const std::optional<std::filesystem::path>& config_file) = nullptr;
+  // Whether it inspects the structure (maps it, photographs it, is scored on it): false for the demos
+  // (hover, waypoints). The bench's whole-mission suites run the rows that do (bench/suite.h).
+  bool inspects = false;
   // A row that flies exactly as another one (same setpoints, messages and collisions) and differs only
   // in where its capture camera looks: that row's name. Null: a flight of its own. Safety suites run
   // each flight once.
-  const char* same_flight_as;
+  const char* same_flight_as = nullptr;
 };
 
 std::span<const StrategyRow> Strategies();

@@ -19,7 +19,6 @@
 #include <vector>
 
 #include "core/error.h"
-#include "sim/mission.h"
 #include "sim/planner.h"
 
 namespace si::planners {

@@ -2,13 +2,10 @@
 // Runs one mission: a loop over the planners, sim::Step and the recorder until the time limit. The
 // simulator owns all true state (sim/state.h); planners get observations only (sim/planner.h).
 
-#include <functional>
-#include <memory>
-
 #include "core/error.h"
 #include "scenario/scenario.h"
 #include "sim/mission_config.h"
-#include "sim/planner.h"
+#include "sim/planner.h"  // PlannerFactory
 #include "sim/recorder.h"
 #include "sim/result.h"
 
@@ -16,9 +13,6 @@ namespace si::sim {
 
 struct Model;
 class ReplayWriter;
-
-// Makes the planner of one node (the GCS is roster entry 0). An error aborts the mission start.
-using PlannerFactory = std::function<Expected<std::unique_ptr<Planner>>(const RosterEntry& node)>;
 
 // Bad configurations (a spawn inside the structure, a planner that cannot be made) are Errors; what
 // happens during the mission (collisions, planner exceptions) is in the result.

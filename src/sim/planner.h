@@ -5,11 +5,13 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/error.h"
 #include "sim/depth_camera.h"
 #include "sim/gimbal.h"
 #include "sim/lidar.h"
@@ -76,5 +78,9 @@ class IdlePlanner final : public Planner {
  public:
   PlannerOutput Tick(const Observation&) override { return {}; }
 };
+
+// Makes the planner of one node (the GCS is roster entry 0). An error aborts the mission start.
+// Every strategy hands one to the mission (sim/mission.h); sim/role_factory.h makes the usual kind.
+using PlannerFactory = std::function<Expected<std::unique_ptr<Planner>>(const RosterEntry& node)>;
 
 }  // namespace si::sim

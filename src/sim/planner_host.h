@@ -9,7 +9,7 @@
 
 #include "core/error.h"
 #include "sim/clock.h"
-#include "sim/mission.h"
+#include "sim/planner.h"
 #include "sim/step.h"
 
 namespace si::sim {

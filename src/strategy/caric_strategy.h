@@ -6,7 +6,7 @@
 #include <optional>
 
 #include "core/error.h"
-#include "sim/mission.h"
+#include "sim/planner.h"
 #include "strategy/caric_config.h"
 
 namespace si::strategy {

@@ -24,6 +24,20 @@ TEST(StrategyTable, NamesAreUniqueAndFoundInTableOrder) {
   EXPECT_EQ(FindStrategy("nope"), nullptr);
 }
 
+TEST(StrategyTable, EveryRowButTheDemosInspects) {
+  for (const StrategyRow& row : Strategies()) {
+    const std::string name = row.name;
+    EXPECT_EQ(row.inspects, name != "waypoints" && name != "hover") << name;
+    // A row that flies as another one flies as a row of the table that inspects as it does.
+    if (row.same_flight_as != nullptr) {
+      const StrategyRow* base = FindStrategy(row.same_flight_as);
+      ASSERT_NE(base, nullptr) << name;
+      EXPECT_EQ(base->same_flight_as, nullptr) << name;
+      EXPECT_EQ(base->inspects, row.inspects) << name;
+    }
+  }
+}
+
 TEST(StrategyTable, EveryRowMakesAPlannerForEveryRole) {
   const sim::RosterEntry nodes[] = {
       {"gcs", sim::NodeRole::kGcs}, {"e1", sim::NodeRole::kExplorer}, {"p1", sim::NodeRole::kPhotographer}};
