@@ -1,6 +1,6 @@
-// libFuzzer target: the caric strategy config YAML (si::strategy::ParseCaricConfig). Errors are expected; crashes, UB,
+// libFuzzer target: the caric strategy config YAML (si::caric::ParseCaricConfig). Errors are expected; crashes, UB,
 // leaks and hangs are findings.
-#include "strategy/caric_config.h"
+#include "caric/caric_config.h"
 
 #include <cstddef>
 #include <cstdint>
@@ -9,6 +9,6 @@
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string_view bytes(reinterpret_cast<const char*>(data), size);
-  (void)si::strategy::ParseCaricConfig(std::string(bytes), "caric.yaml");
+  (void)si::caric::ParseCaricConfig(std::string(bytes), "caric.yaml");
   return 0;
 }

@@ -90,7 +90,7 @@ add_library(si_planners
   planners/registry.cpp
   planners/waypoints.cpp)
 add_library(si::planners ALIAS si_planners)
-target_link_libraries(si_planners PUBLIC si::sim si::strategy si::peers si::coverage si::cyclops PRIVATE yaml-cpp si_options)
+target_link_libraries(si_planners PUBLIC si::sim si::caric si::peers si::coverage si::cyclops PRIVATE yaml-cpp si_options)
 
 add_library(si_map
   map/voxel_map.cpp
@@ -107,25 +107,25 @@ add_library(si_search
 add_library(si::search ALIAS si_search)
 target_link_libraries(si_search PUBLIC si::map PRIVATE si_options)
 
-add_library(si_strategy
-  strategy/team_assignment.cpp
-  strategy/task_area.cpp
-  strategy/caric_config.cpp
-  strategy/caric_messages.cpp
-  strategy/caric_strategy.cpp
-  strategy/gcs_planner.cpp
-  strategy/caric_vehicle_state.cpp
-  strategy/caric_team_ledger.cpp
-  strategy/caric_motion.cpp
-  strategy/caric_relay.cpp
-  strategy/caric_takeoff.cpp
-  strategy/caric_transitions.cpp
-  strategy/caric_phases.cpp
-  strategy/caric_explorer_phases.cpp
-  strategy/caric_photographer_phases.cpp
-  strategy/caric_vehicle_planner.cpp)
-add_library(si::strategy ALIAS si_strategy)
-target_link_libraries(si_strategy PUBLIC si::search si::sim PRIVATE yaml-cpp si_options)
+add_library(si_caric
+  caric/team_assignment.cpp
+  caric/task_area.cpp
+  caric/caric_config.cpp
+  caric/caric_messages.cpp
+  caric/caric_strategy.cpp
+  caric/gcs_planner.cpp
+  caric/caric_vehicle_state.cpp
+  caric/caric_team_ledger.cpp
+  caric/caric_motion.cpp
+  caric/caric_relay.cpp
+  caric/caric_takeoff.cpp
+  caric/caric_transitions.cpp
+  caric/caric_phases.cpp
+  caric/caric_explorer_phases.cpp
+  caric/caric_photographer_phases.cpp
+  caric/caric_vehicle_planner.cpp)
+add_library(si::caric ALIAS si_caric)
+target_link_libraries(si_caric PUBLIC si::search si::sim PRIVATE yaml-cpp si_options)
 
 add_library(si_peers
   peers/frontier_map.cpp

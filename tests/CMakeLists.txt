@@ -94,18 +94,18 @@ si_add_test(search_tests
   search/spiral_test.cpp)
 target_link_libraries(search_tests PRIVATE si::search)
 
-si_add_test(strategy_tests
-  strategy/team_assignment_test.cpp
-  strategy/task_area_test.cpp
-  strategy/caric_test.cpp
-  strategy/caric_issue25_test.cpp
-  strategy/caric_team_ledger_test.cpp)
-target_link_libraries(strategy_tests PRIVATE si::strategy)
+si_add_test(caric_tests
+  caric/team_assignment_test.cpp
+  caric/task_area_test.cpp
+  caric/caric_test.cpp
+  caric/caric_issue25_test.cpp
+  caric/caric_team_ledger_test.cpp)
+target_link_libraries(caric_tests PRIVATE si::caric)
 
 # One mission of the `caric` strategy on the built-in towers (a few tens of seconds).
 si_add_test(caric_mission_tests
-  strategy/caric_mission_test.cpp
-  strategy/caric_golden_test.cpp)
+  caric/caric_mission_test.cpp
+  caric/caric_golden_test.cpp)
 target_link_libraries(caric_mission_tests PRIVATE si::planners)
 
 si_add_test(bridge_tests
@@ -157,12 +157,12 @@ target_link_libraries(bench_tests PRIVATE si::bench)
 if(SI_BUILD_MISSION_TESTS)
   # The caric strategy's fleet sizes and quality bar: five towers missions of 900 s (about 100 s).
   si_add_test(caric_fleet_tests
-    strategy/caric_fleet_test.cpp)
+    caric/caric_fleet_test.cpp)
   target_link_libraries(caric_fleet_tests PRIVATE si::planners)
 
   # The caric strategy under faults: four towers 2E3P 900 s missions (about a minute each).
   si_add_test(caric_fault_tests
-    strategy/caric_fault_test.cpp)
+    caric/caric_fault_test.cpp)
   target_link_libraries(caric_fault_tests PRIVATE si::planners)
 
   # The coverage strategy's missions with their quality bars: towers 2E3P 900 s, cranes and hangar 180 s.

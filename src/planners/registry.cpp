@@ -2,6 +2,7 @@
 
 #include <memory>
 
+#include "caric/caric_strategy.h"
 #include "coverage/coverage_strategy.h"
 #include "cyclops/cyclops_strategy.h"
 #include "peers/frontier_explorer.h"
@@ -9,7 +10,6 @@
 #include "peers/racer_planner.h"
 #include "planners/hover.h"
 #include "planners/waypoints.h"
-#include "strategy/caric_strategy.h"
 
 namespace si::planners {
 namespace {
@@ -43,13 +43,13 @@ const StrategyRow kStrategies[] = {
      .summary = "the paper's cooperative inspection strategy, this project's defaults",
      .config_file = "a caric strategy config",
      .needs = Nothing,
-     .make = [](const ConfigFile& f) { return strategy::MakeCaricFactory(strategy::CaricConfig{}, f); },
+     .make = [](const ConfigFile& f) { return caric::MakeCaricFactory(caric::CaricConfig{}, f); },
      .inspects = true},
     {.name = "caric-reference",
      .summary = "the paper's strategy with the values of the authors' reference code",
      .config_file = "a caric strategy config",
      .needs = Nothing,
-     .make = [](const ConfigFile& f) { return strategy::MakeCaricFactory(strategy::CaricConfig::Reference(), f); },
+     .make = [](const ConfigFile& f) { return caric::MakeCaricFactory(caric::CaricConfig::Reference(), f); },
      .inspects = true},
     {.name = "frontier",
      .summary = "FUEL-like frontier exploration: every drone maps with a body-fixed 4.5 m depth camera and "

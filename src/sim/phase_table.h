@@ -1,5 +1,5 @@
 #pragma once
-// A planner's phase table (strategy/caric_phases.h, coverage/coverage_phases.h): one row per phase, in
+// A planner's phase table (caric/caric_phases.h, coverage/coverage_phases.h): one row per phase, in
 // phase order, so that the planner indexes it by phase.
 
 #include <array>
