@@ -37,7 +37,7 @@ add_executable(swarm-inspect
   cli/bench_command.cpp
   cli/ros_command.cpp
   cli/trial_runner.cpp)
-target_link_libraries(swarm-inspect PRIVATE si_cli_reports si::planners si::bench si::bridge CLI11::CLI11 nlohmann_json::nlohmann_json
+target_link_libraries(swarm-inspect PRIVATE si_cli_reports si::strategies si::bench si::bridge CLI11::CLI11 nlohmann_json::nlohmann_json
                                             fmt::fmt si_options Threads::Threads si_static_server)
 # `swarm-inspect view` serves the viewer built in the source tree (make build runs npm ci + vite build).
 target_compile_definitions(swarm-inspect PRIVATE SI_VIEWER_DIST_DIR="${PROJECT_SOURCE_DIR}/viewer/dist")

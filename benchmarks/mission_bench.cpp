@@ -10,9 +10,9 @@
 #include <stdexcept>
 #include <string>
 
-#include "planners/registry.h"
 #include "scenario/load.h"
 #include "sim/mission.h"
+#include "strategies/registry.h"
 
 namespace si {
 namespace {
@@ -30,7 +30,7 @@ void BM_Mission(benchmark::State& state) {
   state.SetLabel(std::string(c.scenario) + " " + c.strategy);
   auto scenario = LoadScenario(c.scenario, std::nullopt);
   if (!scenario) throw std::runtime_error(scenario.error().message);
-  auto factory = planners::MakePlannerFactory(c.strategy, std::nullopt);
+  auto factory = strategies::MakePlannerFactory(c.strategy, std::nullopt);
   if (!factory) throw std::runtime_error(factory.error().message);
   sim::MissionConfig config;
   config.strategy = c.strategy;

@@ -14,7 +14,7 @@ add_dependencies(si_fuzz make_seeds)
 
 foreach(name IN LISTS SI_FUZZ_TARGETS)
   add_executable(fuzz_${name} ${name}.cpp)
-  target_link_libraries(fuzz_${name} PRIVATE si::bench si::caric si::coverage si::cyclops si::peers si::planners si::sim
+  target_link_libraries(fuzz_${name} PRIVATE si::bench si::caric si::coverage si::cyclops si::peers si::strategies si::sim
                                                si_options)
   target_link_options(fuzz_${name} PRIVATE -fsanitize=fuzzer)
   si_no_pch(fuzz_${name})

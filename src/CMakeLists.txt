@@ -85,12 +85,12 @@ add_library(si_bridge
 add_library(si::bridge ALIAS si_bridge)
 target_link_libraries(si_bridge PUBLIC si::sim PRIVATE si_options)
 
-add_library(si_planners
-  planners/hover.cpp
-  planners/registry.cpp
-  planners/waypoints.cpp)
-add_library(si::planners ALIAS si_planners)
-target_link_libraries(si_planners PUBLIC si::sim si::caric si::peers si::coverage si::cyclops PRIVATE yaml-cpp si_options)
+add_library(si_strategies
+  strategies/hover.cpp
+  strategies/registry.cpp
+  strategies/waypoints.cpp)
+add_library(si::strategies ALIAS si_strategies)
+target_link_libraries(si_strategies PUBLIC si::sim si::caric si::peers si::coverage si::cyclops PRIVATE yaml-cpp si_options)
 
 add_library(si_map
   map/voxel_map.cpp
@@ -186,4 +186,4 @@ add_library(si_bench
   bench/structures.cpp
   bench/emit.cpp)
 add_library(si::bench ALIAS si_bench)
-target_link_libraries(si_bench PUBLIC si::planners PRIVATE yaml-cpp nlohmann_json::nlohmann_json fmt::fmt si_options)
+target_link_libraries(si_bench PUBLIC si::strategies PRIVATE yaml-cpp nlohmann_json::nlohmann_json fmt::fmt si_options)

@@ -79,7 +79,7 @@ si_add_test(mission_tests
   sim/fleet_test.cpp
   sim/mission_test.cpp
   sim/replay_test.cpp)
-target_link_libraries(mission_tests PRIVATE si::planners)
+target_link_libraries(mission_tests PRIVATE si::strategies)
 
 si_add_test(map_tests
   map/voxel_map_test.cpp
@@ -106,16 +106,16 @@ target_link_libraries(caric_tests PRIVATE si::caric)
 si_add_test(caric_mission_tests
   caric/caric_mission_test.cpp
   caric/caric_golden_test.cpp)
-target_link_libraries(caric_mission_tests PRIVATE si::planners)
+target_link_libraries(caric_mission_tests PRIVATE si::strategies)
 
 si_add_test(bridge_tests
   bridge/bridge_test.cpp)
 target_link_libraries(bridge_tests PRIVATE si::bridge)
 
-si_add_test(planners_tests
-  planners/registry_test.cpp
-  planners/waypoints_test.cpp)
-target_link_libraries(planners_tests PRIVATE si::planners)
+si_add_test(strategies_tests
+  strategies/registry_test.cpp
+  strategies/waypoints_test.cpp)
+target_link_libraries(strategies_tests PRIVATE si::strategies)
 
 si_add_test(peers_tests
   peers/frontier_carve_test.cpp
@@ -126,7 +126,7 @@ si_add_test(peers_tests
   peers/surface_aim_test.cpp
   peers/free_space_search_test.cpp
   peers/takeoff_test.cpp)
-target_link_libraries(peers_tests PRIVATE si::peers si::planners)
+target_link_libraries(peers_tests PRIVATE si::peers si::strategies)
 
 si_add_test(coverage_tests
   coverage/coverage_map_test.cpp
@@ -142,7 +142,7 @@ si_add_test(cyclops_tests
   cyclops/lattice_test.cpp
   cyclops/cyclops_test.cpp
   cyclops/escape_test.cpp)
-target_link_libraries(cyclops_tests PRIVATE si::cyclops si::planners)
+target_link_libraries(cyclops_tests PRIVATE si::cyclops si::strategies)
 
 si_add_test(bench_tests
   bench/suite_test.cpp
@@ -158,18 +158,18 @@ if(SI_BUILD_MISSION_TESTS)
   # The caric strategy's fleet sizes and quality bar: five towers missions of 900 s (about 100 s).
   si_add_test(caric_fleet_tests
     caric/caric_fleet_test.cpp)
-  target_link_libraries(caric_fleet_tests PRIVATE si::planners)
+  target_link_libraries(caric_fleet_tests PRIVATE si::strategies)
 
   # The caric strategy under faults: four towers 2E3P 900 s missions (about a minute each).
   si_add_test(caric_fault_tests
     caric/caric_fault_test.cpp)
-  target_link_libraries(caric_fault_tests PRIVATE si::planners)
+  target_link_libraries(caric_fault_tests PRIVATE si::strategies)
 
   # The coverage strategy's missions with their quality bars: towers 2E3P 900 s, cranes and hangar 180 s.
   si_add_test(coverage_mission_tests
     coverage/coverage_mission_test.cpp
     coverage/coverage_takeoff_test.cpp)
-  target_link_libraries(coverage_mission_tests PRIVATE si::planners)
+  target_link_libraries(coverage_mission_tests PRIVATE si::strategies)
 
   # Runs `bench --suite quick` with the real binary (about a minute on 2 cores).
   si_add_test(bench_quick_tests
@@ -182,8 +182,8 @@ if(SI_BUILD_MISSION_TESTS)
   # Every strategy of the table on the tiny wall world: clean, deterministic, a killed planner never
   # ticked again, ends still when it hears nothing (36 short missions, about 25 s of CPU).
   si_add_test(strategy_conformance_tests
-    planners/strategy_conformance_test.cpp)
-  target_link_libraries(strategy_conformance_tests PRIVATE si::planners)
+    strategies/strategy_conformance_test.cpp)
+  target_link_libraries(strategy_conformance_tests PRIVATE si::strategies)
 
   si_label_tests(mission caric_fleet_tests caric_fault_tests bench_quick_tests coverage_mission_tests
                  strategy_conformance_tests)

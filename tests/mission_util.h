@@ -8,9 +8,9 @@
 #include <optional>
 #include <string>
 
-#include "planners/registry.h"
 #include "scenario/builtin/builtin.h"
 #include "sim/mission.h"
+#include "strategies/registry.h"
 #include "test_util.h"
 
 namespace si::testing {
@@ -27,7 +27,7 @@ inline sim::MissionResult FlyBuiltin(const std::string& strategy, const std::str
   TempDir dir;
   std::optional<std::filesystem::path> file;
   if (!config_yaml.empty()) file = dir.Write(strategy + ".yaml", config_yaml);
-  auto setup = planners::MakeStrategy(strategy, file);
+  auto setup = strategies::MakeStrategy(strategy, file);
   EXPECT_TRUE(setup.ok()) << setup.error().message;
   if (!setup.ok()) return {};
   sim::MissionConfig config;

@@ -14,13 +14,13 @@
 #include "exit_codes.h"
 #include "mission_options.h"
 #include "mission_outputs.h"
-#include "planners/registry.h"
 #include "scenario/load.h"
 #include "scenario/single_box.h"
 #include "sim/faults_yaml.h"
 #include "sim/mission.h"
 #include "sim/replay.h"
 #include "sim/result_json.h"
+#include "strategies/registry.h"
 
 namespace si::cli {
 namespace {
@@ -113,7 +113,7 @@ int Run(const RunArgs& args) {
   }
   std::optional<std::filesystem::path> strategy_config;
   if (!args.strategy_config.empty()) strategy_config = std::filesystem::path(args.strategy_config);
-  auto setup = planners::MakeStrategy(args.strategy, strategy_config);
+  auto setup = strategies::MakeStrategy(args.strategy, strategy_config);
   if (!setup) return Fail("--strategy: " + setup.error().message);
   if (setup->comm) {
     if (args.comm_given && *setup->comm != config.comm_mode) {
@@ -162,10 +162,10 @@ void AddRunCommand(CLI::App& app, std::function<int()>& action) {
   CLI::App* run = app.add_subcommand("run", "fly one mission and score it as CARIC does");
   AddScenarioOptions(run, args->scenario, args->caric_dir, args->fleet);
   std::string strategies = "the planners every node runs (swarm-inspect strategy list):";
-  for (const planners::StrategyRow& row : planners::Strategies())
+  for (const strategies::StrategyRow& row : strategies::Strategies())
     strategies += "\n  " + std::string(row.name) + ": " + row.summary;
   run->add_option("--strategy", args->strategy, strategies)
-      ->check(CLI::IsMember(planners::StrategyNames()))
+      ->check(CLI::IsMember(strategies::StrategyNames()))
       ->capture_default_str();
   run->add_option("--strategy-config", args->strategy_config, "the strategy's YAML file (waypoints: the waypoint list)")
       ->check(CLI::ExistingFile);

@@ -1,5 +1,5 @@
 #pragma once
-// `swarm-inspect strategy list`: the strategy table (planners/registry.h).
+// `swarm-inspect strategy list`: the strategy table (strategies/registry.h).
 
 #include <CLI/CLI.hpp>
 #include <functional>

@@ -9,10 +9,10 @@
 #include <set>
 
 #include "core/strict_yaml.h"
-#include "planners/registry.h"
 #include "scenario/builtin/builtin.h"
 #include "scenario/caric/caric_scenario.h"
 #include "sim/fleet.h"
+#include "strategies/registry.h"
 
 namespace si::bench {
 namespace {
@@ -138,7 +138,7 @@ const std::vector<std::string>& BuiltinSuiteNames() {
 
 std::vector<std::string> InspectionStrategies() {
   std::vector<std::string> out;
-  for (const auto& row : planners::Strategies()) {
+  for (const auto& row : strategies::Strategies()) {
     if (row.inspects && row.same_flight_as == nullptr) out.emplace_back(row.name);
   }
   return out;
@@ -182,7 +182,7 @@ Status ValidateSuite(const Suite& suite, const std::string& source) {
         return Error{where + ": fleet '" + f + "': " + parsed.error().message};
     }
     for (const auto& s : e.strategies) {
-      const auto& known = planners::StrategyNames();
+      const auto& known = strategies::StrategyNames();
       if (std::find(known.begin(), known.end(), s) == known.end()) {
         return Error{where + ": unknown strategy '" + s + "'"};
       }

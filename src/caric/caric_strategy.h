@@ -1,5 +1,5 @@
 #pragma once
-// The `caric` strategy as the strategy table (planners/registry.h) makes it: the GCS planner and one
+// The `caric` strategy as the strategy table (strategies/registry.h) makes it: the GCS planner and one
 // CaricVehiclePlanner per vehicle, from `defaults` or the strategy's YAML file.
 
 #include <filesystem>

@@ -1,5 +1,5 @@
 #pragma once
-// The `coverage` strategy as the strategy table (planners/registry.h) makes it: a beaconing GCS and one
+// The `coverage` strategy as the strategy table (strategies/registry.h) makes it: a beaconing GCS and one
 // CoveragePlanner per vehicle, from the defaults or the strategy's YAML file.
 
 #include <filesystem>

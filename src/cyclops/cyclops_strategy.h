@@ -1,5 +1,5 @@
 #pragma once
-// `cyclops` as the strategy table (planners/registry.h) makes it: the GCS planner and one vehicle planner
+// `cyclops` as the strategy table (strategies/registry.h) makes it: the GCS planner and one vehicle planner
 // per explorer or photographer, from the defaults or a `--strategy-config` YAML file (cyclops_config.h).
 
 #include <filesystem>

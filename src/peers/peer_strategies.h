@@ -1,5 +1,5 @@
 #pragma once
-// The peer strategies as the strategy table (planners/registry.h) makes them: FUEL-like `frontier`
+// The peer strategies as the strategy table (strategies/registry.h) makes them: FUEL-like `frontier`
 // (4.5 m depth camera, line-of-sight comm), `frontier-plus` (the lidar's range, unlimited comm) and
 // RACER-like `racer-plus`, each with the capture gimbal along the heading or (`-surface` rows) at the
 // nearest mapped surface. The GCS idles; every vehicle explores and photographs.

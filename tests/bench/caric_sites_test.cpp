@@ -20,9 +20,9 @@
 #include <vector>
 
 #include "bench/suite.h"
-#include "planners/registry.h"
 #include "scenario/load.h"
 #include "sim/mission.h"
+#include "strategies/registry.h"
 #include "test_util.h"
 
 namespace si::bench {
@@ -92,7 +92,7 @@ TEST_P(CaricSites, FliesSafelyOnMbsAndCrane) {
     SCOPED_TRACE(std::string(site.name) + " / " + strategy);
     auto scenario = LoadScenario(site.name, *dir);
     ASSERT_TRUE(scenario.ok()) << scenario.error().message;
-    auto setup = planners::MakeStrategy(strategy, std::nullopt);
+    auto setup = strategies::MakeStrategy(strategy, std::nullopt);
     ASSERT_TRUE(setup.ok()) << setup.error().message;
     sim::MissionConfig config;
     config.strategy = strategy;

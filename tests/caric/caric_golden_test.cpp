@@ -11,11 +11,11 @@
 #include <string>
 
 #include "core/file.h"
-#include "planners/registry.h"
 #include "scenario/builtin/builtin.h"
 #include "sim/mission.h"
 #include "sim/replay.h"
 #include "sim/result_json.h"
+#include "strategies/registry.h"
 #include "test_util.h"
 
 namespace si {
@@ -44,7 +44,7 @@ TEST(CaricGolden, Towers1E1P120sHashesArePinned) {
   ASSERT_TRUE(spec.ok());
   auto scenario = Scenario::Build(*spec);
   ASSERT_TRUE(scenario.ok());
-  auto factory = planners::MakePlannerFactory("caric", std::nullopt);
+  auto factory = strategies::MakePlannerFactory("caric", std::nullopt);
   ASSERT_TRUE(factory.ok());
   testing::TempDir dir;
   for (const int threads : {1, 2}) {

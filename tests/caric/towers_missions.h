@@ -5,9 +5,9 @@
 
 #include <memory>
 
-#include "planners/registry.h"
 #include "scenario/builtin/builtin.h"
 #include "sim/mission.h"
+#include "strategies/registry.h"
 
 namespace si::testing {
 
@@ -22,7 +22,7 @@ inline std::shared_ptr<const Scenario> Towers() {
 // One mission of the `caric` strategy with its default (paper) configuration.
 inline sim::MissionResult FlyCaric(const Scenario& scenario, sim::FleetSize fleet, double time_limit_s,
                                    const sim::FaultSchedule& faults = {}) {
-  auto factory = planners::MakePlannerFactory("caric", std::nullopt);
+  auto factory = strategies::MakePlannerFactory("caric", std::nullopt);
   EXPECT_TRUE(factory.ok()) << factory.error().message;
   sim::MissionConfig config;
   config.strategy = "caric";

@@ -8,10 +8,10 @@
 
 #include <string>
 
-#include "planners/registry.h"
 #include "scenario/builtin/builtin.h"
 #include "sim/faults_yaml.h"
 #include "sim/mission.h"
+#include "strategies/registry.h"
 
 namespace si {
 namespace {
@@ -22,7 +22,7 @@ sim::MissionResult Fly(const std::string& scenario_name, sim::FleetSize fleet, d
   EXPECT_TRUE(spec.ok()) << spec.error().message;
   auto scenario = Scenario::Build(*spec);
   EXPECT_TRUE(scenario.ok()) << scenario.error().message;
-  auto factory = planners::MakePlannerFactory("coverage", std::nullopt);
+  auto factory = strategies::MakePlannerFactory("coverage", std::nullopt);
   EXPECT_TRUE(factory.ok()) << factory.error().message;
   sim::MissionConfig config;
   config.strategy = "coverage";

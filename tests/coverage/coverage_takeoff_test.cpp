@@ -8,9 +8,9 @@
 #include <string>
 
 #include "coverage/coverage_config.h"
-#include "planners/registry.h"
 #include "scenario/scenario.h"
 #include "sim/mission.h"
+#include "strategies/registry.h"
 
 namespace si {
 namespace {
@@ -39,7 +39,7 @@ ScenarioSpec PairSpec(const Vec3& toward) {
 }
 
 TEST(CoverageTakeoff, PairsSpawnedOneMetreApartInEightDirectionsNeverCollide) {
-  auto factory = planners::MakePlannerFactory("coverage", std::nullopt);
+  auto factory = strategies::MakePlannerFactory("coverage", std::nullopt);
   ASSERT_TRUE(factory.ok()) << factory.error().message;
   for (int k = 0; k < 8; ++k) {
     const double a = k * M_PI / 4.0;

@@ -9,11 +9,11 @@
 #include <string>
 
 #include "cyclops/cyclops_config.h"
-#include "planners/registry.h"
-#include "scenario/builtin/builtin.h"
 #include "mission_util.h"
+#include "scenario/builtin/builtin.h"
 #include "sim/mission.h"
 #include "sim/result_json.h"
+#include "strategies/registry.h"
 #include "test_util.h"
 
 namespace si::cyclops {

@@ -12,11 +12,11 @@
 
 #include "cyclops/cyclops_planner.h"
 #include "cyclops/escape_map.h"
-#include "planners/registry.h"
-#include "scenario/builtin/builtin.h"
 #include "mission_util.h"
+#include "scenario/builtin/builtin.h"
 #include "sim/mission.h"
 #include "sim/result_json.h"
+#include "strategies/registry.h"
 
 namespace si::cyclops {
 namespace {

@@ -8,12 +8,12 @@
 #include <memory>
 #include <mutex>
 
-#include "planners/registry.h"
 #include "scenario/builtin/builtin.h"
 #include "scenario/single_box.h"
 #include "sim/mission.h"
 #include "sim/result_json.h"
 #include "sim/test_worlds.h"
+#include "strategies/registry.h"
 
 namespace si {
 namespace {
@@ -25,7 +25,7 @@ sim::MissionResult Fly(const std::string& strategy, sim::FleetSize fleet, double
   EXPECT_TRUE(scenario.ok());
   if (single_box) scenario = WithSingleBox(**scenario);
   EXPECT_TRUE(scenario.ok());
-  auto setup = planners::MakeStrategy(strategy, std::nullopt);
+  auto setup = strategies::MakeStrategy(strategy, std::nullopt);
   EXPECT_TRUE(setup.ok()) << setup.error().message;
   sim::MissionConfig config;
   config.strategy = strategy;
@@ -111,7 +111,7 @@ TEST(PeerMissionTest, DeafVehiclesKeepToTheirOwnAltitudeBands) {
     SCOPED_TRACE(strategy);
     auto scenario = Scenario::Build(sim::testing::WallSpec());
     ASSERT_TRUE(scenario.ok());
-    auto setup = planners::MakeStrategy(strategy, std::nullopt);
+    auto setup = strategies::MakeStrategy(strategy, std::nullopt);
     ASSERT_TRUE(setup.ok());
     sim::MissionConfig config;
     config.strategy = strategy;
@@ -155,23 +155,23 @@ TEST(PeerMissionTest, FrontierPlusIsDeterministic) {
 }
 
 TEST(PeerMissionTest, PeersRequireTheirMissionSetup) {
-  auto fuel = planners::MakeStrategy("frontier", std::nullopt);
+  auto fuel = strategies::MakeStrategy("frontier", std::nullopt);
   ASSERT_TRUE(fuel.ok());
   ASSERT_TRUE(fuel->depth_camera.has_value());
   EXPECT_DOUBLE_EQ(fuel->depth_camera->max_range_m, 4.5);
   EXPECT_EQ(fuel->comm, sim::CommMode::kLineOfSight);
-  auto plus = planners::MakeStrategy("frontier-plus", std::nullopt);
+  auto plus = strategies::MakeStrategy("frontier-plus", std::nullopt);
   ASSERT_TRUE(plus.ok());
   EXPECT_DOUBLE_EQ(plus->depth_camera->max_range_m, 50.0);
   EXPECT_EQ(plus->comm, sim::CommMode::kUnlimited);
-  auto caric = planners::MakeStrategy("caric", std::nullopt);
+  auto caric = strategies::MakeStrategy("caric", std::nullopt);
   ASSERT_TRUE(caric.ok());
   EXPECT_FALSE(caric->depth_camera.has_value());
   // The depth camera is fixed to the body, as on FUEL's and RACER's drones.
   EXPECT_EQ(fuel->depth_camera->mount, sim::DepthMount::kBody);
   EXPECT_EQ(plus->depth_camera->mount, sim::DepthMount::kBody);
   // A peer's config file is read (a missing one is an error naming it).
-  auto missing = planners::MakeStrategy("frontier", std::filesystem::path("no-such-peer.yaml"));
+  auto missing = strategies::MakeStrategy("frontier", std::filesystem::path("no-such-peer.yaml"));
   ASSERT_FALSE(missing.ok());
   EXPECT_NE(missing.error().message.find("no-such-peer.yaml"), std::string::npos) << missing.error().message;
 }

@@ -8,10 +8,10 @@
 #include <stdexcept>
 
 #include "core/file.h"
-#include "planners/registry.h"
 #include "scripted_planner.h"
 #include "sim/replay.h"
 #include "sim/result_json.h"
+#include "strategies/registry.h"
 #include "test_util.h"
 #include "test_worlds.h"
 
@@ -30,7 +30,7 @@ using testing::ScriptedPlanner;
 
 TEST(MissionTest, HoverMissionEndsWithEveryoneAliveAtHeight) {
   auto scenario = Wall();
-  auto factory = planners::MakePlannerFactory("hover", std::nullopt);
+  auto factory = strategies::MakePlannerFactory("hover", std::nullopt);
   ASSERT_TRUE(factory.ok());
   MissionConfig config;
   config.strategy = "hover";
@@ -219,7 +219,7 @@ TEST(MissionTest, SpawnInsideTheStructureIsAnError) {
   spec.vehicles[0].position_m = Vec3(10.5, 0, 5);
   auto scenario = Scenario::Build(spec);
   ASSERT_TRUE(scenario.ok());
-  auto factory = planners::MakePlannerFactory("hover", std::nullopt);
+  auto factory = strategies::MakePlannerFactory("hover", std::nullopt);
   auto result = RunMission(**scenario, MissionConfig{}, *factory);
   ASSERT_FALSE(result.ok());
   EXPECT_NE(result.error().message.find("'jurong' spawns inside the structure"), std::string::npos);
@@ -228,7 +228,7 @@ TEST(MissionTest, SpawnInsideTheStructureIsAnError) {
 // Same inputs -> bit-identical result (minus wall time) and replay, with 1 and 2 threads.
 TEST(MissionTest, DeterministicAcrossRunsAndThreadCounts) {
   auto scenario = Wall();
-  auto factory = planners::MakePlannerFactory("waypoints", std::nullopt);
+  auto factory = strategies::MakePlannerFactory("waypoints", std::nullopt);
   ASSERT_TRUE(factory.ok());
   si::testing::TempDir dir;
   std::vector<std::string> results;

@@ -1,6 +1,6 @@
 // The strategy table: every row makes planners for every role, and its errors name what is wrong.
 
-#include "planners/registry.h"
+#include "strategies/registry.h"
 
 #include <gtest/gtest.h>
 
@@ -9,7 +9,7 @@
 
 #include "test_util.h"
 
-namespace si::planners {
+namespace si::strategies {
 namespace {
 
 TEST(StrategyTable, NamesAreUniqueAndFoundInTableOrder) {
@@ -80,4 +80,4 @@ TEST(StrategyTable, ErrorsNameTheStrategyOrTheFile) {
 }
 
 }  // namespace
-}  // namespace si::planners
+}  // namespace si::strategies

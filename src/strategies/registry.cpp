@@ -1,4 +1,4 @@
-#include "planners/registry.h"
+#include "strategies/registry.h"
 
 #include <memory>
 
@@ -8,10 +8,10 @@
 #include "peers/frontier_explorer.h"
 #include "peers/peer_strategies.h"
 #include "peers/racer_planner.h"
-#include "planners/hover.h"
-#include "planners/waypoints.h"
+#include "strategies/hover.h"
+#include "strategies/waypoints.h"
 
-namespace si::planners {
+namespace si::strategies {
 namespace {
 
 using ConfigFile = std::optional<std::filesystem::path>;
@@ -135,7 +135,8 @@ const std::vector<std::string>& StrategyNames() {
 Expected<StrategySetup> MakeStrategy(const std::string& strategy, const ConfigFile& config_file) {
   const StrategyRow* row = FindStrategy(strategy);
   if (row == nullptr) return Error{"unknown strategy '" + strategy + "' (available: " + Known() + ")"};
-  if (config_file && row->config_file == nullptr) return Error{"strategy '" + strategy + "' takes no --strategy-config"};
+  if (config_file && row->config_file == nullptr)
+    return Error{"strategy '" + strategy + "' takes no --strategy-config"};
   auto factory = row->make(config_file);
   if (!factory) return factory.error();
   const StrategyNeeds needs = row->needs();
@@ -156,4 +157,4 @@ Expected<sim::PlannerFactory> MakePlannerFactory(const std::string& strategy, co
   return std::move(setup->factory);
 }
 
-}  // namespace si::planners
+}  // namespace si::strategies

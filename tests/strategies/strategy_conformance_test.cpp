@@ -13,12 +13,12 @@
 #include <memory>
 #include <mutex>
 
-#include "planners/registry.h"
 #include "sim/mission.h"
 #include "sim/result_json.h"
 #include "sim/test_worlds.h"
+#include "strategies/registry.h"
 
-namespace si::planners {
+namespace si::strategies {
 namespace {
 
 // Records the simulated time of each tick of the planner it wraps.
@@ -182,4 +182,4 @@ std::string Name(const ::testing::TestParamInfo<std::string>& info) {
 INSTANTIATE_TEST_SUITE_P(EveryStrategy, StrategyConformance, ::testing::ValuesIn(StrategyNames()), Name);
 
 }  // namespace
-}  // namespace si::planners
+}  // namespace si::strategies

@@ -1,8 +1,8 @@
-#include "planners/hover.h"
+#include "strategies/hover.h"
 
 #include <memory>
 
-namespace si::planners {
+namespace si::strategies {
 
 sim::PlannerOutput HoverPlanner::Tick(const sim::Observation& observation) {
   if (!has_target_) {
@@ -24,4 +24,4 @@ Expected<sim::PlannerFactory> MakeHoverFactory(const std::optional<std::filesyst
   });
 }
 
-}  // namespace si::planners
+}  // namespace si::strategies

@@ -21,7 +21,7 @@
 #include "core/error.h"
 #include "sim/planner.h"
 
-namespace si::planners {
+namespace si::strategies {
 
 struct Waypoint {
   Vec3 position_m = Vec3::Zero();
@@ -73,4 +73,4 @@ class WaypointsPlanner final : public sim::Planner {
   double hold_until_s_ = -1.0;
 };
 
-}  // namespace si::planners
+}  // namespace si::strategies

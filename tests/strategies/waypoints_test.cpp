@@ -1,14 +1,14 @@
-#include "planners/waypoints.h"
+#include "strategies/waypoints.h"
 
 #include <gtest/gtest.h>
 
-#include "planners/registry.h"
 #include "scenario/load.h"
 #include "sim/mission.h"
 #include "sim/result_json.h"
+#include "strategies/registry.h"
 #include "test_util.h"
 
-namespace si::planners {
+namespace si::strategies {
 namespace {
 
 TEST(WaypointPlanTest, LoadsAFileAndRejectsBadOnes) {
@@ -113,4 +113,4 @@ TEST(RegistryTest, UnknownStrategyListsTheKnownOnes) {
 }
 
 }  // namespace
-}  // namespace si::planners
+}  // namespace si::strategies

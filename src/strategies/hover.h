@@ -8,7 +8,7 @@
 #include "core/error.h"
 #include "sim/planner.h"
 
-namespace si::planners {
+namespace si::strategies {
 
 struct HoverConfig {
   double height_above_spawn_m = 3.0;
@@ -32,4 +32,4 @@ using sim::IdlePlanner;
 // one before this is called).
 Expected<sim::PlannerFactory> MakeHoverFactory(const std::optional<std::filesystem::path>& config_file);
 
-}  // namespace si::planners
+}  // namespace si::strategies

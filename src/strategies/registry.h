@@ -17,7 +17,7 @@
 #include "sim/mission_config.h"  // CommMode
 #include "sim/planner.h"
 
-namespace si::planners {
+namespace si::strategies {
 
 // What a strategy needs of the mission besides its planners: the peers carry a depth camera, and the
 // "+" variants assume unlimited communication. `run` applies these and records them in its config.
@@ -62,4 +62,4 @@ Expected<StrategySetup> MakeStrategy(const std::string& strategy,
 Expected<sim::PlannerFactory> MakePlannerFactory(const std::string& strategy,
                                                  const std::optional<std::filesystem::path>& config_file);
 
-}  // namespace si::planners
+}  // namespace si::strategies

@@ -1,4 +1,4 @@
-#include "planners/waypoints.h"
+#include "strategies/waypoints.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 
 #include "core/strict_yaml.h"
 
-namespace si::planners {
+namespace si::strategies {
 namespace {
 
 constexpr double kLoopSampleSpacing_m = 10.0;  // intermediate waypoints along each side of a loop
@@ -242,4 +242,4 @@ Expected<sim::PlannerFactory> MakeWaypointsFactory(const std::optional<std::file
   });
 }
 
-}  // namespace si::planners
+}  // namespace si::strategies
