@@ -127,11 +127,16 @@ add_library(si_caric
 add_library(si::caric ALIAS si_caric)
 target_link_libraries(si_caric PUBLIC si::search si::sim PRIVATE yaml-cpp si_options)
 
+# Route solvers the strategies share (tours, 2-opt): the peers and coverage both use them.
+add_library(si_routing
+  routing/tour.cpp)
+add_library(si::routing ALIAS si_routing)
+target_link_libraries(si_routing PUBLIC si::core PRIVATE si_options)
+
 add_library(si_peers
   peers/frontier_map.cpp
   peers/frontier_clusters.cpp
   peers/viewpoints.cpp
-  peers/tour.cpp
   peers/frontier_explorer.cpp
   peers/frontier_approach.cpp
   peers/racer_cells.cpp
@@ -142,7 +147,7 @@ add_library(si_peers
   peers/takeoff.cpp
   peers/peer_strategies.cpp)
 add_library(si::peers ALIAS si_peers)
-target_link_libraries(si_peers PUBLIC si::search si::sim PRIVATE yaml-cpp si_options)
+target_link_libraries(si_peers PUBLIC si::search si::sim PRIVATE si::routing yaml-cpp si_options)
 
 add_library(si_coverage
   coverage/coverage_config.cpp
@@ -164,7 +169,7 @@ add_library(si_coverage
   coverage/coverage_planner.cpp
   coverage/coverage_strategy.cpp)
 add_library(si::coverage ALIAS si_coverage)
-target_link_libraries(si_coverage PUBLIC si::search si::sim PRIVATE si::peers yaml-cpp si_options)
+target_link_libraries(si_coverage PUBLIC si::search si::sim PRIVATE si::routing yaml-cpp si_options)
 
 add_library(si_cyclops
   cyclops/lattice.cpp

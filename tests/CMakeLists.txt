@@ -120,13 +120,17 @@ target_link_libraries(strategies_tests PRIVATE si::strategies)
 si_add_test(peers_tests
   peers/frontier_carve_test.cpp
   peers/frontier_test.cpp
-  peers/tour_cells_test.cpp
+  peers/racer_cells_test.cpp
   peers/sharing_test.cpp
   peers/peer_mission_test.cpp
   peers/surface_aim_test.cpp
   peers/free_space_search_test.cpp
   peers/takeoff_test.cpp)
 target_link_libraries(peers_tests PRIVATE si::peers si::strategies)
+
+si_add_test(routing_tests
+  routing/tour_test.cpp)
+target_link_libraries(routing_tests PRIVATE si::routing)
 
 si_add_test(coverage_tests
   coverage/coverage_map_test.cpp

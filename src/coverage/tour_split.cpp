@@ -5,14 +5,14 @@
 #include <numeric>
 
 #include "core/check.h"
-#include "peers/tour.h"
+#include "routing/tour.h"
 
 namespace si::coverage {
 
 namespace {
 
 double OpenLength(const Vec3& start, const std::vector<Vec3>& points, const std::vector<int>& order) {
-  return peers::TourLength(start, points, order);
+  return routing::TourLength(start, points, order);
 }
 
 // Or-opt: moves single stops to the position that shortens the open tour most, while one does.
@@ -54,7 +54,7 @@ std::vector<int> ImproveTour(const Vec3& start, std::span<const Vec3> stops, std
   // Or-opt costs O(n^3) a pass: only on tours small enough for it.
   for (int round = 0; round < 8; ++round) {
     const double before = OpenLength(start, points, order);
-    order = peers::TwoOpt(start, points, std::move(order));
+    order = routing::TwoOpt(start, points, std::move(order));
     if (points.size() <= 150) order = OrOpt(start, points, std::move(order), 4);
     if (OpenLength(start, points, order) >= before - 1e-9) break;
   }
@@ -75,7 +75,7 @@ double PathCost(const Vec3& from, std::span<const Vec3> stops, std::span<const i
 std::vector<std::vector<int>> SplitTour(const Vec3& start, std::span<const Vec3> stops, int parts, const TourCost& cost) {
   SI_CHECK(parts >= 1, "at least one piece");
   const std::vector<Vec3> points(stops.begin(), stops.end());
-  std::vector<int> order = ImproveTour(start, stops, peers::GreedyTour(start, points));
+  std::vector<int> order = ImproveTour(start, stops, routing::GreedyTour(start, points));
   // The cost of each stop within the tour: the flight from the previous stop (none for the first) and
   // its dwell. Cut where the running cost passes k * total / parts.
   std::vector<double> step(order.size(), 0.0);

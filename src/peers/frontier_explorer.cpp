@@ -10,7 +10,7 @@
 #include "map/voxel_traversal.h"
 #include "peers/free_space_search.h"
 #include "peers/surface_aim.h"
-#include "peers/tour.h"
+#include "routing/tour.h"
 
 namespace si::peers {
 
@@ -212,7 +212,7 @@ void FrontierExplorer::Replan(const sim::Observation& obs, const std::function<b
   }
   std::vector<Vec3> points;
   for (const auto& c : candidates) points.push_back(c.viewpoint.position_m);
-  const std::vector<int> tour = TwoOpt(at, points, GreedyTour(at, points));
+  const std::vector<int> tour = routing::TwoOpt(at, points, routing::GreedyTour(at, points));
   const Candidate& first = candidates[static_cast<std::size_t>(tour.front())];
   if (target_ && (target_->viewpoint.position_m - first.viewpoint.position_m).norm() < 1.0) return;  // same target
   DropTarget(false);

@@ -1,13 +1,14 @@
 #pragma once
-// The tour over frontier viewpoints (FUEL's global tour, simplified): an open path from the vehicle's
-// position through every viewpoint, built greedily (nearest next) and improved by 2-opt. Costs are
-// Euclidean distances.
+// Route solvers every strategy may use: an open tour from a start through every point (FUEL's global
+// tour over frontier viewpoints, simplified), built greedily (nearest next) and improved by 2-opt. Costs
+// are Euclidean distances. The peers tour their viewpoints with it; coverage builds its team tours on
+// it (coverage/tour_split.h: or-opt, the cut into pieces and their assignment).
 
 #include <vector>
 
 #include "core/math.h"
 
-namespace si::peers {
+namespace si::routing {
 
 // Length of start -> points[order[0]] -> points[order[1]] -> ...
 double TourLength(const Vec3& start, const std::vector<Vec3>& points, const std::vector<int>& order);
@@ -18,4 +19,4 @@ std::vector<int> GreedyTour(const Vec3& start, const std::vector<Vec3>& points);
 std::vector<int> TwoOpt(const Vec3& start, const std::vector<Vec3>& points, std::vector<int> order,
                         int max_passes = 20);
 
-}  // namespace si::peers
+}  // namespace si::routing

@@ -1,9 +1,9 @@
-#include "peers/tour.h"
+#include "routing/tour.h"
 
 #include <algorithm>
 #include <limits>
 
-namespace si::peers {
+namespace si::routing {
 
 double TourLength(const Vec3& start, const std::vector<Vec3>& points, const std::vector<int>& order) {
   double length = 0.0;
@@ -69,4 +69,4 @@ std::vector<int> TwoOpt(const Vec3& start, const std::vector<Vec3>& points, std:
   return order;
 }
 
-}  // namespace si::peers
+}  // namespace si::routing
