@@ -85,12 +85,12 @@ add_library(si_bridge
 add_library(si::bridge ALIAS si_bridge)
 target_link_libraries(si_bridge PUBLIC si::sim PRIVATE si_options)
 
-add_library(si_planners
-  planners/hover.cpp
-  planners/registry.cpp
-  planners/waypoints.cpp)
-add_library(si::planners ALIAS si_planners)
-target_link_libraries(si_planners PUBLIC si::sim si::strategy si::peers si::coverage si::cyclops PRIVATE yaml-cpp si_options)
+add_library(si_strategies
+  strategies/hover.cpp
+  strategies/registry.cpp
+  strategies/waypoints.cpp)
+add_library(si::strategies ALIAS si_strategies)
+target_link_libraries(si_strategies PUBLIC si::sim si::caric si::peers si::coverage si::cyclops PRIVATE yaml-cpp si_options)
 
 add_library(si_map
   map/voxel_map.cpp
@@ -107,31 +107,36 @@ add_library(si_search
 add_library(si::search ALIAS si_search)
 target_link_libraries(si_search PUBLIC si::map PRIVATE si_options)
 
-add_library(si_strategy
-  strategy/team_assignment.cpp
-  strategy/task_area.cpp
-  strategy/caric_config.cpp
-  strategy/caric_messages.cpp
-  strategy/caric_strategy.cpp
-  strategy/gcs_planner.cpp
-  strategy/caric_vehicle_state.cpp
-  strategy/caric_team_ledger.cpp
-  strategy/caric_motion.cpp
-  strategy/caric_relay.cpp
-  strategy/caric_takeoff.cpp
-  strategy/caric_transitions.cpp
-  strategy/caric_phases.cpp
-  strategy/caric_explorer_phases.cpp
-  strategy/caric_photographer_phases.cpp
-  strategy/caric_vehicle_planner.cpp)
-add_library(si::strategy ALIAS si_strategy)
-target_link_libraries(si_strategy PUBLIC si::search si::sim PRIVATE yaml-cpp si_options)
+add_library(si_caric
+  caric/team_assignment.cpp
+  caric/task_area.cpp
+  caric/caric_config.cpp
+  caric/caric_messages.cpp
+  caric/caric_strategy.cpp
+  caric/gcs_planner.cpp
+  caric/caric_vehicle_state.cpp
+  caric/caric_team_ledger.cpp
+  caric/caric_motion.cpp
+  caric/caric_relay.cpp
+  caric/caric_takeoff.cpp
+  caric/caric_transitions.cpp
+  caric/caric_phases.cpp
+  caric/caric_explorer_phases.cpp
+  caric/caric_photographer_phases.cpp
+  caric/caric_vehicle_planner.cpp)
+add_library(si::caric ALIAS si_caric)
+target_link_libraries(si_caric PUBLIC si::search si::sim PRIVATE yaml-cpp si_options)
+
+# Route solvers the strategies share (tours, 2-opt): the peers and coverage both use them.
+add_library(si_routing
+  routing/tour.cpp)
+add_library(si::routing ALIAS si_routing)
+target_link_libraries(si_routing PUBLIC si::core PRIVATE si_options)
 
 add_library(si_peers
   peers/frontier_map.cpp
   peers/frontier_clusters.cpp
   peers/viewpoints.cpp
-  peers/tour.cpp
   peers/frontier_explorer.cpp
   peers/frontier_approach.cpp
   peers/racer_cells.cpp
@@ -142,7 +147,7 @@ add_library(si_peers
   peers/takeoff.cpp
   peers/peer_strategies.cpp)
 add_library(si::peers ALIAS si_peers)
-target_link_libraries(si_peers PUBLIC si::search si::sim PRIVATE yaml-cpp si_options)
+target_link_libraries(si_peers PUBLIC si::search si::sim PRIVATE si::routing yaml-cpp si_options)
 
 add_library(si_coverage
   coverage/coverage_config.cpp
@@ -164,7 +169,7 @@ add_library(si_coverage
   coverage/coverage_planner.cpp
   coverage/coverage_strategy.cpp)
 add_library(si::coverage ALIAS si_coverage)
-target_link_libraries(si_coverage PUBLIC si::search si::sim PRIVATE si::peers yaml-cpp si_options)
+target_link_libraries(si_coverage PUBLIC si::search si::sim PRIVATE si::routing yaml-cpp si_options)
 
 add_library(si_cyclops
   cyclops/lattice.cpp
@@ -186,4 +191,4 @@ add_library(si_bench
   bench/structures.cpp
   bench/emit.cpp)
 add_library(si::bench ALIAS si_bench)
-target_link_libraries(si_bench PUBLIC si::planners PRIVATE yaml-cpp nlohmann_json::nlohmann_json fmt::fmt si_options)
+target_link_libraries(si_bench PUBLIC si::strategies PRIVATE yaml-cpp nlohmann_json::nlohmann_json fmt::fmt si_options)

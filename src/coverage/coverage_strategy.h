@@ -1,12 +1,12 @@
 #pragma once
-// The `coverage` strategy as the strategy table (planners/registry.h) makes it: a beaconing GCS and one
+// The `coverage` strategy as the strategy table (strategies/registry.h) makes it: a beaconing GCS and one
 // CoveragePlanner per vehicle, from the defaults or the strategy's YAML file.
 
 #include <filesystem>
 #include <optional>
 
 #include "core/error.h"
-#include "sim/mission.h"
+#include "sim/planner.h"
 
 namespace si::coverage {
 
