@@ -31,8 +31,10 @@ struct CoverageConfig {
   // ... and below this height it flies into unseen space only upward (clutter stands low; 0: no floor).
   double far_unseen_floor_m = 7.0;
   // A photographer (no lidar) flies only through space seen free, far from the boxes too: structure
-  // outside the boxes (sheds, machines, fences) is mapped only where an explorer's lidar saw it.
-  bool photographers_seen_only = true;
+  // outside the boxes (sheds, machines, fences) is mapped only where an explorer's lidar saw it. Off:
+  // measured on random:1..30 it took the collisions from 5 to 1, but cost cranes and crane a fifth of
+  // their score (docs/coverage.md, session 14).
+  bool photographers_seen_only = false;
   int carve_ray_stride = 2;  // every n-th lidar return carves its free space
   double min_altitude_m = 2.0;
 

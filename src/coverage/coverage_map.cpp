@@ -136,12 +136,12 @@ void CoverageMap::MarkSeen(const Vec3& p_W) {
   if (voxels().Contains(v) && maps_.global().MarkSeen(v)) NewlySeen(v);
 }
 
-bool CoverageMap::Flyable(const VoxelIndex& v) const {
+bool CoverageMap::Flyable(const VoxelIndex& v, bool relaxed) const {
   const map::VoxelMap& m = voxels();
   if (!m.Contains(v) || v.z < min_z_index_) return false;
   const std::size_t i = Linear(v);
   if (near_[i] != 0 || m.IsOccupied(v)) return false;
-  if (roi_[i] == 0) return !seen_only_ || m.IsSeen(v);
+  if (roi_[i] == 0) return !seen_only_ || relaxed || m.IsSeen(v);
   return m.IsSeen(v) && unseen_near_[i] == 0;
 }
 
@@ -167,7 +167,7 @@ bool CoverageMap::SegmentFlyable(const Vec3& a_W, const Vec3& b_W, bool any_desc
   VoxelIndex previous = voxels().IndexOf(a_W);
   for (int k = 0; k <= steps; ++k) {
     const VoxelIndex v = voxels().IndexOf(a_W + (b_W - a_W) * (static_cast<double>(k) / steps));
-    if (!Flyable(v) || (!any_descent && !StepFlyable(previous, v))) return false;
+    if (!Flyable(v, any_descent) || (!any_descent && !StepFlyable(previous, v))) return false;
     previous = v;
   }
   return true;

@@ -43,9 +43,11 @@ class CoverageMap {
   // A vehicle is where it is: its voxel is free space.
   void MarkSeen(const Vec3& p_W);
 
-  [[nodiscard]] bool Flyable(const VoxelIndex& v) const;
+  // `relaxed`: far from the boxes by the rule without RequireSeenEverywhere.
+  [[nodiscard]] bool Flyable(const VoxelIndex& v, bool relaxed = false) const;
   // Far from the boxes too, only space seen free is flyable (a vehicle without a lidar, which cannot
-  // see the clutter it would fly into there: `photographers_seen_only`).
+  // see the clutter it would fly into there: `photographers_seen_only`); a search relaxed after failing
+  // (the pilot's far_descent_failed_plans) flies unseen space there as before.
   void RequireSeenEverywhere(bool on) { seen_only_ = on; }
   // Clear of everything known occupied (the clearance kept), above the minimum altitude, whether seen
   // or not: where a vehicle outside flyable space may go back into it.
@@ -57,7 +59,7 @@ class CoverageMap {
   // down is rarely connected), which brings it no closer to an unmapped surface than clearance_voxels.
   [[nodiscard]] bool StepFlyable(const VoxelIndex& from, const VoxelIndex& to) const;
   // True if every point of the segment (sampled every quarter voxel) lies in a flyable voxel, reached
-  // from the previous one by a flyable step (any step with `any_descent`).
+  // from the previous one by a flyable step (any step, and Flyable relaxed, with `any_descent`).
   [[nodiscard]] bool SegmentFlyable(const Vec3& a_W, const Vec3& b_W, bool any_descent = false) const;
   // True if the segment from a to b crosses no occupied voxel (ends excluded): line of sight on the map.
   [[nodiscard]] bool SegmentClearOfOccupied(const Vec3& a_W, const Vec3& b_W) const;

@@ -78,17 +78,17 @@ bool CoveragePilot::FlyTo(const Vec3& goal, double speed_mps, sim::PlannerOutput
   return false;
 }
 
-std::optional<VoxelIndex> CoveragePilot::NearestFlyable(const Vec3& p, int radius) const {
+std::optional<VoxelIndex> CoveragePilot::NearestFlyable(const Vec3& p, int radius, bool relaxed) const {
   const map::VoxelMap& m = v_.map->voxels();
   const VoxelIndex c = m.IndexOf(p);
-  if (v_.map->Flyable(c)) return c;
+  if (v_.map->Flyable(c, relaxed)) return c;
   std::optional<VoxelIndex> best;
   double best_d = 1e18;
   for (int dz = -radius; dz <= radius; ++dz) {
     for (int dy = -radius; dy <= radius; ++dy) {
       for (int dx = -radius; dx <= radius; ++dx) {
         const VoxelIndex v = c + VoxelIndex{dx, dy, dz};
-        if (!v_.map->Flyable(v)) continue;
+        if (!v_.map->Flyable(v, relaxed)) continue;
         const double d = (m.CenterOf(v) - p).squaredNorm();
         if (d < best_d) {
           best_d = d;
@@ -112,7 +112,7 @@ bool CoveragePilot::SearchWay(const VoxelIndex& start, const VoxelIndex& target,
   }
   const VoxelIndex d = m.dims();
   search::GridView view{{{0, 0, 0}, {d.x - 1, d.y - 1, d.z - 1}},
-                        [this](const VoxelIndex& v) { return !v_.map->Flyable(v); }};
+                        [this, any_descent](const VoxelIndex& v) { return !v_.map->Flyable(v, any_descent); }};
   // The search back from the goal takes each step the other way round.
   search::GridView back = view;
   if (!any_descent) {
@@ -139,7 +139,7 @@ bool CoveragePilot::SearchWay(const VoxelIndex& start, const VoxelIndex& target,
   // Shortcut the voxel path where a straight segment stays in flyable space.
   std::vector<Vec3> points;
   for (const VoxelIndex& v : r.path) points.push_back(m.CenterOf(v));
-  if (v_.map->Flyable(target) && m.IndexOf(goal) == target) points.back() = goal;
+  if (v_.map->Flyable(target, any_descent) && m.IndexOf(goal) == target) points.back() = goal;
   way->clear();
   Vec3 anchor = v_.position_m;
   std::size_t i = 0;
@@ -156,13 +156,13 @@ bool CoveragePilot::SearchWay(const VoxelIndex& start, const VoxelIndex& target,
 bool CoveragePilot::PlanPath(const Vec3& goal) {
   last_plan_s_ = v_.now_s;
   path_goal_m_ = goal;
-  const std::optional<VoxelIndex> start = NearestFlyable(v_.position_m, 2);
-  const std::optional<VoxelIndex> target = NearestFlyable(goal, 2);
+  const int relax_after = v_.config.far_descent_failed_plans;
+  any_descent_ = relax_after > 0 && failed_plans_ >= relax_after;
+  const std::optional<VoxelIndex> start = NearestFlyable(v_.position_m, 2, any_descent_);
+  const std::optional<VoxelIndex> target = NearestFlyable(goal, 2, any_descent_);
   escaping_ = false;
   if (!target) return false;
   if (!start) return PlanEscape();
-  const int relax_after = v_.config.far_descent_failed_plans;
-  any_descent_ = relax_after > 0 && failed_plans_ >= relax_after;
   path_i_ = 0;
   if (!SearchWay(*start, *target, goal, any_descent_, v_.phase == CoveragePhase::kHome, &path_)) {
     path_.clear();

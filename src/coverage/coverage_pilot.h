@@ -58,7 +58,7 @@ class CoveragePilot {
   [[nodiscard]] AimAngles AimAt(const Vec3& target_m) const;
   bool PlanPath(const Vec3& goal);
   // The flyable voxel nearest to p within `radius` (Chebyshev), p's own first.
-  [[nodiscard]] std::optional<map::VoxelIndex> NearestFlyable(const Vec3& p, int radius) const;
+  [[nodiscard]] std::optional<map::VoxelIndex> NearestFlyable(const Vec3& p, int radius, bool relaxed = false) const;
   // The way from `start` to `target` (the voxels nearest the vehicle and `goal`), shortcut; false when the
   // search finds none.
   // `way_home`: with the larger budget of the way home.
@@ -76,7 +76,9 @@ class CoveragePilot {
   Vec3 path_goal_m_ = Vec3::Constant(1e18);
   double last_plan_s_ = -1e9;
   int failed_plans_ = 0;
-  bool any_descent_ = false;    // the path may descend through unseen space (far_descent_failed_plans)
+  // The path may descend through unseen space, and a photographer fly unseen space far from the boxes
+  // (far_descent_failed_plans searches failed).
+  bool any_descent_ = false;
   bool escaping_ = false;       // the path is an escape (PlanEscape): flown slowly, checked clear of occupied
   std::optional<Vec3> hold_m_;  // where the current run of holding ticks holds
   bool held_ = false;           // this tick held

@@ -12,9 +12,10 @@ namespace si::coverage {
 namespace {
 
 constexpr double kBlurFreeSpeedPerDepth = 0.272;  // 1/s: docs/caric-rules.md §8.7
-// A view the pilot found no way to this many times in a row is dropped at once (its voxel not flyable
-// on this vehicle's map, or cut off), not held for until give_up_stop_s.
-constexpr int kViewFailedPlans = 3;
+// A view the pilot found no way to this many times in a row after its relaxed searches began
+// (far_descent_failed_plans) is dropped at once (its voxel not flyable on this vehicle's map, or cut
+// off), not held for until give_up_stop_s.
+constexpr int kViewFailedRelaxedPlans = 2;
 constexpr double kHomeProgress_m = 1.0;  // what counts as progress on the way home
 
 // On a tour that has not heard the GCS for upload_period_s: the nearest place it has heard it from, if
@@ -146,7 +147,8 @@ void StepTour(CoverageVehicle& v, const sim::Observation& obs, sim::PlannerOutpu
     v.pilot.ClearPath();
     v.pilot.ForgetFailedPlans();
   };
-  if (v.now_s - v.stop_started_s > v.config.give_up_stop_s || v.pilot.failed_plans() >= kViewFailedPlans) {
+  if (v.now_s - v.stop_started_s > v.config.give_up_stop_s ||
+      v.pilot.failed_plans() >= v.config.far_descent_failed_plans + kViewFailedRelaxedPlans) {
     next();
     v.pilot.Hold(out);
     return;
