@@ -68,8 +68,10 @@ struct CoverageConfig {
   double fov_margin_deg = 6.0;      // inside the 80 x 60 deg field of view by this much
   int candidate_stride_voxels = 2;  // one candidate view per this many surface voxels along each axis
   // Where no stand-off along the normal is flyable, views from directions tilted off it by half this
-  // and this (0: along the normal only); below max_incidence_deg.
-  double view_tilt_max_deg = 55.0;
+  // and this (0: along the normal only); below max_incidence_deg. Off: at 55 it raised cranes and the
+  // random structures but slowed towers (1394 at 300 s, under its 1487.5 bar) and cost hangar 13%
+  // (docs/coverage.md, session 14).
+  double view_tilt_max_deg = 0.0;
   int min_new_coverage = 3;         // a view must see this many not yet covered surface voxels
   // ... and this share of its footprint at the stand-off to be planned at once; views below it wait in
   // a reserve that plans draw on while the team has time to spare.
